@@ -1,6 +1,18 @@
-# bikedesign: plain Makefile.  `make test` and `make run` install missing
-# Debian packages first (make deps), so a fresh Debian 12 machine needs
-# nothing else.
+# bikedesign: plain Makefile.
+#
+#   make          builds ./bikedesign (never installs packages)
+#   make deps     installs the missing Debian packages (root, apt)
+#   make test     make deps, then every test (layering, unit, CLI,
+#                 sanitizers, short fuzzing)
+#   make run      make deps, then the default work into results/
+#   make bench    speed figures into results/bench/bench.txt
+#   make install  PREFIX=/usr/local DESTDIR=  (never runs apt)
+#
+# The sources are in layers (ARCHITECTURE.md): core < io < app < report <
+# cli.  Each layer is compiled with the include paths of its own and the
+# lower layers only, and with only the package flags it needs (core sees
+# neither cJSON nor PLplot); tests/check_layers.sh fails `make test` when
+# a file includes a header of a higher layer.
 CC      ?= cc
 BUILD   ?= build/default
 PREFIX  ?= /usr/local
@@ -11,36 +23,58 @@ BIN     ?= bikedesign
 DEBS = libnlopt-dev liblapacke-dev libopenblas-dev libcjson-dev \
        libsundials-dev libplplot-dev plplot-driver-cairo libcmocka-dev \
        pkg-config clang libclang-rt-14-dev valgrind python3
-PKGS = nlopt lapacke openblas libcjson plplot
 
 WARN = -std=c11 -Wall -Wextra -Wpedantic -Werror -Wshadow \
        -Wstrict-prototypes -Wmissing-prototypes -Wwrite-strings \
        -Wdouble-promotion
 OPT ?= -O2 -g
-PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
-PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
-# Debian 12's SUNDIALS 6.4 ships no pkg-config file: use it when present,
-# else link the two libraries by name.
-SUN_LIBS := $(shell pkg-config --libs sundials-arkode sundials-nvecserial \
-              2>/dev/null || echo -lsundials_arkode -lsundials_nvecserial)
-CFLAGS_ALL = $(WARN) $(OPT) $(SAN) -Iinclude $(PKG_CFLAGS) $(CFLAGS)
-LIBS = $(PKG_LIBS) $(SUN_LIBS) -lpthread -lm
+DEPFLAGS = -MMD -MP
 
-LIB_SRC  = $(filter-out src/main.c,$(wildcard src/*.c))
-LIB_OBJ  = $(patsubst src/%.c,$(BUILD)/%.o,$(LIB_SRC))
+# Package flags by layer.  Debian 12's SUNDIALS 6.4 ships no pkg-config
+# file: its headers are in /usr/include and the libraries are linked by
+# name when pkg-config does not know them.
+pc_cflags = $(shell pkg-config --cflags $(1) 2>/dev/null)
+PC_CORE   := $(call pc_cflags,nlopt lapacke openblas)
+PC_IO     := $(call pc_cflags,libcjson)
+PC_REPORT := $(call pc_cflags,plplot)
+SUN_LIBS  := $(shell pkg-config --libs sundials-arkode sundials-nvecserial \
+               2>/dev/null || echo -lsundials_arkode -lsundials_nvecserial)
+LIBS = $(shell pkg-config --libs nlopt lapacke openblas libcjson plplot \
+         2>/dev/null) $(SUN_LIBS) -lpthread -lm
+
+LAYERS = core io app report cli
+INC_core   = -Iinclude/core
+INC_io     = $(INC_core) -Iinclude/io
+INC_app    = $(INC_io) -Iinclude/app
+INC_report = $(INC_app) -Iinclude/report
+INC_cli    = $(INC_report) -Iinclude/cli
+PKG_core   = $(PC_CORE)
+PKG_io     = $(PC_CORE) $(PC_IO)
+PKG_app    = $(PKG_io)
+PKG_report = $(PKG_app) $(PC_REPORT)
+PKG_cli    = $(PKG_report)
+
+CFLAGS_BASE = $(WARN) $(OPT) $(SAN) $(CFLAGS)
+CFLAGS_ALL  = $(CFLAGS_BASE) $(INC_cli) $(PKG_cli)
+
+LIB_LAYERS = core io app report
+LIB_SRC = $(foreach l,$(LIB_LAYERS),$(wildcard src/$(l)/*.c)) \
+          $(filter-out src/cli/main.c,$(wildcard src/cli/*.c))
+LIB_OBJ = $(patsubst src/%.c,$(BUILD)/%.o,$(LIB_SRC))
 TEST_SRC = $(wildcard tests/test_*.c)
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: all deps build test unit cli-test sanitize fuzz fuzz-short bench \
-        run install clean
+.PHONY: all deps build test check-layers unit cli-test sanitize fuzz \
+        fuzz-short bench run install clean
 
-all: deps
-	@$(MAKE) --no-print-directory build
+all: build
 
-# Installs the Debian packages when pkg-config (or a header) cannot find
-# them; needs root and Debian's apt.
+# Installs the Debian packages when pkg-config (or a header, a driver or a
+# tool) cannot find them; needs root and Debian's apt.  Only `make deps`,
+# `make test` and `make run` call it.
 deps:
-	@if ! pkg-config --exists $(PKGS) cmocka 2>/dev/null || \
+	@if ! pkg-config --exists nlopt lapacke openblas libcjson plplot \
+	     cmocka 2>/dev/null || \
 	   [ ! -f /usr/include/arkode/arkode_erkstep.h ] || \
 	   ! ls /usr/lib/*/plplot*/drivers/cairo.so >/dev/null 2>&1 || \
 	   ! command -v clang >/dev/null 2>&1 || \
@@ -53,23 +87,34 @@ deps:
 
 build: $(BIN)
 
-$(BIN): $(BUILD)/libbike.a $(BUILD)/main.o
-	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/main.o $(BUILD)/libbike.a $(LIBS)
+$(BIN): $(BUILD)/libbike.a $(BUILD)/cli/main.o
+	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/libbike.a $(LIBS)
 
 $(BUILD)/libbike.a: $(LIB_OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-$(BUILD)/%.o: src/%.c $(wildcard include/*.h) | $(BUILD)
-	@echo "CC $<"
-	@$(CC) $(CFLAGS_ALL) -c -o $@ $<
+# One pattern rule per layer: its own include paths and package flags.
+define layer_rule
+$(BUILD)/$(1)/%.o: src/$(1)/%.c
+	@mkdir -p $$(@D)
+	@echo "CC $$<"
+	@$$(CC) $$(CFLAGS_BASE) $$(INC_$(1)) $$(PKG_$(1)) $$(DEPFLAGS) -c -o $$@ $$<
+endef
+$(foreach l,$(LAYERS),$(eval $(call layer_rule,$(l))))
 
-$(BUILD)/tests/%: tests/%.c tests/bike_test.h $(BUILD)/libbike.a | $(BUILD)
-	@mkdir -p $(BUILD)/tests
-	$(CC) $(CFLAGS_ALL) -Itests -o $@ $< $(BUILD)/libbike.a $(LIBS) -lcmocka
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libbike.a
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(BUILD)/libbike.a \
+	  $(LIBS) -lcmocka
 
-$(BUILD):
-	mkdir -p $(BUILD)
+-include $(LIB_OBJ:.o=.d) $(BUILD)/cli/main.d $(TEST_BIN:=.d) \
+         $(BUILD)/bench.d $(BUILD)/bench_search.d
+
+# No file includes a header of a higher layer; the core uses no cJSON or
+# PLplot.
+check-layers:
+	@sh tests/check_layers.sh
 
 # Unit tests (cmocka), then the CLI tests against the built binary.
 unit: $(TEST_BIN) $(BIN)
@@ -78,7 +123,7 @@ unit: $(TEST_BIN) $(BIN)
 cli-test: $(BIN)
 	@sh tests/cli/run.sh ./$(BIN)
 
-# The whole suite again under AddressSanitizer + UBSan, gcc and clang.
+# The unit tests again under AddressSanitizer + UBSan, gcc and clang.
 sanitize:
 	@for cc in gcc clang; do \
 	  echo "== sanitizers: $$cc -fsanitize=address,undefined"; \
@@ -90,6 +135,7 @@ sanitize:
 	done
 
 test: deps
+	@$(MAKE) --no-print-directory check-layers
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory cli-test
 	@$(MAKE) --no-print-directory sanitize
@@ -97,31 +143,29 @@ test: deps
 
 FUZZ_SECONDS ?= 60
 fuzz fuzz-short:
-	@if [ -f fuzz/fuzz.mk ]; then \
-	  $(MAKE) --no-print-directory -f fuzz/fuzz.mk \
-	    FUZZ_SECONDS=$(if $(filter fuzz-short,$@),20,$(FUZZ_SECONDS)) run; \
-	fi
+	@$(MAKE) --no-print-directory -f fuzz/fuzz.mk \
+	  FUZZ_SECONDS=$(if $(filter fuzz-short,$@),20,$(FUZZ_SECONDS)) run
 
-bench: all
-	@$(MAKE) --no-print-directory $(BUILD)/bench $(BUILD)/bench_search
+bench: build $(BUILD)/bench $(BUILD)/bench_search
 	@mkdir -p results/bench
 	@{ $(BUILD)/bench && $(BUILD)/bench_search; } | \
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt
 
 $(BUILD)/bench: bench/bench.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
 
 $(BUILD)/bench_search: bench/bench_search.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
 
-run: all
-	@sh designs/run.sh ./bikedesign
+run: deps
+	@$(MAKE) --no-print-directory build
+	@sh designs/run.sh ./$(BIN)
 
-install: all
+install: build
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/bikedesign
-	install -m 755 bikedesign $(DESTDIR)$(PREFIX)/bin/bikedesign
+	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/bikedesign
 	cp -r designs $(DESTDIR)$(PREFIX)/share/bikedesign/
 
 clean:
-	rm -rf build bikedesign
+	rm -rf build $(BIN)

@@ -12,26 +12,27 @@ FUZZ_SECONDS ?= 60
 FB           := build/fuzz
 PKGS         := nlopt lapacke openblas libcjson plplot
 SAN          := -fsanitize=address,undefined -fno-sanitize-recover=all
-FCFLAGS      := -std=c11 -g -O1 -fno-omit-frame-pointer $(SAN) -Iinclude \
+FCFLAGS      := -std=c11 -g -O1 -fno-omit-frame-pointer $(SAN) \
+                $(patsubst %,-I%,$(wildcard include/*)) \
                 $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 FLIBS        := $(shell pkg-config --libs $(PKGS) 2>/dev/null) \
                 $(shell pkg-config --libs sundials-arkode \
                   sundials-nvecserial 2>/dev/null || \
                   echo -lsundials_arkode -lsundials_nvecserial) -lpthread -lm
 
-LIB_SRC := $(filter-out src/main.c,$(wildcard src/*.c))
+LIB_SRC := $(filter-out src/cli/main.c,$(wildcard src/*/*.c))
 LIB_OBJ := $(patsubst src/%.c,$(FB)/%.o,$(LIB_SRC))
 
 # name: harness, needed loader source, seed files
 HARNESSES := design
 SEEDS_design := $(wildcard designs/*.json)
-ifneq ($(wildcard src/io_search.c),)
+ifneq ($(wildcard src/io/io_search.c),)
 ifneq ($(wildcard fuzz/fuzz_config.c),)
 HARNESSES += config
 SEEDS_config := $(wildcard designs/searches/*.json)
 endif
 endif
-ifneq ($(wildcard src/io_bp.c),)
+ifneq ($(wildcard src/io/io_bp.c),)
 ifneq ($(wildcard fuzz/fuzz_import.c),)
 HARNESSES += import
 SEEDS_import := $(wildcard tests/cli/data/*.txt tests/data/*.txt designs/imports/*.txt)
@@ -43,8 +44,8 @@ BINS := $(patsubst %,$(FB)/fuzz_%,$(HARNESSES))
 .SECONDARY: $(LIB_OBJ)
 build: $(BINS)
 
-$(FB)/%.o: src/%.c $(wildcard include/*.h)
-	@mkdir -p $(FB)
+$(FB)/%.o: src/%.c $(wildcard include/*/*.h)
+	@mkdir -p $(@D)
 	$(CLANG) $(FCFLAGS) -fsanitize=fuzzer-no-link -c -o $@ $<
 
 $(FB)/fuzz_%: fuzz/fuzz_%.c $(LIB_OBJ)

@@ -1,6 +1,6 @@
 /* test_eig.c: eigenvalues of A(v), the fast quartic sweep against dgeev,
  * mode naming, and the stable speed set by the exact Routh-Hurwitz method
- * and by the sweep (src/eig.c). */
+ * and by the sweep (src/core/eig.c). */
 #include "bike_test.h"
 
 #include <complex.h>

@@ -1,5 +1,5 @@
 /* test_io.c: strict design JSON loading (every error names the file and
- * the key) and the exact round trip of saved designs (src/io.c). */
+ * the key) and the exact round trip of saved designs (src/io/io.c). */
 #include "bike_test.h"
 
 #include <stdlib.h>

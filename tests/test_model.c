@@ -1,5 +1,5 @@
 /* test_model.c: the canonical matrices M, C1, K0, K2 of the benchmark
- * bicycle, A(v), B and the characteristic polynomial (src/model.c). */
+ * bicycle, A(v), B and the characteristic polynomial (src/core/model.c). */
 #include "bike_test.h"
 
 #include <string.h>

@@ -1,5 +1,5 @@
 /* test_params.c: the parameter table, the benchmark and two-mass-skate
- * parameter sets, and the physical-realizability rules (src/params.c). */
+ * parameter sets, and the physical-realizability rules (src/core/params.c). */
 #include "bike_test.h"
 
 #include <string.h>

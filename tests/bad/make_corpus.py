@@ -5,8 +5,8 @@
 committed; this script documents how each was made.  Run from tests/bad/.
 
 Each case starts from the benchmark bicycle (Meijaard et al. 2007, Table 1)
-and breaks one rule of the design loader (src/io.c) or of the physical
-checks (bike_params_check in src/params.c)."""
+and breaks one rule of the design loader (src/io/io.c) or of the physical
+checks (bike_params_check in src/core/params.c)."""
 import json
 
 BENCH = [
@@ -141,7 +141,7 @@ add("ok_tiny_inertia", text(with_(IHxx=1e-9, IHyy=1e-9, IHzz=1e-9,
 add("ok_unicode_name", text(with_(name="V\u00e9lo \u2014 \u81ea\u884c\u8f66")),
     0, "")
 
-# ---- search configs (bikedesign search; src/io_search.c) -------------
+# ---- search configs (bikedesign search; src/io/io_search.c) -------------
 CFG = [("base", "../../designs/benchmark.json"),
        ("variables", {"w": [0.95, 1.2], "c": [0.03, 0.1]}),
        ("optimizer", {"starts": 1, "max_evals": 40, "threads": 1})]
@@ -231,7 +231,7 @@ addc("verify_gain_feedback_unknown", cfg(verify={"gains": [["yaw", 2.0]]}),
 addc("verify_sim_speed_negative", cfg(verify={"sim_speeds": [-1.0]}), 2,
      "sim_speeds")
 
-# ---- BicycleParameters text (bikedesign import; src/io_bp.c) ---------
+# ---- BicycleParameters text (bikedesign import; src/io/io_bp.c) ---------
 BP = [("w", "1.02"), ("c", "0.08"), ("lam", "0.314159265358979323846"),
       ("g", "9.81"), ("rR", "0.3"), ("mR", "2.0"), ("IRxx", "0.0603"),
       ("IRyy", "0.12"), ("xB", "0.3"), ("zB", "-0.9"), ("mB", "85.0"),

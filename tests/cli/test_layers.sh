@@ -1,0 +1,41 @@
+#!/bin/sh
+# The build's promises about layers and packages (ARCHITECTURE.md):
+# tests/check_layers.sh passes on the tree and fails once a core file
+# includes an io, report or cli header, or uses cJSON; `make` and
+# `make install` never run apt-get (only make deps, make test, make run).
+. "$(dirname "$0")/lib.sh"
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+
+expect_exit "layers hold in the tree" 0 sh "$ROOT/tests/check_layers.sh" "$ROOT"
+
+# A copy of the sources with one violation at a time.
+copy() {
+    rm -rf "$TMP/tree"; mkdir -p "$TMP/tree"
+    cp -r "$ROOT/src" "$ROOT/include" "$TMP/tree/"
+}
+for h in bike_io.h bike_report.h bike_cli.h; do
+    copy
+    sed -i "1a #include \"$h\"" "$TMP/tree/src/core/model.c"
+    expect_exit "core including $h fails the check" 1 \
+        sh "$ROOT/tests/check_layers.sh" "$TMP/tree"
+    expect_err "the check names the file and header ($h)" "src/core/model.c:2: core includes \"$h\""
+done
+copy
+sed -i '1a #include "bike_cli.h"' "$TMP/tree/include/io/bike_io.h"
+expect_exit "an io header including a cli header fails" 1 \
+    sh "$ROOT/tests/check_layers.sh" "$TMP/tree"
+copy
+sed -i '1a #include <cjson/cJSON.h>' "$TMP/tree/src/core/eig.c"
+expect_exit "cJSON in the core fails the check" 1 \
+    sh "$ROOT/tests/check_layers.sh" "$TMP/tree"
+expect_err "the check names the core file using cJSON" "src/core/eig.c"
+
+# make and make install print no apt-get (dry runs, everything remade).
+make -s -n -B -C "$ROOT" all > "$TMP/make_all" 2>&1
+if grep -q apt-get "$TMP/make_all"; then not_ok "make runs no apt-get" "$(grep apt-get "$TMP/make_all" | head -2)"; else ok "make runs no apt-get"; fi
+make -s -n -B -C "$ROOT" install DESTDIR="$TMP/dest" > "$TMP/make_install" 2>&1
+if grep -q apt-get "$TMP/make_install"; then not_ok "make install runs no apt-get" "found"; else ok "make install runs no apt-get"; fi
+# ... while make deps is where the packages are installed.
+make -s -n -B -C "$ROOT" deps > "$TMP/make_deps" 2>&1
+if grep -q apt-get "$TMP/make_deps"; then ok "make deps installs with apt-get"; else not_ok "make deps installs with apt-get" "no apt-get"; fi
+finish
