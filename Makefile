@@ -22,7 +22,8 @@ BIN     ?= bikedesign
 
 DEBS = libnlopt-dev liblapacke-dev libopenblas-dev libcjson-dev \
        libsundials-dev libplplot-dev plplot-driver-cairo libcmocka-dev \
-       pkg-config clang libclang-rt-14-dev valgrind python3
+       pkg-config clang libclang-rt-14-dev valgrind python3 \
+       libmicrohttpd-dev libopenmpi-dev openmpi-bin chromium curl
 
 WARN = -std=c11 -Wall -Wextra -Wpedantic -Werror -Wshadow \
        -Wstrict-prototypes -Wmissing-prototypes -Wwrite-strings \
@@ -74,12 +75,15 @@ all: build
 # `make test` and `make run` call it.
 deps:
 	@if ! pkg-config --exists nlopt lapacke openblas libcjson plplot \
-	     cmocka 2>/dev/null || \
+	     cmocka libmicrohttpd ompi 2>/dev/null || \
 	   [ ! -f /usr/include/arkode/arkode_erkstep.h ] || \
 	   ! ls /usr/lib/*/plplot*/drivers/cairo.so >/dev/null 2>&1 || \
 	   ! command -v clang >/dev/null 2>&1 || \
 	   ! command -v valgrind >/dev/null 2>&1 || \
-	   ! command -v python3 >/dev/null 2>&1; then \
+	   ! command -v python3 >/dev/null 2>&1 || \
+	   ! command -v mpirun >/dev/null 2>&1 || \
+	   ! command -v chromium >/dev/null 2>&1 || \
+	   ! command -v curl >/dev/null 2>&1; then \
 	    echo "make deps: installing $(DEBS)"; \
 	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
 	      apt-get install -y -qq $(DEBS) >/dev/null || exit 1; \
