@@ -4,6 +4,12 @@
 # and the helpers of tests/cli/lib.sh; it exits non-zero on failure.
 # Prints a closing "N passed, N failed" line.
 set -u
+# The system python3 (Debian's) starts in a tenth of the time of a version
+# manager's shim, and the tests call it for every JSON check.
+if [ -x /usr/bin/python3 ]; then
+    PATH=/usr/bin:$PATH
+    export PATH
+fi
 BIKE=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 export BIKE
 here=$(cd "$(dirname "$0")" && pwd)
