@@ -6,6 +6,7 @@
 #                 sanitizers, short fuzzing)
 #   make run      make deps, then the default work into results/
 #   make bench    speed figures into results/bench/bench.txt
+#   make golden   regenerates tests/golden/ on purpose (prints the diff)
 #   make install  PREFIX=/usr/local DESTDIR=  (never runs apt)
 #
 # The sources are in layers (ARCHITECTURE.md): core < io < app < report <
@@ -66,7 +67,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps build test check-layers unit cli-test sanitize fuzz \
-        fuzz-short bench run install clean
+        fuzz-short bench run install clean golden
 
 all: build
 
@@ -126,6 +127,11 @@ unit: $(TEST_BIN) $(BIN)
 
 cli-test: $(BIN)
 	@sh tests/cli/run.sh ./$(BIN)
+
+# The golden files of tests/cli/test_golden.sh, regenerated on purpose:
+# prints what changes (tests/golden/README.md); review, then commit.
+golden: $(BIN)
+	@sh tests/golden/update.sh ./$(BIN)
 
 # The unit tests again under AddressSanitizer + UBSan, gcc and clang.
 sanitize:
