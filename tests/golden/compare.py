@@ -16,7 +16,8 @@ tests/golden/tolerances.txt).  Standard library only.
       its tolerance appeared; new keys and columns are reported as notes
       (failures with --strict).  --stats also prints, for each value path
       that changed, the largest absolute and relative difference (relative
-      to the peak for a 'peak' rule).
+      to the peak for a 'peak' rule) and the largest share of the
+      tolerance used.
 
 NAME is CASE/FILE (e.g. eig_benchmark/stdout.json): the rules match
 "CASE/FILE:PATH", where PATH is a JSON path such as
@@ -205,7 +206,9 @@ class Result:
         self.name, self.spec, self.strict = name, spec, strict
         self.fails, self.notes = [], []
         self.peak = {}  # sibling group -> largest |golden value| there
-        self.stats = {}  # rule path -> (largest |diff|, rel. diff, rule)
+        # rule path -> (largest |diff|, rel. diff, share of the tolerance,
+        # rule)
+        self.stats = {}
 
     def fail(self, msg):
         self.fails.append(msg)
@@ -224,8 +227,10 @@ class Result:
         tol = atol + rtol * base
         d = abs(n - g)
         rel = d / base if base != 0 else (0.0 if d == 0 else math.inf)
-        old = self.stats.get(path, (0.0, 0.0, pat))
-        self.stats[path] = (max(old[0], d), max(old[1], rel), pat)
+        share = d / tol if tol > 0 else (0.0 if d == 0 else math.inf)
+        old = self.stats.get(path, (0.0, 0.0, 0.0, pat))
+        self.stats[path] = (max(old[0], d), max(old[1], rel),
+                            max(old[2], share), pat)
         if d > tol:
             self.fail("%s: %.17g, golden %.17g (diff %.3g, rel %.3g; "
                       "allowed rtol %g%s atol %g, rule %s)"
@@ -412,10 +417,11 @@ def check_one(spec, flags, pairs, name, gpath, npath):
     if len(res.fails) > MAX_SHOWN:
         print("  %s: ... and %d more" % (name, len(res.fails) - MAX_SHOWN))
     if "--stats" in flags:
-        for path, (d, rel, pat) in sorted(res.stats.items()):
+        for path, (d, rel, share, pat) in sorted(res.stats.items()):
             if d > 0:
-                print("stats %s:%s: largest |diff| %.3g, relative %.3g "
-                      "(rule %s)" % (name, path, d, rel, pat))
+                print("stats %s:%s: largest |diff| %.3g, relative %.3g, "
+                      "%.3g of the tolerance (rule %s)" % (name, path, d,
+                                                          rel, share, pat))
     if res.fails:
         print("not ok %s: %d differences from the golden file" %
               (name, len(res.fails)))

@@ -10,9 +10,9 @@
 #   3. every parameter of the input designs moved by one ulp up or down
 #      (nextafter; three fixed draws): a harder test than 1 and 2, since
 #      it changes the inputs themselves.
-# Prints, for each value path, the largest absolute and relative
-# difference seen and the rule that applies, sorted by the share of the
-# tolerance used; the last lines say whether any run failed the test.
+# Prints, for each kind of change and each rule of tolerances.txt, the
+# largest share of the tolerance that a value used (above 1 fails), with
+# its absolute and relative difference and where it was.
 set -u
 GOLDEN_ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${1:-$GOLDEN_ROOT/bikedesign}
@@ -76,33 +76,31 @@ PY
     runall "$r" "ulp_$seed"
 done
 
-PYTHONDONTWRITEBYTECODE=1 python3 - "$S" "$here/compare.py" << 'PY'
+PYTHONDONTWRITEBYTECODE=1 python3 - "$S" << 'PY'
 import glob, os, re, sys
-sys.path.insert(0, os.path.dirname(sys.argv[2]))
-import compare
-spec = compare.Spec()
-worst = {}
-line = re.compile(r"^stats (\S+): largest \|diff\| (\S+), relative (\S+) "
-                  r"\(rule (\S+)\)$")
-for f in glob.glob(os.path.join(sys.argv[1], "*.stats")):
+line = re.compile(r"^stats (\S+): largest \|diff\| (\S+), relative (\S+), "
+                  r"(\S+) of the tolerance \(rule (\S+)\)$")
+kinds = (("blas_", "OpenBLAS kernels"), ("libm_", "libm without FMA"),
+         ("oldcpu", "libm without FMA + Prescott"), ("ulp_", "1 ulp inputs"))
+worst = {}   # (kind, rule) -> (share, diff, rel, where, run)
+for f in sorted(glob.glob(os.path.join(sys.argv[1], "*.stats"))):
     tag = os.path.basename(f)[:-6]
+    kind = [k for p, k in kinds if tag.startswith(p)][0]
     for s in open(f):
         m = line.match(s.strip())
         if not m:
             continue
-        where, d, rel, pat = m.group(1), float(m.group(2)), \
-            float(m.group(3)), m.group(4)
-        r = spec.rule(where)
-        key = where
-        old = worst.get(key, (0.0, 0.0, "", pat, r[2], r[3]))
-        worst[key] = (max(old[0], d), max(old[1], rel),
-                      tag if rel > old[1] else old[2], pat, r[2], r[3])
-rows = sorted(worst.items(), key=lambda kv: -(kv[1][1] / kv[1][4]
-                                               if kv[1][4] else kv[1][1]))
-print("%-70s %9s %9s  %-8s  %s" % ("value", "max|diff|", "max rel",
-                                    "rtol", "worst run"))
-for k, (d, rel, tag, pat, rtol, atol) in rows[:60]:
-    print("%-70s %9.2g %9.2g  %-8g  %s" % (k[:70], d, rel, rtol, tag))
-print("(%d value paths moved; the 60 that used the most of their rtol are "
-      "shown)" % len(rows))
+        where, d, rel, share, rule = m.groups()
+        if kind == "1 ulp inputs" and where.startswith("search_small/"):
+            where, rule = where, "search_small (path changes: see README)"
+        key = (kind, rule)
+        if float(share) > worst.get(key, (-1,))[0]:
+            worst[key] = (float(share), float(d), float(rel), where, tag)
+print("%-30s %-42s %8s %9s %9s  %s" % ("change", "rule", "share",
+                                          "|diff|", "rel", "where"))
+for (kind, rule), (share, d, rel, where, tag) in sorted(worst.items()):
+    print("%-30s %-42s %8.2g %9.2g %9.2g  %s (%s)" % (kind, rule[:42], share,
+                                                     d, rel, where, tag))
+print("share: the largest |diff| / (atol + rtol |golden| or peak) seen;"
+      " above 1 fails")
 PY
