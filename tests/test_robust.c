@@ -3,7 +3,10 @@
  * passes bike_params_check either gives finite matrices, eigenvalues and
  * stable-speed ends (an interval's upper end may be +inf, meaning
  * "unbounded"), or bike_model_from_params / bike_eig_* return an error
- * with a message; never NaN.  Speeds go from 0 to 100 m/s. */
+ * with a message; never NaN; and the sweep never reports a stable speed
+ * that the exact method does not.  Each test also states which designs
+ * must be built and computed to the end (not merely refused), and asserts
+ * it.  Speeds go from 0 to 100 m/s. */
 #include "bike_test.h"
 
 #include "bike_eig.h"
@@ -39,28 +42,69 @@ static void assert_set_sane(const bike_stable_set *s, double vmax)
         assert_true(s->iv[i].lo >= 0.0);
         assert_true(s->iv[i].hi > s->iv[i].lo);
         assert_true(s->iv[i].hi <= vmax);
+        if (i > 0) {
+            assert_true(s->iv[i].lo >= s->iv[i - 1].hi);
+        }
     }
 }
 
-/* Runs the whole numeric path on p; returns 1 if the model was built, 0 if
- * it was refused with a message.  Fails the test on any NaN. */
-static int finite_or_error(const bike_params *p, bike_eig_ws *ws)
+/* Property: the sweep never calls a speed stable that the exact method
+ * does not (it may miss an interval narrower than its grid, bike_eig.h):
+ * each sweep interval lies inside one exact interval, up to 1e-9 relative
+ * at its ends. */
+static void assert_sweep_inside_exact(const bike_stable_set *sweep,
+                                      const bike_stable_set *exact)
+{
+    size_t i, j;
+
+    for (i = 0; i < sweep->n; i++) {
+        double lo = sweep->iv[i].lo, hi = sweep->iv[i].hi;
+        for (j = 0; j < exact->n; j++) {
+            if ((lo >= exact->iv[j].lo - 1e-9 * (1.0 + exact->iv[j].lo)) &&
+                (hi <= exact->iv[j].hi + 1e-9 * (1.0 + hi))) {
+                break;
+            }
+        }
+        if (j == exact->n) {
+            print_error("sweep interval [%.17g, %.17g] is in no exact "
+                        "interval (%zu of them)\n",
+                        lo, hi, exact->n);
+            fail();
+        }
+    }
+}
+
+/* What the numeric path did with one design. */
+typedef struct outcome {
+    int built;            /* bike_model_from_params accepted it */
+    size_t eig_failed;    /* speeds where bike_eig_values failed */
+    int exact_ok;         /* bike_eig_stable_exact succeeded */
+    int sweep_ok;         /* bike_eig_stable_sweep succeeded */
+    bike_stable_set exact; /* on [0, inf), when exact_ok */
+} outcome;
+
+/* Runs the whole numeric path on p and fills *o.  Fails the test on any
+ * NaN, on an error without a message, and on a sweep interval that the
+ * exact set (restricted to the sweep's 0..100 m/s) does not contain. */
+static void run_path(const bike_params *p, bike_eig_ws *ws, outcome *o)
 {
     bike_model m;
     bike_err err;
-    bike_stable_set exact, sweep;
+    bike_stable_set exact100, sweep;
     bike_sweep_opts so;
     double A[16], B[8], a[5], P[BIKE_CHARPOLY_NCOEF], re[4], im[4];
     size_t i;
     int st;
 
+    memset(o, 0, sizeof(*o));
     err.msg[0] = '\0';
     st = bike_model_from_params(p, &m, &err);
     if (st != BIKE_OK) {
         assert_int_equal(st, BIKE_EINVAL);
         assert_true(strlen(err.msg) > 0);
-        return 0;
+        return;
     }
+    o->built = 1;
     assert_true(all_finite(m.M, 4) && all_finite(m.C1, 4));
     assert_true(all_finite(m.K0, 4) && all_finite(m.K2, 4));
     assert_true(all_finite(m.Minv, 4));
@@ -79,12 +123,14 @@ static int finite_or_error(const bike_params *p, bike_eig_ws *ws)
             assert_true(all_finite(re, 4) && all_finite(im, 4));
         } else {
             assert_int_equal(st, BIKE_EFAIL);
+            o->eig_failed++;
         }
     }
     err.msg[0] = '\0';
-    st = bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &exact, &err);
+    st = bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &o->exact, &err);
     if (st == BIKE_OK) {
-        assert_set_sane(&exact, HUGE_VAL);
+        o->exact_ok = 1;
+        assert_set_sane(&o->exact, HUGE_VAL);
     } else {
         assert_true(strlen(err.msg) > 0);
     }
@@ -93,11 +139,27 @@ static int finite_or_error(const bike_params *p, bike_eig_ws *ws)
     err.msg[0] = '\0';
     st = bike_eig_stable_sweep(ws, &m, 0.0, 100.0, &so, &sweep, &err);
     if (st == BIKE_OK) {
+        o->sweep_ok = 1;
         assert_set_sane(&sweep, 100.0);
+        assert_int_equal(bike_eig_stable_exact(&m, 0.0, 100.0, &exact100,
+                                               &err),
+                         BIKE_OK);
+        assert_sweep_inside_exact(&sweep, &exact100);
     } else {
         assert_true(strlen(err.msg) > 0);
     }
-    return 1;
+}
+
+/* A design that must go through the whole path: built, every eigenvalue
+ * computed, both stable sets found. */
+static void expect_complete(const bike_params *p, bike_eig_ws *ws,
+                            outcome *o)
+{
+    run_path(p, ws, o);
+    assert_true(o->built);
+    assert_int_equal(o->eig_failed, 0);
+    assert_true(o->exact_ok);
+    assert_true(o->sweep_ok);
 }
 
 static bike_eig_ws *WS;
@@ -149,7 +211,14 @@ static void test_zero_speed_benchmark(void **state)
     assert_close(s[1], -3.1316432479065557, 1e-10, 0.0);
     assert_close(s[2], 3.1316432479065557, 1e-10, 0.0);
     assert_close(s[3], 5.5309437176539346, 1e-10, 0.0);
-    assert_int_equal(finite_or_error(&p, WS), 1);
+    {
+        /* The whole path, with Table 2 (a)'s stable range. */
+        outcome o;
+        expect_complete(&p, WS, &o);
+        assert_int_equal(o.exact.n, 1);
+        assert_close(o.exact.iv[0].lo, 4.29238253634111, 0.0, 1e-12);
+        assert_close(o.exact.iv[0].hi, 6.02426201538837, 0.0, 1e-12);
+    }
 }
 
 /* Up to 100 m/s the benchmark stays finite, and its only stable interval
@@ -180,42 +249,59 @@ static void test_speed_100_benchmark(void **state)
 }
 
 /* Near-singular M: the front assembly (fork, handlebar, front wheel) made
- * ever lighter, so the steer row of M goes to zero (with zero trail; with
- * trail the rear frame keeps it positive).  Each design passes
- * bike_params_check; the model is either built with finite results or
- * refused with a message, never NaN; the lightest are refused. */
+ * ever lighter (factors 1e-3 down to 1e-300), so the steer row of M goes
+ * to zero.  Each design passes bike_params_check.  With the benchmark's
+ * trail the rear frame keeps M's steer row positive, so every one is built
+ * and goes through the whole path; with zero trail the lightest are
+ * refused with a message, the heaviest (1e-3) is built, and once one is
+ * refused every lighter one is too. */
 static void test_near_singular_mass_matrix(void **state)
 {
     static const double SCALE[] = {1e-3, 1e-6, 1e-9, 1e-12, 1e-15, 1e-300};
+    const size_t ns = sizeof(SCALE) / sizeof(SCALE[0]);
     size_t k;
-    int built = 0, refused = 0;
+    int trail, built = 0, refused = 0;
 
     (void)state;
-    for (k = 0; k < 2 * sizeof(SCALE) / sizeof(SCALE[0]); k++) {
-        bike_params p;
-        bike_err err;
-        double f = SCALE[k % (sizeof(SCALE) / sizeof(SCALE[0]))];
-        bike_params_benchmark(&p);
-        if (k >= sizeof(SCALE) / sizeof(SCALE[0])) {
-            p.c = 0.0;
+    for (trail = 1; trail >= 0; trail--) {
+        int seen_refusal = 0;
+        for (k = 0; k < ns; k++) {
+            bike_params p;
+            bike_err err;
+            outcome o;
+            double f = SCALE[k];
+            bike_params_benchmark(&p);
+            if (!trail) {
+                p.c = 0.0;
+            }
+            p.mH *= f;
+            p.IHxx *= f;
+            p.IHyy *= f;
+            p.IHzz *= f;
+            p.IHxz *= f;
+            p.mF *= f;
+            p.IFxx *= f;
+            p.IFyy *= f;
+            assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
+            if (trail || (k == 0)) {
+                expect_complete(&p, WS, &o);
+            } else {
+                run_path(&p, WS, &o);
+                if (o.built) {
+                    /* Built after a lighter one was refused: not monotone. */
+                    assert_false(seen_refusal);
+                    assert_int_equal(o.eig_failed, 0);
+                    assert_true(o.exact_ok && o.sweep_ok);
+                }
+            }
+            seen_refusal |= !o.built;
+            built += o.built;
+            refused += !o.built;
         }
-        p.mH *= f;
-        p.IHxx *= f;
-        p.IHyy *= f;
-        p.IHzz *= f;
-        p.IHxz *= f;
-        p.mF *= f;
-        p.IFxx *= f;
-        p.IFyy *= f;
-        assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
-        if (finite_or_error(&p, WS)) {
-            built++;
-        } else {
-            refused++;
+        if (!trail) {
+            assert_true(seen_refusal); /* the 1e-300 front at least */
         }
     }
-    assert_true(built >= 1);
-    assert_true(refused >= 1);
     print_message("near-singular M: %d built, %d refused\n", built, refused);
 }
 
@@ -243,7 +329,8 @@ static void test_singular_mass_matrix_refused(void **state)
 }
 
 /* Huge and tiny (1e-9 times) but valid inertias of every body; masses
- * unchanged, so the tensors keep their shape and stay realizable. */
+ * unchanged, so the tensors keep their shape and stay realizable: each one
+ * goes through the whole path. */
 static void test_huge_and_tiny_inertias(void **state)
 {
     static const double SCALE[] = {1e-9, 1e-6, 1e3, 1e6, 1e9};
@@ -254,6 +341,7 @@ static void test_huge_and_tiny_inertias(void **state)
     for (k = 0; k < sizeof(SCALE) / sizeof(SCALE[0]); k++) {
         bike_params p;
         bike_err err;
+        outcome o;
         bike_params_benchmark(&p);
         for (i = 0; i < BIKE_NPARAMS; i++) {
             if (tab[i].kind == BIKE_KIND_INERTIA) {
@@ -261,58 +349,62 @@ static void test_huge_and_tiny_inertias(void **state)
             }
         }
         assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
-        assert_int_equal(finite_or_error(&p, WS), 1);
+        expect_complete(&p, WS, &o);
     }
 }
 
-/* Extreme but valid masses, trail and tilt: a 1e6 kg rider, a 1 g frame,
- * negative trail, steep and shallow heads. */
+/* Extreme but valid masses, trail, tilt and wheelbase: a 1e6 kg rider, a
+ * 1 g frame, a trail of -0.5 m, a head 1e-7 rad short of horizontal either
+ * way, a wheelbase of 1 nm and of 1 km.  Each passes bike_params_check
+ * and goes through the whole path (M stays positive definite: every body
+ * keeps its mass and inertia). */
 static void test_extreme_geometry(void **state)
 {
     bike_params p;
     bike_err err;
+    outcome o;
+    int k;
 
     (void)state;
-    bike_params_benchmark(&p);
-    p.mB = 1e6;
-    assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
-    (void)finite_or_error(&p, WS);
-    bike_params_benchmark(&p);
-    p.mB = 1e-3;
-    assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
-    (void)finite_or_error(&p, WS);
-    bike_params_benchmark(&p);
-    p.c = -0.5;
-    (void)finite_or_error(&p, WS);
-    bike_params_benchmark(&p);
-    p.lambda = 1.5707963; /* 1e-7 rad short of horizontal */
-    assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
-    (void)finite_or_error(&p, WS);
-    p.lambda = -1.5707963;
-    (void)finite_or_error(&p, WS);
-    bike_params_benchmark(&p);
-    p.w = 1e-9;
-    (void)finite_or_error(&p, WS);
-    p.w = 1e3;
-    (void)finite_or_error(&p, WS);
+    for (k = 0; k < 7; k++) {
+        bike_params_benchmark(&p);
+        switch (k) {
+        case 0: p.mB = 1e6; break;
+        case 1: p.mB = 1e-3; break;
+        case 2: p.c = -0.5; break;
+        case 3: p.lambda = 1.5707963; break;
+        case 4: p.lambda = -1.5707963; break;
+        case 5: p.w = 1e-9; break;
+        default: p.w = 1e3; break;
+        }
+        if (bike_params_check(&p, &err) != BIKE_OK) {
+            print_error("case %d: %s\n", k, err.msg);
+            fail();
+        }
+        expect_complete(&p, WS, &o);
+    }
 }
 
 /* Property over 1000 pseudo-random designs (fixed LCG seed): every
  * parameter of the benchmark multiplied by a factor in [1e-3, 1e3]
  * (log-uniform; one factor for all inertias of a body, so the tensors stay
- * realizable) and lambda drawn in (-pi/2, pi/2); each one that passes
- * bike_params_check is finite or refused. */
+ * realizable) and lambda drawn in (-pi/2, pi/2).  Every draw passes
+ * bike_params_check (the factors keep masses and inertias positive and the
+ * tensors' shapes), and none is near-singular (every body keeps at least
+ * 1e-3 of its mass), so each one must be built and go through the whole
+ * path; some are self-stable somewhere and some nowhere. */
 static void test_random_valid_designs(void **state)
 {
     const bike_param_info *tab = bike_params_table();
     unsigned long long s = 0x2545F4914F6CDD1DULL;
     size_t n, i;
-    int tried = 0, valid = 0, built = 0;
+    int tried = 0, valid = 0, complete = 0, stable = 0;
 
     (void)state;
     for (n = 0; n < 1000; n++) {
         bike_params p;
         bike_err err;
+        outcome o;
         double body[4]; /* inertia factors of R, B, H, F */
         bike_params_benchmark(&p);
         for (i = 0; i < 4; i++) {
@@ -335,14 +427,28 @@ static void test_random_valid_designs(void **state)
         }
         tried++;
         if (bike_params_check(&p, &err) != BIKE_OK) {
+            print_error("draw %zu: %s\n", n, err.msg);
             continue;
         }
         valid++;
-        built += finite_or_error(&p, WS);
+        run_path(&p, WS, &o);
+        if (o.built && (o.eig_failed == 0) && o.exact_ok && o.sweep_ok) {
+            complete++;
+            stable += (o.exact.n > 0);
+        } else {
+            print_error("draw %zu: built %d, %zu eigenvalue failures, "
+                        "exact %d, sweep %d\n",
+                        n, o.built, o.eig_failed, o.exact_ok, o.sweep_ok);
+        }
     }
-    print_message("random designs: %d tried, %d valid, %d built\n", tried,
-                  valid, built);
-    assert_true(valid > 100);
+    print_message("random designs: %d tried, %d valid, %d through the "
+                  "whole path, %d of them self-stable somewhere\n",
+                  tried, valid, complete, stable);
+    assert_int_equal(tried, 1000);
+    assert_int_equal(valid, tried);
+    assert_int_equal(complete, valid);
+    assert_true(stable > 0);
+    assert_true(stable < complete);
 }
 
 int main(void)
