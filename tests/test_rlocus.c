@@ -246,12 +246,13 @@ static void check_sets_agree(const bike_rlocus_result *r)
     }
 }
 
-/* Property: at every finite exact end, max Re of A_cl(k) crosses 0. */
-static void check_ends_cross(const bike_rlocus_result *r)
+/* Property: at every finite exact end, max Re of A_cl(k) crosses 0.
+ * Returns the number of ends checked. */
+static size_t check_ends_cross(const bike_rlocus_result *r)
 {
     bike_model m;
     bike_eig_ws *ws = bike_eig_ws_alloc();
-    size_t i;
+    size_t i, n = 0;
     int side;
 
     benchmark(&m);
@@ -275,9 +276,11 @@ static void check_ends_cross(const bike_rlocus_result *r)
             assert_true(in < 0.0);
             assert_true(out > 0.0);
             assert_true(fabs(at) < 1e-9);
+            n++;
         }
     }
     bike_eig_ws_free(ws);
+    return n;
 }
 
 static void check_chosen(const bike_rlocus_result *r)
@@ -307,13 +310,17 @@ static void check_chosen(const bike_rlocus_result *r)
 
 /* Property over speeds and two designs (benchmark; two-mass-skate,
  * Kooijman et al. 2011): the exact and the sampled sets agree, and max Re
- * crosses 0 at every finite exact end. */
+ * crosses 0 at every finite exact end.  So that the loops cannot pass
+ * empty, the number of ends and gains checked is asserted (benchmark: 12
+ * finite ends, 8 chosen gains of 14 cases; two-mass-skate: 11 of 14),
+ * and roll-rate feedback has no stabilizing gain on the benchmark above
+ * its capsize speed 6.024 m/s (a0 = det K < 0 whatever k). */
 static void test_sets_agree_sweep(void **state)
 {
     static const double VS[] = {0.5, 1.3, 2.0, 3.7, 4.9, 6.5, 8.0};
     bike_rlocus_opts o;
     int design, f;
-    size_t i;
+    size_t i, nends = 0, nchosen[2] = {0, 0};
 
     (void)state;
     bike_rlocus_defaults(&o);
@@ -336,15 +343,24 @@ static void test_sets_agree_sweep(void **state)
                                  BIKE_OK);
                 check_sets_agree(&r);
                 if (design == 0) {
-                    check_ends_cross(&r);
+                    nends += check_ends_cross(&r);
+                    if (((bike_rlocus_feedback)f == BIKE_RLOCUS_ROLL_RATE) &&
+                        (VS[i] > 6.024262)) {
+                        assert_int_equal(r.exact.n, 0);
+                        assert_int_equal(r.outcome, BIKE_RLOCUS_NONE_STABLE);
+                    }
                 }
                 if (r.outcome == BIKE_RLOCUS_CHOSEN) {
                     check_chosen(&r);
+                    nchosen[design]++;
                 }
                 bike_rlocus_result_free(&r);
             }
         }
     }
+    assert_int_equal(nends, 12);
+    assert_int_equal(nchosen[0], 8);
+    assert_int_equal(nchosen[1], 11);
 }
 
 /* Seed lab deliverable 6 at 2 m/s: roll-rate feedback stabilizes with
@@ -360,7 +376,7 @@ static void test_roll_rate_2(void **state)
     assert_true(r.exact.iv[0].hi < 0.0);
     assert_int_equal(r.exact.iv[0].hi_kind, BIKE_RLOCUS_END_HOPF);
     check_sets_agree(&r);
-    check_ends_cross(&r);
+    assert_int_equal(check_ends_cross(&r), 1);
     check_chosen(&r);
     assert_true(r.gain < 0.0);
     assert_true(r.steers_into_fall);
@@ -395,7 +411,7 @@ static void test_roll_angle_8(void **state)
     assert_int_equal(r.exact.iv[0].hi_kind, BIKE_RLOCUS_END_REAL);
     assert_int_equal(r.exact.iv[0].lo_kind, BIKE_RLOCUS_END_HOPF);
     check_sets_agree(&r);
-    check_ends_cross(&r);
+    assert_int_equal(check_ends_cross(&r), 2);
     check_chosen(&r);
     assert_true(r.gain < 0.0);
     bike_rlocus_result_free(&r);
