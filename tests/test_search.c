@@ -9,7 +9,10 @@
  */
 #include "bike_test.h"
 
+#include "bike_eig.h"
 #include "bike_io_search.h"
+#include "bike_model.h"
+#include "bike_params.h"
 #include "bike_search.h"
 
 #include <math.h>
@@ -123,7 +126,7 @@ static void test_penalty_finite(void **state)
     bike_eig_ws *ws = bike_eig_ws_alloc();
     bike_search_eval ev;
     double x[BIKE_SEARCH_MAX_VARS];
-    size_t i, j;
+    size_t i, j, nfeasible = 0;
 
     (void)state;
     lowspeed(&c);
@@ -136,10 +139,14 @@ static void test_penalty_finite(void **state)
         assert_true(isfinite(ev.score));
         if (ev.feasible) {
             assert_close(ev.score, ev.lowest, 0.0, 0.0);
+            nfeasible++;
         } else {
             assert_true(ev.score > ev.lowest || isnan(ev.lowest));
         }
     }
+    /* Both branches ran: some candidates are feasible, some not. */
+    print_message("%zu of 200 candidates feasible\n", nfeasible);
+    assert_true((nfeasible > 0) && (nfeasible < 200));
     /* An inertia that breaks the triangle inequality: unrealizable. */
     bike_search_defaults(&c);
     add_var(&c, "IBxz", -20.0, 20.0);
@@ -187,6 +194,38 @@ static double scan(const bike_search_config *c, double *xbest)
     return best;
 }
 
+/* Property, independent of the scorer: the winner's design, rebuilt from
+ * its variables, has by the exact method (bike_eig_stable_exact) a stable
+ * interval that holds the cruise speed and starts at the reported lowest
+ * speed (1e-12 relative), and the variables are inside their bounds. */
+static void check_winner(const bike_search_config *c,
+                         const bike_search_result *r)
+{
+    bike_params p;
+    bike_model m;
+    bike_err err;
+    bike_stable_set s;
+    size_t i;
+    double v = c->cruise_speed;
+
+    for (i = 0; i < c->nvars; i++) {
+        assert_true(r->top[0].x[i] >= c->var[i].lo);
+        assert_true(r->top[0].x[i] <= c->var[i].hi);
+    }
+    bike_search_apply(c, r->top[0].x, &p);
+    assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    assert_int_equal(bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &s, &err),
+                     BIKE_OK);
+    for (i = 0; i < s.n; i++) {
+        if ((s.iv[i].lo <= v) && (s.iv[i].hi >= v - 1e-9)) {
+            break;
+        }
+    }
+    assert_true(i < s.n);
+    assert_close(s.iv[i].lo, r->top[0].ev.lowest, 1e-12, 0.0);
+}
+
 /* Known optimum: the steer-axis tilt of the benchmark bicycle that gives
  * the lowest stable speed with 6 m/s still stable (the optimum lies where
  * the capsize speed reaches 6 m/s), by the dense scan above; the search
@@ -210,6 +249,7 @@ static void test_known_optimum(void **state)
     assert_close(r->top[0].ev.lowest, want, 0.0, 1e-6);
     assert_close(r->top[0].x[0], xwant, 0.0, 1e-6);
     assert_close(r->top[0].ev.upper, 6.0, 0.0, 1e-6);
+    check_winner(&c, r);
     bike_search_result_free(r);
 
     /* Two variables, also against a scan: trail and tilt, scanned as
@@ -232,9 +272,11 @@ static void test_known_optimum(void **state)
         c2.max_evals = 4000;
         assert_int_equal(bike_search_run(&c2, &o, &r, NULL), BIKE_OK);
         /* The search is free in c; it must do at least as well as the
-         * scan's grid in c, and not better than the bound below. */
+         * scan's grid in c, and what it reports must be true of its
+         * winner (an independent evaluation by the exact method). */
         assert_true(r->top[0].ev.feasible);
         assert_true(r->top[0].ev.lowest <= best + 1e-6);
+        check_winner(&c2, r);
         bike_search_result_free(r);
     }
 }
