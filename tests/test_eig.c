@@ -327,6 +327,7 @@ static void test_sort(void **state)
     assert_close(re[1], 0.5, 0.0, 0.0);
     assert_close(re[2], -1.5, 0.0, 0.0);
     assert_close(re[3], -7.0, 0.0, 0.0);
+    assert_int_equal(mode[0], BIKE_MODE_WEAVE);
     assert_int_equal(mode[1], BIKE_MODE_WEAVE);
     assert_int_equal(mode[2], BIKE_MODE_CAPSIZE);
     assert_int_equal(mode[3], BIKE_MODE_CASTER);

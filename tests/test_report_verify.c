@@ -151,6 +151,9 @@ static void test_gains(void **state)
     assert_int_equal(g.sim.control, BIKE_CONTROL_ROLL_RATE);
     assert_close(g.sim.max_re, r.maxre, 1e-9, 1e-12);
     assert_true(g.sim.max_re < 0.0);
+    /* The measured decay is the chosen gain's slowest eigenvalue (2%, as
+     * for the open loop in test_sim_below_weave). */
+    assert_close(g.sim.sim_rate, g.sim.max_re, 2e-2, 0.0);
     assert_true(g.sim.decays);
     assert_false(g.sim.failed);
     assert_true(g.sim.peak_torque > 0.0);
