@@ -1,8 +1,10 @@
 #!/bin/sh
 # Runs every tests/cli/test_*.sh against the bikedesign binary given as $1.
 # Each script gets BIKE (the binary, absolute), TMP (a fresh scratch folder)
-# and the helpers of tests/cli/lib.sh; it exits non-zero on failure.
-# Prints a closing "N passed, N failed" line.
+# and the helpers of tests/cli/lib.sh; it exits non-zero on failure, and
+# fails as well when it printed no "ok" line (it checked nothing) without
+# a "summary: ... skipped" line.  Prints a closing "N passed, N failed"
+# line.
 set -u
 BIKE=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 export BIKE
@@ -13,9 +15,19 @@ for t in "$here"/test_*.sh; do
     [ -f "$t" ] || continue
     TMP=$(mktemp -d)
     export TMP
-    if sh "$t" > "$TMP.log" 2>&1; then
+    sh "$t" > "$TMP.log" 2>&1
+    rc=$?
+    nok=$(grep -c '^ok ' "$TMP.log")
+    # A script that checked nothing has not passed (unless it says it
+    # skipped itself, e.g. valgrind on a sanitized binary).
+    if [ "$rc" -eq 0 ] && [ "$nok" -eq 0 ] &&
+        ! grep -q '^summary: .*skipped' "$TMP.log"; then
+        echo "no checks ran" >> "$TMP.log"
+        rc=1
+    fi
+    if [ "$rc" -eq 0 ]; then
         pass=$((pass + 1))
-        echo "PASS $(basename "$t") ($(grep -c '^ok ' "$TMP.log") checks)"
+        echo "PASS $(basename "$t") ($nok checks)"
         sed -n 's/^summary: /    /p' "$TMP.log"
     else
         fail=$((fail + 1))

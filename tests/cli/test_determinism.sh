@@ -115,5 +115,11 @@ for f in "$TMP"/r1/*.pdf; do
         not_ok "pdf-fixed-date $(basename "$f")" "date is not the fixed one"
     fi
 done
-[ "$npdf" -gt 0 ] && echo "summary: determinism: $npdf PDFs byte-identical with a fixed CreationDate"
+# The last run (analyze) writes 10 PDFs; none would mean the check ran on
+# nothing.
+if [ "$npdf" -gt 0 ]; then
+    echo "summary: determinism: $npdf PDFs byte-identical with a fixed CreationDate"
+else
+    not_ok "pdf-fixed-date" "no PDF in $TMP/r1 to check"
+fi
 finish

@@ -28,7 +28,9 @@ expect_exit export2 0 "$BIKE" export "$TMP/b.json" -o "$TMP/b.txt"
 if cmp -s "$TMP/a.txt" "$TMP/b.txt"; then ok export_round_trip; else
     not_ok export_round_trip "$(diff "$TMP/a.txt" "$TMP/b.txt" | head -5)"; fi
 grep -v source "$TMP/a.json" > "$TMP/a.strip"; grep -v source "$TMP/b.json" > "$TMP/b.strip"
-if cmp -s "$TMP/a.strip" "$TMP/b.strip"; then ok import_round_trip; else
+# (Both must hold the 26 parameters: two missing files would compare equal.)
+if [ "$(grep -c '": ' "$TMP/a.strip")" -ge 26 ] && cmp -s "$TMP/a.strip" "$TMP/b.strip"; then
+    ok import_round_trip; else
     not_ok import_round_trip "$(diff "$TMP/a.strip" "$TMP/b.strip" | head -5)"; fi
 grep -q '^lam = 0.3141592653589793$' "$TMP/a.txt" && ok export_lam || not_ok export_lam "$(grep lam "$TMP/a.txt")"
 

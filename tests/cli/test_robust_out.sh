@@ -25,11 +25,13 @@ for d in light_front light_front_no_trail tiny_inertia huge_inertia; do
     "$BIKE" eig "$TMP/$d.json" --to 100 --points 2001 --out "$TMP/res" --json \
         > "$TMP/out" 2> "$TMP/err"; rc=$?
     # tiny_inertia and huge_inertia are realizable (the benchmark's
-    # inertias scaled uniformly): they must be accepted.  The near-singular
-    # light fronts may be refused, with a message naming the file.
+    # inertias scaled uniformly), and light_front keeps the benchmark's
+    # trail, through which the rear frame keeps M's steer row positive
+    # (tests/test_robust.c): they must be accepted.  Only the light front
+    # without trail may be refused, with a message naming the file.
     case $d in
-        tiny_inertia|huge_inertia) refusable=0 ;;
-        *) refusable=1 ;;
+        light_front_no_trail) refusable=1 ;;
+        *) refusable=0 ;;
     esac
     if [ "$refusable" -eq 1 ] && [ "$rc" -eq 2 ] &&
         grep -qF "$TMP/$d.json: " "$TMP/err"; then
@@ -39,10 +41,21 @@ for d in light_front light_front_no_trail tiny_inertia huge_inertia; do
     if [ "$rc" -ne 0 ]; then
         not_ok "$d" "exit $rc: $(head -c 300 "$TMP/err")"; continue
     fi
-    if grep -qiE '(^|[^a-z])(nan|inf)' "$TMP/out" "$TMP/res"/*.csv; then
-        not_ok "$d" "nan/inf in the output"
-    else
-        ok "$d: finite output to 100 m/s"
+    # Something was computed: stdout is the JSON of eig and the table has
+    # its 2001 speeds (an empty or missing output would have no nan).
+    if ! python3 -c "import json, sys; d = json.load(open(sys.argv[1])); assert isinstance(d['stable_intervals'], list)" \
+        "$TMP/out" 2> /dev/null; then
+        not_ok "$d" "stdout is not eig's JSON: $(head -c 200 "$TMP/out")"; continue
     fi
+    rows=$(grep -c '^[0-9]' "$TMP/res/eigenvalues.csv" 2> /dev/null)
+    if [ "$rows" != 2001 ]; then
+        not_ok "$d" "eigenvalues.csv: ${rows:-no} data rows, want 2001"; continue
+    fi
+    grep -qiE '(^|[^a-z])(nan|inf)' "$TMP/out" "$TMP/res/eigenvalues.csv"
+    case $? in
+        0) not_ok "$d" "nan/inf in the output" ;;
+        1) ok "$d: finite output to 100 m/s" ;;
+        *) not_ok "$d" "grep could not read the output" ;;
+    esac
 done
 finish

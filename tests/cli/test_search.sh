@@ -88,7 +88,8 @@ for x in g.values():
     assert len(x["stabilizing_gains"]) >= 1
 PY
 then ok "summary.json verification"; else not_ok "summary.json verification" "see above"; fi
-if grep -q "TODO" "$TMP/res/report.md"; then not_ok "report has no TODO" "TODO found"
+if [ ! -s "$TMP/res/report.md" ]; then not_ok "report has no TODO" "no report.md"
+elif grep -q "TODO" "$TMP/res/report.md"; then not_ok "report has no TODO" "TODO found"
 else ok "report has no TODO"; fi
 for t in "Verification passed" "sim_inside.png" "sim_below.png" \
     "gains_rollrate_2ms_rootlocus.png" "Chosen gain" "peak steer torque" \
@@ -139,12 +140,15 @@ grep -qF "needs no control" "$TMP/plan/report.md" && ok "plan: report says self-
 
 expect_exit "best.json loads with eig" 0 "$BIKE" eig "$TMP/res/best.json" --json
 lo2=$(json_get '["lowest_stable_speed"]')
-if [ "$lo" = "$lo2" ]; then ok "eig agrees on the lowest speed"; else
+# (Equal and a number: two empty answers would also be equal.)
+if [ -n "$lo" ] && [ "$lo" != null ] && [ "$lo" = "$lo2" ]; then
+    ok "eig agrees on the lowest speed"; else
     not_ok "eig agrees" "$lo vs $lo2"; fi
 expect_exit "same seed, one thread" 0 "$BIKE" search "$TMP/s/small.json" \
     --out "$TMP/res1" --json --quiet --threads 1
 lo3=$(json_get '["lowest_stable_speed"]')
-if [ "$lo" = "$lo3" ]; then ok "thread count does not change the result"; else
+if [ -n "$lo" ] && [ "$lo" != null ] && [ "$lo" = "$lo3" ]; then
+    ok "thread count does not change the result"; else
     not_ok "thread count" "$lo vs $lo3"; fi
 expect_exit "bad --max-evals" 2 "$BIKE" search "$TMP/s/small.json" --max-evals -3
 finish

@@ -32,7 +32,9 @@ expect_exit json-unstable 0 "$BIKE" sim "$D" --speed 2 --json
 expect_exit roll-rate 0 "$BIKE" sim "$D" --speed 2 --control roll-rate:-25 --json
 [ "$(json_get "['decays']")" = true ] && ok decays-rr || not_ok decays-rr "false"
 expect_exit limit 0 "$BIKE" sim "$D" --speed 2 --control roll-rate:-25 --torque-limit 0.5 --json
-python3 -c "import json; d=json.load(open('$TMP/out')); assert d['peak_steer_torque']<=0.5" \
+# Without the limit the peak is 4.25 N m (tests/golden), so the limit is
+# reached: the peak is the limit itself, not merely below it (0 would be).
+python3 -c "import json; d=json.load(open('$TMP/out')); assert d['peak_steer_torque']==0.5" \
     && ok limit-held || not_ok limit-held "$(json_get "['peak_steer_torque']")"
 expect_exit roll-angle 0 "$BIKE" sim "$D" --speed 8 --control roll-angle:-10 --json
 [ "$(json_get "['stable']")" = true ] && ok stable-ra || not_ok stable-ra "false"

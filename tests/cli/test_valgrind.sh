@@ -80,24 +80,29 @@ vg compare 0 0 compare "$d1" "$d2" --json
 vg export 0 0 export "$d1" -o "$TMP/vg.txt"
 mkdir -p "$TMP/gal" && cp "$d1" "$d2" "$TMP/gal/"
 vg gallery 0 0 gallery --designs "$TMP/gal"
-for t in "$root"/tests/cli/data/*_bp.txt; do
-    [ -f "$t" ] || continue
-    vg import 0 0 import "$t" -o "$TMP/vg.json"
-    break
-done
+if [ -f "$here/data/benchmark_bp.txt" ]; then
+    vg import 0 0 import "$here/data/benchmark_bp.txt" -o "$TMP/vg.json"
+else
+    not_ok import "no tests/cli/data/benchmark_bp.txt to import"
+fi
 vg import-bad 0 2 import "$root/tests/bad/import_duplicate.txt" -o "$TMP/vg.json"
 vg search-bad 0 2 search "$root/tests/bad/config_bounds_reversed.json"
 wait
+nbg=0
 for f in "$TMP"/bg-*.log; do
+    [ -f "$f" ] || continue
+    nbg=$((nbg + 1))
     cat "$f"
     if grep -q '^not ok' "$f"; then
         failures=$((failures + 1))
     elif grep -q '^ok [^#]*$' "$f"; then
         ran=$((ran + 1))
     else
-        skipped="$skipped $(basename "$f" .log | sed 's/^bg-//')"
+        # Neither ok nor not ok: the run died before it could say.
+        not_ok "$(basename "$f" .log | sed 's/^bg-//')" "no result in its log"
     fi
 done
+[ "$nbg" -eq 3 ] || not_ok "background runs" "$nbg logs of 3"
 echo "summary: valgrind: $ran runs clean in $(($(date +%s) - start)) s" \
      "(skipped, not implemented:${skipped:- none})"
 finish
