@@ -84,6 +84,11 @@ void bike_out_abort(bike_out *out);
 /* Final folder name given at open. */
 const char *bike_out_dir(const bike_out *out);
 
+/* The figure formats of the folder: a bit mask that io stores and never
+ * reads (the report layer defines it: bike_plot_set_formats); 0 at open. */
+void bike_out_set_figure_formats(bike_out *out, unsigned formats);
+unsigned bike_out_figure_formats(const bike_out *out);
+
 /* Creates dir and its parents (mkdir -p). */
 int bike_io_mkdirs(const char *dir, bike_err *err);
 

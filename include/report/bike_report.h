@@ -2,10 +2,14 @@
  * pieces of reports.
  *
  * A figure is a draw callback run once per output format: bike_plot_save
- * writes NAME.png, NAME.svg and NAME.pdf into a result folder (bike_out),
- * each with a white background, the palette below and legible fonts.  The
- * callback issues plain PLplot calls (pladv, plvpor, plwind, plbox, ...).
- * Only report_*.c files include plplot.h.
+ * writes NAME.png and NAME.svg (and NAME.pdf when asked) into a result
+ * folder (bike_out), each with a white background, the palette below and
+ * legible fonts.  The formats are a setting of the result folder
+ * (bike_plot_set_formats; png and svg unless set).  The callback issues
+ * plain PLplot calls (pladv, plvpor, plwind, plbox, ...) and draws data
+ * with bike_plot_line, which decimates a polyline to the resolution of the
+ * figure, so that neither the size nor the drawing time of a figure grows
+ * with the number of samples.  Only report_*.c files include plplot.h.
  */
 #ifndef BIKE_REPORT_H
 #define BIKE_REPORT_H
@@ -17,19 +21,42 @@
 
 typedef int (*bike_plot_draw_fn)(void *ctx);
 
-/* Output formats of bike_plot_save (bit mask). */
+/* ---- formats ------------------------------------------------------------ */
+
+/* Output formats (bit mask). */
 enum { BIKE_PLOT_PNG = 1, BIKE_PLOT_SVG = 2, BIKE_PLOT_PDF = 4 };
 #define BIKE_PLOT_ALL (BIKE_PLOT_PNG | BIKE_PLOT_SVG | BIKE_PLOT_PDF)
+#define BIKE_PLOT_DEFAULT (BIKE_PLOT_PNG | BIKE_PLOT_SVG)
 
-/* Default figure size [px at 100 dpi]. */
+/* Parses a comma-separated list of format names ("png,svg,pdf"; any
+ * order, a name may repeat, spaces around names allowed) into *formats.
+ * An empty list or an unknown name is BIKE_EINVAL with a message naming
+ * it and the known names; *formats is left unchanged then. */
+int bike_plot_formats_parse(const char *text, unsigned *formats,
+                            bike_err *err);
+
+/* The names of formats as "png,svg" (the parser's syntax) in buf. */
+char *bike_plot_formats_text(unsigned formats, char *buf, size_t cap);
+
+/* The formats the figures of out are written in: set by
+ * bike_plot_set_formats (0 or bits other than BIKE_PLOT_ALL are ignored:
+ * the default stays), BIKE_PLOT_DEFAULT otherwise. */
+void bike_plot_set_formats(bike_out *out, unsigned formats);
+unsigned bike_plot_formats(const bike_out *out);
+
+/* ---- figures ------------------------------------------------------------ */
+
+/* Default figure size [px; the vector formats have the same aspect, at
+ * 0.72 pt per px]. */
 #define BIKE_PLOT_WIDTH 1200
 #define BIKE_PLOT_HEIGHT 800
 
-/* Renders draw(ctx) into NAME.png / .svg / .pdf inside out's staging folder.
- * subpages: number of panels (columns x rows) for plssub, 1 x 1 usually. */
+/* Renders draw(ctx) into NAME.png / .svg / .pdf (the formats of out)
+ * inside out's staging folder, width x height px; nx x ny subpages for
+ * plssub (1 x 1 usually). */
 int bike_plot_save(bike_out *out, const char *name, int width, int height,
-                   int nx, int ny, int formats, bike_plot_draw_fn draw,
-                   void *ctx, bike_err *err);
+                   int nx, int ny, bike_plot_draw_fn draw, void *ctx,
+                   bike_err *err);
 
 /* Palette (cmap0 indices) set up by bike_plot_save: colour-blind safe
  * (Okabe & Ito 2008) plus greys for shading. */
@@ -56,6 +83,51 @@ int bike_plot_series_color(size_t i);
 /* Shades [x0, x1] x [y0, y1] with colour col (clipped to the window). */
 void bike_plot_shade(double x0, double x1, double y0, double y1, int col);
 
+/* ---- lines decimated to the figure's resolution ------------------------- */
+
+/* Largest distance [px of the PNG] between a drawn polyline and the one
+ * through every sample. */
+#define BIKE_PLOT_LINE_TOL 0.3
+
+/* Which samples of the polyline (x[i], y[i]), i < n, given in pixels, to
+ * keep: when x is monotone, within each pixel column the first, lowest,
+ * highest and last sample (the column's vertical extent is kept exactly);
+ * otherwise the samples closer than tol to the last kept one are dropped;
+ * then the Douglas-Peucker simplification with tolerance tol (Douglas &
+ * Peucker 1973, Cartographica 10:112-122).  The first and the last sample
+ * are always kept.  keep[] (room for n) receives the indices, ascending;
+ * returns their number, 0 when n == 0 or when memory runs out (then keep
+ * is not filled). */
+size_t bike_plot_decimate(const double *x, const double *y, size_t n,
+                          double tol, size_t *keep);
+
+/* Draws the polyline through (x[i], y[i]) in world coordinates of the
+ * current viewport and window, in the current colour, width and style.
+ * A sample with a non-finite coordinate breaks the line; segments that
+ * lie wholly outside the window are left out (the line breaks there too;
+ * PLplot clips the others at the edge); each piece is decimated
+ * (bike_plot_decimate, BIKE_PLOT_LINE_TOL).  Returns the number of
+ * vertices drawn. */
+size_t bike_plot_line(const double *x, const double *y, size_t n);
+
+/* As bike_plot_line for samples x[i * xstride], y[i * ystride]. */
+size_t bike_plot_line_strided(const double *x, size_t xstride,
+                              const double *y, size_t ystride, size_t n);
+
+/* ---- text and legends ---------------------------------------------------- */
+
+/* Estimated width of the PLplot text s (escapes #d, #u, #g., ## and UTF-8
+ * counted as glyphs) at the current character height, in mm, from the
+ * advance widths of DejaVu Sans (the cairo drivers' "sans" on Debian)
+ * measured at PLplot's character height, plus a small margin. */
+double bike_plot_text_mm(const char *s);
+
+/* The same in normalized units of the current subpage's width. */
+double bike_plot_text_width(const char *s);
+
+/* Character height of legends and notes (plschr scale). */
+#define BIKE_PLOT_LEGEND_CHR 0.8
+
 /* A legend entry: a dot/symbol, a line or a filled box in colour col. */
 typedef enum bike_legend_kind {
     BIKE_LEGEND_DOT,
@@ -63,7 +135,9 @@ typedef enum bike_legend_kind {
     BIKE_LEGEND_DASH,
     BIKE_LEGEND_BOX,
     BIKE_LEGEND_CROSS,
-    BIKE_LEGEND_CIRCLE
+    BIKE_LEGEND_CIRCLE,
+    BIKE_LEGEND_DOTTED, /* a dotted line */
+    BIKE_LEGEND_TEXT    /* text only, no key (a note in the legend) */
 } bike_legend_kind;
 
 typedef struct bike_legend_entry {
@@ -72,20 +146,30 @@ typedef struct bike_legend_entry {
     const char *label;
 } bike_legend_entry;
 
-/* Draws a framed legend in the normalized viewport box [x0, x1] x [y0, y1]
- * of the current subpage (e.g. 0.80, 0.99, 0.55, 0.90 to the right of a
- * plot); rows from the top.  Leaves the viewport and window changed. */
-void bike_plot_legend(double x0, double x1, double y0, double y1,
-                      const bike_legend_entry *e, size_t n);
+/* Width and height (normalized units of the current subpage) of the
+ * legend box of e[0 .. n-1], sized from its text. */
+double bike_plot_legend_width(const bike_legend_entry *e, size_t n);
+double bike_plot_legend_height(size_t n);
+
+/* Draws the framed legend with its top left corner at (x0, ytop) in
+ * normalized subpage coordinates, sized from its text, rows from the top.
+ * Returns the bottom of the box.  Leaves the viewport and window
+ * changed. */
+double bike_plot_legend(double x0, double ytop, const bike_legend_entry *e,
+                        size_t n);
 
 /* Real-part axes of eigenvalue figures stop at -BIKE_PLOT_CLIP_FACTOR times
  * the largest growth rate (at least BIKE_PLOT_CLIP_MIN 1/s), so that the
  * region near Re = 0, where stability is decided, stays readable; the fast
- * caster root beyond is clipped (it is in the CSV). */
+ * caster root beyond is clipped (it is in the CSV), and the figure says
+ * so in words. */
 #define BIKE_PLOT_CLIP_FACTOR 5.0
 #define BIKE_PLOT_CLIP_MIN 5.0
 
-/* Character height scale used for titles and labels (plschr). */
+/* Default character height as a fraction of the page width (PLplot's own
+ * default on a 1200 x 800 page, which it scales with the page's height
+ * too), and the scale used for titles and labels (plschr). */
+#define BIKE_PLOT_CHR_PAGE (1.0 / 60.0)
 #define BIKE_PLOT_CHR 0.85
 
 /* ---- eigenvalues over speed ------------------------------------------- */
@@ -104,16 +188,37 @@ typedef struct bike_eig_table {
 int bike_report_eig_csv(bike_out *out, const char *name,
                         const bike_eig_table *t, bike_err *err);
 
-/* Real parts (dots) over imaginary parts against speed, stable range(s)
- * shaded, weave and capsize speeds marked (NAN: none), title with the
- * design name. Writes NAME.png/.svg/.pdf. */
+/* Real parts over imaginary parts against speed, a line per mode branch
+ * (decimated: the figure's size does not grow with t->n), stable range(s)
+ * shaded, weave and capsize speeds marked (NAN: none) with a circle where
+ * the eigenvalue crosses zero, roots below the clipped real axis named in
+ * the legend, title with the design name.  Writes NAME in the formats of
+ * out. */
 int bike_report_eig_plot(bike_out *out, const char *name,
                          const char *design_name, const bike_eig_table *t,
                          const bike_stable_set *set, double weave_speed,
                          double capsize_speed, bike_err *err);
 
-/* ---- several designs (owned by the integrator; report_eig.c and
- * report_geom.c) -------------------------------------------------------- */
+/* Branch j (a column of the table) of mode `mode` for the real-part
+ * (imag = 0) or imaginary-part panel: y[i] (room for t->n) holds the value
+ * where sample i is on the branch or next to a sample that is, NAN
+ * elsewhere (each run reaches one sample into its neighbours, so that a
+ * real pair meets the weave it becomes).  The real-part panel keeps one
+ * member of each complex pair (Im >= 0), the other only Im > 0.  Returns
+ * the number of samples set. */
+size_t bike_report_eig_branch(const bike_eig_table *t, int imag, size_t j,
+                              bike_mode mode, double *y);
+
+/* The modes (bit 1 << mode) with some real part below ylo. */
+unsigned bike_report_eig_below(const bike_eig_table *t, double ylo);
+
+/* The words for modes left below an axis clipped at ylo: line1 "caster
+ * root below", line2 "-30 1/s: not shown".  Returns 0 (lines empty) when
+ * modes is 0. */
+int bike_report_eig_clip_note(unsigned modes, double ylo, char *line1,
+                              size_t cap1, char *line2, size_t cap2);
+
+/* ---- several designs (report_overlay.c and report_geom.c) ------------- */
 
 typedef struct bike_eig_series {
     const char *label;     /* design name for the legend */
@@ -121,17 +226,36 @@ typedef struct bike_eig_series {
     bike_stable_set set;   /* its stable speed set (shaded/marked) */
 } bike_eig_series;
 
-/* Real parts of the eigenvalues of n designs against speed, one colour per
- * design, each stable range marked as a bar under the axis. */
+/* Eigenvalues of n designs against speed, one colour per design and one
+ * line style per mode: the self-stable speed ranges as bars labelled with
+ * the design and the ends of its ranges (top), the real parts (middle,
+ * clipped as in bike_report_eig_plot and said so) and the positive
+ * imaginary parts (bottom). */
 int bike_report_eig_overlay(bike_out *out, const char *name,
                             const char *title, const bike_eig_series *s,
                             size_t n, bike_err *err);
 
-/* Side view to scale of n designs, one panel each (side by side): wheels,
- * rear frame and fork lines, steer axis to the ground with the trail
- * marked, mass centres as quartered circles with their masses, the total
- * mass centre; metres on both axes, equal aspect. */
+/* Side view to scale of n designs (1 to 6), one panel each, stacked, 1200
+ * px wide at one scale: wheels with their radii, rear frame and fork
+ * lines, the steer axis with its tilt, the trail, the fork offset and the
+ * wheelbase dimensioned, mass centres as quartered circles with their
+ * masses, the total mass centre, and the inertia ellipses of the rear
+ * and the front frame (bike_report_inertia_ellipse); labels placed clear
+ * of the lines; metres on both axes, equal aspect.  With one design the
+ * panel's title is title, else "title: design name". */
 int bike_report_geometry(bike_out *out, const char *name, const char *title,
                          const bike_design *d, size_t n, bike_err *err);
+
+/* The x-z section of the uniform solid ellipsoid with mass m and the
+ * inertia tensor (Ixx, Iyy, Izz, Ixz) of a body symmetric about its x-z
+ * plane: semi-axes *a >= *b [m], *a along the direction at *angle [rad,
+ * in (-pi/2, pi/2]] from the x axis towards the z axis (the axis of the
+ * least moment in the plane).  The ellipsoid's semi-axes A, B, C satisfy
+ * I1 = m (B^2 + C^2)/5, I2 = m (A^2 + C^2)/5, Iyy = m (A^2 + B^2)/5 with
+ * I1 <= I2 the principal moments in the plane.  BIKE_EINVAL when m <= 0,
+ * every moment is 0, or the moments violate the triangle inequality. */
+int bike_report_inertia_ellipse(double m, double Ixx, double Iyy,
+                                double Izz, double Ixz, double *a,
+                                double *b, double *angle);
 
 #endif

@@ -382,6 +382,7 @@ struct bike_out {
     char dir[PATH_MAX];     /* final folder */
     char stage[PATH_MAX];   /* staging folder, a hidden sibling */
     char path[PATH_MAX];    /* scratch for bike_out_path */
+    unsigned figure_formats; /* opaque to io: the report layer's mask */
 };
 
 static void remove_tree(const char *dir)
@@ -555,6 +556,16 @@ int bike_out_open(const char *dir, bike_out **outp, bike_err *err)
 const char *bike_out_dir(const bike_out *out)
 {
     return out->dir;
+}
+
+void bike_out_set_figure_formats(bike_out *out, unsigned formats)
+{
+    out->figure_formats = formats;
+}
+
+unsigned bike_out_figure_formats(const bike_out *out)
+{
+    return out->figure_formats;
 }
 
 const char *bike_out_path(bike_out *out, const char *name)

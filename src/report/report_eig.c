@@ -1,9 +1,14 @@
-/* report_eig.c: the eigenvalue-versus-speed table and figure. */
+/* report_eig.c: the eigenvalue-versus-speed table and figure.
+ *
+ * Each mode is drawn as lines: column j of the table (bike_eig_sort's
+ * order) is one branch, broken where its mode changes or where it leaves
+ * the panel, decimated to the figure's resolution (bike_plot_line). */
 #include "bike_report.h"
 
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 int bike_report_eig_csv(bike_out *out, const char *name,
@@ -37,6 +42,7 @@ typedef struct eig_ctx {
     const bike_eig_table *t;
     const bike_stable_set *set;
     double weave, capsize;
+    double *buf; /* [t->n] scratch for one branch */
 } eig_ctx;
 
 static const int MODE_COLOR[4] = {BIKE_COL_BLUE, BIKE_COL_VERMILLION,
@@ -44,7 +50,13 @@ static const int MODE_COLOR[4] = {BIKE_COL_BLUE, BIKE_COL_VERMILLION,
 static const char *const MODE_LABEL[4] = {"weave", "capsize", "caster",
                                           "other"};
 
-static void range_of(const bike_eig_table *t, const double *vals, int skip0,
+/* Layout (normalized page coordinates): the panels' left edge and
+ * vertical extents; the legend sits right of the panels at LEG_TOP. */
+static const double EIG_LEFT = 0.085, EIG_RE_BOT = 0.53, EIG_RE_TOP = 0.89;
+static const double EIG_IM_BOT = 0.10, EIG_IM_TOP = 0.42;
+static const double EIG_LEG_TOP = 0.89, EIG_MARGIN = 0.012;
+
+static void range_of(const bike_eig_table *t, const double *vals,
                      double *lo, double *hi)
 {
     size_t i;
@@ -53,9 +65,6 @@ static void range_of(const bike_eig_table *t, const double *vals, int skip0,
     *hi = 0.0;
     for (i = 0; i < 4 * t->n; i++) {
         double x = vals[i];
-        if (skip0 && (x == 0.0)) {
-            continue;
-        }
         if (isfinite(x)) {
             *lo = fmin(*lo, x);
             *hi = fmax(*hi, x);
@@ -63,34 +72,43 @@ static void range_of(const bike_eig_table *t, const double *vals, int skip0,
     }
 }
 
-static void mark_speeds(const eig_ctx *c, double ylo, double yhi,
-                        int labels)
+static void vline(double x, double ylo, double yhi, int col, int style)
+{
+    PLFLT lx[2] = {x, x}, ly[2] = {ylo, yhi};
+
+    plcol0(col);
+    pllsty(style);
+    plline(2, lx, ly);
+    pllsty(1);
+    plcol0(BIKE_COL_FG);
+}
+
+/* The weave and capsize speeds: dashed lines over the panel, their names
+ * above it (labels != 0, outside the data), and on the Re = 0 line an
+ * open circle where the eigenvalue crosses. */
+static void mark_speeds(const eig_ctx *c, double xmin, double xmax,
+                        double ylo, double yhi, int labels)
 {
     const double xs[2] = {c->weave, c->capsize};
     const char *const names[2] = {"v#dw#u", "v#dc#u"};
     size_t k;
 
     for (k = 0; k < 2; k++) {
-        PLFLT lx[2], ly[2];
-        char buf[64];
-        if (!isfinite(xs[k])) {
+        if (!isfinite(xs[k]) || (xs[k] < xmin) || (xs[k] > xmax)) {
             continue;
         }
-        lx[0] = xs[k];
-        lx[1] = xs[k];
-        ly[0] = ylo;
-        ly[1] = yhi;
-        plcol0(BIKE_COL_GREY);
-        pllsty(2);
-        plline(2, lx, ly);
-        pllsty(1);
+        vline(xs[k], ylo, yhi, BIKE_COL_GREY, 2);
         if (labels) {
-            plcol0(BIKE_COL_FG);
-            (void)snprintf(buf, sizeof(buf), " %s ", names[k]);
-            plschr(0.0, 0.8);
-            plptex(xs[k], yhi - 0.09 * (yhi - ylo), 1.0, 0.0,
-                   (k == 0) ? 1.0 : 0.0, buf);
+            PLFLT px = xs[k], py = 0.0;
+            double pos = (xs[k] - xmin) / (xmax - xmin);
+            plschr(0.0, BIKE_PLOT_LEGEND_CHR);
+            /* The two names never collide: v_w is set left of its line,
+             * v_c right of it. */
+            plmtex("t", 0.5, pos, (k == 0) ? 1.0 : 0.0, names[k]);
             plschr(0.0, BIKE_PLOT_CHR);
+            plssym(0.0, 1.1);
+            plpoin(1, &px, &py, 4);
+            plssym(0.0, 1.0);
         }
     }
     plcol0(BIKE_COL_FG);
@@ -110,30 +128,124 @@ static void shade_stable(const eig_ctx *c, double xmin, double xmax,
     }
 }
 
-static void panel(const eig_ctx *c, int imag)
+/* Whether sample i of column j belongs to the branch of mode m in the
+ * panel: the real-part panel shows each complex pair once (its +Im
+ * member), the imaginary-part panel only positive imaginary parts. */
+static int on_branch(const bike_eig_table *t, size_t i, size_t j, int m,
+                     int imag)
+{
+    size_t q = 4 * i + j;
+
+    if ((int)t->mode[q] != m) {
+        return 0;
+    }
+    return imag ? (t->im[q] > 0.0) : (t->im[q] >= 0.0);
+}
+
+size_t bike_report_eig_branch(const bike_eig_table *t, int imag, size_t j,
+                              bike_mode mode, double *y)
+{
+    const double *vals = imag ? t->im : t->re;
+    size_t i, shown = 0;
+    int m = (int)mode;
+
+    for (i = 0; i < t->n; i++) {
+        int in = on_branch(t, i, j, m, imag) ||
+                 ((i > 0) && on_branch(t, i - 1, j, m, imag)) ||
+                 ((i + 1 < t->n) && on_branch(t, i + 1, j, m, imag));
+        y[i] = in ? vals[4 * i + j] : (double)NAN;
+        shown += (size_t)in;
+    }
+    return shown;
+}
+
+/* Draws every branch of the panel in its mode's colour. */
+static void draw_branches(const eig_ctx *c, int imag)
+{
+    const bike_eig_table *t = c->t;
+    size_t j;
+    int m;
+
+    plwidth(2.0);
+    for (m = 0; m < 4; m++) {
+        plcol0(MODE_COLOR[m]);
+        for (j = 0; j < 4; j++) {
+            if (bike_report_eig_branch(t, imag, j, (bike_mode)m, c->buf) >
+                1) {
+                (void)bike_plot_line(t->v, c->buf, t->n);
+            }
+        }
+    }
+    plwidth(1.0);
+    plcol0(BIKE_COL_FG);
+}
+
+unsigned bike_report_eig_below(const bike_eig_table *t, double ylo)
+{
+    unsigned seen = 0;
+    size_t q;
+
+    for (q = 0; q < 4 * t->n; q++) {
+        if (isfinite(t->re[q]) && (t->re[q] < ylo)) {
+            seen |= 1u << (unsigned)t->mode[q];
+        }
+    }
+    return seen;
+}
+
+int bike_report_eig_clip_note(unsigned modes, double ylo, char *line1,
+                              size_t cap1, char *line2, size_t cap2)
+{
+    int m, any = 0, many = 0;
+    size_t len = 0;
+
+    line1[0] = '\0';
+    for (m = 0; m < 4; m++) {
+        if ((modes & (1u << (unsigned)m)) == 0) {
+            continue;
+        }
+        {
+            int w = snprintf(line1 + len, cap1 - len, "%s%s",
+                             any ? " and " : "", MODE_LABEL[m]);
+            if ((w > 0) && ((size_t)w < cap1 - len)) {
+                len += (size_t)w;
+            }
+        }
+        many = any;
+        any = 1;
+    }
+    if (!any) {
+        return 0;
+    }
+    (void)snprintf(line1 + len, cap1 - len, " root%s below",
+                   many ? "s" : "");
+    (void)snprintf(line2, cap2, "%.0f 1/s: not shown", ylo);
+    return 1;
+}
+
+static void panel(const eig_ctx *c, int imag, double right, double *clip)
 {
     const bike_eig_table *t = c->t;
     double xmin = t->v[0], xmax = t->v[t->n - 1], ylo, yhi, pad;
     const double *vals = imag ? t->im : t->re;
-    size_t i, j;
-    int m, clipped = 0;
 
-    range_of(t, vals, 0, &ylo, &yhi);
+    range_of(t, vals, &ylo, &yhi);
+    *clip = NAN;
     if (imag) {
         ylo = 0.0; /* plot the non-negative frequencies */
     } else if (ylo < -BIKE_PLOT_CLIP_FACTOR * fmax(yhi, BIKE_PLOT_CLIP_MIN)) {
         /* Keep the region near Re = 0, where stability is decided,
          * readable: the fast caster root is clipped (it is in the CSV). */
         ylo = -BIKE_PLOT_CLIP_FACTOR * fmax(yhi, BIKE_PLOT_CLIP_MIN);
-        clipped = 1;
+        *clip = ylo;
     }
     pad = 0.05 * (yhi - ylo + 1e-12);
     ylo -= pad;
     yhi += pad;
     if (imag) {
-        plvpor(0.10, 0.76, 0.10, 0.45);
+        plvpor(EIG_LEFT, right, EIG_IM_BOT, EIG_IM_TOP);
     } else {
-        plvpor(0.10, 0.76, 0.54, 0.90);
+        plvpor(EIG_LEFT, right, EIG_RE_BOT, EIG_RE_TOP);
     }
     plwind(xmin, xmax, ylo, yhi);
     shade_stable(c, xmin, xmax, ylo, yhi);
@@ -142,22 +254,9 @@ static void panel(const eig_ctx *c, int imag)
         plcol0(BIKE_COL_FG);
         plline(2, zx, zy);
     }
-    mark_speeds(c, ylo, yhi, !imag);
-    for (m = 0; m < 4; m++) {
-        plcol0(MODE_COLOR[m]);
-        for (i = 0; i < t->n; i++) {
-            for (j = 0; j < 4; j++) {
-                PLFLT x = t->v[i], y = vals[4 * i + j];
-                if ((int)t->mode[4 * i + j] != m) {
-                    continue;
-                }
-                if (imag && !(y > 0.0)) {
-                    continue; /* real roots and the -Im twin: not shown */
-                }
-                plpoin(1, &x, &y, 1); /* a dot, as the seed lab asks */
-            }
-        }
-    }
+    mark_speeds(c, xmin, xmax, ylo, yhi, 0);
+    draw_branches(c, imag);
+    mark_speeds(c, xmin, xmax, ylo, yhi, !imag);
     plcol0(BIKE_COL_FG);
     plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
     if (imag) {
@@ -166,37 +265,30 @@ static void panel(const eig_ctx *c, int imag)
         char title[256];
         (void)snprintf(title, sizeof(title),
                        "Eigenvalues vs speed: %s", c->design);
-        pllab("", "Re(#gl) [1/s]", title);
-        if (clipped) {
-            char note[96];
-            (void)snprintf(note, sizeof(note),
-                           "axis clipped at %.0f 1/s (fast caster root)",
-                           ylo + pad);
-            plschr(0.0, 0.65);
-            plmtex("t", 0.4, 1.0, 1.0, note);
-            plschr(0.0, BIKE_PLOT_CHR);
-        }
+        pllab("", "Re(#gl) [1/s]", "");
+        plschr(0.0, 1.0);
+        plmtex("t", 2.2, 0.5, 0.5, title);
+        plschr(0.0, BIKE_PLOT_CHR);
     }
 }
 
 static int draw_eig(void *ctx)
 {
     const eig_ctx *c = ctx;
-    bike_legend_entry e[7];
-    char vw[48], vc[48];
+    bike_legend_entry e[10];
+    char vw[48], vc[48], cl1[96], cl2[64];
+    double right, clip, clip_im;
     size_t n = 0;
     int k;
 
     pladv(0);
-    panel(c, 0);
-    panel(c, 1);
     for (k = 0; k < 4; k++) {
         size_t q, seen = 0;
         for (q = 0; q < 4 * c->t->n; q++) {
             seen += ((int)c->t->mode[q] == k);
         }
         if (seen > 0) {
-            e[n].kind = BIKE_LEGEND_DOT;
+            e[n].kind = BIKE_LEGEND_LINE;
             e[n].col = MODE_COLOR[k];
             e[n].label = MODE_LABEL[k];
             n++;
@@ -220,7 +312,32 @@ static int draw_eig(void *ctx)
         e[n].label = vc;
         n++;
     }
-    bike_plot_legend(0.78, 0.995, 0.47, 0.90, e, n);
+    /* The clipped modes are known once the axis is: the range rule of
+     * panel(), applied ahead. */
+    {
+        double lo, hi;
+        range_of(c->t, c->t->re, &lo, &hi);
+        clip = -BIKE_PLOT_CLIP_FACTOR * fmax(hi, BIKE_PLOT_CLIP_MIN);
+        if ((lo < clip) &&
+            bike_report_eig_clip_note(bike_report_eig_below(c->t, clip),
+                                      clip, cl1, sizeof(cl1), cl2,
+                                      sizeof(cl2))) {
+            e[n].kind = BIKE_LEGEND_TEXT;
+            e[n].col = BIKE_COL_FG;
+            e[n].label = cl1;
+            n++;
+            e[n].kind = BIKE_LEGEND_TEXT;
+            e[n].col = BIKE_COL_FG;
+            e[n].label = cl2;
+            n++;
+        }
+    }
+    right = 1.0 - EIG_MARGIN - bike_plot_legend_width(e, n) - 0.02;
+    panel(c, 0, right, &clip);
+    panel(c, 1, right, &clip_im);
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    (void)bike_plot_legend(1.0 - EIG_MARGIN - bike_plot_legend_width(e, n),
+                           EIG_LEG_TOP, e, n);
     return BIKE_OK;
 }
 
@@ -230,6 +347,7 @@ int bike_report_eig_plot(bike_out *out, const char *name,
                          double capsize_speed, bike_err *err)
 {
     eig_ctx c;
+    int st;
 
     if (t->n < 2) {
         return bike_err_set(err, BIKE_EINVAL, "eigenvalue plot: < 2 speeds");
@@ -239,6 +357,12 @@ int bike_report_eig_plot(bike_out *out, const char *name,
     c.set = set;
     c.weave = weave_speed;
     c.capsize = capsize_speed;
-    return bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                          BIKE_PLOT_ALL, draw_eig, &c, err);
+    c.buf = malloc(t->n * sizeof(double));
+    if (c.buf == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "%s: out of memory", name);
+    }
+    st = bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
+                        draw_eig, &c, err);
+    free(c.buf);
+    return st;
 }

@@ -1,10 +1,23 @@
-/* report_geom.c: side-view drawings of designs to scale, and eigenvalue
- * real parts of several designs overlaid.
+/* report_geom.c: side-view drawings of designs to scale.
  *
  * Geometry follows Meijaard et al. 2007, Figure 1: x forward from the rear
  * contact point, z down (drawn as height -z).  The steer axis meets the
  * ground a trail c ahead of the front contact point and leans back by
- * lambda from the vertical.
+ * lambda from the vertical; the fork offset (the distance of the front
+ * hub from the steer axis) is rF sin(lambda) - c cos(lambda).
+ *
+ * Each drawing is 1200 px wide at one scale for all its panels (stacked
+ * one above the other): wheels, rear frame and fork, the steer axis with
+ * its tilt, the trail, the fork offset and the wheelbase dimensioned, mass
+ * centres with their masses, and for the rear frame B and the front frame
+ * H the inertia ellipse: the x-z section of the uniform solid ellipsoid
+ * with the body's mass and principal moments of inertia (the drawing of
+ * BicycleParameters, Moore 2012).
+ *
+ * Labels are placed clear of the lines: every line, circle and symbol
+ * drawn is recorded as an obstacle, and each label takes the first of a
+ * list of positions around its anchor that meets none (else the one that
+ * meets the fewest, lines before ellipses).
  */
 #include "bike_report.h"
 
@@ -13,29 +26,300 @@
 #include <stdio.h>
 #include <string.h>
 
-#define CIRCLE_N 73
+static const double PI = 3.14159265358979323846;
 
-static void circle(double cx, double cy, double r, int col)
+int bike_report_inertia_ellipse(double m, double Ixx, double Iyy,
+                                double Izz, double Ixz, double *a,
+                                double *b, double *angle)
 {
-    PLFLT x[CIRCLE_N], y[CIRCLE_N];
+    double mean = 0.5 * (Ixx + Izz);
+    double half = hypot(0.5 * (Ixx - Izz), Ixz);
+    double I1 = mean - half, I2 = mean + half; /* I1 <= I2 */
+    double a2, b2;
+
+    if (!(m > 0.0) || !isfinite(Ixx + Iyy + Izz + Ixz) ||
+        ((Ixx == 0.0) && (Izz == 0.0) && (Iyy == 0.0))) {
+        return BIKE_EINVAL;
+    }
+    /* Uniform solid ellipsoid with semi-axes A (along e1), B (along e2),
+     * C (along y): I1 = m (B^2 + C^2) / 5, I2 = m (A^2 + C^2) / 5,
+     * Iyy = m (A^2 + B^2) / 5. */
+    a2 = 2.5 * (I2 + Iyy - I1) / m;
+    b2 = 2.5 * (I1 + Iyy - I2) / m;
+    /* Each moment at most the sum of the other two (a flat body: equal,
+     * up to rounding). */
+    if (!(a2 >= 0.0) || !(b2 >= 0.0) ||
+        (I1 + I2 - Iyy < -1e-12 * (I1 + I2 + Iyy))) {
+        return BIKE_EINVAL;
+    }
+    *a = sqrt(a2);
+    *b = sqrt(b2);
+    /* e1, the axis of the least moment: (Ixx - I1) x + Ixz z = 0. */
+    if (half == 0.0) {
+        *angle = 0.0;
+    } else if (fabs(Ixx - I1) >= fabs(Izz - I1)) {
+        *angle = atan2(-(Ixx - I1), Ixz);
+    } else {
+        *angle = atan2(-Ixz, Izz - I1);
+    }
+    /* The direction (cos, sin) and its opposite are one axis: keep the
+     * angle in (-pi/2, pi/2]. */
+    if (*angle > PI / 2.0) {
+        *angle -= PI;
+    } else if (*angle <= -PI / 2.0) {
+        *angle += PI;
+    }
+    return BIKE_OK;
+}
+
+/* ---- obstacles and label placement -------------------------------------- */
+
+enum { MAX_SEG = 1024, MAX_BOX = 64, MAX_LABEL = 24 };
+
+/* Weight of a label meeting an obstacle: text and symbols, lines, the
+ * light inertia ellipses. */
+enum { HIT_HARD = 100, HIT_LINE = 10, HIT_SOFT = 1 };
+
+typedef struct geom_seg {
+    double x0, y0, x1, y1;
+    int weight;
+} geom_seg;
+
+typedef struct geom_box {
+    double x0, x1, y0, y1;
+} geom_box;
+
+/* A label waiting for its place (labels go last, when every line is
+ * known). */
+typedef struct geom_label {
+    double ax, ay, r0, angle0;
+    char text[128];
+    int col;
+} geom_label;
+
+typedef struct geom_page {
+    geom_label label[MAX_LABEL];
+    size_t nlabel;
+    geom_seg seg[MAX_SEG];
+    size_t nseg;
+    geom_box box[MAX_BOX];
+    size_t nbox;
+    double xmin, xmax, ymin, ymax; /* world window [m] */
+    double mm;                     /* metres per millimetre of paper */
+} geom_page;
+
+static void add_seg(geom_page *g, double x0, double y0, double x1,
+                    double y1, int weight)
+{
+    if (g->nseg < MAX_SEG) {
+        geom_seg *s = &g->seg[g->nseg++];
+        s->x0 = x0;
+        s->y0 = y0;
+        s->x1 = x1;
+        s->y1 = y1;
+        s->weight = weight;
+    }
+}
+
+static void add_box(geom_page *g, double x0, double x1, double y0,
+                    double y1)
+{
+    if (g->nbox < MAX_BOX) {
+        geom_box *b = &g->box[g->nbox++];
+        b->x0 = x0;
+        b->x1 = x1;
+        b->y0 = y0;
+        b->y1 = y1;
+    }
+}
+
+/* Whether segment s meets box b (Liang-Barsky). */
+static int seg_meets_box(const geom_seg *s, const geom_box *b)
+{
+    double t0 = 0.0, t1 = 1.0, dx = s->x1 - s->x0, dy = s->y1 - s->y0;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {s->x0 - b->x0, b->x1 - s->x0, s->y0 - b->y0,
+                         b->y1 - s->y0};
+    int k;
+
+    for (k = 0; k < 4; k++) {
+        if (p[k] == 0.0) {
+            if (q[k] < 0.0) {
+                return 0;
+            }
+        } else {
+            double r = q[k] / p[k];
+            if (p[k] < 0.0) {
+                t0 = fmax(t0, r);
+            } else {
+                t1 = fmin(t1, r);
+            }
+        }
+    }
+    return t0 <= t1;
+}
+
+static int boxes_meet(const geom_box *a, const geom_box *b)
+{
+    return (a->x0 < b->x1) && (b->x0 < a->x1) && (a->y0 < b->y1) &&
+           (b->y0 < a->y1);
+}
+
+/* Cost of a label box: weighted obstacles met, and a large cost for
+ * leaving the window. */
+static long box_cost(const geom_page *g, const geom_box *b)
+{
+    long cost = 0;
     size_t i;
 
-    for (i = 0; i < CIRCLE_N; i++) {
-        double a = 2.0 * 3.14159265358979323846 * (double)i /
-                   (double)(CIRCLE_N - 1);
-        x[i] = cx + r * cos(a);
-        y[i] = cy + r * sin(a);
+    if ((b->x0 < g->xmin) || (b->x1 > g->xmax) || (b->y0 < g->ymin) ||
+        (b->y1 > g->ymax)) {
+        cost += 10L * HIT_HARD;
+    }
+    for (i = 0; i < g->nbox; i++) {
+        if (boxes_meet(b, &g->box[i])) {
+            cost += HIT_HARD;
+        }
+    }
+    for (i = 0; i < g->nseg; i++) {
+        if (seg_meets_box(&g->seg[i], b)) {
+            cost += g->seg[i].weight;
+        }
+    }
+    return cost;
+}
+
+/* Places text (colour col) near the anchor (ax, ay), at least r0 from it,
+ * trying 16 directions starting with angle0 [rad] at growing distances;
+ * the chosen box becomes an obstacle.  A label set away from its anchor
+ * gets a thin leader line. */
+static void place_now(geom_page *g, double ax, double ay, double r0,
+                      double angle0, const char *text, int col)
+{
+    static const double STEP[6] = {0.5, 1.4, 2.6, 4.0, 6.0, 9.0}; /* x h */
+    double w = bike_plot_text_mm(text) * g->mm;
+    double h, best_x = ax, best_y = ay;
+    PLFLT def, ht;
+    long best = -1;
+    int ring, k, best_ring = 0;
+
+    plgchr(&def, &ht);
+    h = 1.25 * ht * g->mm;
+    for (ring = 0; (ring < 6) && (best != 0); ring++) {
+        for (k = 0; (k < 16) && (best != 0); k++) {
+            /* Directions alternate around angle0: 0, +1, -1, +2, ... */
+            int step = (k + 1) / 2 * ((k % 2 == 1) ? 1 : -1);
+            double th = angle0 + step * (PI / 8.0);
+            double d = r0 + STEP[ring] * h;
+            double ux = cos(th), uy = sin(th);
+            /* Centre of the box: its nearest point at distance d. */
+            double cx = ax + d * ux + 0.5 * w * ux;
+            double cy = ay + d * uy + 0.5 * h * uy;
+            geom_box b;
+            long cost;
+            b.x0 = cx - 0.5 * w;
+            b.x1 = cx + 0.5 * w;
+            b.y0 = cy - 0.5 * h;
+            b.y1 = cy + 0.5 * h;
+            cost = box_cost(g, &b);
+            if ((best < 0) || (cost < best)) {
+                best = cost;
+                best_x = cx;
+                best_y = cy;
+                best_ring = ring;
+            }
+        }
+    }
+    if (best_ring >= 2) {
+        /* Leader from the anchor's edge to the box (an obstacle too). */
+        double dx = best_x - ax, dy = best_y - ay, l = hypot(dx, dy);
+        PLFLT lx[2] = {ax + r0 * dx / l, best_x - 0.5 * w * dx / l};
+        PLFLT ly[2] = {ay + r0 * dy / l, best_y - 0.5 * h * dy / l};
+        plcol0(BIKE_COL_GREY);
+        plline(2, lx, ly);
+        add_seg(g, lx[0], ly[0], lx[1], ly[1], HIT_LINE);
+    }
+    add_box(g, best_x - 0.5 * w, best_x + 0.5 * w, best_y - 0.5 * h,
+            best_y + 0.5 * h);
+    plcol0(col);
+    plptex(best_x, best_y, 1.0, 0.0, 0.5, text);
+    plcol0(BIKE_COL_FG);
+}
+
+/* Queues a label for place_labels. */
+static void place_label(geom_page *g, double ax, double ay, double r0,
+                        double angle0, const char *text, int col)
+{
+    if (g->nlabel < MAX_LABEL) {
+        geom_label *l = &g->label[g->nlabel++];
+        l->ax = ax;
+        l->ay = ay;
+        l->r0 = r0;
+        l->angle0 = angle0;
+        l->col = col;
+        (void)snprintf(l->text, sizeof(l->text), "%s", text);
+    }
+}
+
+/* Places the queued labels in their order, each avoiding every line and
+ * the labels placed before it. */
+static void place_labels(geom_page *g)
+{
+    size_t i;
+
+    for (i = 0; i < g->nlabel; i++) {
+        const geom_label *l = &g->label[i];
+        place_now(g, l->ax, l->ay, l->r0, l->angle0, l->text, l->col);
+    }
+    g->nlabel = 0;
+}
+
+/* ---- drawing primitives (each records its obstacles) -------------------- */
+
+static void seg(geom_page *g, double x0, double y0, double x1, double y1,
+                int col, double width, int weight)
+{
+    PLFLT x[2] = {x0, x1}, y[2] = {y0, y1};
+
+    plcol0(col);
+    plwidth(width);
+    plline(2, x, y);
+    plwidth(1.0);
+    plcol0(BIKE_COL_FG);
+    add_seg(g, x0, y0, x1, y1, weight);
+}
+
+#define ELLIPSE_N 73
+
+/* Ellipse with semi-axes a (at angle th) and b around (cx, cy). */
+static void ellipse(geom_page *g, double cx, double cy, double a, double b,
+                    double th, int col, double width, int style,
+                    int weight)
+{
+    PLFLT x[ELLIPSE_N], y[ELLIPSE_N];
+    size_t i;
+
+    for (i = 0; i < ELLIPSE_N; i++) {
+        double t = 2.0 * PI * (double)i / (double)(ELLIPSE_N - 1);
+        x[i] = cx + a * cos(t) * cos(th) - b * sin(t) * sin(th);
+        y[i] = cy + a * cos(t) * sin(th) + b * sin(t) * cos(th);
+        if (i > 0) {
+            add_seg(g, x[i - 1], y[i - 1], x[i], y[i], weight);
+        }
     }
     plcol0(col);
-    plline(CIRCLE_N, x, y);
+    plwidth(width);
+    pllsty(style);
+    plline(ELLIPSE_N, x, y);
+    pllsty(1);
+    plwidth(1.0);
     plcol0(BIKE_COL_FG);
 }
 
 /* The usual mass-centre symbol: a circle with two opposite quadrants
- * filled. */
-static void mass_centre(double cx, double cy, double r)
+ * filled; an obstacle box for labels. */
+static void mass_centre(geom_page *g, double cx, double cy, double r)
 {
-    static const double PI = 3.14159265358979323846;
     int q;
 
     for (q = 0; q < 4; q++) {
@@ -51,27 +335,68 @@ static void mass_centre(double cx, double cy, double r)
         plcol0((q % 2 == 0) ? BIKE_COL_FG : BIKE_COL_BG);
         plfill((PLINT)n, x, y);
     }
-    circle(cx, cy, r, BIKE_COL_FG);
+    ellipse(g, cx, cy, r, r, 0.0, BIKE_COL_FG, 1.0, 1, 0);
+    add_box(g, cx - r, cx + r, cy - r, cy + r);
 }
 
-static void seg(double x0, double y0, double x1, double y1, int col,
-                double width)
+/* A dimension from (ax, ay) to (bx, by), drawn parallel to it shifted by
+ * (ox, oy), with extension lines and end ticks, labelled text (placed
+ * starting in the direction of the shift). */
+static void dimension(geom_page *g, double ax, double ay, double bx,
+                      double by, double ox, double oy, const char *text,
+                      int col)
 {
-    PLFLT x[2] = {x0, x1}, y[2] = {y0, y1};
+    double l = hypot(bx - ax, by - ay), tx, ty, tick = 0.012;
+    double sa_x = ax + ox, sa_y = ay + oy, sb_x = bx + ox, sb_y = by + oy;
 
-    plcol0(col);
-    plwidth(width);
-    plline(2, x, y);
-    plwidth(1.0);
-    plcol0(BIKE_COL_FG);
+    if (l <= 0.0) {
+        return;
+    }
+    tx = -(by - ay) / l * tick;
+    ty = (bx - ax) / l * tick;
+    seg(g, ax, ay, sa_x + 0.3 * ox, sa_y + 0.3 * oy, BIKE_COL_GREY, 1.0,
+        HIT_LINE);
+    seg(g, bx, by, sb_x + 0.3 * ox, sb_y + 0.3 * oy, BIKE_COL_GREY, 1.0,
+        HIT_LINE);
+    seg(g, sa_x, sa_y, sb_x, sb_y, col, 2.0, HIT_LINE);
+    seg(g, sa_x - tx, sa_y - ty, sa_x + tx, sa_y + ty, col, 2.0, HIT_LINE);
+    seg(g, sb_x - tx, sb_y - ty, sb_x + tx, sb_y + ty, col, 2.0, HIT_LINE);
+    place_label(g, 0.5 * (sa_x + sb_x), 0.5 * (sa_y + sb_y), 0.004,
+                atan2(oy, ox), text, col);
 }
+
+static void wheel(geom_page *g, double cx, double r, const char *name,
+                  double radius_angle)
+{
+    char buf[64];
+
+    if (r > 0.0) {
+        double ex = cx + r * cos(radius_angle);
+        double ey = r + r * sin(radius_angle);
+        ellipse(g, cx, r, r, r, 0.0, BIKE_COL_FG, 2.0, 1, HIT_LINE);
+        seg(g, cx, r, ex, ey, BIKE_COL_GREY, 1.0, HIT_LINE);
+        (void)snprintf(buf, sizeof(buf), "r#d%s#u = %.3f m", name, r);
+        place_label(g, ex, ey, 0.004, radius_angle, buf, BIKE_COL_FG);
+    } else {
+        /* A skate: a short blade. */
+        seg(g, cx - 0.06, 0.0, cx + 0.06, 0.0, BIKE_COL_FG, 4.0, HIT_LINE);
+    }
+}
+
+/* ---- one drawing --------------------------------------------------------- */
 
 typedef struct geom_ctx {
     const char *title;
     const bike_design *d;
     size_t n;
-    double xmin, xmax, ymin, ymax;
+    double xmin, xmax, ymin, ymax;  /* common world window [m] */
+    double panel_px;                /* height of one panel [px] */
 } geom_ctx;
+
+/* Layout of a panel [px of the 1200 px page]. */
+static const double GEOM_W = 1200.0, GEOM_LEFT = 110.0, GEOM_RIGHT = 25.0;
+static const double GEOM_TOP = 60.0, GEOM_BOT = 140.0;
+static const double GEOM_CHR_LABEL = 0.85, GEOM_CHR_AXIS = 0.9;
 
 static double top_height(const bike_params *p)
 {
@@ -82,101 +407,213 @@ static double top_height(const bike_params *p)
     return fmax(h, 0.3);
 }
 
-static void draw_one(const geom_ctx *c, const bike_design *d)
+/* Head tube bottom height above the ground [m]. */
+static double head_low(const bike_params *p)
 {
+    return fmax(p->rF, 0.05) + 0.12;
+}
+
+/* Extent of a body's inertia ellipse (0 when it has none). */
+static double ellipse_reach(double m, double Ixx, double Iyy, double Izz,
+                            double Ixz)
+{
+    double a, b, th;
+
+    if (bike_report_inertia_ellipse(m, Ixx, Iyy, Izz, Ixz, &a, &b, &th) !=
+        BIKE_OK) {
+        return 0.0;
+    }
+    return fmax(a, b);
+}
+
+/* The steer axis tilt at the top of the head tube (hx, hy): a vertical
+ * reference, an arc to the axis and the angle. */
+static void tilt(geom_page *g, double hx, double hy, double lambda)
+{
+    double ra = 0.15, a0 = PI / 2.0, a1 = PI / 2.0 + lambda;
+    PLFLT ax[25], ay[25];
+    char buf[64];
+    int k;
+
+    pllsty(3);
+    seg(g, hx, hy, hx, hy + 0.22, BIKE_COL_GREY, 1.0, HIT_LINE);
+    pllsty(1);
+    for (k = 0; k < 25; k++) {
+        double a = a0 + (a1 - a0) * k / 24.0;
+        ax[k] = hx + ra * cos(a);
+        ay[k] = hy + ra * sin(a);
+        if (k > 0) {
+            add_seg(g, ax[k - 1], ay[k - 1], ax[k], ay[k], HIT_LINE);
+        }
+    }
+    plcol0(BIKE_COL_FG);
+    plwidth(1.5);
+    plline(25, ax, ay);
+    plwidth(1.0);
+    (void)snprintf(buf, sizeof(buf), "#gl = %.1f°", lambda * 180.0 / PI);
+    place_label(g, hx + ra * cos(0.5 * (a0 + a1)),
+                hy + ra * sin(0.5 * (a0 + a1)), 0.005, 0.5 * (a0 + a1),
+                buf, BIKE_COL_FG);
+}
+
+static void draw_one(const geom_ctx *c, const bike_design *d,
+                     const char *title, int ellipses_note)
+{
+    static geom_page g; /* large: not on the stack; one figure at a time */
     const bike_params *p = &d->p;
     double sl = sin(p->lambda), cl = cos(p->lambda);
-    double gx = p->w + p->c;          /* steer axis at the ground */
+    double gx = p->w + p->c; /* steer axis at the ground */
     double htop = top_height(p) + 0.05;
-    double hlow = fmax(p->rF, 0.05) + 0.12; /* head tube bottom height */
-    double s_low = hlow / cl, s_top = (htop) / cl;
-    double h1x = gx - s_low * sl, h1y = hlow;  /* head tube bottom */
-    double h2x = gx - s_top * sl, h2y = htop;  /* head tube top */
-    double fx = p->w, fy = p->rF;           /* front hub */
-    double t, footx, footy, xT, zT, r;
-    double mr = 0.025 * (c->xmax - c->xmin) / 1.6;
-    char buf[96];
+    double hlow = head_low(p);
+    double s_top = htop / cl, s_end = s_top + 0.30;
+    double h1x = gx - (hlow / cl) * sl, h1y = hlow; /* head tube bottom */
+    double h2x = gx - s_top * sl, h2y = htop;      /* head tube top */
+    double fx = p->w, fy = p->rF;                  /* front hub */
+    double t, footx, footy, xT, zT, offset;
+    double mr = 0.022, r[4];
+    const double mx[4] = {0.0, p->xB, p->xH, p->w};
+    const double my[4] = {p->rR, -p->zB, -p->zH, p->rF};
+    const double mm[4] = {p->mR, p->mB, p->mH, p->mF};
+    const char *const nm[4] = {"R", "B", "H", "F"};
+    const int mcol[4] = {BIKE_COL_FG, BIKE_COL_BLUE, BIKE_COL_VERMILLION,
+                         BIKE_COL_FG};
+    PLFLT vx0, vx1, vy0, vy1, sx0, sx1, sy0, sy1;
+    char buf[128];
+    size_t i;
 
-    /* PLplot scales text with the subpage: keep it legible but small
-     * enough for side-by-side panels. */
-    double chr = (c->n > 1) ? 0.62 : 0.85;
+    memset(&g, 0, sizeof(g));
+    g.xmin = c->xmin;
+    g.xmax = c->xmax;
+    g.ymin = c->ymin;
+    g.ymax = c->ymax;
+    pladv(0);
+    plvpor(GEOM_LEFT / GEOM_W, 1.0 - GEOM_RIGHT / GEOM_W,
+           GEOM_BOT / c->panel_px, 1.0 - GEOM_TOP / c->panel_px);
+    plwind(c->xmin, c->xmax, c->ymin, c->ymax);
+    plgvpd(&vx0, &vx1, &vy0, &vy1);
+    plgspa(&sx0, &sx1, &sy0, &sy1);
+    /* plgvpd is in normalized device coordinates of the whole page;
+     * with one column of subpages the page width is the subpage's. */
+    g.mm = (c->xmax - c->xmin) / ((vx1 - vx0) * (sx1 - sx0));
+    plschr(0.0, GEOM_CHR_AXIS);
+    plcol0(BIKE_COL_LIGHTGREY);
+    plbox("g", 0.5, 0, "g", 0.5, 0);
+    plcol0(BIKE_COL_FG);
+    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    plmtex("b", 2.8, 0.5, 0.5, "x [m]");
+    plmtex("l", 3.6, 0.5, 0.5, "height above the ground [m]");
+    plschr(0.0, 1.0);
+    plmtex("t", 1.0, 0.5, 0.5, title);
+    plschr(0.0, GEOM_CHR_LABEL);
 
-    plschr(0.0, chr);
-    plenv(c->xmin, c->xmax, c->ymin, c->ymax, 1, 0);
-    pllab("x [m]", "height above ground [m]", d->name);
     /* Ground. */
-    seg(c->xmin, 0.0, c->xmax, 0.0, BIKE_COL_GREY, 1.0);
-    /* Wheels (a skate, radius 0, as a short blade). */
-    if (p->rR > 0.0) {
-        circle(0.0, p->rR, p->rR, BIKE_COL_FG);
-    } else {
-        seg(-0.06, 0.0, 0.06, 0.0, BIKE_COL_FG, 4.0);
-    }
-    if (p->rF > 0.0) {
-        circle(p->w, p->rF, p->rF, BIKE_COL_FG);
-    } else {
-        seg(p->w - 0.06, 0.0, p->w + 0.06, 0.0, BIKE_COL_FG, 4.0);
-    }
-    /* Steer axis, dashed, from the ground to above the head tube. */
-    {
-        static const PLINT MARK[1] = {1200}, SPACE[1] = {1200};
-        PLFLT ax[2] = {gx, gx - (s_top + 0.15) * sl};
-        PLFLT ay[2] = {0.0, (s_top + 0.15) * cl};
-        plcol0(BIKE_COL_GREY);
-        plstyl(1, MARK, SPACE);
-        plline(2, ax, ay);
-        pllsty(1);
-        plcol0(BIKE_COL_FG);
-    }
+    seg(&g, c->xmin, 0.0, c->xmax, 0.0, BIKE_COL_GREY, 1.0, HIT_LINE);
     /* Rear frame: hub to head tube, bottom and top. */
-    seg(0.0, p->rR, h1x, h1y, BIKE_COL_BLUE, 3.0);
-    seg(0.0, p->rR, h2x, h2y, BIKE_COL_BLUE, 3.0);
-    seg(h1x, h1y, h2x, h2y, BIKE_COL_BLUE, 3.0);
+    seg(&g, 0.0, p->rR, h1x, h1y, BIKE_COL_BLUE, 3.0, HIT_LINE);
+    seg(&g, 0.0, p->rR, h2x, h2y, BIKE_COL_BLUE, 3.0, HIT_LINE);
+    seg(&g, h1x, h1y, h2x, h2y, BIKE_COL_BLUE, 3.0, HIT_LINE);
     /* Fork: hub to its foot on the steer axis (the offset), then up. */
     t = (fx - gx) * (-sl) + fy * cl; /* distance along the axis */
     footx = gx - t * sl;
     footy = t * cl;
-    seg(fx, fy, footx, footy, BIKE_COL_VERMILLION, 3.0);
-    seg(footx, footy, h2x, h2y, BIKE_COL_VERMILLION, 3.0);
-    /* Trail: contact point to the axis' ground point. */
-    seg(p->w, -0.03, gx, -0.03, BIKE_COL_GREEN, 3.0);
-    plcol0(BIKE_COL_GREEN);
-    plschr(0.0, 0.8 * chr);
-    (void)snprintf(buf, sizeof(buf), "trail c = %.3f m", p->c);
-    plptex(0.5 * (p->w + gx), -0.09, 1.0, 0.0, 0.5, buf);
-    plcol0(BIKE_COL_FG);
-    /* Mass centres with their masses. */
+    seg(&g, fx, fy, footx, footy, BIKE_COL_VERMILLION, 3.0, HIT_LINE);
+    seg(&g, footx, footy, h2x, h2y, BIKE_COL_VERMILLION, 3.0, HIT_LINE);
+    /* Steer axis, dashed, from the ground to above the head tube. */
+    pllsty(2);
+    seg(&g, gx, 0.0, gx - s_end * sl, s_end * cl, BIKE_COL_GREY, 1.0,
+        HIT_LINE);
+    pllsty(1);
+    /* Wheels with their radii. */
+    wheel(&g, 0.0, p->rR, "R", -0.75 * PI);
+    wheel(&g, p->w, p->rF, "F", -0.25 * PI);
+
+    /* Inertia ellipses of B and H (light: labels may cross them). */
     {
-        const double mx[4] = {0.0, p->xB, p->xH, p->w};
-        const double my[4] = {p->rR, -p->zB, -p->zH, p->rF};
-        const double mm[4] = {p->mR, p->mB, p->mH, p->mF};
-        const char *const nm[4] = {"R", "B", "H", "F"};
-        size_t i;
-        for (i = 0; i < 4; i++) {
-            if (mm[i] <= 0.0) {
-                continue;
+        const double m[2] = {p->mB, p->mH};
+        const double I[2][4] = {{p->IBxx, p->IByy, p->IBzz, p->IBxz},
+                                {p->IHxx, p->IHyy, p->IHzz, p->IHxz}};
+        const int col[2] = {BIKE_COL_SKY, BIKE_COL_ORANGE};
+        int k;
+        for (k = 0; k < 2; k++) {
+            double a, b, th;
+            if (bike_report_inertia_ellipse(m[k], I[k][0], I[k][1],
+                                            I[k][2], I[k][3], &a, &b,
+                                            &th) == BIKE_OK) {
+                /* Height is -z: the angle flips. */
+                ellipse(&g, mx[k + 1], my[k + 1], a, b, -th, col[k], 2.0, 1,
+                        HIT_SOFT);
             }
-            r = mr * (0.6 + 0.4 * cbrt(mm[i] / 85.0));
-            mass_centre(mx[i], my[i], r);
-            (void)snprintf(buf, sizeof(buf), "%s %.3g kg", nm[i], mm[i]);
-            plptex(mx[i] + 1.5 * r, my[i] + 1.3 * r, 1.0, 0.0, 0.0, buf);
+        }
+    }
+    /* Dimensions: trail and wheelbase under the ground, the fork offset,
+     * the steer axis tilt. */
+    if (fabs(p->c) >= 0.001) {
+        (void)snprintf(buf, sizeof(buf), "trail c = %.0f mm", 1000.0 * p->c);
+        dimension(&g, p->w, 0.0, gx, 0.0, 0.0, -0.05, buf, BIKE_COL_GREEN);
+    } else {
+        place_label(&g, p->w, 0.0, 0.01, -PI / 2.0, "trail c = 0",
+                    BIKE_COL_GREEN);
+    }
+    (void)snprintf(buf, sizeof(buf), "wheelbase w = %.3f m", p->w);
+    dimension(&g, 0.0, 0.0, p->w, 0.0, 0.0, -0.14, buf, BIKE_COL_FG);
+    offset = p->rF * sl - p->c * cl;
+    if (fabs(offset) >= 0.001) {
+        (void)snprintf(buf, sizeof(buf), "fork offset %.0f mm",
+                       1000.0 * offset);
+        /* Shifted down the steer axis, below the hub. */
+        dimension(&g, fx, fy, footx, footy, 0.06 * sl, -0.06 * cl, buf,
+                  BIKE_COL_VERMILLION);
+    }
+    tilt(&g, h2x, h2y, p->lambda);
+    place_label(&g, gx - s_end * sl, s_end * cl, 0.01, PI / 2.0,
+                "steer axis", BIKE_COL_GREY);
+    /* Mass centres. */
+    for (i = 0; i < 4; i++) {
+        r[i] = mr * (0.6 + 0.4 * cbrt(mm[i] / 85.0));
+        if (mm[i] > 0.0) {
+            mass_centre(&g, mx[i], my[i], r[i]);
         }
     }
     bike_params_total_com(p, &xT, &zT);
-    mass_centre(xT, -zT, 1.3 * mr);
-    circle(xT, -zT, 1.7 * mr, BIKE_COL_VERMILLION);
-    (void)snprintf(buf, sizeof(buf), "total %.4g kg", bike_params_total_mass(p));
-    plcol0(BIKE_COL_VERMILLION);
-    plptex(xT + 2.0 * mr, -zT - 3.2 * mr, 1.0, 0.0, 0.0, buf);
-    plcol0(BIKE_COL_FG);
-    (void)snprintf(buf, sizeof(buf),
-                   "w = %.3f m, #gl = %.1f deg, r#dR#u = %.3f m, "
-                   "r#dF#u = %.3f m",
-                   p->w, p->lambda * 180.0 / 3.14159265358979323846, p->rR,
-                   p->rF);
-    plmtex("t", -1.5, 0.02, 0.0, buf);
+    mass_centre(&g, xT, -zT, 1.2 * mr);
+    ellipse(&g, xT, -zT, 1.6 * mr, 1.6 * mr, 0.0, BIKE_COL_VERMILLION, 2.0,
+            1, HIT_LINE);
+    add_box(&g, xT - 1.6 * mr, xT + 1.6 * mr, -zT - 1.6 * mr,
+            -zT + 1.6 * mr);
+    /* The labels, mass centres first: each takes the best place left. */
+    {
+        geom_label later[MAX_LABEL];
+        size_t nlater = g.nlabel;
+        memcpy(later, g.label, nlater * sizeof(later[0]));
+        g.nlabel = 0;
+        for (i = 0; i < 4; i++) {
+            if (mm[i] > 0.0) {
+                (void)snprintf(buf, sizeof(buf), "%s %.3g kg", nm[i],
+                               mm[i]);
+                place_label(&g, mx[i], my[i], r[i], PI / 4.0, buf, mcol[i]);
+            }
+        }
+        (void)snprintf(buf, sizeof(buf), "total %.4g kg",
+                       bike_params_total_mass(p));
+        place_label(&g, xT, -zT, 1.6 * mr, -PI / 4.0, buf,
+                    BIKE_COL_VERMILLION);
+        for (i = 0; (i < nlater) && (g.nlabel < MAX_LABEL); i++) {
+            g.label[g.nlabel++] = later[i];
+        }
+        place_labels(&g);
+    }
+    if (ellipses_note) {
+        plschr(0.0, 0.72);
+        plcol0(BIKE_COL_GREY);
+        plmtex("b", 5.0, 0.0, 0.0,
+               "Ellipses: the uniform solid ellipsoid with the mass and "
+               "the principal moments of inertia");
+        plmtex("b", 6.5, 0.0, 0.0,
+               "of the rear frame B (light blue) and of the front frame H "
+               "(orange), cut in the x-z plane.");
+        plcol0(BIKE_COL_FG);
+    }
     plschr(0.0, BIKE_PLOT_CHR);
-    (void)chr;
 }
 
 static int draw_geom(void *ctx)
@@ -185,7 +622,19 @@ static int draw_geom(void *ctx)
     size_t i;
 
     for (i = 0; i < c->n; i++) {
-        draw_one(c, &c->d[i]);
+        const bike_params *p = &c->d[i].p;
+        int ell = (ellipse_reach(p->mB, p->IBxx, p->IByy, p->IBzz,
+                                 p->IBxz) > 0.0) ||
+                  (ellipse_reach(p->mH, p->IHxx, p->IHyy, p->IHzz,
+                                 p->IHxz) > 0.0);
+        char title[256];
+        if (c->n == 1) {
+            (void)snprintf(title, sizeof(title), "%s", c->title);
+        } else {
+            (void)snprintf(title, sizeof(title), "%s — %s", c->title,
+                           c->d[i].name);
+        }
+        draw_one(c, &c->d[i], title, ell);
     }
     return BIKE_OK;
 }
@@ -194,6 +643,7 @@ int bike_report_geometry(bike_out *out, const char *name, const char *title,
                          const bike_design *d, size_t n, bike_err *err)
 {
     geom_ctx c;
+    double plot_w, scale;
     size_t i;
 
     if ((n == 0) || (n > 6)) {
@@ -203,113 +653,33 @@ int bike_report_geometry(bike_out *out, const char *name, const char *title,
     c.title = title;
     c.d = d;
     c.n = n;
-    c.xmin = -0.2;
-    c.xmax = 1.0;
-    c.ymin = -0.15;
-    c.ymax = 0.5;
+    /* One window for every panel: wheels, frames, mass centres, the
+     * inertia ellipses, room for the dimensions under the ground. */
+    c.xmin = -0.25;
+    c.xmax = 1.2;
+    c.ymin = -0.26;
+    c.ymax = 0.6;
     for (i = 0; i < n; i++) {
         const bike_params *p = &d[i].p;
-        c.xmin = fmin(c.xmin, fmin(-p->rR, p->xB) - 0.12);
-        c.xmax = fmax(c.xmax, fmax(fmax(p->w + fmax(p->rF, p->c), p->xH),
-                                   fmax(p->xB, 0.0)) + 0.55);
-        c.ymax = fmax(c.ymax, top_height(p) + 0.30);
+        double rb = ellipse_reach(p->mB, p->IBxx, p->IByy, p->IBzz, p->IBxz);
+        double rh = ellipse_reach(p->mH, p->IHxx, p->IHyy, p->IHzz, p->IHxz);
+        double gx = p->w + p->c;
+        c.xmin = fmin(c.xmin, fmin(-p->rR, fmin(p->xB - rb, p->xH - rh)) -
+                                  0.15);
+        c.xmax = fmax(c.xmax,
+                      fmax(fmax(p->w + p->rF, gx), fmax(p->xB + rb,
+                                                        p->xH + rh)) +
+                          0.35);
+        c.ymax = fmax(c.ymax,
+                      fmax(top_height(p) + 0.25,
+                           fmax(-p->zB + rb, -p->zH + rh)) + 0.08);
     }
-    return bike_plot_save(out, name, (int)(760 * n), 500, (int)n, 1,
-                          BIKE_PLOT_ALL, draw_geom, &c, err);
-}
-
-/* ---- overlaid eigenvalues ----------------------------------------------- */
-
-typedef struct overlay_ctx {
-    const char *title;
-    const bike_eig_series *s;
-    size_t n;
-} overlay_ctx;
-
-static int draw_overlay(void *ctx)
-{
-    const overlay_ctx *c = ctx;
-    bike_legend_entry e[8];
-    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ylo = 0.0, yhi = 0.0, band;
-    size_t i, j, k;
-
-    for (i = 0; i < c->n; i++) {
-        const bike_eig_table *t = &c->s[i].t;
-        xmin = fmin(xmin, t->v[0]);
-        xmax = fmax(xmax, t->v[t->n - 1]);
-        for (j = 0; j < 4 * t->n; j++) {
-            if (isfinite(t->re[j])) {
-                ylo = fmin(ylo, t->re[j]);
-                yhi = fmax(yhi, t->re[j]);
-            }
-        }
-    }
-    ylo = fmax(ylo, -BIKE_PLOT_CLIP_FACTOR * fmax(yhi, BIKE_PLOT_CLIP_MIN));
-    /* Room on top for one bar per design showing its stable range. */
-    band = 0.06 * (yhi - ylo + 1e-9);
-    yhi += band * ((double)c->n + 1.0);
-    ylo -= 0.5 * band;
-    pladv(0);
-    plvpor(0.10, 0.76, 0.12, 0.90);
-    plwind(xmin, xmax, ylo, yhi);
-    {
-        PLFLT zx[2] = {xmin, xmax}, zy[2] = {0.0, 0.0};
-        plcol0(BIKE_COL_GREY);
-        plline(2, zx, zy);
-    }
-    for (i = 0; i < c->n; i++) {
-        const bike_eig_table *t = &c->s[i].t;
-        int col = bike_plot_series_color(i);
-        double ybar = yhi - band * ((double)i + 0.8);
-        plcol0(col);
-        for (j = 0; j < t->n; j++) {
-            for (k = 0; k < 4; k++) {
-                PLFLT x = t->v[j], y = t->re[4 * j + k];
-                plpoin(1, &x, &y, 1);
-            }
-        }
-        for (k = 0; k < c->s[i].set.n; k++) {
-            double a = fmax(c->s[i].set.iv[k].lo, xmin);
-            double b = fmin(c->s[i].set.iv[k].hi, xmax);
-            if (b > a) {
-                seg(a, ybar, b, ybar, col, 6.0);
-            }
-        }
-        if (i < 8) {
-            e[i].kind = BIKE_LEGEND_DOT;
-            e[i].col = col;
-            e[i].label = c->s[i].label;
-        }
-    }
-    plcol0(BIKE_COL_FG);
-    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-    pllab("speed v [m/s]", "Re(#gl) [1/s]", c->title);
-    plschr(0.0, 0.7);
-    plmtex("t", -1.2, 0.01, 0.0, "bars: self-stable speed range");
-    plschr(0.0, BIKE_PLOT_CHR);
-    bike_plot_legend(0.78, 0.99, 0.50, 0.90, e, (c->n < 8) ? c->n : 8);
-    return BIKE_OK;
-}
-
-int bike_report_eig_overlay(bike_out *out, const char *name,
-                            const char *title, const bike_eig_series *s,
-                            size_t n, bike_err *err)
-{
-    overlay_ctx c;
-    size_t i;
-
-    if (n == 0) {
-        return bike_err_set(err, BIKE_EINVAL, "overlay plot: no designs");
-    }
-    for (i = 0; i < n; i++) {
-        if (s[i].t.n < 2) {
-            return bike_err_set(err, BIKE_EINVAL,
-                                "overlay plot: < 2 speeds");
-        }
-    }
-    c.title = title;
-    c.s = s;
-    c.n = n;
-    return bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                          BIKE_PLOT_ALL, draw_overlay, &c, err);
+    plot_w = GEOM_W - GEOM_LEFT - GEOM_RIGHT;
+    scale = plot_w / (c.xmax - c.xmin); /* px per metre, both axes */
+    c.panel_px = ceil((c.ymax - c.ymin) * scale + GEOM_TOP + GEOM_BOT);
+    /* Round the window to the pixel height so the scale is exact. */
+    c.ymax = c.ymin + (c.panel_px - GEOM_TOP - GEOM_BOT) / scale;
+    return bike_plot_save(out, name, (int)GEOM_W,
+                          (int)(c.panel_px * (double)n), 1, (int)n,
+                          draw_geom, &c, err);
 }

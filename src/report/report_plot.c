@@ -1,5 +1,7 @@
 /* report_plot.c: figure output through PLplot's cairo drivers (pngcairo,
- * svgcairo, pdfcairo), one stream per format, atomically staged. */
+ * svgcairo, pdfcairo), one stream per format, atomically staged; the
+ * formats setting; lines decimated to the figure's resolution; text
+ * widths and legends sized from their text. */
 #define _POSIX_C_SOURCE 200809L
 #include "bike_report.h"
 
@@ -44,33 +46,619 @@ void bike_plot_shade(double x0, double x1, double y0, double y1, int col)
     plcol0(BIKE_COL_FG);
 }
 
-void bike_plot_legend(double x0, double x1, double y0, double y1,
-                      const bike_legend_entry *e, size_t n)
+/* ---- formats ------------------------------------------------------------ */
+
+static const struct {
+    unsigned flag;
+    const char *name; /* also the file extension */
+    const char *dev;  /* PLplot device */
+} FORMAT[] = {{BIKE_PLOT_PNG, "png", "pngcairo"},
+              {BIKE_PLOT_SVG, "svg", "svgcairo"},
+              {BIKE_PLOT_PDF, "pdf", "pdfcairo"}};
+#define NFORMAT (sizeof(FORMAT) / sizeof(FORMAT[0]))
+
+int bike_plot_formats_parse(const char *text, unsigned *formats,
+                            bike_err *err)
+{
+    unsigned f = 0;
+    const char *p = text;
+
+    if (text == NULL) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "formats: empty list (known: png, svg, pdf)");
+    }
+    for (;;) {
+        const char *q;
+        size_t len, i;
+        while ((*p == ' ') || (*p == '\t')) {
+            p++;
+        }
+        q = p;
+        while ((*q != '\0') && (*q != ',') && (*q != ' ') && (*q != '\t')) {
+            q++;
+        }
+        len = (size_t)(q - p);
+        for (i = 0; i < NFORMAT; i++) {
+            if ((strlen(FORMAT[i].name) == len) &&
+                (strncmp(FORMAT[i].name, p, len) == 0)) {
+                f |= FORMAT[i].flag;
+                break;
+            }
+        }
+        if (len == 0) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "formats: \"%s\": empty name in the list "
+                                "(known: png, svg, pdf)",
+                                text);
+        }
+        if (i == NFORMAT) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "formats: unknown format \"%.*s\" (known: "
+                                "png, svg, pdf)",
+                                (int)((len > 32) ? 32 : len), p);
+        }
+        while ((*q == ' ') || (*q == '\t')) {
+            q++;
+        }
+        if (*q == '\0') {
+            break;
+        }
+        if (*q != ',') {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "formats: \"%s\": names are separated by "
+                                "commas (e.g. png,svg,pdf)",
+                                text);
+        }
+        p = q + 1;
+    }
+    *formats = f;
+    return BIKE_OK;
+}
+
+char *bike_plot_formats_text(unsigned formats, char *buf, size_t cap)
+{
+    size_t i, len = 0;
+
+    if (cap == 0) {
+        return buf;
+    }
+    buf[0] = '\0';
+    for (i = 0; i < NFORMAT; i++) {
+        if ((formats & FORMAT[i].flag) != 0) {
+            int w = snprintf(buf + len, cap - len, "%s%s",
+                             (len == 0) ? "" : ",", FORMAT[i].name);
+            if ((w < 0) || ((size_t)w >= cap - len)) {
+                break;
+            }
+            len += (size_t)w;
+        }
+    }
+    return buf;
+}
+
+void bike_plot_set_formats(bike_out *out, unsigned formats)
+{
+    if ((formats != 0) && ((formats & ~(unsigned)BIKE_PLOT_ALL) == 0)) {
+        bike_out_set_figure_formats(out, formats);
+    }
+}
+
+unsigned bike_plot_formats(const bike_out *out)
+{
+    unsigned f = bike_out_figure_formats(out);
+
+    return (f == 0) ? (unsigned)BIKE_PLOT_DEFAULT : f;
+}
+
+/* ---- lines ------------------------------------------------------------- */
+
+/* Size of the page being drawn [px]; set by bike_plot_save for each
+ * stream (PLplot is one global state, figures are drawn from one
+ * thread).  Outside bike_plot_save a nominal page is assumed. */
+static double page_w = BIKE_PLOT_WIDTH, page_h = BIKE_PLOT_HEIGHT;
+
+/* Distance from (px, py) to the segment (ax, ay)-(bx, by). */
+static double seg_dist(double px, double py, double ax, double ay,
+                       double bx, double by)
+{
+    double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, t;
+
+    if (l2 <= 0.0) {
+        return hypot(px - ax, py - ay);
+    }
+    t = ((px - ax) * dx + (py - ay) * dy) / l2;
+    t = fmax(0.0, fmin(1.0, t));
+    return hypot(px - (ax + t * dx), py - (ay + t * dy));
+}
+
+/* 1 if x[] never changes direction (ties allowed). */
+static int monotone(const double *x, size_t n)
+{
+    int dir = 0;
+    size_t i;
+
+    for (i = 1; i < n; i++) {
+        int d = (x[i] > x[i - 1]) - (x[i] < x[i - 1]);
+        if (d == 0) {
+            continue;
+        }
+        if (dir == 0) {
+            dir = d;
+        } else if (d != dir) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static void push_index(size_t *keep, size_t *m, size_t i)
+{
+    if ((*m == 0) || (keep[*m - 1] != i)) {
+        keep[(*m)++] = i;
+    }
+}
+
+size_t bike_plot_decimate(const double *x, const double *y, size_t n,
+                          double tol, size_t *keep)
+{
+    size_t m = 0, i, top, *stack;
+    unsigned char *mark;
+
+    if (n <= 2) {
+        for (i = 0; i < n; i++) {
+            keep[i] = i;
+        }
+        return n;
+    }
+    /* Stage 1: at most four samples per pixel column, or a minimum
+     * spacing of tol along the line. */
+    if (monotone(x, n)) {
+        i = 0;
+        while (i < n) {
+            double col = floor(x[i]);
+            size_t j = i, lo = i, hi = i;
+            while ((j + 1 < n) && (floor(x[j + 1]) == col)) {
+                j++;
+                if (y[j] < y[lo]) {
+                    lo = j;
+                }
+                if (y[j] > y[hi]) {
+                    hi = j;
+                }
+            }
+            push_index(keep, &m, i);
+            push_index(keep, &m, (lo < hi) ? lo : hi);
+            push_index(keep, &m, (lo < hi) ? hi : lo);
+            push_index(keep, &m, j);
+            i = j + 1;
+        }
+    } else {
+        size_t last = 0;
+        keep[m++] = 0;
+        for (i = 1; i + 1 < n; i++) {
+            if (hypot(x[i] - x[last], y[i] - y[last]) >= tol) {
+                keep[m++] = i;
+                last = i;
+            }
+        }
+        keep[m++] = n - 1;
+    }
+    if (m <= 2) {
+        return m;
+    }
+    /* Stage 2: Douglas-Peucker on the kept samples.  The ranges on the
+     * stack are disjoint, so m entries suffice. */
+    mark = calloc(m, 1);
+    stack = malloc(2 * m * sizeof(*stack));
+    if ((mark == NULL) || (stack == NULL)) {
+        free(mark);
+        free(stack);
+        return m; /* stage 1 alone is still a valid drawing */
+    }
+    mark[0] = 1;
+    mark[m - 1] = 1;
+    top = 0;
+    stack[top++] = 0;
+    stack[top++] = m - 1;
+    while (top > 0) {
+        size_t b = stack[--top], a = stack[--top], k, best = a;
+        double dmax = -1.0;
+        if (b <= a + 1) {
+            continue;
+        }
+        for (k = a + 1; k < b; k++) {
+            double d = seg_dist(x[keep[k]], y[keep[k]], x[keep[a]],
+                                y[keep[a]], x[keep[b]], y[keep[b]]);
+            if (d > dmax) {
+                dmax = d;
+                best = k;
+            }
+        }
+        if (dmax > tol) {
+            mark[best] = 1;
+            stack[top++] = a;
+            stack[top++] = best;
+            stack[top++] = best;
+            stack[top++] = b;
+        }
+    }
+    {
+        size_t w = 0;
+        for (i = 0; i < m; i++) {
+            if (mark[i]) {
+                keep[w++] = keep[i];
+            }
+        }
+        m = w;
+    }
+    free(mark);
+    free(stack);
+    return m;
+}
+
+/* Liang-Barsky: clips the segment (x0, y0)-(x1, y1) to the box; 0 when it
+ * misses the box. */
+static int clip_segment(double *x0, double *y0, double *x1, double *y1,
+                        double bx0, double bx1, double by0, double by1)
+{
+    double t0 = 0.0, t1 = 1.0, dx = *x1 - *x0, dy = *y1 - *y0;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {*x0 - bx0, bx1 - *x0, *y0 - by0, by1 - *y0};
+    int k;
+
+    for (k = 0; k < 4; k++) {
+        if (p[k] == 0.0) {
+            if (q[k] < 0.0) {
+                return 0;
+            }
+        } else {
+            double r = q[k] / p[k];
+            if (p[k] < 0.0) {
+                t0 = fmax(t0, r);
+            } else {
+                t1 = fmin(t1, r);
+            }
+        }
+    }
+    if (t0 > t1) {
+        return 0;
+    }
+    /* Ends inside the box are kept bit for bit (the next segment starts
+     * there). */
+    {
+        double ax = *x0 + t0 * dx, ay = *y0 + t0 * dy;
+        if (t1 < 1.0) {
+            *x1 = *x0 + t1 * dx;
+            *y1 = *y0 + t1 * dy;
+        }
+        if (t0 > 0.0) {
+            *x0 = ax;
+            *y0 = ay;
+        }
+    }
+    return 1;
+}
+
+typedef struct line_map {
+    double ox, sx, oy, sy; /* px = ox + sx * world */
+} line_map;
+
+/* Decimates the piece px[0 .. m-1], py and draws it in world
+ * coordinates; returns the number of vertices drawn. */
+static size_t draw_piece(const line_map *lm, const double *px,
+                         const double *py, size_t m, size_t *keep,
+                         PLFLT *wx, PLFLT *wy)
+{
+    size_t k, nk;
+
+    if (m < 2) {
+        return 0;
+    }
+    nk = bike_plot_decimate(px, py, m, BIKE_PLOT_LINE_TOL, keep);
+    if (nk == 0) {
+        for (k = 0; k < m; k++) {
+            keep[k] = k;
+        }
+        nk = m;
+    }
+    for (k = 0; k < nk; k++) {
+        wx[k] = (px[keep[k]] - lm->ox) / lm->sx;
+        wy[k] = (py[keep[k]] - lm->oy) / lm->sy;
+    }
+    plline((PLINT)nk, wx, wy);
+    return nk;
+}
+
+size_t bike_plot_line_strided(const double *x, size_t xstride,
+                              const double *y, size_t ystride, size_t n)
+{
+    PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
+    double bx0, bx1, by0, by1, *px, *py;
+    PLFLT *wx, *wy;
+    size_t *keep, i, m = 0, drawn = 0;
+    line_map lm;
+
+    if (n < 2) {
+        return 0;
+    }
+    plgvpd(&vx0, &vx1, &vy0, &vy1);
+    plgvpw(&wx0, &wx1, &wy0, &wy1);
+    if ((wx1 == wx0) || (wy1 == wy0)) {
+        return 0;
+    }
+    lm.sx = (vx1 - vx0) * page_w / (wx1 - wx0);
+    lm.ox = vx0 * page_w - lm.sx * wx0;
+    lm.sy = (vy1 - vy0) * page_h / (wy1 - wy0);
+    lm.oy = vy0 * page_h - lm.sy * wy0;
+    /* The box the pieces are clipped to: the viewport and 2 px more
+     * (PLplot clips the rest), in pixels. */
+    bx0 = fmin(vx0, vx1) * page_w - 2.0;
+    bx1 = fmax(vx0, vx1) * page_w + 2.0;
+    by0 = fmin(vy0, vy1) * page_h - 2.0;
+    by1 = fmax(vy0, vy1) * page_h + 2.0;
+    px = malloc(2 * n * sizeof(double));
+    keep = malloc(n * sizeof(size_t));
+    wx = malloc(2 * n * sizeof(PLFLT));
+    if ((px == NULL) || (keep == NULL) || (wx == NULL)) {
+        free(px);
+        free(keep);
+        free(wx);
+        return 0;
+    }
+    py = px + n;
+    wy = wx + n;
+    /* A piece never holds more vertices than samples: a vertex is added
+     * per segment, and a piece starts anew after a clipped end. */
+    for (i = 0; i + 1 < n; i++) {
+        double ax = x[i * xstride], ay = y[i * ystride];
+        double cx = x[(i + 1) * xstride], cy = y[(i + 1) * ystride];
+        double x0, y0, x1, y1;
+        if (!(isfinite(ax) && isfinite(ay) && isfinite(cx) &&
+              isfinite(cy))) {
+            drawn += draw_piece(&lm, px, py, m, keep, wx, wy);
+            m = 0;
+            continue;
+        }
+        x0 = lm.ox + lm.sx * ax;
+        y0 = lm.oy + lm.sy * ay;
+        x1 = lm.ox + lm.sx * cx;
+        y1 = lm.oy + lm.sy * cy;
+        /* Most segments lie inside the box: no clipping to do. */
+        if (!((x0 >= bx0) && (x0 <= bx1) && (x1 >= bx0) && (x1 <= bx1) &&
+              (y0 >= by0) && (y0 <= by1) && (y1 >= by0) && (y1 <= by1)) &&
+            (!(isfinite(x0) && isfinite(y0) && isfinite(x1) &&
+               isfinite(y1)) ||
+             !clip_segment(&x0, &y0, &x1, &y1, bx0, bx1, by0, by1))) {
+            drawn += draw_piece(&lm, px, py, m, keep, wx, wy);
+            m = 0;
+            continue;
+        }
+        if ((m > 0) && ((px[m - 1] != x0) || (py[m - 1] != y0))) {
+            /* Re-entry after a clipped end. */
+            drawn += draw_piece(&lm, px, py, m, keep, wx, wy);
+            m = 0;
+        }
+        if (m == 0) {
+            px[0] = x0;
+            py[0] = y0;
+            m = 1;
+        }
+        px[m] = x1;
+        py[m] = y1;
+        m++;
+    }
+    drawn += draw_piece(&lm, px, py, m, keep, wx, wy);
+    free(px);
+    free(keep);
+    free(wx);
+    return drawn;
+}
+
+size_t bike_plot_line(const double *x, const double *y, size_t n)
+{
+    return bike_plot_line_strided(x, 1, y, 1, n);
+}
+
+/* ---- text and legends --------------------------------------------------- */
+
+/* Advance widths of DejaVu Sans, ASCII 32 to 126, in hundredths of
+ * PLplot's character height (measured by rendering each character ten
+ * times with pngcairo and dividing the ink width). */
+static const unsigned char ADVANCE[95] = {
+    42, 50, 59, 107, 84, 124, 102, 34, 51, 51, 67, 108,
+    40, 45, 40, 46, 84, 83, 84, 84, 84, 84, 84, 84,
+    84, 84, 44, 44, 108, 108, 108, 70, 131, 95, 91, 91,
+    102, 84, 74, 102, 98, 37, 37, 85, 74, 112, 98, 102,
+    80, 102, 91, 84, 79, 94, 92, 131, 91, 82, 92, 51,
+    46, 51, 108, 66, 64, 80, 84, 73, 84, 81, 46, 84,
+    84, 34, 34, 77, 34, 126, 84, 81, 84, 84, 53, 67,
+    53, 84, 78, 110, 77, 78, 70, 82, 43, 82, 108};
+
+/* Widths of what ADVANCE does not hold, same units: a Greek letter
+ * (#g.), a UTF-8 character not in utf8_width's list; sub- and
+ * superscripts scale by
+ * SCRIPT_SCALE per level; MARGIN is added to every estimate. */
+static const double GREEK_W = 85.0, UTF8_W = 100.0, SCRIPT_SCALE = 0.8;
+static const double TEXT_MARGIN = 1.06;
+
+/* Width of the UTF-8 character at *s (advanced past it): a few measured
+ * ones (measured as ADVANCE), UTF8_W for the others. */
+static double utf8_width(const char **s)
+{
+    static const struct {
+        unsigned long cp;
+        double w;
+    } KNOWN[] = {{0x00B0, 65.0},  /* degree */
+                 {0x00B1, 109.0}, /* plus-minus */
+                 {0x2013, 66.0},  /* en dash */
+                 {0x2014, 130.0}, /* em dash */
+                 {0x2264, 109.0}, /* less-than or equal */
+                 {0x221E, 108.0}}; /* infinity */
+    const unsigned char *p = (const unsigned char *)*s;
+    unsigned long cp = *p & 0x1F;
+    size_t i, more = (*p >= 0xF0) ? 3 : ((*p >= 0xE0) ? 2 : 1);
+
+    if (more == 2) {
+        cp = *p & 0x0F;
+    } else if (more == 3) {
+        cp = *p & 0x07;
+    }
+    p++;
+    for (i = 0; (i < more) && ((*p & 0xC0) == 0x80); i++) {
+        cp = (cp << 6) | (*p & 0x3F);
+        p++;
+    }
+    while ((*p & 0xC0) == 0x80) {
+        p++;
+    }
+    *s = (const char *)p;
+    for (i = 0; i < sizeof(KNOWN) / sizeof(KNOWN[0]); i++) {
+        if (KNOWN[i].cp == cp) {
+            return KNOWN[i].w;
+        }
+    }
+    return UTF8_W;
+}
+
+static double text_units(const char *s)
+{
+    double w = 0.0, scale = 1.0;
+    int level = 0;
+
+    while (*s != '\0') {
+        unsigned char c = (unsigned char)*s;
+        double g;
+        if (c == '#') {
+            char e = s[1];
+            if ((e == 'u') || (e == 'd')) {
+                level += (e == 'u') ? 1 : -1;
+                scale = pow(SCRIPT_SCALE, abs(level));
+                s += 2;
+                continue;
+            }
+            if ((e == 'g') && (s[2] != '\0')) {
+                w += scale * GREEK_W;
+                s += 3;
+                continue;
+            }
+            if (e == '#') {
+                s++; /* "##" is one '#' */
+            }
+        }
+        if (c >= 0xC0) {
+            g = utf8_width(&s);
+        } else {
+            g = ((c >= 32) && (c < 127)) ? ADVANCE[c - 32] : 0.0;
+            s++;
+        }
+        w += scale * g;
+    }
+    return TEXT_MARGIN * w / 100.0;
+}
+
+double bike_plot_text_mm(const char *s)
+{
+    PLFLT def, ht;
+
+    plgchr(&def, &ht);
+    return text_units(s) * ht;
+}
+
+static double subpage_w_mm(void)
+{
+    PLFLT x0, x1, y0, y1;
+
+    plgspa(&x0, &x1, &y0, &y1);
+    return x1 - x0;
+}
+
+static double subpage_h_mm(void)
+{
+    PLFLT x0, x1, y0, y1;
+
+    plgspa(&x0, &x1, &y0, &y1);
+    return y1 - y0;
+}
+
+double bike_plot_text_width(const char *s)
+{
+    return bike_plot_text_mm(s) / subpage_w_mm();
+}
+
+/* Legend geometry in units of its character height: row pitch, padding,
+ * key length, and the gap between key and text. */
+static const double LEG_ROW = 1.75, LEG_PAD = 0.6, LEG_KEY = 2.2,
+                    LEG_GAP = 0.6;
+
+static double legend_ht_mm(void)
+{
+    PLFLT def, ht;
+
+    plgchr(&def, &ht);
+    return def * BIKE_PLOT_LEGEND_CHR;
+}
+
+static double legend_w_units(const bike_legend_entry *e, size_t n)
+{
+    double wmax = 0.0;
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        double w = text_units(e[i].label);
+        if (e[i].kind != BIKE_LEGEND_TEXT) {
+            w += LEG_KEY + LEG_GAP;
+        }
+        wmax = fmax(wmax, w);
+    }
+    return wmax + 2.0 * LEG_PAD;
+}
+
+double bike_plot_legend_width(const bike_legend_entry *e, size_t n)
+{
+    return legend_w_units(e, n) * legend_ht_mm() / subpage_w_mm();
+}
+
+double bike_plot_legend_height(size_t n)
+{
+    return (LEG_ROW * (double)n + LEG_PAD) * legend_ht_mm() /
+           subpage_h_mm();
+}
+
+double bike_plot_legend(double x0, double ytop, const bike_legend_entry *e,
+                        size_t n)
 {
     static const PLINT DASH_MARK[1] = {1500}, DASH_SPACE[1] = {1500};
-    PLFLT row = 1.0 / ((double)n + 0.6);
-    PLFLT bx[4] = {0.0, 1.0, 1.0, 0.0}, by[4] = {0.0, 0.0, 1.0, 1.0};
+    static const PLINT DOT_MARK[1] = {300}, DOT_SPACE[1] = {900};
+    double ht = legend_ht_mm();
+    double wu = legend_w_units(e, n), hu = LEG_ROW * (double)n + LEG_PAD;
+    double x1 = x0 + wu * ht / subpage_w_mm();
+    double y0 = ytop - hu * ht / subpage_h_mm();
+    PLFLT bx[4], by[4];
     size_t i;
 
     if (n == 0) {
-        return;
+        return ytop;
     }
-    /* Height follows the number of rows; keep the box at the top. */
-    {
-        double h = fmin(y1 - y0, 0.055 * ((double)n + 0.6));
-        y0 = y1 - h;
-    }
-    plvpor(x0, x1, y0, y1);
-    plwind(0.0, 1.0, 0.0, 1.0);
+    plvpor(x0, x1, y0, ytop);
+    plwind(0.0, wu, 0.0, hu); /* units of the legend's character height */
+    bx[0] = 0.0;
+    bx[1] = wu;
+    bx[2] = wu;
+    bx[3] = 0.0;
+    by[0] = 0.0;
+    by[1] = 0.0;
+    by[2] = hu;
+    by[3] = hu;
     plcol0(BIKE_COL_BG);
     plfill(4, bx, by);
     plcol0(BIKE_COL_FG);
     plbox("bc", 0.0, 0, "bc", 0.0, 0);
-    plschr(0.0, 0.8);
+    plschr(0.0, BIKE_PLOT_LEGEND_CHR);
     for (i = 0; i < n; i++) {
-        PLFLT y = 1.0 - row * ((double)i + 0.8);
-        PLFLT lx[2] = {0.05, 0.22}, ly[2] = {y, y};
-        PLFLT px = 0.135, py = y;
+        PLFLT y = hu - LEG_PAD / 2.0 - LEG_ROW * ((double)i + 0.5);
+        PLFLT lx[2] = {LEG_PAD, LEG_PAD + LEG_KEY}, ly[2] = {y, y};
+        PLFLT px = LEG_PAD + 0.5 * LEG_KEY, py = y;
+        double tx = LEG_PAD + LEG_KEY + LEG_GAP;
         plcol0(e[i].col);
         switch (e[i].kind) {
         case BIKE_LEGEND_DOT:
@@ -83,14 +671,23 @@ void bike_plot_legend(double x0, double x1, double y0, double y1,
             plwidth(1.0);
             break;
         case BIKE_LEGEND_DASH:
+            plwidth(1.5);
             plstyl(1, DASH_MARK, DASH_SPACE);
             plline(2, lx, ly);
             pllsty(1);
+            plwidth(1.0);
+            break;
+        case BIKE_LEGEND_DOTTED:
+            plwidth(2.0);
+            plstyl(1, DOT_MARK, DOT_SPACE);
+            plline(2, lx, ly);
+            pllsty(1);
+            plwidth(1.0);
             break;
         case BIKE_LEGEND_BOX: {
-            PLFLT fx[4] = {0.05, 0.22, 0.22, 0.05};
-            PLFLT fy[4] = {y - 0.3 * row, y - 0.3 * row, y + 0.3 * row,
-                           y + 0.3 * row};
+            PLFLT fx[4] = {LEG_PAD, LEG_PAD + LEG_KEY, LEG_PAD + LEG_KEY,
+                           LEG_PAD};
+            PLFLT fy[4] = {y - 0.45, y - 0.45, y + 0.45, y + 0.45};
             plfill(4, fx, fy);
             break;
         }
@@ -100,16 +697,21 @@ void bike_plot_legend(double x0, double x1, double y0, double y1,
             plssym(0.0, 1.2);
             plpoin(1, &px, &py, 5);
             break;
-        default:
+        case BIKE_LEGEND_CIRCLE:
             plssym(0.0, 1.2);
             plpoin(1, &px, &py, 4);
             break;
+        case BIKE_LEGEND_TEXT:
+        default:
+            tx = LEG_PAD;
+            break;
         }
-        plcol0(BIKE_COL_FG);
-        plptex(0.27, y, 1.0, 0.0, 0.0, e[i].label);
+        plcol0((e[i].kind == BIKE_LEGEND_TEXT) ? e[i].col : BIKE_COL_FG);
+        plptex(tx, y, 1.0, 0.0, 0.0, e[i].label);
     }
     plschr(0.0, BIKE_PLOT_CHR);
     plssym(0.0, 1.0);
+    return y0;
 }
 
 /* cairo 1.16 (Debian 12) stamps each PDF with the current time and ignores
@@ -218,44 +820,38 @@ static int have_device(const char *dev)
 }
 
 int bike_plot_save(bike_out *out, const char *name, int width, int height,
-                   int nx, int ny, int formats, bike_plot_draw_fn draw,
-                   void *ctx, bike_err *err)
+                   int nx, int ny, bike_plot_draw_fn draw, void *ctx,
+                   bike_err *err)
 {
-    static const struct {
-        int flag;
-        const char *dev;
-        const char *ext;
-    } FMT[] = {{BIKE_PLOT_PNG, "pngcairo", "png"},
-               {BIKE_PLOT_SVG, "svgcairo", "svg"},
-               {BIKE_PLOT_PDF, "pdfcairo", "pdf"}};
+    unsigned formats = bike_plot_formats(out);
     size_t i;
 
-    for (i = 0; i < sizeof(FMT) / sizeof(FMT[0]); i++) {
+    for (i = 0; i < NFORMAT; i++) {
         char file[256];
         PLINT strm;
         int st;
-        if ((formats & FMT[i].flag) == 0) {
+        if ((formats & FORMAT[i].flag) == 0) {
             continue;
         }
-        (void)snprintf(file, sizeof(file), "%s.%s", name, FMT[i].ext);
+        (void)snprintf(file, sizeof(file), "%s.%s", name, FORMAT[i].name);
         plot_out = out;
         plot_file = file;
         plsexit(plot_exit_handler);
-        if (!have_device(FMT[i].dev)) {
+        if (!have_device(FORMAT[i].dev)) {
             plot_out = NULL;
             return bike_err_set(err, BIKE_EFAIL,
                                 "%s: PLplot has no %s device (is "
                                 "plplot-driver-cairo installed?)",
-                                file, FMT[i].dev);
+                                file, FORMAT[i].dev);
         }
         plmkstrm(&strm);
         if (strm < 0) {
             return bike_err_set(err, BIKE_EIO, "PLplot: no free stream");
         }
-        plsdev(FMT[i].dev);
+        plsdev(FORMAT[i].dev);
         plsfnam(bike_out_path(out, file));
         plscmap0(RED, GRN, BLU, BIKE_NCOLORS);
-        if (FMT[i].flag == BIKE_PLOT_PNG) {
+        if (FORMAT[i].flag == BIKE_PLOT_PNG) {
             plspage(0.0, 0.0, width, height, 0, 0);
         } else {
             /* Vector formats: same aspect, in points (72 per inch). */
@@ -263,19 +859,31 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
                     (PLINT)(height * 0.72), 0, 0);
         }
         plssub(nx, ny);
+        page_w = width;
+        page_h = height;
         plinit();
         plfontld(1);
-        plschr(0.0, BIKE_PLOT_CHR);
+        {
+            /* Text height follows the page width only (PLplot's default
+             * follows the page size): every figure 1200 px wide has the
+             * same text size, however tall. */
+            PLFLT sx0, sx1, sy0, sy1;
+            plgspa(&sx0, &sx1, &sy0, &sy1);
+            plschr((sx1 - sx0) * (double)nx * BIKE_PLOT_CHR_PAGE,
+                   BIKE_PLOT_CHR);
+        }
         plcol0(BIKE_COL_FG);
         st = draw(ctx);
         plend1();
+        page_w = BIKE_PLOT_WIDTH;
+        page_h = BIKE_PLOT_HEIGHT;
         plot_out = NULL;
         plot_file = NULL;
         if (st != BIKE_OK) {
             return bike_err_set(err, st, "%s: figure could not be drawn",
                                 file);
         }
-        if ((FMT[i].flag == BIKE_PLOT_PDF) &&
+        if ((FORMAT[i].flag == BIKE_PLOT_PDF) &&
             (pdf_fix_date(bike_out_path(out, file)) != BIKE_OK)) {
             return bike_err_set(err, BIKE_EIO, "%s: cannot write", file);
         }

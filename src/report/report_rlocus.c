@@ -1,4 +1,9 @@
-/* report_rlocus.c: root locus table and figures (PLplot, cairo drivers). */
+/* report_rlocus.c: root locus table and figures (PLplot, cairo drivers).
+ *
+ * Branches are drawn as decimated polylines (bike_plot_line), one per
+ * step of the gain colour scale; markers only for poles, zeros and the
+ * chosen gain's eigenvalues.  What the window leaves out (far zeros,
+ * branches beyond it) and a missing gain are said in words. */
 #include "bike_report_rlocus.h"
 
 #include "bike_report.h"
@@ -6,6 +11,7 @@
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 int bike_report_rlocus_csv(bike_out *out, const char *name,
@@ -34,13 +40,24 @@ int bike_report_rlocus_csv(bike_out *out, const char *name,
     return bike_out_fclose(out, f, name, err);
 }
 
-/* Zeros beyond this times the largest |pole| (or the bandwidth) are left
- * out of the root-locus window. */
+/* What the window of the root locus holds: poles, chosen eigenvalues,
+ * the bandwidth, and the zeros and branch points within ZERO_SCALE times
+ * the largest |pole| (or the bandwidth) of the origin; what lies beyond
+ * is named on the figure instead of squashing the picture. */
 static const double ZERO_SCALE = 3.0;
+
+/* Gain colours are drawn in GAIN_BINS steps per sign: each run of a
+ * branch within one step is one decimated polyline. */
+enum { GAIN_BINS = 24 };
+
+/* Layout (normalized page coordinates). */
+static const double RL_LEFT = 0.08, RL_BOT = 0.11, RL_TOP = 0.90;
+static const double RL_MARGIN = 0.012, RL_GAP = 0.025;
 
 typedef struct rl_ctx {
     const char *design;
     const bike_rlocus_result *r;
+    double *buf; /* [2 locus.n] scratch */
 } rl_ctx;
 
 /* cmap1: k < 0 from dark blue (most negative) to light blue near 0, k > 0
@@ -65,28 +82,38 @@ static double gain_pos(const bike_rlocus_result *r, double k)
     return (r->khi > 0.0) ? 0.5 + 0.5 * k / r->khi : 0.5;
 }
 
+/* The colour step of gain k: 0 .. 2 GAIN_BINS - 1. */
+static int gain_bin(const bike_rlocus_result *r, double k)
+{
+    int b = (int)floor(gain_pos(r, k) * 2.0 * GAIN_BINS);
+
+    return (b < 0) ? 0 : ((b >= 2 * GAIN_BINS) ? 2 * GAIN_BINS - 1 : b);
+}
+
+/* Width of the colour bar with its numbers and label [normalized]. */
+static const double BAR_W = 0.03, BAR_LABELS = 0.085;
+
 static void colorbar(const bike_rlocus_result *r, double x0, double x1,
                      double y0, double y1)
 {
-    static const int N = 200;
     char label[64];
     int i;
 
     plvpor(x0, x1, y0, y1);
     plwind(0.0, 1.0, r->klo, r->khi);
-    for (i = 0; i < N; i++) {
-        double a = r->klo + (r->khi - r->klo) * i / N;
-        double b = r->klo + (r->khi - r->klo) * (i + 1) / N;
+    for (i = 0; i < 2 * GAIN_BINS; i++) {
+        double a = r->klo + (r->khi - r->klo) * i / (2.0 * GAIN_BINS);
+        double b = r->klo + (r->khi - r->klo) * (i + 1) / (2.0 * GAIN_BINS);
         PLFLT fx[4] = {0.0, 1.0, 1.0, 0.0}, fy[4] = {a, a, b, b};
-        plcol1(gain_pos(r, 0.5 * (a + b)));
+        plcol1((i + 0.5) / (2.0 * GAIN_BINS));
         plfill(4, fx, fy);
     }
     plcol0(BIKE_COL_FG);
-    plschr(0.0, 0.75);
+    plschr(0.0, BIKE_PLOT_LEGEND_CHR);
     plbox("bc", 0.0, 0, "bcmstv", 0.0, 0);
     (void)snprintf(label, sizeof(label), "gain k [%s]",
                    bike_rlocus_gain_unit(r->fb));
-    plmtex("r", 5.5, 0.5, 0.5, label);
+    plmtex("r", 5.0, 0.5, 0.5, label);
     plschr(0.0, BIKE_PLOT_CHR);
 }
 
@@ -149,69 +176,165 @@ static void marker(double x, double y, int cross, double size_mm)
     plwidth(1.0);
 }
 
+/* The sentence of an outcome without a gain, for the figures. */
+static const char *no_gain_reason(const bike_rlocus_result *r, char *buf,
+                                  size_t cap)
+{
+    if (r->outcome == BIKE_RLOCUS_NONE_STABLE) {
+        (void)snprintf(buf, cap, "no gain stabilizes");
+    } else {
+        (void)snprintf(buf, cap, "none keeps |Im| ≤ %g rad/s",
+                       r->max_freq);
+    }
+    return buf;
+}
+
+/* The window of the locus (see ZERO_SCALE); *beyond: some branch point
+ * lies outside it. */
+static void locus_window(const bike_rlocus_result *r, double *xlo,
+                         double *xhi, double *ymax, int *beyond)
+{
+    const bike_rlocus_locus *L = &r->locus;
+    const bike_rlocus_tf *tf = &r->tf;
+    double pmax = 0.0, rad, pad;
+    size_t i, j;
+
+    *xlo = 0.0;
+    *xhi = 0.0;
+    *ymax = 1.2 * r->max_freq;
+    *beyond = 0;
+    for (j = 0; j < 4; j++) {
+        *xlo = fmin(*xlo, tf->pole_re[j]);
+        *xhi = fmax(*xhi, tf->pole_re[j]);
+        *ymax = fmax(*ymax, 1.1 * fabs(tf->pole_im[j]));
+        pmax = fmax(pmax, hypot(tf->pole_re[j], tf->pole_im[j]));
+        if (r->outcome == BIKE_RLOCUS_CHOSEN) {
+            *xlo = fmin(*xlo, r->cl_re[j]);
+            *ymax = fmax(*ymax, 1.1 * fabs(r->cl_im[j]));
+        }
+    }
+    rad = ZERO_SCALE * fmax(pmax, r->max_freq);
+    for (j = 0; j < tf->nzeros; j++) {
+        if (hypot(tf->zero_re[j], tf->zero_im[j]) <= rad) {
+            *xlo = fmin(*xlo, tf->zero_re[j]);
+            *xhi = fmax(*xhi, tf->zero_re[j]);
+            *ymax = fmax(*ymax, 1.1 * fabs(tf->zero_im[j]));
+        }
+    }
+    for (i = 0; i < 4 * L->n; i++) {
+        double re = L->re[i], im = L->im[i];
+        if (!isfinite(re) || !isfinite(im)) {
+            continue;
+        }
+        if (hypot(re, im) <= rad) {
+            *xlo = fmin(*xlo, re);
+            *xhi = fmax(*xhi, re);
+            *ymax = fmax(*ymax, 1.05 * fabs(im));
+        } else {
+            *beyond = 1;
+        }
+    }
+    pad = 0.05 * (*xhi - *xlo + 1.0);
+    *xlo -= pad;
+    *xhi += pad;
+}
+
+/* Branch j drawn in gain colour steps. */
+static void draw_branch(const bike_rlocus_result *r, size_t j)
+{
+    const bike_rlocus_locus *L = &r->locus;
+    size_t i = 0;
+
+    while (i + 1 < L->n) {
+        int b = gain_bin(r, 0.5 * (L->k[i] + L->k[i + 1]));
+        size_t e = i + 1;
+        while ((e + 1 < L->n) &&
+               (gain_bin(r, 0.5 * (L->k[e] + L->k[e + 1])) == b)) {
+            e++;
+        }
+        plcol1((b + 0.5) / (2.0 * GAIN_BINS));
+        (void)bike_plot_line_strided(L->re + 4 * i + j, 4,
+                                     L->im + 4 * i + j, 4, e - i + 1);
+        i = e;
+    }
+}
+
 static int draw_locus(void *vctx)
 {
     const rl_ctx *c = vctx;
     const bike_rlocus_result *r = c->r;
-    const bike_rlocus_locus *L = &r->locus;
     const bike_rlocus_tf *tf = &r->tf;
-    double xlo = 0.0, xhi = 0.0, ymax = 1.2 * r->max_freq, pad, pmax = 0.0;
-    bike_legend_entry e[6];
-    char title[256], chosen[96], band[64], off[96] = "";
-    size_t offlen = 0;
-    size_t i, j, n = 0;
-    int chosen_ok = (r->outcome == BIKE_RLOCUS_CHOSEN);
+    double xlo, xhi, ymax, right, colw, legw, ybot;
+    bike_legend_entry e[10];
+    char title[256], chosen[96], band[64], why[96], off[3][96];
+    size_t j, n = 0, noff = 0;
+    int chosen_ok = (r->outcome == BIKE_RLOCUS_CHOSEN), beyond;
 
-    /* Window: poles, zeros, chosen eigenvalues and the bandwidth. */
-    for (j = 0; j < 4; j++) {
-        xlo = fmin(xlo, tf->pole_re[j]);
-        xhi = fmax(xhi, tf->pole_re[j]);
-        ymax = fmax(ymax, 1.1 * fabs(tf->pole_im[j]));
-        if (chosen_ok) {
-            xlo = fmin(xlo, r->cl_re[j]);
-            ymax = fmax(ymax, 1.1 * fabs(r->cl_im[j]));
-        }
-    }
-    /* Zeros far beyond the poles would squash the picture: they are
-     * listed in the legend instead. */
-    for (j = 0; j < 4; j++) {
-        pmax = fmax(pmax, hypot(tf->pole_re[j], tf->pole_im[j]));
-    }
-    for (j = 0; j < tf->nzeros; j++) {
-        if (hypot(tf->zero_re[j], tf->zero_im[j]) >
-            ZERO_SCALE * fmax(pmax, r->max_freq)) {
-            int w = snprintf(off + offlen, sizeof(off) - offlen, "%s%.3g",
-                             (offlen == 0) ? "" : ", ", tf->zero_re[j]);
-            if ((w > 0) && ((size_t)w < sizeof(off) - offlen)) {
-                offlen += (size_t)w;
-            }
-            continue;
-        }
-        xlo = fmin(xlo, tf->zero_re[j]);
-        xhi = fmax(xhi, tf->zero_re[j]);
-        ymax = fmax(ymax, 1.1 * fabs(tf->zero_im[j]));
-    }
-    pad = 0.08 * (xhi - xlo + 1.0);
-    xlo -= pad;
-    xhi += 2.0 * pad;
-
+    locus_window(r, &xlo, &xhi, &ymax, &beyond);
     gain_cmap();
     pladv(0);
-    plvpor(0.08, 0.74, 0.11, 0.90);
+
+    e[n].kind = BIKE_LEGEND_CROSS;
+    e[n].col = BIKE_COL_FG;
+    e[n++].label = "open-loop poles";
+    e[n].kind = BIKE_LEGEND_CIRCLE;
+    e[n].col = BIKE_COL_FG;
+    e[n++].label = "zeros";
+    if (chosen_ok) {
+        (void)snprintf(chosen, sizeof(chosen), "chosen k = %.4g", r->gain);
+        e[n].kind = BIKE_LEGEND_DOT;
+        e[n].col = BIKE_COL_GREEN;
+        e[n++].label = chosen;
+    } else {
+        e[n].kind = BIKE_LEGEND_TEXT;
+        e[n].col = BIKE_COL_VERMILLION;
+        e[n++].label = "no gain chosen:";
+        e[n].kind = BIKE_LEGEND_TEXT;
+        e[n].col = BIKE_COL_VERMILLION;
+        e[n++].label = no_gain_reason(r, why, sizeof(why));
+    }
+    (void)snprintf(band, sizeof(band), "|Im| = %g rad/s", r->max_freq);
+    e[n].kind = BIKE_LEGEND_DASH;
+    e[n].col = BIKE_COL_GREY;
+    e[n++].label = band;
+    /* Zeros outside the window, named as zeros. */
+    for (j = 0; (j < tf->nzeros) && (noff < 3); j++) {
+        double zr = tf->zero_re[j], zi = tf->zero_im[j];
+        if ((zr >= xlo) && (zr <= xhi) && (fabs(zi) <= ymax)) {
+            continue;
+        }
+        if (zi < 0.0) {
+            continue; /* named with its +Im twin */
+        }
+        if (zi > 0.0) {
+            (void)snprintf(off[noff], sizeof(off[noff]),
+                           "zeros at %.4g ± %.3gi, off view", zr, zi);
+        } else {
+            (void)snprintf(off[noff], sizeof(off[noff]),
+                           "zero at %.4g 1/s, off view", zr);
+        }
+        e[n].kind = BIKE_LEGEND_CIRCLE;
+        e[n].col = BIKE_COL_GREY;
+        e[n++].label = off[noff++];
+    }
+    if (beyond) {
+        e[n].kind = BIKE_LEGEND_TEXT;
+        e[n].col = BIKE_COL_FG;
+        e[n++].label = "branches leave the view";
+    }
+    legw = bike_plot_legend_width(e, n);
+    colw = fmax(legw, BAR_W + BAR_LABELS);
+    right = 1.0 - RL_MARGIN - colw - RL_GAP;
+
+    plvpor(RL_LEFT, right, RL_BOT, RL_TOP);
     plwind(xlo, xhi, -ymax, ymax);
     hline(xlo, xhi, 0.0, BIKE_COL_LIGHTGREY, 0);
     vline(0.0, -ymax, ymax, BIKE_COL_GREY, 0);
     hline(xlo, xhi, r->max_freq, BIKE_COL_GREY, 1);
     hline(xlo, xhi, -r->max_freq, BIKE_COL_GREY, 1);
-    /* Branches: one segment per pair of neighbouring samples. */
     plwidth(2.0);
-    for (i = 0; i + 1 < L->n; i++) {
-        plcol1(gain_pos(r, 0.5 * (L->k[i] + L->k[i + 1])));
-        for (j = 0; j < 4; j++) {
-            PLFLT lx[2] = {L->re[4 * i + j], L->re[4 * (i + 1) + j]};
-            PLFLT ly[2] = {L->im[4 * i + j], L->im[4 * (i + 1) + j]};
-            plline(2, lx, ly);
-        }
+    for (j = 0; j < 4; j++) {
+        draw_branch(r, j);
     }
     plwidth(1.0);
     plcol0(BIKE_COL_FG);
@@ -237,33 +360,10 @@ static int draw_locus(void *vctx)
                    bike_rlocus_feedback_name(r->fb), r->v, c->design);
     pllab("Re(#gl) [1/s]", "Im(#gl) [rad/s]", title);
 
-    e[n].kind = BIKE_LEGEND_CROSS;
-    e[n].col = BIKE_COL_FG;
-    e[n++].label = "open-loop poles";
-    e[n].kind = BIKE_LEGEND_CIRCLE;
-    e[n].col = BIKE_COL_FG;
-    e[n++].label = "zeros";
-    if (offlen > 0) {
-        /* Appended below: "o -94.6 (off scale)". */
-        if (strlen(off) + 12 < sizeof(off)) {
-            strcat(off, " (off scale)");
-        }
-        e[n].kind = BIKE_LEGEND_CIRCLE;
-        e[n].col = BIKE_COL_FG;
-        e[n++].label = off;
-    }
-    if (chosen_ok) {
-        (void)snprintf(chosen, sizeof(chosen), "chosen k = %.4g", r->gain);
-        e[n].kind = BIKE_LEGEND_DOT;
-        e[n].col = BIKE_COL_GREEN;
-        e[n++].label = chosen;
-    }
-    (void)snprintf(band, sizeof(band), "|Im| = %g rad/s", r->max_freq);
-    e[n].kind = BIKE_LEGEND_DASH;
-    e[n].col = BIKE_COL_GREY;
-    e[n++].label = band;
-    bike_plot_legend(0.76, 0.99, 0.60, 0.90, e, n);
-    colorbar(r, 0.80, 0.83, 0.11, 0.52);
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    ybot = bike_plot_legend(1.0 - RL_MARGIN - colw, RL_TOP, e, n);
+    colorbar(r, 1.0 - RL_MARGIN - colw, 1.0 - RL_MARGIN - colw + BAR_W,
+             RL_BOT, fmin(ybot - 0.06, RL_BOT + 0.40));
     return BIKE_OK;
 }
 
@@ -278,8 +378,9 @@ int bike_report_rlocus_plot(bike_out *out, const char *name,
     }
     c.design = design;
     c.r = r;
+    c.buf = NULL;
     return bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                          BIKE_PLOT_ALL, draw_locus, &c, err);
+                          draw_locus, &c, err);
 }
 
 /* Largest |Im| of sample i. */
@@ -331,18 +432,22 @@ static void shade_gains(const bike_rlocus_result *r, double ylo, double yhi)
     }
 }
 
-static void gain_panel(const rl_ctx *c, int imag)
+/* Layout of the gain figure (normalized page coordinates). */
+static const double GP_LEFT = 0.09, GP_RE_BOT = 0.54, GP_RE_TOP = 0.90;
+static const double GP_IM_BOT = 0.10, GP_IM_TOP = 0.45;
+
+static void gain_panel(const rl_ctx *c, int imag, double right)
 {
     const bike_rlocus_result *r = c->r;
     const bike_rlocus_locus *L = &r->locus;
-    double ylo = 0.0, yhi = 0.0, pad;
+    double ylo = 0.0, yhi = 0.0, pad, *y = c->buf;
     char xl[64], title[256];
     size_t i;
 
     for (i = 0; i < L->n; i++) {
-        double y = imag ? sample_maxim(L, i) : L->maxre[i];
-        ylo = fmin(ylo, y);
-        yhi = fmax(yhi, y);
+        y[i] = imag ? sample_maxim(L, i) : L->maxre[i];
+        ylo = fmin(ylo, y[i]);
+        yhi = fmax(yhi, y[i]);
     }
     if (imag) {
         yhi = fmax(yhi, 1.1 * r->max_freq);
@@ -360,9 +465,9 @@ static void gain_panel(const rl_ctx *c, int imag)
     ylo -= pad;
     yhi += pad;
     if (imag) {
-        plvpor(0.09, 0.78, 0.10, 0.45);
+        plvpor(GP_LEFT, right, GP_IM_BOT, GP_IM_TOP);
     } else {
-        plvpor(0.09, 0.78, 0.54, 0.90);
+        plvpor(GP_LEFT, right, GP_RE_BOT, GP_RE_TOP);
     }
     plwind(r->klo, r->khi, ylo, yhi);
     shade_gains(r, ylo, yhi);
@@ -376,31 +481,21 @@ static void gain_panel(const rl_ctx *c, int imag)
     }
     plcol0(imag ? BIKE_COL_VERMILLION : BIKE_COL_BLUE);
     plwidth(2.0);
-    for (i = 0; i + 1 < L->n; i++) {
-        PLFLT lx[2] = {L->k[i], L->k[i + 1]}, ly[2];
-        ly[0] = imag ? sample_maxim(L, i) : L->maxre[i];
-        ly[1] = imag ? sample_maxim(L, i + 1) : L->maxre[i + 1];
-        plline(2, lx, ly);
-    }
+    (void)bike_plot_line(L->k, y, L->n);
     plwidth(1.0);
     if (r->outcome == BIKE_RLOCUS_CHOSEN) {
-        PLFLT x = r->gain, y = r->maxre;
+        PLFLT x = r->gain, yy = r->maxre;
         if (imag) {
             size_t j;
-            y = 0.0;
+            yy = 0.0;
             for (j = 0; j < 4; j++) {
-                y = fmax(y, fabs(r->cl_im[j]));
+                yy = fmax(yy, fabs(r->cl_im[j]));
             }
         }
         plcol0(BIKE_COL_GREEN);
         plssym(0.0, 1.3);
-        plsym(1, &x, &y, 850);
+        plsym(1, &x, &yy, 850);
         plssym(0.0, 1.0);
-    }
-    if (!imag && (r->outcome == BIKE_RLOCUS_NONE_STABLE)) {
-        plcol0(BIKE_COL_VERMILLION);
-        plptex(0.5 * (r->klo + r->khi), ylo + 0.12 * (yhi - ylo), 1.0, 0.0,
-               0.5, "no gain stabilizes");
     }
     plcol0(BIKE_COL_FG);
     plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
@@ -420,13 +515,12 @@ static int draw_gain(void *vctx)
 {
     const rl_ctx *c = vctx;
     const bike_rlocus_result *r = c->r;
-    bike_legend_entry e[6];
-    char chosen[96], band[64];
+    bike_legend_entry e[8];
+    char chosen[96], band[64], why[96];
+    double right, legw;
     size_t n = 0;
 
     pladv(0);
-    gain_panel(c, 0);
-    gain_panel(c, 1);
     e[n].kind = BIKE_LEGEND_LINE;
     e[n].col = BIKE_COL_BLUE;
     e[n++].label = "max Re";
@@ -444,12 +538,24 @@ static int draw_gain(void *vctx)
     e[n].col = BIKE_COL_GREY;
     e[n++].label = band;
     if (r->outcome == BIKE_RLOCUS_CHOSEN) {
-        (void)snprintf(chosen, sizeof(chosen), "k = %.4g", r->gain);
+        (void)snprintf(chosen, sizeof(chosen), "chosen k = %.4g", r->gain);
         e[n].kind = BIKE_LEGEND_DOT;
         e[n].col = BIKE_COL_GREEN;
         e[n++].label = chosen;
+    } else {
+        e[n].kind = BIKE_LEGEND_TEXT;
+        e[n].col = BIKE_COL_VERMILLION;
+        e[n++].label = "no gain chosen:";
+        e[n].kind = BIKE_LEGEND_TEXT;
+        e[n].col = BIKE_COL_VERMILLION;
+        e[n++].label = no_gain_reason(r, why, sizeof(why));
     }
-    bike_plot_legend(0.80, 0.99, 0.50, 0.90, e, n);
+    legw = bike_plot_legend_width(e, n);
+    right = 1.0 - RL_MARGIN - legw - RL_GAP;
+    gain_panel(c, 0, right);
+    gain_panel(c, 1, right);
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    (void)bike_plot_legend(1.0 - RL_MARGIN - legw, GP_RE_TOP, e, n);
     return BIKE_OK;
 }
 
@@ -458,12 +564,19 @@ int bike_report_rlocus_gain_plot(bike_out *out, const char *name,
                                  const bike_rlocus_result *r, bike_err *err)
 {
     rl_ctx c;
+    int st;
 
     if (r->locus.n < 2) {
         return bike_err_set(err, BIKE_EINVAL, "gain plot: < 2 samples");
     }
     c.design = design;
     c.r = r;
-    return bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                          BIKE_PLOT_ALL, draw_gain, &c, err);
+    c.buf = malloc(r->locus.n * sizeof(double));
+    if (c.buf == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "%s: out of memory", name);
+    }
+    st = bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
+                        draw_gain, &c, err);
+    free(c.buf);
+    return st;
 }

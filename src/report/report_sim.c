@@ -201,7 +201,7 @@ static void panel(const sim_ctx *c, int p)
     plcol0(PANEL_COL[p]);
     plwidth(2.0);
     if (r->n >= 2) {
-        plline((PLINT)r->n, c->tt, c->y[p]);
+        (void)bike_plot_line(c->tt, c->y[p], r->n);
     } else {
         PLFLT x0 = c->tt[0], y0 = c->y[p][0];
         plssym(0.0, 0.8);
@@ -302,7 +302,7 @@ int bike_report_sim_plot(bike_out *out, const char *name,
         }
     }
     st = bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                        BIKE_PLOT_ALL, draw_sim, &c, err);
+                        draw_sim, &c, err);
 done:
     free(c.tt);
     for (p = 0; p < NPANEL; p++) {

@@ -105,6 +105,8 @@ EOF
     same "search-threads-1-vs-2" s1 s3
 fi
 # Every PDF carries the fixed date (SOURCE_DATE_EPOCH unset: 2000-01-01).
+# Figures are PNG and SVG unless PDF is asked for, so there may be none
+# here; tests/test_report_plot.c writes PDFs and checks their date.
 npdf=0
 for f in "$TMP"/r1/*.pdf; do
     [ -f "$f" ] || continue

@@ -52,9 +52,19 @@ near "tms sweep hi = --to" "$(json_get '["sweep_intervals"][0][1]')" 100 0
 
 # --- --out -----------------------------------------------------------------
 expect_exit "benchmark --out exit 0" 0 "$BIKE" eig "$D/benchmark.json" --out "$TMP/res"
-for f in eigenvalues.csv eigenvalues.png eigenvalues.svg eigenvalues.pdf; do
+for f in eigenvalues.csv eigenvalues.png eigenvalues.svg; do
     if [ -s "$TMP/res/$f" ]; then ok "--out writes $f"; else not_ok "--out writes $f" "missing or empty"; fi
 done
+# Figures are PNG and SVG unless PDF is asked for (bike_plot_set_formats).
+if [ ! -e "$TMP/res/eigenvalues.pdf" ]; then ok "--out writes no pdf by default"; else
+    not_ok "--out writes no pdf by default" "eigenvalues.pdf written"; fi
+# Figures are lines decimated to the resolution: the SVG stays small and
+# does not grow with the number of speeds (issue 14: under 300 KB).
+expect_exit "benchmark --points 20001 --out exit 0" 0 "$BIKE" eig "$D/benchmark.json" --points 20001 --out "$TMP/res20k"
+s1=$(wc -c < "$TMP/res/eigenvalues.svg")
+s2=$(wc -c < "$TMP/res20k/eigenvalues.svg")
+if [ "$s2" -lt 300000 ] && [ "$s2" -lt $((s1 + s1 / 10)) ]; then ok "svg size flat in --points ($s1, $s2 bytes)"; else
+    not_ok "svg size flat in --points" "$s1 bytes at 1001 points, $s2 at 20001"; fi
 rows=$(wc -l < "$TMP/res/eigenvalues.csv")
 same "csv has a header and 1001 rows" "$rows" 1002
 if head -n 1 "$TMP/res/eigenvalues.csv" | grep -q '^v'; then ok "csv header"; else
