@@ -114,6 +114,12 @@ size_t bike_plot_line(const double *x, const double *y, size_t n);
 size_t bike_plot_line_strided(const double *x, size_t xstride,
                               const double *y, size_t ystride, size_t n);
 
+/* An x (cross != 0) or an o of radius size_mm millimetres at (x, y) of
+ * the current window, drawn with lines so that it is centred and round
+ * whatever the aspect of the window (a marker: a pole, a zero, a
+ * critical speed). */
+void bike_plot_marker(double x, double y, int cross, double size_mm);
+
 /* ---- text and legends ---------------------------------------------------- */
 
 /* Estimated width of the PLplot text s (escapes #d, #u, #g., ## and UTF-8
@@ -208,6 +214,11 @@ int bike_report_eig_plot(bike_out *out, const char *name,
  * the number of samples set. */
 size_t bike_report_eig_branch(const bike_eig_table *t, int imag, size_t j,
                               bike_mode mode, double *y);
+
+/* The real-part axis [*ylo, *yhi] for real parts within [lo, hi]: 0
+ * included, clipped below at -BIKE_PLOT_CLIP_FACTOR max(hi,
+ * BIKE_PLOT_CLIP_MIN), padded by 5%.  Returns 1 when it clips. */
+int bike_report_eig_re_axis(double lo, double hi, double *ylo, double *yhi);
 
 /* The modes (bit 1 << mode) with some real part below ylo. */
 unsigned bike_report_eig_below(const bike_eig_table *t, double ylo);

@@ -99,16 +99,14 @@ static void mark_speeds(const eig_ctx *c, double xmin, double xmax,
         }
         vline(xs[k], ylo, yhi, BIKE_COL_GREY, 2);
         if (labels) {
-            PLFLT px = xs[k], py = 0.0;
+            double px = xs[k], py = 0.0;
             double pos = (xs[k] - xmin) / (xmax - xmin);
             plschr(0.0, BIKE_PLOT_LEGEND_CHR);
             /* The two names never collide: v_w is set left of its line,
              * v_c right of it. */
-            plmtex("t", 0.5, pos, (k == 0) ? 1.0 : 0.0, names[k]);
+            plmtex("t", 0.9, pos, (k == 0) ? 1.0 : 0.0, names[k]);
             plschr(0.0, BIKE_PLOT_CHR);
-            plssym(0.0, 1.1);
-            plpoin(1, &px, &py, 4);
-            plssym(0.0, 1.0);
+            bike_plot_marker(px, py, 0, 2.0);
         }
     }
     plcol0(BIKE_COL_FG);
@@ -223,25 +221,41 @@ int bike_report_eig_clip_note(unsigned modes, double ylo, char *line1,
     return 1;
 }
 
-static void panel(const eig_ctx *c, int imag, double right, double *clip)
+int bike_report_eig_re_axis(double lo, double hi, double *ylo,
+                            double *yhi)
+{
+    double clip = -BIKE_PLOT_CLIP_FACTOR * fmax(hi, BIKE_PLOT_CLIP_MIN);
+    int clipped = (lo < clip);
+    double pad;
+
+    lo = fmin(lo, 0.0);
+    hi = fmax(hi, 0.0);
+    if (clipped) {
+        lo = clip;
+    }
+    pad = 0.05 * (hi - lo + 1e-12);
+    *ylo = lo - pad;
+    *yhi = hi + pad;
+    return clipped;
+}
+
+static void panel(const eig_ctx *c, int imag, double right)
 {
     const bike_eig_table *t = c->t;
     double xmin = t->v[0], xmax = t->v[t->n - 1], ylo, yhi, pad;
     const double *vals = imag ? t->im : t->re;
 
     range_of(t, vals, &ylo, &yhi);
-    *clip = NAN;
     if (imag) {
         ylo = 0.0; /* plot the non-negative frequencies */
-    } else if (ylo < -BIKE_PLOT_CLIP_FACTOR * fmax(yhi, BIKE_PLOT_CLIP_MIN)) {
+        pad = 0.05 * (yhi - ylo + 1e-12);
+        ylo -= pad;
+        yhi += pad;
+    } else {
         /* Keep the region near Re = 0, where stability is decided,
          * readable: the fast caster root is clipped (it is in the CSV). */
-        ylo = -BIKE_PLOT_CLIP_FACTOR * fmax(yhi, BIKE_PLOT_CLIP_MIN);
-        *clip = ylo;
+        (void)bike_report_eig_re_axis(ylo, yhi, &ylo, &yhi);
     }
-    pad = 0.05 * (yhi - ylo + 1e-12);
-    ylo -= pad;
-    yhi += pad;
     if (imag) {
         plvpor(EIG_LEFT, right, EIG_IM_BOT, EIG_IM_TOP);
     } else {
@@ -277,7 +291,7 @@ static int draw_eig(void *ctx)
     const eig_ctx *c = ctx;
     bike_legend_entry e[10];
     char vw[48], vc[48], cl1[96], cl2[64];
-    double right, clip, clip_im;
+    double right;
     size_t n = 0;
     int k;
 
@@ -312,15 +326,13 @@ static int draw_eig(void *ctx)
         e[n].label = vc;
         n++;
     }
-    /* The clipped modes are known once the axis is: the range rule of
-     * panel(), applied ahead. */
+    /* Roots below the real axis, named. */
     {
-        double lo, hi;
+        double lo, hi, ylo, yhi;
         range_of(c->t, c->t->re, &lo, &hi);
-        clip = -BIKE_PLOT_CLIP_FACTOR * fmax(hi, BIKE_PLOT_CLIP_MIN);
-        if ((lo < clip) &&
-            bike_report_eig_clip_note(bike_report_eig_below(c->t, clip),
-                                      clip, cl1, sizeof(cl1), cl2,
+        if (bike_report_eig_re_axis(lo, hi, &ylo, &yhi) &&
+            bike_report_eig_clip_note(bike_report_eig_below(c->t, ylo),
+                                      ylo, cl1, sizeof(cl1), cl2,
                                       sizeof(cl2))) {
             e[n].kind = BIKE_LEGEND_TEXT;
             e[n].col = BIKE_COL_FG;
@@ -333,8 +345,8 @@ static int draw_eig(void *ctx)
         }
     }
     right = 1.0 - EIG_MARGIN - bike_plot_legend_width(e, n) - 0.02;
-    panel(c, 0, right, &clip);
-    panel(c, 1, right, &clip_im);
+    panel(c, 0, right);
+    panel(c, 1, right);
     plvpor(0.0, 1.0, 0.0, 1.0);
     (void)bike_plot_legend(1.0 - EIG_MARGIN - bike_plot_legend_width(e, n),
                            EIG_LEG_TOP, e, n);

@@ -42,6 +42,10 @@ static void mode_style(int m)
     }
 }
 
+/* Rows of the bars panel that get a label (more designs cycle colours
+ * and are drawn without one). */
+#define BIKE_OVERLAY_MAX 64
+
 static const bike_legend_kind MODE_KEY[4] = {
     BIKE_LEGEND_LINE, BIKE_LEGEND_DASH, BIKE_LEGEND_DOTTED,
     BIKE_LEGEND_DASH};
@@ -103,30 +107,40 @@ static void range_text(const bike_stable_set *set, char *buf, size_t cap)
     (void)snprintf(buf + len, cap - len, " m/s");
 }
 
+/* A row of the bars panel: its label and the free room left and right of
+ * its bars (fractions of the page width). */
+typedef struct bar_row {
+    char label[256];
+    double first, last; /* the bars' extent [m/s] */
+    double room_l, room_r;
+} bar_row;
+
 /* The bars of the stable ranges, one row per design, each labelled with
  * the design and the ends of its ranges on the side of its bars with more
- * room, the right one when it fits (the text shrinks to fit, down to
- * MIN_CHR). */
+ * room, the right one when it fits.  One text size for every row: the
+ * largest that fits them all, at least MIN_CHR. */
 static void bars_panel(const overlay_ctx *c, double left, double right,
                        double bot, double top)
 {
-    static const double MIN_CHR = 0.55;
+    static const double MIN_CHR = 0.6, GAP = 0.006;
     double n = (double)c->n, span = c->xmax - c->xmin;
-    PLFLT vx0, vx1, vy0, vy1;
-    size_t i, k;
+    double chr = BIKE_PLOT_LEGEND_CHR;
+    bar_row row[BIKE_OVERLAY_MAX];
+    size_t i, k, nrow = (c->n < BIKE_OVERLAY_MAX) ? c->n : BIKE_OVERLAY_MAX;
 
     plvpor(left, right, bot, top);
     plwind(c->xmin, c->xmax, 0.0, n);
-    plgvpd(&vx0, &vx1, &vy0, &vy1);
     plcol0(BIKE_COL_LIGHTGREY);
     plbox("g", 0.0, 0, "", 0.0, 0);
-    for (i = 0; i < c->n; i++) {
+    plschr(0.0, chr);
+    for (i = 0; i < nrow; i++) {
         const bike_stable_set *set = &c->s[i].set;
-        int col = bike_plot_series_color(i);
-        double y = n - (double)i - 0.5, first = c->xmax, last = c->xmin;
-        double room_l, room_r, need, chr = BIKE_PLOT_LEGEND_CHR, gap;
-        char buf[256], rt[160];
-        plcol0(col);
+        bar_row *w = &row[i];
+        double y = n - (double)i - 0.5, need;
+        char rt[160];
+        w->first = c->xmax;
+        w->last = c->xmin;
+        plcol0(bike_plot_series_color(i));
         plwidth(9.0);
         for (k = 0; k < set->n; k++) {
             double a = fmax(set->iv[k].lo, c->xmin);
@@ -134,46 +148,51 @@ static void bars_panel(const overlay_ctx *c, double left, double right,
             if (b > a) {
                 PLFLT lx[2] = {a, b}, ly[2] = {y, y};
                 plline(2, lx, ly);
-                first = fmin(first, a);
-                last = fmax(last, b);
+                w->first = fmin(w->first, a);
+                w->last = fmax(w->last, b);
             }
         }
         plwidth(1.0);
+        if (w->last < w->first) { /* no bar: the text from the left */
+            w->first = c->xmin;
+            w->last = c->xmin;
+        }
         range_text(set, rt, sizeof(rt));
-        (void)snprintf(buf, sizeof(buf), "%s  %s", c->s[i].label, rt);
-        if (last < first) { /* no bar: the text from the left */
-            first = c->xmin;
-            last = c->xmin;
+        (void)snprintf(w->label, sizeof(w->label), "%s  %s",
+                       c->s[i].label, rt);
+        w->room_l = (w->first - c->xmin) / span * (right - left) - 2 * GAP;
+        w->room_r = (c->xmax - w->last) / span * (right - left) - 2 * GAP;
+        need = bike_plot_text_width(w->label);
+        if (need > fmax(w->room_l, w->room_r)) {
+            chr = fmin(chr, BIKE_PLOT_LEGEND_CHR *
+                                fmax(w->room_l, w->room_r) / need);
         }
-        /* Room left and right of the bars, as fractions of the page. */
-        gap = 0.006;
-        room_l = (first - c->xmin) / span * (vx1 - vx0) - 2.0 * gap;
-        room_r = (c->xmax - last) / span * (vx1 - vx0) - 2.0 * gap;
-        plschr(0.0, chr);
-        need = bike_plot_text_width(buf);
-        if (need > fmax(room_l, room_r)) {
-            chr = fmax(MIN_CHR, chr * fmax(room_l, room_r) / need);
-            plschr(0.0, chr);
-        }
-        /* Text in black (a yellow series would be hard to read); the bar
-         * beside it carries the colour. */
-        plcol0(BIKE_COL_FG);
-        if ((room_r >= need) || (room_r >= room_l)) {
-            plptex(last + gap / (vx1 - vx0) * span, y, 1.0, 0.0, 0.0, buf);
-        } else {
-            plptex(first - gap / (vx1 - vx0) * span, y, 1.0, 0.0, 1.0, buf);
-        }
-        plschr(0.0, BIKE_PLOT_CHR);
     }
+    chr = fmax(chr, MIN_CHR);
+    plschr(0.0, chr);
+    /* Text in black (a yellow series would be hard to read); the bar
+     * beside it carries the colour. */
     plcol0(BIKE_COL_FG);
+    for (i = 0; i < nrow; i++) {
+        const bar_row *w = &row[i];
+        double y = n - (double)i - 0.5;
+        double need = bike_plot_text_width(w->label);
+        double g = GAP / (right - left) * span;
+        if ((w->room_r >= need) || (w->room_r >= w->room_l)) {
+            plptex(w->last + g, y, 1.0, 0.0, 0.0, w->label);
+        } else {
+            plptex(w->first - g, y, 1.0, 0.0, 1.0, w->label);
+        }
+    }
+    plschr(0.0, BIKE_PLOT_CHR);
     plbox("bcst", 0.0, 0, "bc", 0.0, 0);
     plschr(0.0, 0.95);
-    plmtex("t", 0.7, 0.0, 0.0, "Self-stable speed ranges");
+    plmtex("t", 1.0, 0.0, 0.0, "Self-stable speed ranges");
     plschr(0.0, BIKE_PLOT_CHR);
 }
 
 static void lines_panel(const overlay_ctx *c, int imag, double left,
-                        double right, double bot, double top, double clip)
+                        double right, double bot, double top)
 {
     double ylo = 0.0, yhi = 0.0, pad;
     size_t i, j, q;
@@ -191,12 +210,12 @@ static void lines_panel(const overlay_ctx *c, int imag, double left,
     }
     if (imag) {
         ylo = 0.0;
+        pad = 0.05 * (yhi - ylo + 1e-12);
+        ylo -= pad;
+        yhi += pad;
     } else {
-        ylo = fmax(ylo, clip);
+        (void)bike_report_eig_re_axis(ylo, yhi, &ylo, &yhi);
     }
-    pad = 0.05 * (yhi - ylo + 1e-12);
-    ylo -= pad;
-    yhi += pad;
     plvpor(left, right, bot, top);
     plwind(c->xmin, c->xmax, ylo, yhi);
     if (!imag) {
@@ -234,25 +253,27 @@ static int draw_overlay(void *ctx)
 {
     const overlay_ctx *c = ctx;
     double H = (double)c->page_h, W = BIKE_PLOT_WIDTH;
-    double yhi = 0.0, clip, colw, left, right, colx, top, bot;
+    double ylo = 0.0, yhi = 0.0, rlo, rhi, colw, left, right, colx, top;
+    double bot;
     bike_legend_entry e[8];
     char cl1[96], cl2[64];
     unsigned seen = 0, below = 0;
     size_t i, q, ne = 0;
-    int m;
+    int m, clipped;
 
     for (i = 0; i < c->n; i++) {
         const bike_eig_table *t = &c->s[i].t;
         for (q = 0; q < 4 * t->n; q++) {
             seen |= 1u << (unsigned)t->mode[q];
             if (isfinite(t->re[q])) {
+                ylo = fmin(ylo, t->re[q]);
                 yhi = fmax(yhi, t->re[q]);
             }
         }
     }
-    clip = -BIKE_PLOT_CLIP_FACTOR * fmax(yhi, BIKE_PLOT_CLIP_MIN);
-    for (i = 0; i < c->n; i++) {
-        below |= bike_report_eig_below(&c->s[i].t, clip);
+    clipped = bike_report_eig_re_axis(ylo, yhi, &rlo, &rhi);
+    for (i = 0; clipped && (i < c->n); i++) {
+        below |= bike_report_eig_below(&c->s[i].t, rlo);
     }
     for (m = 0; m < 4; m++) {
         if ((seen & (1u << (unsigned)m)) != 0) {
@@ -261,7 +282,7 @@ static int draw_overlay(void *ctx)
             e[ne++].label = MODE_LABEL[m];
         }
     }
-    if (bike_report_eig_clip_note(below, clip, cl1, sizeof(cl1), cl2,
+    if (bike_report_eig_clip_note(below, rlo, cl1, sizeof(cl1), cl2,
                                   sizeof(cl2))) {
         e[ne].kind = BIKE_LEGEND_TEXT;
         e[ne].col = BIKE_COL_FG;
@@ -287,12 +308,12 @@ static int draw_overlay(void *ctx)
     bars_panel(c, left, right, bot, top);
     top = bot - OV_BARS_GAP / H;
     bot = top - OV_RE_H / H;
-    lines_panel(c, 0, left, right, bot, top, clip);
+    lines_panel(c, 0, left, right, bot, top);
     plvpor(0.0, 1.0, 0.0, 1.0);
     (void)bike_plot_legend(colx, top, e, ne);
     top = bot - OV_MID / H;
     bot = top - OV_IM_H / H;
-    lines_panel(c, 1, left, right, bot, top, clip);
+    lines_panel(c, 1, left, right, bot, top);
     return BIKE_OK;
 }
 

@@ -156,6 +156,7 @@ unsigned bike_plot_formats(const bike_out *out)
  * stream (PLplot is one global state, figures are drawn from one
  * thread).  Outside bike_plot_save a nominal page is assumed. */
 static double page_w = BIKE_PLOT_WIDTH, page_h = BIKE_PLOT_HEIGHT;
+static double page_w_mm = 0.0, page_h_mm = 0.0; /* 0: not known */
 
 /* Distance from (px, py) to the segment (ax, ay)-(bx, by). */
 static double seg_dist(double px, double py, double ax, double ay,
@@ -457,6 +458,39 @@ size_t bike_plot_line_strided(const double *x, size_t xstride,
 size_t bike_plot_line(const double *x, const double *y, size_t n)
 {
     return bike_plot_line_strided(x, 1, y, 1, n);
+}
+
+void bike_plot_marker(double x, double y, int cross, double size_mm)
+{
+    PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1, sx, sy, px[33], py[33];
+    double wmm = page_w_mm, hmm = page_h_mm;
+    int i;
+
+    if ((wmm <= 0.0) || (hmm <= 0.0)) {
+        PLFLT a, b, c, d;
+        plgspa(&a, &b, &c, &d);
+        wmm = b - a;
+        hmm = d - c;
+    }
+    plgvpd(&vx0, &vx1, &vy0, &vy1);
+    plgvpw(&wx0, &wx1, &wy0, &wy1);
+    sx = size_mm * (wx1 - wx0) / (wmm * (vx1 - vx0));
+    sy = size_mm * (wy1 - wy0) / (hmm * (vy1 - vy0));
+    plwidth(2.0);
+    if (cross) {
+        PLFLT ax[2] = {x - sx, x + sx}, ay[2] = {y - sy, y + sy};
+        PLFLT by[2] = {y + sy, y - sy};
+        plline(2, ax, ay);
+        plline(2, ax, by);
+    } else {
+        for (i = 0; i <= 32; i++) {
+            double t = 2.0 * 3.14159265358979323846 * i / 32.0;
+            px[i] = x + sx * cos(t);
+            py[i] = y + sy * sin(t);
+        }
+        plline(33, px, py);
+    }
+    plwidth(1.0);
 }
 
 /* ---- text and legends --------------------------------------------------- */
@@ -869,6 +903,8 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
              * same text size, however tall. */
             PLFLT sx0, sx1, sy0, sy1;
             plgspa(&sx0, &sx1, &sy0, &sy1);
+            page_w_mm = (sx1 - sx0) * (double)nx;
+            page_h_mm = (sy1 - sy0) * (double)ny;
             plschr((sx1 - sx0) * (double)nx * BIKE_PLOT_CHR_PAGE,
                    BIKE_PLOT_CHR);
         }
@@ -877,6 +913,8 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
         plend1();
         page_w = BIKE_PLOT_WIDTH;
         page_h = BIKE_PLOT_HEIGHT;
+        page_w_mm = 0.0;
+        page_h_mm = 0.0;
         plot_out = NULL;
         plot_file = NULL;
         if (st != BIKE_OK) {

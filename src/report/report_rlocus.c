@@ -145,37 +145,6 @@ static void vline(double x, double y0, double y1, int col, int dashed)
     plcol0(BIKE_COL_FG);
 }
 
-/* An x (cross != 0) or an o of radius size_mm millimetres at (x, y),
- * drawn with lines so that it is centred and round whatever the aspect
- * of the window. */
-static void marker(double x, double y, int cross, double size_mm)
-{
-    PLFLT smin, smax, tmin, tmax, vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
-    PLFLT sx, sy, px[33], py[33];
-    int i;
-
-    plgspa(&smin, &smax, &tmin, &tmax);
-    plgvpd(&vx0, &vx1, &vy0, &vy1);
-    plgvpw(&wx0, &wx1, &wy0, &wy1);
-    sx = size_mm * (wx1 - wx0) / ((smax - smin) * (vx1 - vx0));
-    sy = size_mm * (wy1 - wy0) / ((tmax - tmin) * (vy1 - vy0));
-    plwidth(2.0);
-    if (cross) {
-        PLFLT ax[2] = {x - sx, x + sx}, ay[2] = {y - sy, y + sy};
-        PLFLT by[2] = {y + sy, y - sy};
-        plline(2, ax, ay);
-        plline(2, ax, by);
-    } else {
-        for (i = 0; i <= 32; i++) {
-            double t = 2.0 * 3.14159265358979323846 * i / 32.0;
-            px[i] = x + sx * cos(t);
-            py[i] = y + sy * sin(t);
-        }
-        plline(33, px, py);
-    }
-    plwidth(1.0);
-}
-
 /* The sentence of an outcome without a gain, for the figures. */
 static const char *no_gain_reason(const bike_rlocus_result *r, char *buf,
                                   size_t cap)
@@ -339,10 +308,10 @@ static int draw_locus(void *vctx)
     plwidth(1.0);
     plcol0(BIKE_COL_FG);
     for (j = 0; j < 4; j++) {
-        marker(tf->pole_re[j], tf->pole_im[j], 1, 2.2);
+        bike_plot_marker(tf->pole_re[j], tf->pole_im[j], 1, 2.2);
     }
     for (j = 0; j < tf->nzeros; j++) {
-        marker(tf->zero_re[j], tf->zero_im[j], 0, 2.2);
+        bike_plot_marker(tf->zero_re[j], tf->zero_im[j], 0, 2.2);
     }
     if (chosen_ok) {
         plcol0(BIKE_COL_GREEN);

@@ -50,7 +50,7 @@ static const int PANEL_COL[NPANEL] = {BIKE_COL_BLUE, BIKE_COL_VERMILLION,
                                       BIKE_COL_GREEN};
 
 /* Layout of the page (normalized subpage coordinates) and text sizes. */
-static const double VP_LEFT = 0.095, VP_RIGHT = 0.835;
+static const double VP_LEFT = 0.095, VP_MARGIN = 0.012;
 static const double VP_BOTTOM = 0.095, VP_TOP = 0.900, VP_GAP = 0.016;
 static const double CHR_TITLE = 1.15, CHR_LABEL = 1.0, CHR_TICK = 0.85;
 static const double CHR_NAME = 0.95, CHR_NOTE = 0.8;
@@ -62,6 +62,7 @@ typedef struct sim_ctx {
     double *tt;        /* time [r->n] */
     size_t nview;      /* rows before the angles pass the clip (all if none) */
     int clipped;       /* some angle passes the clip */
+    double right;      /* right edge of the panels, from the names' width */
 } sim_ctx;
 
 static double value(const bike_sim_result *r, size_t i, int p)
@@ -151,6 +152,41 @@ static void vline(double x, double y0, double y1, int col, int style)
     plcol0(BIKE_COL_FG);
 }
 
+/* The note of panel p into note (empty if none) and its axis range. */
+static void panel_note(const sim_ctx *c, int p, char *note, size_t cap,
+                       double *plo, double *phi)
+{
+    const bike_sim_plot_info *info = c->info;
+    const bike_sim_result *r = c->r;
+    double lim = info->torque_limit, lo, hi;
+    int has_lim = (p == 4) && (lim > 0.0) && isfinite(lim);
+
+    note[0] = '\0';
+    if ((p < 2) && info->unstable) {
+        range(c->y[p], r->n, &lo, &hi);
+        if ((hi > BIKE_REPORT_SIM_CLIP_DEG) ||
+            (lo < -BIKE_REPORT_SIM_CLIP_DEG)) {
+            lo = -BIKE_REPORT_SIM_CLIP_DEG;
+            hi = BIKE_REPORT_SIM_CLIP_DEG;
+            (void)snprintf(note, cap, "grows beyond ±%g°",
+                           BIKE_REPORT_SIM_CLIP_DEG);
+        }
+    } else {
+        /* Rates and torque of a clipped run: the part before the clip. */
+        range(c->y[p], c->clipped ? c->nview : r->n, &lo, &hi);
+        if (c->clipped && outside(c->y[p], r->n, lo, hi)) {
+            (void)snprintf(note, cap, "grows off the axis");
+        }
+    }
+    if (has_lim) {
+        lo = fmin(lo, -1.15 * lim);
+        hi = fmax(hi, 1.15 * lim);
+        (void)snprintf(note, cap, "- - limit ±%g N m", lim);
+    }
+    *plo = lo;
+    *phi = hi;
+}
+
 static void panel(const sim_ctx *c, int p)
 {
     const bike_sim_plot_info *info = c->info;
@@ -163,29 +199,8 @@ static void panel(const sim_ctx *c, int p)
     int has_lim = (p == 4) && (lim > 0.0) && isfinite(lim);
     char note[128];
 
-    note[0] = '\0';
-    plvpor(VP_LEFT, VP_RIGHT, top - h, top);
-    if ((p < 2) && info->unstable) {
-        range(c->y[p], r->n, &lo, &hi);
-        if ((hi > BIKE_REPORT_SIM_CLIP_DEG) ||
-            (lo < -BIKE_REPORT_SIM_CLIP_DEG)) {
-            lo = -BIKE_REPORT_SIM_CLIP_DEG;
-            hi = BIKE_REPORT_SIM_CLIP_DEG;
-            (void)snprintf(note, sizeof(note), "clipped ±%g°",
-                           BIKE_REPORT_SIM_CLIP_DEG);
-        }
-    } else {
-        /* Rates and torque of a clipped run: the part before the clip. */
-        range(c->y[p], c->clipped ? c->nview : r->n, &lo, &hi);
-        if (c->clipped && outside(c->y[p], r->n, lo, hi)) {
-            (void)snprintf(note, sizeof(note), "clipped");
-        }
-    }
-    if (has_lim) {
-        lo = fmin(lo, -1.15 * lim);
-        hi = fmax(hi, 1.15 * lim);
-        (void)snprintf(note, sizeof(note), "- - limit ±%g N m", lim);
-    }
+    plvpor(VP_LEFT, c->right, top - h, top);
+    panel_note(c, p, note, sizeof(note), &lo, &hi);
     ytick = tick_step(hi - lo);
     plwind(0.0, tmax, lo, hi);
     plcol0(BIKE_COL_LIGHTGREY);
@@ -243,6 +258,24 @@ static int draw_sim(void *ctx)
     int p;
 
     pladv(0);
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    {
+        /* The names and notes right of the panels set their width. */
+        sim_ctx *w = ctx;
+        double need = 0.0, lo, hi;
+        char note[128];
+        for (p = 0; p < NPANEL; p++) {
+            plschr(0.0, CHR_NAME);
+            need = fmax(need, bike_plot_text_width(PANEL_NAME[p]));
+            need = fmax(need, bike_plot_text_width(PANEL_SYM[p]));
+            panel_note(c, p, note, sizeof(note), &lo, &hi);
+            plschr(0.0, CHR_NOTE);
+            need = fmax(need, 1.2 * bike_plot_text_width("M") +
+                                  bike_plot_text_width(note));
+        }
+        plschr(0.0, BIKE_PLOT_CHR);
+        w->right = 1.0 - VP_MARGIN - 0.015 - need;
+    }
     for (p = 0; p < NPANEL; p++) {
         panel(c, p);
     }
@@ -250,7 +283,7 @@ static int draw_sim(void *ctx)
                  info->design, info->speed) >= (int)sizeof(title)) {
         title[sizeof(title) - 1] = '\0';
     }
-    plvpor(VP_LEFT, VP_RIGHT, VP_BOTTOM, VP_TOP);
+    plvpor(VP_LEFT, c->right, VP_BOTTOM, VP_TOP);
     plwind(0.0, 1.0, 0.0, 1.0);
     plschr(0.0, CHR_TITLE);
     plmtex("t", 2.5, 0.5, 0.5, title); /* clear of the law line */
