@@ -250,36 +250,81 @@ static void test_decimate_smooth(void **state)
     assert_true(nk[1] <= 2 * nk[0] + 10);
 }
 
-/* Noise far finer than a pixel: at most four samples per column, and the
- * extremes of the whole signal are kept. */
+/* The vertical extent, per pixel column [0, ncol), of the polyline
+ * through the kept samples: each segment's y range over the part of it
+ * inside the column. */
+static void poly_extent(const double *x, const double *y, const size_t *keep,
+                        size_t nk, size_t ncol, double *plo, double *phi)
+{
+    size_t k, c;
+
+    for (c = 0; c < ncol; c++) {
+        plo[c] = HUGE_VAL;
+        phi[c] = -HUGE_VAL;
+    }
+    for (k = 0; k + 1 < nk; k++) {
+        double x0 = x[keep[k]], y0 = y[keep[k]];
+        double x1 = x[keep[k + 1]], y1 = y[keep[k + 1]];
+        size_t c0 = (size_t)floor(x0), c1 = (size_t)floor(x1);
+        for (c = c0; (c <= c1) && (c < ncol); c++) {
+            double a = fmax(x0, (double)c), b = fmin(x1, (double)c + 1.0);
+            double ya, yb;
+            if (x1 > x0) {
+                ya = y0 + (y1 - y0) * (a - x0) / (x1 - x0);
+                yb = y0 + (y1 - y0) * (b - x0) / (x1 - x0);
+            } else {
+                ya = y0;
+                yb = y1;
+            }
+            plo[c] = fmin(plo[c], fmin(ya, yb));
+            phi[c] = fmax(phi[c], fmax(ya, yb));
+        }
+    }
+}
+
+/* Noise far finer than a pixel: at most four samples per column, and
+ * around every column the drawn line reaches the samples' lowest and
+ * highest value (within the tolerance). */
 static void test_decimate_noise(void **state)
 {
-    enum { N = 200000 };
+    enum { N = 200000, NCOL = 600 };
     double *x = malloc(N * sizeof(double)), *y = malloc(N * sizeof(double));
-    size_t *keep = malloc(N * sizeof(size_t)), i, k, nk;
-    double lo = HUGE_VAL, hi = -HUGE_VAL, klo = HUGE_VAL, khi = -HUGE_VAL;
+    size_t *keep = malloc(N * sizeof(size_t)), i, c, nk;
+    static double lo[NCOL], hi[NCOL], plo[NCOL], phi[NCOL];
     unsigned long r = 2385u;
 
     (void)state;
     assert_non_null(x);
     assert_non_null(y);
     assert_non_null(keep);
+    for (c = 0; c < NCOL; c++) {
+        lo[c] = HUGE_VAL;
+        hi[c] = -HUGE_VAL;
+    }
     for (i = 0; i < N; i++) {
         r = r * 1103515245u + 12345u;
-        x[i] = 600.0 * (double)i / (double)(N - 1);
+        x[i] = (double)NCOL * (double)i / (double)N; /* [0, NCOL) */
         y[i] = 100.0 * (double)((r >> 16) & 0x7fff) / 32767.0;
-        lo = fmin(lo, y[i]);
-        hi = fmax(hi, y[i]);
+        c = (size_t)floor(x[i]);
+        lo[c] = fmin(lo[c], y[i]);
+        hi[c] = fmax(hi[c], y[i]);
     }
     nk = bike_plot_decimate(x, y, N, 0.3, keep);
     check_keep(keep, nk, N);
-    assert_true(nk <= 4 * 601);
-    for (k = 0; k < nk; k++) {
-        klo = fmin(klo, y[keep[k]]);
-        khi = fmax(khi, y[keep[k]]);
+    assert_true(nk <= 4 * NCOL);
+    poly_extent(x, y, keep, nk, NCOL, plo, phi);
+    for (c = 0; c < NCOL; c++) {
+        /* Douglas-Peucker may set the line tol away sideways, into the
+         * next column. */
+        size_t a = (c > 0) ? c - 1 : c, b = (c + 1 < NCOL) ? c + 1 : c, d;
+        double l = HUGE_VAL, h = -HUGE_VAL;
+        for (d = a; d <= b; d++) {
+            l = fmin(l, plo[d]);
+            h = fmax(h, phi[d]);
+        }
+        assert_true(l <= lo[c] + 0.3);
+        assert_true(h >= hi[c] - 0.3);
     }
-    assert_close(klo, lo, 0.0, 0.3);
-    assert_close(khi, hi, 0.0, 0.3);
     free(x);
     free(y);
     free(keep);
