@@ -418,6 +418,24 @@ static int draw_lines(void *vctx)
     return BIKE_OK;
 }
 
+/* c with n samples of y = f(x) over x in [0, 1] (wave 0 or 1). */
+static void fill_ctx(line_ctx *c, size_t n, int wave)
+{
+    size_t i;
+
+    memset(c, 0, sizeof(*c));
+    c->n = n;
+    c->x = malloc(n * sizeof(double));
+    c->y = malloc(n * sizeof(double));
+    assert_non_null(c->x);
+    assert_non_null(c->y);
+    for (i = 0; i < n; i++) {
+        c->x[i] = (double)i / (double)(n - 1);
+        c->y[i] = sin(7.3 * c->x[i]) * ((wave == 0) ? cos(2.1 * c->x[i])
+                                                    : 1.0);
+    }
+}
+
 static void test_figure_lines(void **state)
 {
     static const size_t NS[2] = {1001, 100001};
@@ -430,17 +448,7 @@ static void test_figure_lines(void **state)
         bike_out *out = tmp_out(dir, sizeof(dir));
         bike_err err;
         long size;
-        size_t i;
-        memset(&c, 0, sizeof(c));
-        c.n = NS[j];
-        c.x = malloc(c.n * sizeof(double));
-        c.y = malloc(c.n * sizeof(double));
-        assert_non_null(c.x);
-        assert_non_null(c.y);
-        for (i = 0; i < c.n; i++) {
-            c.x[i] = (double)i / (double)(c.n - 1);
-            c.y[i] = sin(7.3 * c.x[i]) * cos(2.1 * c.x[i]);
-        }
+        fill_ctx(&c, NS[j], 0);
         bike_plot_set_formats(out, BIKE_PLOT_PNG);
         assert_int_equal(bike_plot_save(out, "lines", 1200, 800, 1, 1,
                                         draw_lines, &c, &err),
@@ -492,16 +500,7 @@ static void test_figure_pdf(void **state)
         size_t i, got;
         int found = 0;
         long size;
-        memset(&c, 0, sizeof(c));
-        c.n = NS[j];
-        c.x = malloc(c.n * sizeof(double));
-        c.y = malloc(c.n * sizeof(double));
-        assert_non_null(c.x);
-        assert_non_null(c.y);
-        for (i = 0; i < c.n; i++) {
-            c.x[i] = (double)i / (double)(c.n - 1);
-            c.y[i] = sin(7.3 * c.x[i]);
-        }
+        fill_ctx(&c, NS[j], 1);
         bike_plot_set_formats(out, BIKE_PLOT_PDF | BIKE_PLOT_SVG);
         assert_int_equal(bike_plot_save(out, "fig", 1200, 800, 1, 1,
                                         draw_lines, &c, &err),

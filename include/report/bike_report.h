@@ -101,6 +101,12 @@ void bike_plot_shade(double x0, double x1, double y0, double y1, int col);
 size_t bike_plot_decimate(const double *x, const double *y, size_t n,
                           double tol, size_t *keep);
 
+/* Clips the segment (x0, y0)-(x1, y1) to the box [bx0, bx1] x [by0, by1]
+ * (Liang & Barsky 1984, ACM Trans. Graph. 3:1-22); ends inside the box
+ * are kept bit for bit.  Returns 0 when the segment misses the box. */
+int bike_plot_clip_segment(double *x0, double *y0, double *x1, double *y1,
+                           double bx0, double bx1, double by0, double by1);
+
 /* Draws the polyline through (x[i], y[i]) in world coordinates of the
  * current viewport and window, in the current colour, width and style.
  * A sample with a non-finite coordinate breaks the line; segments that

@@ -10,8 +10,9 @@
  * steer rate in deg/s, steer torque in N m) over one time axis, the title
  * naming design, speed and control law.  For an unstable response the
  * angle axes stop at +/-90 deg and the curves are clipped there (the rate
- * and torque axes show the part of the run before the clip); a torque
- * limit is drawn dashed; a failed run is marked where it stopped.
+ * and torque axes show the part of the run before the clip), which the
+ * panel's note says in words; a torque limit is drawn dashed; a failed
+ * run is marked where it stopped.
  */
 #ifndef BIKE_REPORT_SIM_H
 #define BIKE_REPORT_SIM_H
@@ -37,7 +38,9 @@ typedef struct bike_sim_plot_info {
 int bike_report_sim_csv(bike_out *out, const char *name,
                         const bike_sim_result *r, bike_err *err);
 
-/* Writes NAME.png/.svg/.pdf.  Needs r->n >= 1. */
+/* Writes NAME in the formats of out (bike_plot_formats); the curves are
+ * decimated lines, so the figure does not grow with r->n.  Needs
+ * r->n >= 1. */
 int bike_report_sim_plot(bike_out *out, const char *name,
                          const bike_sim_plot_info *info,
                          const bike_sim_result *r, bike_err *err);

@@ -133,30 +133,13 @@ static void add_box(geom_page *g, double x0, double x1, double y0,
     }
 }
 
-/* Whether segment s meets box b (Liang-Barsky). */
+/* Whether segment s meets box b. */
 static int seg_meets_box(const geom_seg *s, const geom_box *b)
 {
-    double t0 = 0.0, t1 = 1.0, dx = s->x1 - s->x0, dy = s->y1 - s->y0;
-    const double p[4] = {-dx, dx, -dy, dy};
-    const double q[4] = {s->x0 - b->x0, b->x1 - s->x0, s->y0 - b->y0,
-                         b->y1 - s->y0};
-    int k;
+    double x0 = s->x0, y0 = s->y0, x1 = s->x1, y1 = s->y1;
 
-    for (k = 0; k < 4; k++) {
-        if (p[k] == 0.0) {
-            if (q[k] < 0.0) {
-                return 0;
-            }
-        } else {
-            double r = q[k] / p[k];
-            if (p[k] < 0.0) {
-                t0 = fmax(t0, r);
-            } else {
-                t1 = fmin(t1, r);
-            }
-        }
-    }
-    return t0 <= t1;
+    return bike_plot_clip_segment(&x0, &y0, &x1, &y1, b->x0, b->x1, b->y0,
+                                  b->y1);
 }
 
 static int boxes_meet(const geom_box *a, const geom_box *b)

@@ -297,10 +297,8 @@ size_t bike_plot_decimate(const double *x, const double *y, size_t n,
     return m;
 }
 
-/* Liang-Barsky: clips the segment (x0, y0)-(x1, y1) to the box; 0 when it
- * misses the box. */
-static int clip_segment(double *x0, double *y0, double *x1, double *y1,
-                        double bx0, double bx1, double by0, double by1)
+int bike_plot_clip_segment(double *x0, double *y0, double *x1, double *y1,
+                           double bx0, double bx1, double by0, double by1)
 {
     double t0 = 0.0, t1 = 1.0, dx = *x1 - *x0, dy = *y1 - *y0;
     const double p[4] = {-dx, dx, -dy, dy};
@@ -429,7 +427,8 @@ size_t bike_plot_line_strided(const double *x, size_t xstride,
               (y0 >= by0) && (y0 <= by1) && (y1 >= by0) && (y1 <= by1)) &&
             (!(isfinite(x0) && isfinite(y0) && isfinite(x1) &&
                isfinite(y1)) ||
-             !clip_segment(&x0, &y0, &x1, &y1, bx0, bx1, by0, by1))) {
+             !bike_plot_clip_segment(&x0, &y0, &x1, &y1, bx0, bx1, by0,
+                                     by1))) {
             drawn += draw_piece(&lm, px, py, m, keep, wx, wy);
             m = 0;
             continue;

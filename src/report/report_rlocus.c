@@ -158,6 +158,28 @@ static const char *no_gain_reason(const bike_rlocus_result *r, char *buf,
     return buf;
 }
 
+/* The legend rows of the outcome: the chosen gain, or "no gain chosen"
+ * and why (text in buffers chosen and why); returns how many (1 or 2). */
+static size_t outcome_entries(const bike_rlocus_result *r,
+                              bike_legend_entry *e, char *chosen,
+                              size_t chosen_cap, char *why, size_t why_cap)
+{
+    if (r->outcome == BIKE_RLOCUS_CHOSEN) {
+        (void)snprintf(chosen, chosen_cap, "chosen k = %.4g", r->gain);
+        e[0].kind = BIKE_LEGEND_DOT;
+        e[0].col = BIKE_COL_GREEN;
+        e[0].label = chosen;
+        return 1;
+    }
+    e[0].kind = BIKE_LEGEND_TEXT;
+    e[0].col = BIKE_COL_VERMILLION;
+    e[0].label = "no gain chosen:";
+    e[1].kind = BIKE_LEGEND_TEXT;
+    e[1].col = BIKE_COL_VERMILLION;
+    e[1].label = no_gain_reason(r, why, why_cap);
+    return 2;
+}
+
 /* The window of the locus (see ZERO_SCALE); *beyond: some branch point
  * lies outside it. */
 static void locus_window(const bike_rlocus_result *r, double *xlo,
@@ -249,19 +271,8 @@ static int draw_locus(void *vctx)
     e[n].kind = BIKE_LEGEND_CIRCLE;
     e[n].col = BIKE_COL_FG;
     e[n++].label = "zeros";
-    if (chosen_ok) {
-        (void)snprintf(chosen, sizeof(chosen), "chosen k = %.4g", r->gain);
-        e[n].kind = BIKE_LEGEND_DOT;
-        e[n].col = BIKE_COL_GREEN;
-        e[n++].label = chosen;
-    } else {
-        e[n].kind = BIKE_LEGEND_TEXT;
-        e[n].col = BIKE_COL_VERMILLION;
-        e[n++].label = "no gain chosen:";
-        e[n].kind = BIKE_LEGEND_TEXT;
-        e[n].col = BIKE_COL_VERMILLION;
-        e[n++].label = no_gain_reason(r, why, sizeof(why));
-    }
+    n += outcome_entries(r, e + n, chosen, sizeof(chosen), why,
+                         sizeof(why));
     (void)snprintf(band, sizeof(band), "|Im| = %g rad/s", r->max_freq);
     e[n].kind = BIKE_LEGEND_DASH;
     e[n].col = BIKE_COL_GREY;
@@ -506,19 +517,8 @@ static int draw_gain(void *vctx)
     e[n].kind = BIKE_LEGEND_DASH;
     e[n].col = BIKE_COL_GREY;
     e[n++].label = band;
-    if (r->outcome == BIKE_RLOCUS_CHOSEN) {
-        (void)snprintf(chosen, sizeof(chosen), "chosen k = %.4g", r->gain);
-        e[n].kind = BIKE_LEGEND_DOT;
-        e[n].col = BIKE_COL_GREEN;
-        e[n++].label = chosen;
-    } else {
-        e[n].kind = BIKE_LEGEND_TEXT;
-        e[n].col = BIKE_COL_VERMILLION;
-        e[n++].label = "no gain chosen:";
-        e[n].kind = BIKE_LEGEND_TEXT;
-        e[n].col = BIKE_COL_VERMILLION;
-        e[n++].label = no_gain_reason(r, why, sizeof(why));
-    }
+    n += outcome_entries(r, e + n, chosen, sizeof(chosen), why,
+                         sizeof(why));
     legw = bike_plot_legend_width(e, n);
     right = 1.0 - RL_MARGIN - legw - RL_GAP;
     gain_panel(c, 0, right);
