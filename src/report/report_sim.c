@@ -238,21 +238,13 @@ static void panel(const sim_ctx *c, int p)
     if (note[0] != '\0') {
         plmtex("rv", 1.2, 0.08, 0.0, note);
     }
-    if ((p == 0) && r->failed && isfinite(r->fail_time)) {
-        char buf[96];
-        (void)snprintf(buf, sizeof(buf), "stopped at t = %.3f s",
-                       r->fail_time);
-        plcol0(BIKE_COL_VERMILLION);
-        plptex(r->fail_time - 0.01 * tmax, lo + 0.12 * (hi - lo), 1.0, 0.0,
-               1.0, buf);
-    }
     plcol0(BIKE_COL_FG);
     plschr(0.0, BIKE_PLOT_CHR);
 }
 
 static int draw_sim(void *ctx)
 {
-    const sim_ctx *c = ctx;
+    sim_ctx *c = ctx; /* c->right is set here */
     const bike_sim_plot_info *info = c->info;
     char title[384];
     int p;
@@ -261,7 +253,6 @@ static int draw_sim(void *ctx)
     plvpor(0.0, 1.0, 0.0, 1.0);
     {
         /* The names and notes right of the panels set their width. */
-        sim_ctx *w = ctx;
         double need = 0.0, lo, hi;
         char note[128];
         for (p = 0; p < NPANEL; p++) {
@@ -273,8 +264,9 @@ static int draw_sim(void *ctx)
             need = fmax(need, 1.2 * bike_plot_text_width("M") +
                                   bike_plot_text_width(note));
         }
+
         plschr(0.0, BIKE_PLOT_CHR);
-        w->right = 1.0 - VP_MARGIN - 0.015 - need;
+        c->right = 1.0 - VP_MARGIN - 0.015 - need;
     }
     for (p = 0; p < NPANEL; p++) {
         panel(c, p);
@@ -288,7 +280,16 @@ static int draw_sim(void *ctx)
     plschr(0.0, CHR_TITLE);
     plmtex("t", 2.5, 0.5, 0.5, title); /* clear of the law line */
     plschr(0.0, CHR_NAME);
-    plmtex("t", 0.75, 0.5, 0.5, info->control);
+    if (c->r->failed && isfinite(c->r->fail_time)) {
+        /* The law line says where a failed run stopped (the dashed line). */
+        char law[512];
+        (void)snprintf(law, sizeof(law), "%s; the run stopped at t = %.3f s "
+                                         "(dashed)",
+                       info->control, c->r->fail_time);
+        plmtex("t", 0.75, 0.5, 0.5, law);
+    } else {
+        plmtex("t", 0.75, 0.5, 0.5, info->control);
+    }
     plschr(0.0, CHR_LABEL);
     plmtex("b", 2.7, 0.5, 0.5, "time t [s]");
     plschr(0.0, BIKE_PLOT_CHR);
