@@ -389,7 +389,7 @@ static int draw_lines(void *vctx)
     c->drawn[0] = bike_plot_line(c->x, c->y, c->n);
     /* 2: a NaN in the middle breaks the line in two. */
     saved = c->y[c->n / 2];
-    c->y[c->n / 2] = NAN;
+    c->y[c->n / 2] = (double)NAN;
     c->drawn[1] = bike_plot_line(c->x, c->y, c->n);
     c->y[c->n / 2] = saved;
     /* 3: a line wholly outside the window draws nothing. */
