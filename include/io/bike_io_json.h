@@ -1,0 +1,79 @@
+/* bike_io_json.h: building JSON results (the only user of cJSON besides
+ * the readers in io.c and io_search.c).
+ *
+ * A bike_json is a JSON value under construction: an object, an array, a
+ * number, a string, true/false or null.  Adding a child to an object or an
+ * array hands the child over: the parent frees it.  The caller frees the
+ * root with bike_json_free.
+ *
+ * Allocation failures are not lost: a value that could not be made is
+ * NULL, adding NULL (or any add that fails) marks the parent broken, and
+ * bike_json_text of a root with a broken part anywhere returns NULL.  So a
+ * serializer builds without checking each call and checks the text once.
+ *
+ * Numbers: a non-finite double is written as null (bike_json_num and every
+ * helper below), a finite one with cJSON's shortest round-trip form (up to
+ * 17 significant digits).
+ */
+#ifndef BIKE_IO_JSON_H
+#define BIKE_IO_JSON_H
+
+#include <stddef.h>
+
+#include "bike_eig.h"
+#include "bike_rlocus.h"
+
+typedef struct bike_json bike_json;
+
+bike_json *bike_json_object(void);
+bike_json *bike_json_array(void);
+bike_json *bike_json_num(double x);      /* null when not finite */
+bike_json *bike_json_str(const char *s); /* null when s is NULL */
+bike_json *bike_json_bool(int b);
+bike_json *bike_json_null(void);
+
+/* Adds child to object o under key (o takes child over).  Returns child
+ * (NULL when it could not be added; o is then marked broken). */
+bike_json *bike_json_put(bike_json *o, const char *key, bike_json *child);
+
+/* Shorthands of bike_json_put. */
+void bike_json_put_num(bike_json *o, const char *key, double x);
+void bike_json_put_size(bike_json *o, const char *key, size_t n);
+void bike_json_put_str(bike_json *o, const char *key, const char *s);
+void bike_json_put_bool(bike_json *o, const char *key, int b);
+void bike_json_put_null(bike_json *o, const char *key);
+
+/* Appends child to array a (a takes child over); returns child. */
+bike_json *bike_json_push(bike_json *a, bike_json *child);
+
+/* The text of j, indented (cJSON_Print); NULL when out of memory or when a
+ * part of j is broken.  The caller frees it. */
+char *bike_json_text(const bike_json *j);
+
+void bike_json_free(bike_json *j);
+
+/* bike_json_text of j, then frees j. */
+char *bike_json_finish(bike_json *j);
+
+/* ---- pieces shared by the results --------------------------------------
+ * Each returns a new value (NULL when out of memory). */
+
+/* [x0, x1, ...]. */
+bike_json *bike_json_nums(const double *x, size_t n);
+
+/* [[re0, im0], [re1, im1], ...]. */
+bike_json *bike_json_complex(const double *re, const double *im, size_t n);
+
+/* Polynomial coefficients c[0..deg] (c[i] of s^i) in descending powers
+ * [c[deg], ..., c[0]] (MATLAB tf order). */
+bike_json *bike_json_poly(const double *c, size_t deg);
+
+/* A stable speed set as [[lo, hi|null], ...]; with_kinds adds the kinds of
+ * both ends: [[lo, hi|null, lo_kind, hi_kind], ...]. */
+bike_json *bike_json_intervals(const bike_stable_set *s, int with_kinds);
+
+/* A gain set as [[lo|null, hi|null], ...] (null: unbounded); with_kinds
+ * adds the kinds of both ends. */
+bike_json *bike_json_gain_set(const bike_rlocus_set *s, int with_kinds);
+
+#endif

@@ -1,0 +1,57 @@
+/* bike_text.h: a growable string, and the wording of the numbers that
+ * every report, summary and command prints the same way (speed sets, gain
+ * sets).
+ *
+ * A bike_text starts as {0} (or BIKE_TEXT_INIT) and grows as text is
+ * added; nothing is ever cut.  When memory runs out the text is marked
+ * (oom) and further adds do nothing; bike_text_take then returns NULL so
+ * that the caller reports it.  The caller frees s (bike_text_free).
+ */
+#ifndef BIKE_TEXT_H
+#define BIKE_TEXT_H
+
+#include <stddef.h>
+
+#include "bike_eig.h"
+#include "bike_rlocus.h"
+
+typedef struct bike_text {
+    char *s;     /* NUL-terminated (NULL until the first add) */
+    size_t len;  /* bytes before the NUL */
+    size_t cap;  /* bytes allocated */
+    int oom;     /* an add ran out of memory */
+} bike_text;
+
+#define BIKE_TEXT_INIT {NULL, 0, 0, 0}
+
+/* Appends printf-style text. */
+void bike_text_add(bike_text *b, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Appends n bytes of s. */
+void bike_text_addn(bike_text *b, const char *s, size_t n);
+
+/* The string ("" when nothing was added); NULL after an allocation failure
+ * (the buffer is then freed).  Ownership passes to the caller. */
+char *bike_text_take(bike_text *b);
+
+/* The string so far ("" when empty or after a failure); b keeps it. */
+const char *bike_text_str(const bike_text *b);
+
+void bike_text_free(bike_text *b);
+
+/* A stable speed set: "[lo, hi]" or "[lo, inf)" with prec decimals,
+ * unit (e.g. " m/s", or NULL) after each interval, joined by sep; "none"
+ * when empty. */
+void bike_text_speed_set(bike_text *b, const bike_stable_set *s, int prec,
+                         const char *sep, const char *unit);
+
+/* A gain set: "[lo, hi]", "(-inf, hi]", "[lo, inf)" with prec significant
+ * digits (%.*g), joined by sep; "none" when empty. */
+void bike_text_gain_set(bike_text *b, const bike_rlocus_set *s, int prec,
+                        const char *sep);
+
+#endif

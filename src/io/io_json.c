@@ -1,0 +1,197 @@
+/* io_json.c: the JSON builder of results (see bike_io_json.h), a thin
+ * layer over cJSON so that no other layer sees cJSON.
+ *
+ * A bike_json is a cJSON node (the struct is never defined: pointers are
+ * converted back and forth).  A broken part is a node whose type is set to
+ * cJSON_Invalid: cJSON's printer refuses such a node, so the text of a
+ * root with a broken part is NULL. */
+#include "bike_io_json.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+
+static cJSON *cj(const bike_json *j)
+{
+    return (cJSON *)j;
+}
+
+static bike_json *bj(cJSON *c)
+{
+    return (bike_json *)c;
+}
+
+/* Marks j broken (keeps the flags that say how its key is owned). */
+static void broken(bike_json *j)
+{
+    if (j != NULL) {
+        cj(j)->type &= (cJSON_IsReference | cJSON_StringIsConst);
+    }
+}
+
+bike_json *bike_json_object(void)
+{
+    return bj(cJSON_CreateObject());
+}
+
+bike_json *bike_json_array(void)
+{
+    return bj(cJSON_CreateArray());
+}
+
+bike_json *bike_json_num(double x)
+{
+    return bj(isfinite(x) ? cJSON_CreateNumber(x) : cJSON_CreateNull());
+}
+
+bike_json *bike_json_str(const char *s)
+{
+    return bj((s != NULL) ? cJSON_CreateString(s) : cJSON_CreateNull());
+}
+
+bike_json *bike_json_bool(int b)
+{
+    return bj(cJSON_CreateBool(b != 0));
+}
+
+bike_json *bike_json_null(void)
+{
+    return bj(cJSON_CreateNull());
+}
+
+bike_json *bike_json_put(bike_json *o, const char *key, bike_json *child)
+{
+    if ((o == NULL) || (child == NULL) ||
+        !cJSON_AddItemToObject(cj(o), key, cj(child))) {
+        broken(o);
+        cJSON_Delete(cj(child));
+        return NULL;
+    }
+    return child;
+}
+
+void bike_json_put_num(bike_json *o, const char *key, double x)
+{
+    (void)bike_json_put(o, key, bike_json_num(x));
+}
+
+void bike_json_put_size(bike_json *o, const char *key, size_t n)
+{
+    (void)bike_json_put(o, key, bike_json_num((double)n));
+}
+
+void bike_json_put_str(bike_json *o, const char *key, const char *s)
+{
+    (void)bike_json_put(o, key, bike_json_str(s));
+}
+
+void bike_json_put_bool(bike_json *o, const char *key, int b)
+{
+    (void)bike_json_put(o, key, bike_json_bool(b));
+}
+
+void bike_json_put_null(bike_json *o, const char *key)
+{
+    (void)bike_json_put(o, key, bike_json_null());
+}
+
+bike_json *bike_json_push(bike_json *a, bike_json *child)
+{
+    if ((a == NULL) || (child == NULL) ||
+        !cJSON_AddItemToArray(cj(a), cj(child))) {
+        broken(a);
+        cJSON_Delete(cj(child));
+        return NULL;
+    }
+    return child;
+}
+
+char *bike_json_text(const bike_json *j)
+{
+    return (j != NULL) ? cJSON_Print(cj(j)) : NULL;
+}
+
+void bike_json_free(bike_json *j)
+{
+    cJSON_Delete(cj(j));
+}
+
+char *bike_json_finish(bike_json *j)
+{
+    char *s = bike_json_text(j);
+
+    bike_json_free(j);
+    return s;
+}
+
+bike_json *bike_json_nums(const double *x, size_t n)
+{
+    bike_json *a = bike_json_array();
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        (void)bike_json_push(a, bike_json_num(x[i]));
+    }
+    return a;
+}
+
+bike_json *bike_json_complex(const double *re, const double *im, size_t n)
+{
+    bike_json *a = bike_json_array();
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        bike_json *pair = bike_json_push(a, bike_json_array());
+        (void)bike_json_push(pair, bike_json_num(re[i]));
+        (void)bike_json_push(pair, bike_json_num(im[i]));
+    }
+    return a;
+}
+
+bike_json *bike_json_poly(const double *c, size_t deg)
+{
+    bike_json *a = bike_json_array();
+    size_t i;
+
+    for (i = deg + 1; i-- > 0;) {
+        (void)bike_json_push(a, bike_json_num(c[i]));
+    }
+    return a;
+}
+
+bike_json *bike_json_intervals(const bike_stable_set *s, int with_kinds)
+{
+    bike_json *a = bike_json_array();
+    size_t i;
+
+    for (i = 0; i < s->n; i++) {
+        bike_json *pair = bike_json_push(a, bike_json_array());
+        (void)bike_json_push(pair, bike_json_num(s->iv[i].lo));
+        (void)bike_json_push(pair, bike_json_num(s->iv[i].hi));
+        if (with_kinds) {
+            (void)bike_json_push(
+                pair, bike_json_str(bike_bound_name(s->iv[i].lo_kind)));
+            (void)bike_json_push(
+                pair, bike_json_str(bike_bound_name(s->iv[i].hi_kind)));
+        }
+    }
+    return a;
+}
+
+bike_json *bike_json_gain_set(const bike_rlocus_set *s, int with_kinds)
+{
+    bike_json *a = bike_json_array();
+    size_t i;
+
+    for (i = 0; i < s->n; i++) {
+        bike_json *pair = bike_json_push(a, bike_json_array());
+        (void)bike_json_push(pair, bike_json_num(s->iv[i].lo));
+        (void)bike_json_push(pair, bike_json_num(s->iv[i].hi));
+        if (with_kinds) {
+            (void)bike_json_push(
+                pair, bike_json_str(bike_rlocus_end_name(s->iv[i].lo_kind)));
+            (void)bike_json_push(
+                pair, bike_json_str(bike_rlocus_end_name(s->iv[i].hi_kind)));
+        }
+    }
+    return a;
+}

@@ -1,0 +1,150 @@
+/* text.c: the growable string of the report layer and the shared wording
+ * of speed and gain sets (see bike_text.h). */
+#include "bike_text.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Makes room for n more bytes and the NUL; 0 on success. */
+static int reserve(bike_text *b, size_t n)
+{
+    size_t need, nc;
+    char *p;
+
+    if (b->oom) {
+        return -1;
+    }
+    if (n > ((size_t)-1) / 2 - b->len) {
+        b->oom = 1;
+        return -1;
+    }
+    need = b->len + n + 1;
+    if (need <= b->cap) {
+        return 0;
+    }
+    nc = (b->cap > 0) ? b->cap : 256;
+    while (nc < need) {
+        nc *= 2;
+    }
+    p = realloc(b->s, nc);
+    if (p == NULL) {
+        b->oom = 1;
+        return -1;
+    }
+    if (b->s == NULL) {
+        p[0] = '\0';
+    }
+    b->s = p;
+    b->cap = nc;
+    return 0;
+}
+
+void bike_text_addn(bike_text *b, const char *s, size_t n)
+{
+    if (reserve(b, n) != 0) {
+        return;
+    }
+    memcpy(b->s + b->len, s, n);
+    b->len += n;
+    b->s[b->len] = '\0';
+}
+
+void bike_text_add(bike_text *b, const char *fmt, ...)
+{
+    va_list ap;
+    int n;
+
+    if (b->oom) {
+        return;
+    }
+    va_start(ap, fmt);
+    n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    if ((n < 0) || (reserve(b, (size_t)n) != 0)) {
+        b->oom = 1;
+        return;
+    }
+    va_start(ap, fmt);
+    (void)vsnprintf(b->s + b->len, b->cap - b->len, fmt, ap);
+    va_end(ap);
+    b->len += (size_t)n;
+}
+
+char *bike_text_take(bike_text *b)
+{
+    char *s;
+
+    if (!b->oom && (b->s == NULL)) {
+        (void)reserve(b, 0);
+    }
+    if (b->oom) {
+        bike_text_free(b);
+        return NULL;
+    }
+    s = b->s;
+    b->s = NULL;
+    b->len = 0;
+    b->cap = 0;
+    return s;
+}
+
+const char *bike_text_str(const bike_text *b)
+{
+    return ((b->s != NULL) && !b->oom) ? b->s : "";
+}
+
+void bike_text_free(bike_text *b)
+{
+    free(b->s);
+    b->s = NULL;
+    b->len = 0;
+    b->cap = 0;
+}
+
+void bike_text_speed_set(bike_text *b, const bike_stable_set *s, int prec,
+                         const char *sep, const char *unit)
+{
+    size_t i;
+
+    if (s->n == 0) {
+        bike_text_add(b, "none");
+        return;
+    }
+    for (i = 0; i < s->n; i++) {
+        const char *u = (unit != NULL) ? unit : "";
+        if (isinf(s->iv[i].hi)) {
+            bike_text_add(b, "%s[%.*f, inf)%s", (i > 0) ? sep : "", prec,
+                          s->iv[i].lo, u);
+        } else {
+            bike_text_add(b, "%s[%.*f, %.*f]%s", (i > 0) ? sep : "", prec,
+                          s->iv[i].lo, prec, s->iv[i].hi, u);
+        }
+    }
+}
+
+void bike_text_gain_set(bike_text *b, const bike_rlocus_set *s, int prec,
+                        const char *sep)
+{
+    size_t i;
+
+    if (s->n == 0) {
+        bike_text_add(b, "none");
+        return;
+    }
+    for (i = 0; i < s->n; i++) {
+        bike_text_add(b, "%s", (i > 0) ? sep : "");
+        if (isinf(s->iv[i].lo)) {
+            bike_text_add(b, "(-inf, ");
+        } else {
+            bike_text_add(b, "[%.*g, ", prec, s->iv[i].lo);
+        }
+        if (isinf(s->iv[i].hi)) {
+            bike_text_add(b, "inf)");
+        } else {
+            bike_text_add(b, "%.*g]", prec, s->iv[i].hi);
+        }
+    }
+}

@@ -1,0 +1,113 @@
+/* test_io_json.c: the JSON builder of results (bike_io_json.h): values
+ * and their text (non-finite numbers as null, as summary.json always
+ * wrote them), the shared pieces (intervals, gain sets, complex lists,
+ * polynomials), and a broken part anywhere making the whole text NULL
+ * instead of a silently shorter object. */
+#include "bike_test.h"
+
+#include "bike_io_json.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* cJSON_Print's layout: tabs, ":\t" after a key, arrays on one line. */
+static void test_values(void **state)
+{
+    static const char WANT[] = "{\n"
+                               "\t\"x\":\t2.5,\n"
+                               "\t\"nan\":\tnull,\n"
+                               "\t\"inf\":\tnull,\n"
+                               "\t\"n\":\t1001,\n"
+                               "\t\"s\":\t\"a\\\"b\",\n"
+                               "\t\"none\":\tnull,\n"
+                               "\t\"t\":\ttrue,\n"
+                               "\t\"z\":\tnull,\n"
+                               "\t\"v\":\t[1, null, 0.1]\n"
+                               "}";
+    const double v[3] = {1.0, nan(""), 0.1};
+    bike_json *o = bike_json_object();
+    char *s;
+
+    (void)state;
+    bike_json_put_num(o, "x", 2.5);
+    bike_json_put_num(o, "nan", nan(""));
+    bike_json_put_num(o, "inf", HUGE_VAL);
+    bike_json_put_size(o, "n", 1001);
+    bike_json_put_str(o, "s", "a\"b");
+    bike_json_put_str(o, "none", NULL);
+    bike_json_put_bool(o, "t", 7);
+    bike_json_put_null(o, "z");
+    bike_json_put(o, "v", bike_json_nums(v, 3));
+    s = bike_json_finish(o);
+    assert_non_null(s);
+    assert_string_equal(s, WANT);
+    free(s);
+}
+
+/* Speed sets ([lo, hi|null]), gain sets (null for an unbounded end),
+ * complex lists and polynomials in descending powers. */
+static void test_pieces(void **state)
+{
+    bike_stable_set s;
+    bike_rlocus_set g;
+    const double re[2] = {-0.5, -3.0}, im[2] = {2.0, 0.0};
+    const double c[3] = {1.0, 2.0, 3.0}; /* 1 + 2 s + 3 s^2 */
+    bike_json *o = bike_json_object();
+    char *t;
+
+    (void)state;
+    s.n = 2;
+    s.iv[0].lo = 4.25;
+    s.iv[0].hi = 6.0;
+    s.iv[0].lo_kind = BIKE_BOUND_WEAVE;
+    s.iv[0].hi_kind = BIKE_BOUND_CAPSIZE;
+    s.iv[1].lo = 9.0;
+    s.iv[1].hi = HUGE_VAL;
+    s.iv[1].lo_kind = BIKE_BOUND_OTHER;
+    s.iv[1].hi_kind = BIKE_BOUND_INF;
+    g.n = 1;
+    g.iv[0].lo = -HUGE_VAL;
+    g.iv[0].hi = -2.0;
+    bike_json_put(o, "set", bike_json_intervals(&s, 0));
+    bike_json_put(o, "kinds", bike_json_intervals(&s, 1));
+    bike_json_put(o, "gains", bike_json_gain_set(&g, 0));
+    bike_json_put(o, "eig", bike_json_complex(re, im, 2));
+    bike_json_put(o, "poly", bike_json_poly(c, 2));
+    t = bike_json_finish(o);
+    assert_non_null(t);
+    assert_non_null(strstr(t, "\"set\":\t[[4.25, 6], [9, null]]"));
+    assert_non_null(strstr(t, "[4.25, 6, \"weave\", \"capsize\"]"));
+    assert_non_null(strstr(t, "\"gains\":\t[[null, -2]]"));
+    assert_non_null(strstr(t, "\"eig\":\t[[-0.5, 2], [-3, 0]]"));
+    assert_non_null(strstr(t, "\"poly\":\t[3, 2, 1]"));
+    free(t);
+}
+
+/* A value that could not be made (NULL) breaks its parent, and a broken
+ * part anywhere breaks the root's text: no key is dropped silently. */
+static void test_broken_part(void **state)
+{
+    bike_json *o = bike_json_object(), *inner;
+
+    (void)state;
+    inner = bike_json_put(o, "inner", bike_json_object());
+    assert_non_null(inner);
+    bike_json_put_num(inner, "ok", 1.0);
+    assert_null(bike_json_put(inner, "lost", NULL));
+    assert_null(bike_json_push(bike_json_put(o, "arr", bike_json_array()),
+                               NULL));
+    assert_null(bike_json_text(o));
+    assert_null(bike_json_finish(o));
+    assert_null(bike_json_text(NULL));
+    assert_null(bike_json_put(NULL, "k", bike_json_num(1.0)));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_values),
+        cmocka_unit_test(test_pieces),
+        cmocka_unit_test(test_broken_part),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
