@@ -1,0 +1,85 @@
+/* bike_cli_opt.h: option tables.  Each command describes its options in
+ * one table (name, kind of value, default, help text, where the value
+ * goes); bike_cli_parse reads argv by it and bike_cli_help prints the
+ * command's --help from it, so the two cannot disagree.
+ *
+ * Values: "--opt VALUE" or "--opt=VALUE"; a flag takes no value.  Words
+ * that are not options are the command's files (spec.what names them:
+ * "design", "config", ...).  The first option that is missing its value,
+ * does not parse, or breaks its rule ends the parse with
+ * "bikedesign CMD: --opt: RULE", the usage and the hint to --help (exit
+ * 2); --help prints the help on stdout (exit 0).  Options are read left to
+ * right, so what comes first decides.
+ */
+#ifndef BIKE_CLI_OPT_H
+#define BIKE_CLI_OPT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* A macro's value as a string: BIKE_STR(BIKE_SWEEP_POINTS) is "1001". */
+#define BIKE_STR_(x) #x
+#define BIKE_STR(x) BIKE_STR_(x)
+
+typedef enum bike_opt_kind {
+    BIKE_OPT_FLAG,   /* no value; *(int *)target = 1 */
+    BIKE_OPT_DOUBLE, /* a finite number (the whole word) into double */
+    BIKE_OPT_SIZE,   /* a whole number in [lo, hi] into size_t */
+    BIKE_OPT_STRING, /* a non-empty word into const char * */
+    BIKE_OPT_LIST,   /* n comma-separated finite numbers into double[n] */
+    BIKE_OPT_CALL    /* parse(value, target) == 0 */
+} bike_opt_kind;
+
+/* The range of a BIKE_OPT_DOUBLE. */
+typedef enum bike_opt_range {
+    BIKE_RANGE_ANY, /* every finite number */
+    BIKE_RANGE_GE0, /* >= 0 */
+    BIKE_RANGE_GT0  /* > 0 */
+} bike_opt_range;
+
+typedef struct bike_opt {
+    const char *name;      /* "--from" */
+    const char *alias;     /* a second spelling (not in the help) or NULL */
+    bike_opt_kind kind;
+    const char *arg;       /* the value in the help: "V", "DIR" */
+    const char *def;       /* default, parsed into target before argv and
+                              shown as "(default DEF)"; NULL: none */
+    const char *show;      /* a default shown but not parsed (def NULL) */
+    const char *help;      /* one line of text; the help wraps it */
+    void *target;          /* where the value goes */
+    int *given;            /* set to 1 when the option is given (or NULL) */
+    bike_opt_range range;  /* BIKE_OPT_DOUBLE */
+    const char *what;      /* BIKE_OPT_DOUBLE: "speed", "time", "number" */
+    const char *unit;      /* BIKE_OPT_DOUBLE: "m/s" (or NULL) */
+    size_t lo, hi;         /* BIKE_OPT_SIZE bounds (inclusive) */
+    size_t n;              /* BIKE_OPT_LIST length */
+    int (*parse)(const char *value, void *target); /* BIKE_OPT_CALL */
+    const char *rule;      /* the message after "--opt: " (generated for
+                              DOUBLE and SIZE when NULL) */
+} bike_opt;
+
+typedef struct bike_cli_spec {
+    const char *cmd;       /* "eig" */
+    const char *usage;     /* the usage lines (without "Usage: ") */
+    const char *about;     /* text between the usage and the options */
+    const char *epilogue;  /* text after the options (or NULL) */
+    const bike_opt *opts;
+    size_t nopts;
+    const char *what;      /* the files: "design"; NULL: none taken */
+    size_t max_files;      /* 1 or more; 0: any number */
+    const char **files;    /* [max_files or argc] the files given */
+    size_t *nfiles;        /* how many (may be NULL when max_files is 1) */
+} bike_cli_spec;
+
+/* Go on: bike_cli_parse read every word. */
+#define BIKE_CLI_RUN (-1)
+
+/* Parses argv[1 .. argc - 1] by spec.  Returns BIKE_CLI_RUN, or the exit
+ * code when the command is done: 0 after --help, 2 after a usage error
+ * (message printed). */
+int bike_cli_parse(const bike_cli_spec *spec, int argc, char **argv);
+
+/* The --help text of spec. */
+void bike_cli_help(const bike_cli_spec *spec, FILE *f);
+
+#endif

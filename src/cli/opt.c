@@ -1,0 +1,265 @@
+/* opt.c: option tables: argv parsing and --help (see bike_cli_opt.h). */
+#include "bike_cli.h"
+#include "bike_cli_opt.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Help lines are wrapped to this width. */
+#define HELP_WIDTH 79
+
+/* The rule of o after "--opt: ", generated for numbers. */
+static const char *rule_text(const bike_opt *o, char *buf, size_t cap)
+{
+    if (o->rule != NULL) {
+        return o->rule;
+    }
+    if (o->kind == BIKE_OPT_SIZE) {
+        (void)snprintf(buf, cap, "needs an integer from %zu to %zu", o->lo,
+                       o->hi);
+    } else if (o->kind == BIKE_OPT_DOUBLE) {
+        const char *r = (o->range == BIKE_RANGE_GE0)   ? " >= 0"
+                        : (o->range == BIKE_RANGE_GT0) ? " > 0"
+                                                       : "";
+        (void)snprintf(buf, cap, "needs a finite %s%s%s%s%s",
+                       (o->what != NULL) ? o->what : "number", r,
+                       (o->unit != NULL) ? " [" : "",
+                       (o->unit != NULL) ? o->unit : "",
+                       (o->unit != NULL) ? "]" : "");
+    } else {
+        (void)snprintf(buf, cap, "needs a value");
+    }
+    return buf;
+}
+
+/* Parses val into o's target; 0 on success. */
+static int set_value(const bike_opt *o, const char *val)
+{
+    double x;
+    size_t n;
+
+    switch (o->kind) {
+    case BIKE_OPT_FLAG:
+        *(int *)o->target = 1;
+        return 0;
+    case BIKE_OPT_DOUBLE:
+        if ((bike_cli_parse_double(val, &x) != 0) ||
+            ((o->range == BIKE_RANGE_GE0) && !(x >= 0.0)) ||
+            ((o->range == BIKE_RANGE_GT0) && !(x > 0.0))) {
+            return -1;
+        }
+        *(double *)o->target = x;
+        return 0;
+    case BIKE_OPT_SIZE:
+        if ((bike_cli_parse_size(val, &n) != 0) || (n < o->lo) ||
+            (n > o->hi)) {
+            return -1;
+        }
+        *(size_t *)o->target = n;
+        return 0;
+    case BIKE_OPT_STRING:
+        if (val[0] == '\0') {
+            return -1;
+        }
+        *(const char **)o->target = val;
+        return 0;
+    case BIKE_OPT_LIST:
+        return bike_cli_parse_list(val, (double *)o->target, o->n);
+    case BIKE_OPT_CALL:
+        return o->parse(val, o->target);
+    }
+    return -1;
+}
+
+/* Matches argv[*i] against o (by name or alias): 1 with *val set (NULL
+ * for a flag), -1 when the value is missing, 0 when it does not match. */
+static int match(const bike_opt *o, int argc, char **argv, int *i,
+                 const char **val)
+{
+    const char *names[2];
+    size_t k;
+
+    names[0] = o->name;
+    names[1] = o->alias;
+    for (k = 0; k < 2; k++) {
+        int r;
+        if (names[k] == NULL) {
+            continue;
+        }
+        if (o->kind == BIKE_OPT_FLAG) {
+            if (strcmp(argv[*i], names[k]) == 0) {
+                *val = NULL;
+                return 1;
+            }
+            continue;
+        }
+        r = bike_cli_opt(argc, argv, i, names[k], val);
+        if (r != 0) {
+            return r;
+        }
+    }
+    return 0;
+}
+
+/* A word that is no option: one of the command's files. */
+static int file_word(const bike_cli_spec *s, const char *arg)
+{
+    if (s->what == NULL) {
+        return bike_cli_usage_error(s->cmd, s->usage,
+                                    "unexpected argument '%s'", arg);
+    }
+    if (s->max_files == 1) {
+        return bike_cli_positional(s->cmd, s->usage, arg, &s->files[0],
+                                   s->what);
+    }
+    if ((arg[0] == '-') && (arg[1] != '\0')) {
+        return bike_cli_usage_error(s->cmd, s->usage, "unknown option '%s'",
+                                    arg);
+    }
+    if ((s->max_files > 0) && (*s->nfiles == s->max_files)) {
+        return bike_cli_usage_error(s->cmd, s->usage,
+                                    "at most %zu %s files ('%s')",
+                                    s->max_files, s->what, arg);
+    }
+    s->files[(*s->nfiles)++] = arg;
+    return 0;
+}
+
+/* Applies the defaults; -1 when one does not parse (a table error). */
+static int defaults(const bike_cli_spec *s)
+{
+    size_t k;
+
+    for (k = 0; k < s->nopts; k++) {
+        const bike_opt *o = &s->opts[k];
+        if ((o->def != NULL) && (set_value(o, o->def) != 0)) {
+            bike_cli_error(s->cmd, "%s: bad default '%s' (a bug)", o->name,
+                           o->def);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int bike_cli_parse(const bike_cli_spec *s, int argc, char **argv)
+{
+    int i;
+
+    if ((s->max_files == 1) && (s->files != NULL)) {
+        s->files[0] = NULL;
+    } else if (s->nfiles != NULL) {
+        *s->nfiles = 0;
+    }
+    if (defaults(s) != 0) {
+        return BIKE_EXIT_USAGE;
+    }
+    for (i = 1; i < argc; i++) {
+        const char *val = NULL;
+        size_t k;
+        int r = 0;
+
+        if (strcmp(argv[i], "--help") == 0) {
+            bike_cli_help(s, stdout);
+            return BIKE_EXIT_OK;
+        }
+        for (k = 0; (k < s->nopts) && (r == 0); k++) {
+            r = match(&s->opts[k], argc, argv, &i, &val);
+        }
+        if (r == 0) {
+            if (file_word(s, argv[i]) != 0) {
+                return BIKE_EXIT_USAGE;
+            }
+            continue;
+        }
+        k--;
+        if ((r < 0) || (set_value(&s->opts[k], val) != 0)) {
+            char buf[160];
+            return bike_cli_usage_error(s->cmd, s->usage, "%s: %s",
+                                        s->opts[k].name,
+                                        rule_text(&s->opts[k], buf,
+                                                  sizeof(buf)));
+        }
+        if (s->opts[k].given != NULL) {
+            *s->opts[k].given = 1;
+        }
+    }
+    return BIKE_CLI_RUN;
+}
+
+/* ---- --help --------------------------------------------------------- */
+
+/* Prints text from column col (the cursor is there), wrapping at
+ * HELP_WIDTH with continuation lines indented to col. */
+static void wrapped(FILE *f, const char *text, size_t col)
+{
+    size_t at = col;
+    const char *p = text;
+
+    while (*p != '\0') {
+        size_t w = strcspn(p, " ");
+        if ((at > col) && (at + 1 + w > HELP_WIDTH)) {
+            fprintf(f, "\n%*s", (int)col, "");
+            at = col;
+        } else if (at > col) {
+            fputc(' ', f);
+            at++;
+        }
+        fprintf(f, "%.*s", (int)w, p);
+        at += w;
+        p += w;
+        while (*p == ' ') {
+            p++;
+        }
+    }
+    fputc('\n', f);
+}
+
+/* "--from V" into buf; its length. */
+static size_t opt_label(const bike_opt *o, char *buf, size_t cap)
+{
+    int n = snprintf(buf, cap, "%s%s%s", o->name,
+                     ((o->arg != NULL) && (o->kind != BIKE_OPT_FLAG)) ? " "
+                                                                      : "",
+                     ((o->arg != NULL) && (o->kind != BIKE_OPT_FLAG))
+                         ? o->arg
+                         : "");
+    return (n > 0) ? strlen(buf) : 0;
+}
+
+static void help_line(FILE *f, const char *label, const char *help,
+                      const char *def, size_t col)
+{
+    char text[1024];
+
+    if (def != NULL) {
+        (void)snprintf(text, sizeof(text), "%s (default %s)", help, def);
+    } else {
+        (void)snprintf(text, sizeof(text), "%s", help);
+    }
+    fprintf(f, "  %-*s", (int)(col - 2), label);
+    wrapped(f, text, col);
+}
+
+void bike_cli_help(const bike_cli_spec *s, FILE *f)
+{
+    char label[128];
+    size_t k, col = strlen("--help");
+
+    for (k = 0; k < s->nopts; k++) {
+        size_t n = opt_label(&s->opts[k], label, sizeof(label));
+        col = (n > col) ? n : col;
+    }
+    col += 4; /* two spaces before, two after */
+    fprintf(f, "Usage: %s\n\n%s\n\n", s->usage, s->about);
+    for (k = 0; k < s->nopts; k++) {
+        const bike_opt *o = &s->opts[k];
+        (void)opt_label(o, label, sizeof(label));
+        help_line(f, label, o->help, (o->def != NULL) ? o->def : o->show,
+                  col);
+    }
+    help_line(f, "--help", "this text", NULL, col);
+    if (s->epilogue != NULL) {
+        fprintf(f, "\n%s\n", s->epilogue);
+    }
+}

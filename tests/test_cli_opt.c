@@ -1,0 +1,221 @@
+/* test_cli_opt.c: option tables (bike_cli_opt.h): defaults, both value
+ * spellings, the rules and their messages, files, --help generated from
+ * the same table (every option listed with its default, lines within 79
+ * columns). */
+#define _POSIX_C_SOURCE 200809L
+#include "bike_test.h"
+
+#include "bike_cli.h"
+#include "bike_cli_opt.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+typedef struct args {
+    const char *path, *out;
+    double from, to, x[2];
+    size_t points;
+    int json, have_points;
+} args;
+
+static int parse_two(const char *s, void *target)
+{
+    return bike_cli_parse_list(s, (double *)target, 2);
+}
+
+#define NOPTS 6
+
+static void table(args *a, bike_opt opts[NOPTS])
+{
+    const bike_opt o[NOPTS] = {
+        {.name = "--from", .kind = BIKE_OPT_DOUBLE, .arg = "V", .def = "0.5",
+         .help = "lowest speed [m/s]", .target = &a->from,
+         .range = BIKE_RANGE_GE0, .what = "speed", .unit = "m/s"},
+        {.name = "--to", .kind = BIKE_OPT_DOUBLE, .arg = "V", .def = "10",
+         .help = "highest speed [m/s]", .target = &a->to,
+         .range = BIKE_RANGE_GT0, .what = "speed", .unit = "m/s"},
+        {.name = "--points", .kind = BIKE_OPT_SIZE, .arg = "N",
+         .def = "20", .target = &a->points, .given = &a->have_points,
+         .lo = 2, .hi = 100,
+         .help = "a help text long enough to need wrapping at the width of "
+                 "a terminal, so that the generator must break it into "
+                 "lines that stay within 79 columns"},
+        {.name = "-o", .alias = "--out", .kind = BIKE_OPT_STRING,
+         .arg = "DIR", .show = "stdout", .help = "where", .target = &a->out,
+         .rule = "needs a folder"},
+        {.name = "--pair", .kind = BIKE_OPT_CALL, .arg = "A,B",
+         .help = "two numbers", .target = a->x, .parse = parse_two,
+         .rule = "needs two numbers"},
+        {.name = "--json", .kind = BIKE_OPT_FLAG, .help = "JSON",
+         .target = &a->json},
+    };
+    memcpy(opts, o, sizeof(o));
+}
+
+/* Runs the parser on words (NULL-terminated) and returns its code; what it
+ * printed on stderr goes to err (cap bytes). */
+static int run(args *a, const char *const *words, char *err, size_t cap)
+{
+    bike_opt opts[NOPTS];
+    bike_cli_spec spec;
+    char *argv[16];
+    FILE *f = tmpfile();
+    int argc = 0, saved, code;
+    size_t n;
+
+    assert_non_null(f);
+    memset(a, 0, sizeof(*a));
+    table(a, opts);
+    spec.cmd = "t";
+    spec.usage = "bikedesign t FILE";
+    spec.about = "About.";
+    spec.epilogue = "End.";
+    spec.opts = opts;
+    spec.nopts = NOPTS;
+    spec.what = "design";
+    spec.max_files = 1;
+    spec.files = &a->path;
+    spec.nfiles = NULL;
+    argv[argc++] = (char *)"t";
+    while (*words != NULL) {
+        argv[argc++] = (char *)*words++;
+    }
+    fflush(stderr);
+    saved = dup(2);
+    dup2(fileno(f), 2);
+    code = bike_cli_parse(&spec, argc, argv);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    rewind(f);
+    n = fread(err, 1, cap - 1, f);
+    err[n] = '\0';
+    fclose(f);
+    return code;
+}
+
+static void test_defaults_and_values(void **state)
+{
+    const char *w1[] = {"d.json", NULL};
+    const char *w2[] = {"--from=2", "--to", "7.5", "d.json", "--points=50",
+                        "-o", "r", "--pair", "1,2", "--json", NULL};
+    const char *w3[] = {"--out=x", "d.json", NULL};
+    char err[1024];
+    args a;
+
+    (void)state;
+    assert_int_equal(run(&a, w1, err, sizeof(err)), BIKE_CLI_RUN);
+    assert_close(a.from, 0.5, 0.0, 0.0);
+    assert_close(a.to, 10.0, 0.0, 0.0);
+    assert_int_equal(a.points, 20);
+    assert_false(a.have_points);
+    assert_null(a.out);
+    assert_false(a.json);
+    assert_string_equal(a.path, "d.json");
+    assert_int_equal(run(&a, w2, err, sizeof(err)), BIKE_CLI_RUN);
+    assert_close(a.from, 2.0, 0.0, 0.0);
+    assert_close(a.to, 7.5, 0.0, 0.0);
+    assert_int_equal(a.points, 50);
+    assert_true(a.have_points);
+    assert_string_equal(a.out, "r");
+    assert_close(a.x[1], 2.0, 0.0, 0.0);
+    assert_true(a.json);
+    assert_int_equal(run(&a, w3, err, sizeof(err)), BIKE_CLI_RUN);
+    assert_string_equal(a.out, "x"); /* the alias */
+    assert_string_equal(err, "");
+}
+
+/* Each rule, its message (the option's first name), usage and hint. */
+static void test_rules(void **state)
+{
+    static const struct {
+        const char *w[3];
+        const char *msg;
+    } CASES[] = {
+        {{"--from", "-1", NULL}, "t: --from: needs a finite speed >= 0 [m/s]"},
+        {{"--to=0", NULL, NULL}, "--to: needs a finite speed > 0 [m/s]"},
+        {{"--to=nan", NULL, NULL}, "--to: needs a finite speed > 0"},
+        {{"--points=1", NULL, NULL}, "--points: needs an integer from 2 to "
+                                     "100"},
+        {{"--points", "+5", NULL}, "--points: needs an integer"},
+        {{"--from", NULL, NULL}, "--from: needs a finite speed"},
+        {{"--out=", NULL, NULL}, "-o: needs a folder"},
+        {{"--pair", "1", NULL}, "--pair: needs two numbers"},
+        {{"--bogus", NULL, NULL}, "unknown option '--bogus'"},
+        {{"--json=1", NULL, NULL}, "unknown option '--json=1'"},
+        {{"a.json", "b.json", NULL}, "one design file only ('b.json')"},
+    };
+    char err[1024];
+    args a;
+    size_t i;
+
+    (void)state;
+    for (i = 0; i < sizeof(CASES) / sizeof(CASES[0]); i++) {
+        assert_int_equal(run(&a, CASES[i].w, err, sizeof(err)),
+                         BIKE_EXIT_USAGE);
+        if (strstr(err, CASES[i].msg) == NULL) {
+            print_error("case %zu: '%s' lacks '%s'\n", i, err,
+                        CASES[i].msg);
+            fail();
+        }
+        assert_non_null(strstr(err, "Usage: bikedesign t FILE\n"));
+        assert_non_null(strstr(err, "Try 'bikedesign t --help'."));
+    }
+}
+
+/* --help comes from the table: every option with its default, wrapped
+ * within 79 columns; exit 0. */
+static void test_help(void **state)
+{
+    bike_opt opts[NOPTS];
+    bike_cli_spec spec;
+    FILE *f = tmpfile();
+    char text[4096], *line;
+    size_t n, k;
+    args a;
+
+    (void)state;
+    assert_non_null(f);
+    memset(&a, 0, sizeof(a));
+    table(&a, opts);
+    memset(&spec, 0, sizeof(spec));
+    spec.cmd = "t";
+    spec.usage = "bikedesign t FILE";
+    spec.about = "About.";
+    spec.epilogue = "End.";
+    spec.opts = opts;
+    spec.nopts = NOPTS;
+    spec.what = "design";
+    spec.max_files = 1;
+    spec.files = &a.path;
+    bike_cli_help(&spec, f);
+    rewind(f);
+    n = fread(text, 1, sizeof(text) - 1, f);
+    text[n] = '\0';
+    fclose(f);
+    assert_true(strncmp(text, "Usage: bikedesign t FILE\n\nAbout.\n\n", 34) ==
+                0);
+    for (k = 0; k < NOPTS; k++) {
+        assert_non_null(strstr(text, opts[k].name));
+    }
+    assert_non_null(strstr(text, "  --from V    lowest speed [m/s] "
+                                 "(default 0.5)\n"));
+    assert_non_null(strstr(text, "  -o DIR      where (default stdout)\n"));
+    assert_non_null(strstr(text, "  --help      this text\n\nEnd.\n"));
+    assert_non_null(strstr(text, "(default 20)"));
+    assert_null(strstr(text, "--out")); /* an alias is not listed */
+    for (line = strtok(text, "\n"); line != NULL; line = strtok(NULL, "\n")) {
+        assert_true(strlen(line) <= 79);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_defaults_and_values),
+        cmocka_unit_test(test_rules),
+        cmocka_unit_test(test_help),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
