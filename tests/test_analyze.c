@@ -1,9 +1,9 @@
-/* test_report_analyze.c: the readings behind `bikedesign analyze`'s text:
+/* test_analyze.c: the readings behind `bikedesign analyze`'s text:
  * eigenvector phase between steer and roll, and rates and frequencies read
  * off a time response.  Properties checked on signals with known answers. */
 #include "bike_test.h"
 
-#include "bike_report_analyze.h"
+#include "bike_analyze.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -30,11 +30,11 @@ static void test_mode_phase(void **state)
     vim[1 * 4 + 0] = r * (cos(a) * s + sin(a) * c);
     vre[0 * 4 + 2] = 0.5;
     vre[1 * 4 + 2] = -0.25;
-    bike_report_analyze_mode(re, im, mode, vre, vim, 0, &m);
+    bike_analyze_mode_read(re, im, mode, vre, vim, 0, &m);
     assert_close(m.steer_roll, r, 1e-13, 0.0);
     assert_close(m.phase_deg, 40.0, 1e-12, 0.0);
     assert_int_equal(m.mode, BIKE_MODE_WEAVE);
-    bike_report_analyze_mode(re, im, mode, vre, vim, 2, &m);
+    bike_analyze_mode_read(re, im, mode, vre, vim, 2, &m);
     assert_close(m.steer_roll, 0.5, 1e-15, 0.0);
     assert_close(fabs(m.phase_deg), 180.0, 1e-12, 0.0);
 }
@@ -55,7 +55,7 @@ static void check_signal(double sig, double w, double tol_rate,
         x[4 * i] = 0.087 * exp(sig * t[i]) * cos(w * t[i] + 0.3);
         x[4 * i + 1] = -0.5 * x[4 * i];
     }
-    bike_report_analyze_measure(t, x, n, 0, &m);
+    bike_analyze_measure(t, x, n, 0, &m);
     assert_int_equal(m.have, 1);
     assert_close(m.rate, sig, 0.0, tol_rate);
     if (w > 0.0) {

@@ -53,6 +53,20 @@ static void table(args *a, bike_opt opts[NOPTS])
     memcpy(opts, o, sizeof(o));
 }
 
+static void make_spec(bike_cli_spec *spec, const bike_opt *opts, args *a)
+{
+    memset(spec, 0, sizeof(*spec));
+    spec->cmd = "t";
+    spec->usage = "bikedesign t FILE";
+    spec->about = "About.";
+    spec->epilogue = "End.";
+    spec->opts = opts;
+    spec->nopts = NOPTS;
+    spec->what = "design";
+    spec->max_files = 1;
+    spec->files = &a->path;
+}
+
 /* Runs the parser on words (NULL-terminated) and returns its code; what it
  * printed on stderr goes to err (cap bytes). */
 static int run(args *a, const char *const *words, char *err, size_t cap)
@@ -67,16 +81,7 @@ static int run(args *a, const char *const *words, char *err, size_t cap)
     assert_non_null(f);
     memset(a, 0, sizeof(*a));
     table(a, opts);
-    spec.cmd = "t";
-    spec.usage = "bikedesign t FILE";
-    spec.about = "About.";
-    spec.epilogue = "End.";
-    spec.opts = opts;
-    spec.nopts = NOPTS;
-    spec.what = "design";
-    spec.max_files = 1;
-    spec.files = &a->path;
-    spec.nfiles = NULL;
+    make_spec(&spec, opts, a);
     argv[argc++] = (char *)"t";
     while (*words != NULL) {
         argv[argc++] = (char *)*words++;
@@ -145,6 +150,7 @@ static void test_rules(void **state)
         {{"--bogus", NULL, NULL}, "unknown option '--bogus'"},
         {{"--json=1", NULL, NULL}, "unknown option '--json=1'"},
         {{"a.json", "b.json", NULL}, "one design file only ('b.json')"},
+        {{"--json", NULL, NULL}, "t: no design file given"},
     };
     char err[1024];
     args a;
@@ -179,16 +185,7 @@ static void test_help(void **state)
     assert_non_null(f);
     memset(&a, 0, sizeof(a));
     table(&a, opts);
-    memset(&spec, 0, sizeof(spec));
-    spec.cmd = "t";
-    spec.usage = "bikedesign t FILE";
-    spec.about = "About.";
-    spec.epilogue = "End.";
-    spec.opts = opts;
-    spec.nopts = NOPTS;
-    spec.what = "design";
-    spec.max_files = 1;
-    spec.files = &a.path;
+    make_spec(&spec, opts, &a);
     bike_cli_help(&spec, f);
     rewind(f);
     n = fread(text, 1, sizeof(text) - 1, f);

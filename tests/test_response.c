@@ -1,20 +1,21 @@
-/* test_report_verify.c: the verification building blocks
- * (bike_report_verify.h): the measured envelope rate and frequency of a
- * response, a time response against its eigenvalues, and a gain choice
- * with its closed-loop response.
+/* test_response.c: the verification building blocks (bike_response.h,
+ * bike_gain.h): the measured envelope rate and frequency of a response, a
+ * time response against its eigenvalues, and a gain choice with its
+ * closed-loop response.
  *
  * Reference values: the benchmark bicycle of Meijaard et al. (2007), Proc.
  * R. Soc. A 463:1955-1982, Table 1 (bike_params_benchmark) and Table 2(b):
  * at v = 3 m/s the weave is 1.70675605663975 +/- 2.31582447384325i (the
  * other roots -2.63366137253667 and -10.35101467245920); at v = 5 m/s the
- * slowest root is the capsize -0.32286642900409.  Files are not written
- * here (out = NULL); tests/cli/test_search.sh checks them.
+ * slowest root is the capsize -0.32286642900409.  Files are
+ * written by the report layer; tests/cli/test_search.sh checks them.
  */
 #include "bike_test.h"
 
 #include "bike_model.h"
 #include "bike_params.h"
-#include "bike_report_verify.h"
+#include "bike_gain.h"
+#include "bike_response.h"
 
 #include <math.h>
 #include <string.h>
@@ -47,19 +48,19 @@ static void test_rate_synthetic(void **state)
         t[i] = 0.01 * (double)i;
         y[i] = 0.087 * exp(-0.37 * t[i]) * cos(TWO_PI * 0.83 * t[i] + 0.4);
     }
-    bike_report_verify_rate(t, y, 1, N, &rate, &freq);
+    bike_response_rate(t, y, 1, N, &rate, &freq);
     assert_close(rate, -0.37, 1e-2, 0.0);
     assert_close(freq, 0.83, 1e-2, 0.0);
     for (i = 0; i < N; i++) {
         y[i] = -2.0 * exp(-0.45 * t[i]);
     }
-    bike_report_verify_rate(t, y, 1, N, &rate, &freq);
+    bike_response_rate(t, y, 1, N, &rate, &freq);
     assert_close(rate, -0.45, 1e-12, 0.0);
     assert_close(freq, 0.0, 0.0, 0.0);
     for (i = 0; i < N; i++) {
         y[i] = t[i] - 3.1; /* one sign change, no interior maximum */
     }
-    bike_report_verify_rate(t, y, 1, N, &rate, &freq);
+    bike_response_rate(t, y, 1, N, &rate, &freq);
     assert_true(isnan(rate) && isnan(freq));
 }
 
@@ -70,15 +71,14 @@ static void test_sim_below_weave(void **state)
 {
     bike_model m;
     bike_sim_opts o;
-    bike_report_verify_sim s;
+    bike_response s;
     bike_err err;
 
     (void)state;
     benchmark(&m);
     bike_sim_defaults(&o);
     o.speed = 3.0;
-    assert_int_equal(bike_report_verify_sim_run(NULL, "x", "benchmark", &m,
-                                                &o, NULL, &s, &err),
+    assert_int_equal(bike_response_run(&m, &o, &s, &err),
                      BIKE_OK);
     assert_close(s.max_re, 1.70675605663975, 1e-9, 0.0);
     assert_close(s.weave_re, 1.70675605663975, 1e-9, 0.0);
@@ -93,6 +93,8 @@ static void test_sim_below_weave(void **state)
     assert_close(s.sim_freq, s.weave_freq, 2e-2, 0.0);
     assert_close(s.peak_torque, 0.0, 0.0, 0.0); /* no control */
     assert_close(s.x0[0], 5.0 * TWO_PI / 360.0, 1e-15, 0.0);
+    assert_int_equal(s.run.n, s.rows); /* the rows are kept */
+    bike_response_free(&s);
 }
 
 /* Meijaard 2007 Table 2(b), v = 5 m/s: stable, the slowest root is the
@@ -102,27 +104,27 @@ static void test_sim_inside(void **state)
 {
     bike_model m;
     bike_sim_opts o;
-    bike_report_verify_sim s;
+    bike_response s;
     bike_err err;
 
     (void)state;
     benchmark(&m);
     bike_sim_defaults(&o);
     o.speed = 5.0;
-    assert_int_equal(bike_report_verify_sim_run(NULL, NULL, "benchmark", &m,
-                                                &o, NULL, &s, &err),
+    assert_int_equal(bike_response_run(&m, &o, &s, &err),
                      BIKE_OK);
     assert_close(s.max_re, -0.32286642900409, 1e-9, 0.0);
     assert_close(s.slow_freq, 0.0, 0.0, 0.0);
     assert_close(s.weave_re, -0.77534188219585, 1e-9, 0.0);
     assert_true(s.stable);
     assert_true(s.decays);
+    bike_response_free(&s);
     memset(o.x0, 0, sizeof(o.x0));
-    assert_int_equal(bike_report_verify_sim_run(NULL, NULL, "benchmark", &m,
-                                                &o, NULL, &s, &err),
+    assert_int_equal(bike_response_run(&m, &o, &s, &err),
                      BIKE_OK);
     assert_true(s.decays);
     assert_close(s.peak[0], 0.0, 0.0, 0.0);
+    bike_response_free(&s);
 }
 
 /* Seed lab deliverable 6 on the benchmark: roll-rate feedback at 2 m/s
@@ -133,37 +135,34 @@ static void test_gains(void **state)
 {
     bike_model m;
     bike_rlocus_opts o;
-    bike_rlocus_result r;
-    bike_report_verify_gain g;
+    bike_gain g;
     bike_err err;
 
     (void)state;
     benchmark(&m);
     bike_rlocus_defaults(&o);
-    assert_int_equal(bike_report_verify_gains(NULL, "g", "benchmark", &m,
-                                              2.0, BIKE_RLOCUS_ROLL_RATE, &o,
-                                              &r, &g, &err),
+    assert_int_equal(bike_gain_run(&m, 2.0, BIKE_RLOCUS_ROLL_RATE, &o,
+                                   BIKE_SIM_DURATION, &g, &err),
                      BIKE_OK);
     assert_int_equal(g.outcome, BIKE_RLOCUS_CHOSEN);
     assert_true(g.gain < 0.0);
-    assert_close(g.gain, r.gain, 0.0, 0.0);
+    assert_close(g.gain, g.rl.gain, 0.0, 0.0);
     assert_true(g.have_sim);
     assert_int_equal(g.sim.control, BIKE_CONTROL_ROLL_RATE);
-    assert_close(g.sim.max_re, r.maxre, 1e-9, 1e-12);
+    assert_close(g.sim.max_re, g.rl.maxre, 1e-9, 1e-12);
     assert_true(g.sim.max_re < 0.0);
     assert_true(g.sim.decays);
     assert_false(g.sim.failed);
     assert_true(g.sim.peak_torque > 0.0);
-    bike_rlocus_result_free(&r);
+    bike_gain_free(&g);
 
-    assert_int_equal(bike_report_verify_gains(NULL, "g", "benchmark", &m,
-                                              2.0, BIKE_RLOCUS_ROLL_ANGLE,
-                                              &o, &r, &g, &err),
+    assert_int_equal(bike_gain_run(&m, 2.0, BIKE_RLOCUS_ROLL_ANGLE, &o,
+                                   BIKE_SIM_DURATION, &g, &err),
                      BIKE_OK);
     assert_true(g.outcome != BIKE_RLOCUS_CHOSEN);
     assert_false(g.have_sim);
     assert_true(isnan(g.gain));
-    bike_rlocus_result_free(&r);
+    bike_gain_free(&g);
 }
 
 /* Bad options are an error (err names the option), not an outcome. */
@@ -171,7 +170,7 @@ static void test_sim_bad_options(void **state)
 {
     bike_model m;
     bike_sim_opts o;
-    bike_report_verify_sim s;
+    bike_response s;
     bike_err err;
 
     (void)state;
@@ -179,10 +178,10 @@ static void test_sim_bad_options(void **state)
     bike_sim_defaults(&o);
     o.speed = 5.0;
     o.step = -1.0;
-    assert_int_equal(bike_report_verify_sim_run(NULL, NULL, "benchmark", &m,
-                                                &o, NULL, &s, &err),
+    assert_int_equal(bike_response_run(&m, &o, &s, &err),
                      BIKE_EINVAL);
     assert_true(strlen(err.msg) > 0);
+    bike_response_free(&s);
 }
 
 int main(void)

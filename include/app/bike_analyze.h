@@ -1,19 +1,46 @@
-/* bike_report_analyze.h: the data of `bikedesign analyze` and its
- * report.md (report module, src/report_analyze.c).
+/* bike_analyze.h: the analysis of one design, the seed lab's story
+ * (`bikedesign analyze`): the speeds of interest, a simulation in each
+ * speed regime read against the eigenvalues and eigenvectors at its
+ * speed, and the feedback gains from the root locus with their
+ * closed-loop simulations.
  *
- * The command fills a bike_analysis (numbers only: speeds of interest,
- * eigenvalues and eigenvector readings at the simulated speeds, gains) and
- * bike_report_analyze_md turns it into Markdown that ties the figures
- * together.  Nothing here computes dynamics.
+ * bike_analyze_run chooses the regimes and runs everything; it writes
+ * nothing.  The report layer writes the tables, figures, report.md and
+ * summary.json from the result (bike_report_analyze.h) and records there
+ * which figures it drew.  Ownership: a bike_analysis owns everything in it;
+ * free it with bike_analyze_free, also after an error.
  */
-#ifndef BIKE_REPORT_ANALYZE_H
-#define BIKE_REPORT_ANALYZE_H
+#ifndef BIKE_ANALYZE_H
+#define BIKE_ANALYZE_H
 
 #include <stddef.h>
 
 #include "bike_eig.h"
 #include "bike_err.h"
+#include "bike_gain.h"
 #include "bike_io.h"
+#include "bike_response.h"
+#include "bike_speeds.h"
+
+/* The seed lab's choices: eigenvalues over 0-10 m/s at 1001 speeds,
+ * roll-rate feedback at 2 m/s and roll-angle feedback at 8 m/s, 5 s
+ * simulations from x0 = [5 deg, -2 deg, 0, 0]. */
+#define BIKE_ANALYZE_FROM 0.0
+#define BIKE_ANALYZE_TO 10.0
+#define BIKE_ANALYZE_POINTS 1001
+#define BIKE_ANALYZE_RATE_SPEED 2.0
+#define BIKE_ANALYZE_ANGLE_SPEED 8.0
+#define BIKE_ANALYZE_DURATION 5.0
+
+typedef struct bike_analyze_opts {
+    double from, to;     /* speed range [m/s], 0 <= from < to */
+    size_t points;       /* speeds of the eigenvalue table and figure */
+    double rate_speed;   /* roll-rate feedback speed [m/s] */
+    double angle_speed;  /* roll-angle feedback speed [m/s] */
+    double duration;     /* of every simulation [s] */
+} bike_analyze_opts;
+
+void bike_analyze_defaults(bike_analyze_opts *o);
 
 /* One eigenvalue with what its eigenvector says about roll and steer. */
 typedef struct bike_analyze_mode {
@@ -45,50 +72,54 @@ typedef struct bike_analyze_regime {
     char why[160];       /* how the speed was chosen */
     double v;            /* [m/s] */
     bike_analyze_mode m[4]; /* ordered as bike_eig_sort */
-    char plot[64];       /* figure base name ("" when not drawn) */
-    bike_analyze_measured sim;
+    int unstable;        /* some eigenvalue has Re >= 0 */
+    char plot[64];       /* base name of its table and figure */
+    bike_response sim;   /* the uncontrolled run (owned) */
+    bike_analyze_measured meas;
 } bike_analyze_regime;
 
-/* A feedback gain from the root locus, in plain numbers. */
+/* A feedback gain from the root locus and its closed loop. */
 typedef struct bike_analyze_gain {
-    char feedback[32];   /* "roll-rate" / "roll-angle" */
-    char unit[32];       /* of k */
-    double v;            /* [m/s] */
-    int chosen;          /* 0: no gain (see outcome) */
-    char outcome[160];   /* sentence when no gain was chosen */
-    double k;            /* chosen gain */
-    double cl_re[4], cl_im[4]; /* closed-loop eigenvalues */
-    char stabilizing[256];     /* the stabilizing gain set as text */
-    char sign_meaning[256];
-    char locus_plot[64]; /* figure base names ("" when not drawn) */
-    char sim_plot[64];
-    bike_analyze_measured sim;
+    bike_gain g;         /* root locus, choice, closed loop (owned) */
+    char locus_plot[64]; /* figure base names */
+    char sim_plot[64];   /* "" when no gain was chosen */
+    bike_analyze_measured meas; /* of the closed loop (have = 0: none) */
 } bike_analyze_gain;
 
+#define BIKE_ANALYZE_NGAINS 2
+
 typedef struct bike_analysis {
-    const bike_design *d;
-    const char *path;        /* design file */
-    double from, to;         /* speed range [m/s] */
-    bike_stable_set set;     /* exact, intervals meeting [from, to] */
-    double onset;            /* weave pair turns complex [m/s] (NAN) */
-    double weave, capsize, lowest; /* [m/s] (NAN) */
-    double sim_duration;     /* [s] */
-    double x0[4];            /* initial state [rad, rad/s] */
+    bike_design d;
+    char *path;              /* design file (owned copy) */
+    bike_analyze_opts o;
+    bike_speeds sp;          /* speeds of interest within [from, to] */
+    bike_speeds_grid grid;   /* eigenvalues over [from, to] */
+    double x0[4];            /* initial state of every run [rad, rad/s] */
     size_t nreg;
     bike_analyze_regime reg[BIKE_ANALYZE_MAX_REGIMES];
     size_t ngain;
-    bike_analyze_gain gain[2];
+    bike_analyze_gain gain[BIKE_ANALYZE_NGAINS];
+    /* Set by the report layer when it writes the figures: */
     char eig_plot[64];       /* "" when not drawn */
-    char geom_plot[64];
-    char missing[512];       /* what could not be done, "" when nothing */
+    char geom_plot[64];      /* "" when not drawn */
+    char geom_error[BIKE_ERR_MSG]; /* why not, "" when drawn */
 } bike_analysis;
+
+/* Analyzes design d (loaded from path, model m) with options o into *a.
+ * Returns BIKE_OK, or an error status with err saying why (*a must still
+ * be freed). */
+int bike_analyze_run(const bike_design *d, const char *path,
+                     const bike_model *m, const bike_analyze_opts *o,
+                     bike_analysis *a, bike_err *err);
+
+void bike_analyze_free(bike_analysis *a);
 
 /* Reads eigenvalue j of A and its eigenvector (as bike_eig_vectors gives
  * them: column j of vre + i vim) into *m. */
-void bike_report_analyze_mode(const double re[4], const double im[4],
-                              const bike_mode mode[4], const double vre[16],
-                              const double vim[16], size_t j,
-                              bike_analyze_mode *m);
+void bike_analyze_mode_read(const double re[4], const double im[4],
+                            const bike_mode mode[4], const double vre[16],
+                            const double vim[16], size_t j,
+                            bike_analyze_mode *m);
 
 /* Reads a time response (rows t[i], x[4 i + 0..3], i < n) into *s: the
  * roll oscillation frequency from the mean spacing of the roll angle's zero
@@ -97,10 +128,7 @@ void bike_report_analyze_mode(const double re[4], const double im[4],
  * (at least 2 peaks), else of log |phi| itself over the last quarter (a
  * non-oscillatory response, where the slowest-decaying or fastest-growing
  * real mode has taken over).  failed marks a run that stopped early. */
-void bike_report_analyze_measure(const double *t, const double *x, size_t n,
-                                 int failed, bike_analyze_measured *s);
-
-/* report.md text; the caller frees it.  NULL when out of memory. */
-char *bike_report_analyze_md(const bike_analysis *a);
+void bike_analyze_measure(const double *t, const double *x, size_t n,
+                          int failed, bike_analyze_measured *s);
 
 #endif

@@ -9,7 +9,7 @@
 #include "bike_eig.h"
 #include "bike_err.h"
 
-struct cJSON;
+struct bike_json;
 
 enum { BIKE_EXIT_OK = 0, BIKE_EXIT_FAIL = 1, BIKE_EXIT_USAGE = 2 };
 
@@ -66,21 +66,24 @@ int bike_cli_parse_list(const char *s, double *out, size_t n);
 int bike_cli_opt(int argc, char **argv, int *i, const char *name,
                  const char **val);
 
-/* A double as JSON text with 17 significant digits ("null" if not
- * finite), into buf. */
-const char *bike_cli_num(char *buf, size_t cap, double x);
+/* Prints the text of o and a newline on stdout, then frees o.  Returns
+ * BIKE_EXIT_OK, or BIKE_EXIT_FAIL after "out of memory" on stderr. */
+int bike_cli_print_json(const char *cmd, struct bike_json *o);
 
-/* JSON helpers of the cli layer (cJSON).  A number, or null when it is not
- * finite. */
-struct cJSON *bike_cli_json_num(double x);
+/* Prints text (the JSON of a result) and a newline on stdout. */
+void bike_cli_print_text(const char *text);
 
-/* A stable set as [[lo, hi|null], ...]; with_kinds adds the kinds of both
- * ends: [[lo, hi|null, lo_kind, hi_kind], ...]. */
-struct cJSON *bike_cli_json_intervals(const bike_stable_set *s,
-                                      int with_kinds);
+/* Opens the result folder dir (bike_out_open) before any work is done, so
+ * that a destination that cannot be written is found at once; NULL dir:
+ * *out = NULL.  On failure prints "bikedesign: CMD: MSG" and returns the
+ * exit code; BIKE_EXIT_OK otherwise. */
+struct bike_out;
+int bike_cli_open_out(const char *cmd, const char *dir,
+                      struct bike_out **out);
 
-/* Prints o (indented) and a newline on stdout, then frees o. */
-void bike_cli_print_json(struct cJSON *o);
+/* Publishes out (bike_out_commit; nothing when out is NULL).  Returns the
+ * exit code after printing the message of a failure. */
+int bike_cli_commit(const char *cmd, struct bike_out *out);
 
 /* Loads the design at path and builds its model; on failure prints
  * "bikedesign: CMD: FILE: "KEY": rule" and returns BIKE_EXIT_USAGE. */
@@ -89,11 +92,34 @@ struct bike_model;
 int bike_cli_load_design(const char *cmd, const char *path,
                          struct bike_design *d, struct bike_model *m);
 
+/* The start of a command on one design: loads path (as
+ * bike_cli_load_design), then opens the result folder outdir (NULL: none;
+ * bike_cli_open_out) before any work.  Returns the exit code of a failure
+ * (its message printed) or BIKE_EXIT_OK. */
+int bike_cli_start(const char *cmd, const char *path, const char *outdir,
+                   struct bike_design *d, struct bike_model *m,
+                   struct bike_out **out);
+
 /* A command-line word that is not a known option: an unknown option
  * ("-x", "--x") is a usage error; otherwise it becomes *path, unless a
  * WHAT file was given already ("one WHAT file only").  Prints the usage
  * error and returns BIKE_EXIT_USAGE, or returns 0. */
 int bike_cli_positional(const char *cmd, const char *usage, const char *arg,
                         const char **path, const char *what);
+
+/* A progress line on stderr for long runs, and their wall time. */
+typedef struct bike_cli_progress {
+    double t0; /* monotonic clock at the start [s] */
+} bike_cli_progress;
+
+void bike_cli_progress_start(bike_cli_progress *p);
+
+/* Seconds since bike_cli_progress_start. */
+double bike_cli_progress_seconds(const bike_cli_progress *p);
+
+/* A bike_search_progress_fn (ctx: a bike_cli_progress): "\rN/M
+ * evaluations, best V m/s, T s, ETA E s". */
+void bike_cli_progress_search(void *ctx, size_t evals, size_t budget,
+                              double best);
 
 #endif

@@ -5,7 +5,8 @@
  *
  * Values: "--opt VALUE" or "--opt=VALUE"; a flag takes no value.  Words
  * that are not options are the command's files (spec.what names them:
- * "design", "config", ...).  The first option that is missing its value,
+ * "design", "config", ...); at least one is required ("no design file
+ * given").  The first option that is missing its value,
  * does not parse, or breaks its rule ends the parse with
  * "bikedesign CMD: --opt: RULE", the usage and the hint to --help (exit
  * 2); --help prints the help on stdout (exit 0).  Options are read left to
@@ -70,6 +71,23 @@ typedef struct bike_cli_spec {
     const char **files;    /* [max_files or argc] the files given */
     size_t *nfiles;        /* how many (may be NULL when max_files is 1) */
 } bike_cli_spec;
+
+/* Rows that several commands share. */
+
+/* A speed [m/s] option ("--from", "--speed", ...) with value name V. */
+bike_opt bike_cli_opt_speed(const char *name, const char *def,
+                            const char *help, bike_opt_range range,
+                            double *target);
+
+/* --from V (default 0, >= 0) and --to V (default 10, > 0). */
+bike_opt bike_cli_opt_from(double *target);
+bike_opt bike_cli_opt_to(double *target);
+
+/* --out DIR ("needs a folder"). */
+bike_opt bike_cli_opt_out(const char *help, const char **target);
+
+/* --json. */
+bike_opt bike_cli_opt_json(const char *help, int *target);
 
 /* Go on: bike_cli_parse read every word. */
 #define BIKE_CLI_RUN (-1)

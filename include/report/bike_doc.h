@@ -71,6 +71,11 @@ bike_doc_table *bike_doc_table_new(bike_doc *d, size_t ncols,
 void bike_doc_row(bike_doc_table *t);
 bike_doc_inline *bike_doc_cell(bike_doc_table *t);
 
+/* A table whose header row holds the plain texts first, ... (a NULL
+ * ends them; their number is the number of columns). */
+bike_doc_table *bike_doc_table_head(bike_doc *d, const char *align,
+                                    const char *first, ...);
+
 /* A cell with printf-style plain text. */
 bike_doc_inline *bike_doc_cellf(bike_doc_table *t, const char *fmt, ...)
 #if defined(__GNUC__)

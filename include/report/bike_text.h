@@ -12,6 +12,7 @@
 
 #include <stddef.h>
 
+#include "bike_doc.h"
 #include "bike_eig.h"
 #include "bike_rlocus.h"
 
@@ -43,6 +44,11 @@ const char *bike_text_str(const bike_text *b);
 
 void bike_text_free(bike_text *b);
 
+/* x with the printf format fmt (one double), or the word none when x is
+ * not finite ("n/a", "none"), into buf; returns buf. */
+const char *bike_text_num(char *buf, size_t cap, const char *fmt, double x,
+                          const char *none);
+
 /* A stable speed set: "[lo, hi]" or "[lo, inf)" with prec decimals,
  * unit (e.g. " m/s", or NULL) after each interval, joined by sep; "none"
  * when empty. */
@@ -53,5 +59,12 @@ void bike_text_speed_set(bike_text *b, const bike_stable_set *s, int prec,
  * digits (%.*g), joined by sep; "none" when empty. */
 void bike_text_gain_set(bike_text *b, const bike_rlocus_set *s, int prec,
                         const char *sep);
+
+/* A table cell holding a speed set (bike_text_speed_set with prec
+ * decimals, " " between intervals) or one speed ("%.3f", "none" when not
+ * finite). */
+void bike_text_cell_speed_set(bike_doc_table *t, const bike_stable_set *s,
+                              int prec);
+void bike_text_cell_speed(bike_doc_table *t, double v);
 
 #endif

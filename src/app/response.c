@@ -1,17 +1,16 @@
-/* report_verify.c: a time response or a gain choice with the numbers that
- * verify it and its files (shared by `sim`, `gains` and `search`).
+/* response.c: a time response with the numbers that verify it (see
+ * bike_response.h), and a gain choice with its closed loop (bike_gain.h).
  *
  * The eigenvalues of the linear (closed-loop) system predict the response:
  * after the fast modes have died out, x(t) ~ e^(max Re t) times an
  * oscillation at the slowest pair's |Im|.  The measured rate and frequency
  * of the roll angle over the last three quarters of the run are set
- * beside them,
- * so that a reader sees the simulation and the eigenvalues agree (or not).
+ * beside them, so that a reader sees the simulation and the eigenvalues
+ * agree (or not).
  */
-#include "bike_report_verify.h"
+#include "bike_response.h"
 #include "bike_eig.h"
-#include "bike_report_rlocus.h"
-#include "bike_report_sim.h"
+#include "bike_gain.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -19,9 +18,8 @@
 
 static const double TWO_PI = 2.0 * 3.14159265358979323846;
 
-void bike_report_verify_response(const bike_sim_result *r, int stable,
-                                 double peak[4], double *peak_torque,
-                                 int *decays)
+void bike_response_peaks(const bike_sim_result *r, int stable,
+                         double peak[4], double *peak_torque, int *decays)
 {
     size_t i, j, q = (r->n >= 4) ? r->n / 4 : 1;
     int any = 0;
@@ -56,9 +54,8 @@ void bike_report_verify_response(const bike_sim_result *r, int stable,
     }
 }
 
-void bike_report_verify_rate(const double *t, const double *y,
-                             size_t stride, size_t n, double *rate,
-                             double *freq)
+void bike_response_rate(const double *t, const double *y, size_t stride,
+                        size_t n, double *rate, double *freq)
 {
     size_t i, i0 = n / 4, np = 0;
     double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, tfirst = 0.0;
@@ -95,7 +92,7 @@ void bike_report_verify_rate(const double *t, const double *y,
             last_sign = sg; /* zeros do not hide a change */
         }
     }
-    if (np >= BIKE_REPORT_VERIFY_MIN_PEAKS) {
+    if (np >= BIKE_RESPONSE_MIN_PEAKS) {
         double d = (double)np * stt - st * st;
         if (d > 0.0) {
             *rate = ((double)np * stl - st * sl) / d;
@@ -110,49 +107,9 @@ void bike_report_verify_rate(const double *t, const double *y,
     }
 }
 
-char *bike_report_verify_control_text(char *buf, size_t cap,
-                                      const bike_sim_opts *o)
-{
-    int n;
-
-    if (o->control == BIKE_CONTROL_ROLL_RATE) {
-        n = snprintf(buf, cap, "roll-rate feedback k = %g N m s/rad",
-                     o->gain);
-    } else if (o->control == BIKE_CONTROL_ROLL_ANGLE) {
-        n = snprintf(buf, cap, "roll-angle feedback k = %g N m/rad",
-                     o->gain);
-    } else {
-        n = snprintf(buf, cap, "no control");
-    }
-    if ((n > 0) && ((size_t)n < cap) && (o->torque_limit > 0.0) &&
-        isfinite(o->torque_limit)) {
-        (void)snprintf(buf + n, cap - (size_t)n, ", steer torque limit %g N m",
-                       o->torque_limit);
-    }
-    return buf;
-}
-
-/* prefix + suffix ("P.csv", "P_gains") into buf; suffix alone (without a
- * leading '_' or '.') when prefix is empty. */
-static int file_name(char *buf, size_t cap, const char *prefix,
-                     const char *suffix, bike_err *err)
-{
-    int n;
-
-    if ((prefix == NULL) || (prefix[0] == '\0')) {
-        n = snprintf(buf, cap, "%s", suffix + 1);
-    } else {
-        n = snprintf(buf, cap, "%s%s", prefix, suffix);
-    }
-    if ((n < 0) || ((size_t)n >= cap)) {
-        return bike_err_set(err, BIKE_EINVAL, "file prefix too long");
-    }
-    return BIKE_OK;
-}
-
 /* Eigenvalues of the linear law of o into s. */
 static int eig_summary(const bike_model *m, const bike_sim_opts *o,
-                       bike_report_verify_sim *s, bike_err *err)
+                       bike_response *s, bike_err *err)
 {
     bike_eig_ws *ws;
     bike_mode mode[4];
@@ -188,17 +145,19 @@ static int eig_summary(const bike_model *m, const bike_sim_opts *o,
     return BIKE_OK;
 }
 
-/* Fills s from the result r of options o. */
-static void fill(bike_report_verify_sim *s, const bike_sim_opts *o,
-                 const bike_sim_result *r)
+/* Fills s from its rows s->run, the result of options o. */
+static void fill(bike_response *s, const bike_sim_opts *o)
 {
+    const bike_sim_result *r = &s->run;
     size_t j;
 
     s->speed = o->speed;
     s->control = o->control;
     s->gain = o->gain;
+    s->torque_limit = o->torque_limit;
     s->rows = r->n;
     s->duration = o->duration;
+    s->step = o->step;
     s->final_time = (r->n > 0) ? r->t[r->n - 1] : nan("");
     for (j = 0; j < 4; j++) {
         s->x0[j] = o->x0[j];
@@ -208,53 +167,13 @@ static void fill(bike_report_verify_sim *s, const bike_sim_opts *o,
     s->fail_time = r->failed ? r->fail_time : nan("");
     (void)snprintf(s->fail_msg, sizeof(s->fail_msg), "%s",
                    r->failed ? r->fail_msg : "");
-    bike_report_verify_response(r, s->stable, s->peak, &s->peak_torque,
-                                &s->decays);
-    bike_report_verify_rate(r->t, r->x, 4, r->n, &s->sim_rate,
-                            &s->sim_freq);
+    bike_response_peaks(r, s->stable, s->peak, &s->peak_torque, &s->decays);
+    bike_response_rate(r->t, r->x, 4, r->n, &s->sim_rate, &s->sim_freq);
 }
 
-/* Writes the table and the figure of r as P.csv, P.png (suffix "" and
- * "") or P_simulation.csv, ... (suffix "_simulation"). */
-static int write_sim(bike_out *out, const char *prefix, const char *suffix,
-                     const char *design, const bike_sim_opts *o,
-                     const char *law, const bike_sim_result *r,
-                     const bike_report_verify_sim *s, bike_err *err)
+int bike_response_run(const bike_model *m, const bike_sim_opts *o,
+                      bike_response *s, bike_err *err)
 {
-    bike_sim_plot_info info;
-    char base[256], name[272];
-    int st, n;
-
-    if ((prefix == NULL) || (prefix[0] == '\0')) {
-        n = snprintf(base, sizeof(base), "%s",
-                     (suffix[0] != '\0') ? suffix + 1 : "simulation");
-    } else {
-        n = snprintf(base, sizeof(base), "%s%s", prefix, suffix);
-    }
-    if ((n < 0) || ((size_t)n >= sizeof(base))) {
-        return bike_err_set(err, BIKE_EINVAL, "file prefix too long");
-    }
-    (void)snprintf(name, sizeof(name), "%s.csv", base);
-    st = bike_report_sim_csv(out, name, r, err);
-    if ((st != BIKE_OK) || (r->n < 1)) {
-        return st;
-    }
-    info.design = design;
-    info.speed = o->speed;
-    info.control = law;
-    info.duration = o->duration;
-    info.torque_limit = o->torque_limit;
-    info.unstable = r->failed || !s->decays || !s->stable;
-    return bike_report_sim_plot(out, base, &info, r, err);
-}
-
-int bike_report_verify_sim_run(bike_out *out, const char *prefix,
-                               const char *design, const bike_model *m,
-                               const bike_sim_opts *o, const char *title_law,
-                               bike_report_verify_sim *s, bike_err *err)
-{
-    bike_sim_result r;
-    char law[160];
     int st;
 
     memset(s, 0, sizeof(*s));
@@ -262,25 +181,30 @@ int bike_report_verify_sim_run(bike_out *out, const char *prefix,
     if (st != BIKE_OK) {
         return st;
     }
-    st = bike_sim_run(m, o, &r, err);
+    st = bike_sim_run(m, o, &s->run, err);
     if ((st != BIKE_OK) && (st != BIKE_EFAIL)) {
-        bike_sim_result_free(&r);
         return st;
     }
-    fill(s, o, &r);
-    if (out != NULL) {
-        if (title_law == NULL) {
-            title_law = bike_report_verify_control_text(law, sizeof(law), o);
-        }
-        st = write_sim(out, prefix, "", design, o, title_law, &r, s, err);
-    } else {
-        st = BIKE_OK;
-    }
-    bike_sim_result_free(&r);
-    return st;
+    fill(s, o);
+    return BIKE_OK;
 }
 
-const char *bike_report_verify_outcome_text(bike_rlocus_outcome o)
+void bike_response_free(bike_response *s)
+{
+    if (s != NULL) {
+        bike_sim_result_free(&s->run);
+    }
+}
+
+/* ---- a gain and its closed loop --------------------------------------- */
+
+bike_control bike_gain_control(bike_rlocus_feedback fb)
+{
+    return (fb == BIKE_RLOCUS_ROLL_RATE) ? BIKE_CONTROL_ROLL_RATE
+                                         : BIKE_CONTROL_ROLL_ANGLE;
+}
+
+const char *bike_gain_outcome_text(bike_rlocus_outcome o)
 {
     switch (o) {
     case BIKE_RLOCUS_CHOSEN:
@@ -293,76 +217,41 @@ const char *bike_report_verify_outcome_text(bike_rlocus_outcome o)
     return "unknown";
 }
 
-int bike_report_verify_gains(bike_out *out, const char *prefix,
-                             const char *design, const bike_model *m,
-                             double v, bike_rlocus_feedback fb,
-                             const bike_rlocus_opts *o, bike_rlocus_result *r,
-                             bike_report_verify_gain *g, bike_err *err)
+int bike_gain_run(const bike_model *m, double v, bike_rlocus_feedback fb,
+                  const bike_rlocus_opts *o, double duration, bike_gain *g,
+                  bike_err *err)
 {
-    char name[272], law[160];
     bike_sim_opts so;
     int st;
 
     memset(g, 0, sizeof(*g));
-    memset(r, 0, sizeof(*r));
     g->fb = fb;
     g->speed = v;
     g->gain = nan("");
-    st = bike_rlocus_run(m, v, fb, o, r, err);
+    st = bike_rlocus_run(m, v, fb, o, &g->rl, err);
     if (st != BIKE_OK) {
         return st;
     }
-    g->outcome = r->outcome;
-    g->gain = r->gain;
-    if (out != NULL) {
-        st = file_name(name, sizeof(name), prefix, "_rootlocus.csv", err);
-        if (st == BIKE_OK) {
-            st = bike_report_rlocus_csv(out, name, r, err);
-        }
-        if (st == BIKE_OK) {
-            name[strlen(name) - 4] = '\0'; /* drop ".csv" */
-            st = bike_report_rlocus_plot(out, name, design, r, err);
-        }
-        if (st == BIKE_OK) {
-            st = file_name(name, sizeof(name), prefix, "_gains", err);
-        }
-        if (st == BIKE_OK) {
-            st = bike_report_rlocus_gain_plot(out, name, design, r, err);
-        }
-        if (st != BIKE_OK) {
-            return st;
-        }
-    }
-    if (r->outcome != BIKE_RLOCUS_CHOSEN) {
+    g->outcome = g->rl.outcome;
+    g->gain = g->rl.gain;
+    if (g->rl.outcome != BIKE_RLOCUS_CHOSEN) {
         return BIKE_OK;
     }
     /* The closed loop from the seed lab's x0 = [5 deg, -2 deg, 0, 0]. */
     bike_sim_defaults(&so);
     so.speed = v;
-    so.control = (fb == BIKE_RLOCUS_ROLL_RATE) ? BIKE_CONTROL_ROLL_RATE
-                                               : BIKE_CONTROL_ROLL_ANGLE;
-    so.gain = r->gain;
-    (void)snprintf(law, sizeof(law), "%s feedback k = %.4g %s (chosen)",
-                   bike_rlocus_feedback_name(fb), r->gain,
-                   bike_rlocus_gain_unit(fb));
-    {
-        bike_sim_result sr;
-        memset(&g->sim, 0, sizeof(g->sim));
-        st = eig_summary(m, &so, &g->sim, err);
-        if (st != BIKE_OK) {
-            return st;
-        }
-        st = bike_sim_run(m, &so, &sr, err);
-        if ((st != BIKE_OK) && (st != BIKE_EFAIL)) {
-            bike_sim_result_free(&sr);
-            return st;
-        }
-        fill(&g->sim, &so, &sr);
-        g->have_sim = 1;
-        st = (out != NULL) ? write_sim(out, prefix, "_simulation", design,
-                                       &so, law, &sr, &g->sim, err)
-                           : BIKE_OK;
-        bike_sim_result_free(&sr);
-    }
+    so.duration = duration;
+    so.control = bike_gain_control(fb);
+    so.gain = g->rl.gain;
+    st = bike_response_run(m, &so, &g->sim, err);
+    g->have_sim = (st == BIKE_OK);
     return st;
+}
+
+void bike_gain_free(bike_gain *g)
+{
+    if (g != NULL) {
+        bike_rlocus_result_free(&g->rl);
+        bike_response_free(&g->sim);
+    }
 }

@@ -1,9 +1,8 @@
 /* cli.c: the subcommand table, top-level usage and shared CLI helpers. */
 #include "bike_cli.h"
 #include "bike_io.h"
+#include "bike_io_json.h"
 #include "bike_model.h"
-
-#include <cjson/cJSON.h>
 
 #include <errno.h>
 #include <math.h>
@@ -173,16 +172,6 @@ int bike_cli_parse_list(const char *s, double *out, size_t n)
     return (i == n) ? 0 : -1;
 }
 
-const char *bike_cli_num(char *buf, size_t cap, double x)
-{
-    if (!isfinite(x)) {
-        (void)snprintf(buf, cap, "null");
-    } else {
-        (void)snprintf(buf, cap, "%.17g", x);
-    }
-    return buf;
-}
-
 int bike_cli_opt(int argc, char **argv, int *i, const char *name,
                  const char **val)
 {
@@ -207,41 +196,56 @@ int bike_cli_opt(int argc, char **argv, int *i, const char *name,
     return 1;
 }
 
-struct cJSON *bike_cli_json_num(double x)
+int bike_cli_print_json(const char *cmd, bike_json *o)
 {
-    return isfinite(x) ? cJSON_CreateNumber(x) : cJSON_CreateNull();
-}
+    char *s = bike_json_text(o);
 
-struct cJSON *bike_cli_json_intervals(const bike_stable_set *s,
-                                      int with_kinds)
-{
-    cJSON *arr = cJSON_CreateArray();
-    size_t i;
-
-    for (i = 0; i < s->n; i++) {
-        cJSON *pair = cJSON_CreateArray();
-        cJSON_AddItemToArray(pair, cJSON_CreateNumber(s->iv[i].lo));
-        cJSON_AddItemToArray(pair, bike_cli_json_num(s->iv[i].hi));
-        if (with_kinds) {
-            cJSON_AddItemToArray(
-                pair, cJSON_CreateString(bike_bound_name(s->iv[i].lo_kind)));
-            cJSON_AddItemToArray(
-                pair, cJSON_CreateString(bike_bound_name(s->iv[i].hi_kind)));
-        }
-        cJSON_AddItemToArray(arr, pair);
+    bike_json_free(o);
+    if (s == NULL) {
+        bike_cli_error(cmd, "out of memory");
+        return BIKE_EXIT_FAIL;
     }
-    return arr;
-}
-
-void bike_cli_print_json(struct cJSON *o)
-{
-    char *s = cJSON_Print(o);
-
-    if (s != NULL) {
-        printf("%s\n", s);
-    }
+    bike_cli_print_text(s);
     free(s);
-    cJSON_Delete(o);
+    return BIKE_EXIT_OK;
+}
+
+void bike_cli_print_text(const char *text)
+{
+    printf("%s\n", text);
+}
+
+int bike_cli_open_out(const char *cmd, const char *dir, bike_out **out)
+{
+    bike_err err;
+    int st;
+
+    *out = NULL;
+    if (dir == NULL) {
+        return BIKE_EXIT_OK;
+    }
+    st = bike_out_open(dir, out, &err);
+    if (st != BIKE_OK) {
+        bike_cli_error(cmd, "%s", err.msg);
+        return bike_cli_exit_code(st);
+    }
+    return BIKE_EXIT_OK;
+}
+
+int bike_cli_commit(const char *cmd, bike_out *out)
+{
+    bike_err err;
+    int st;
+
+    if (out == NULL) {
+        return BIKE_EXIT_OK;
+    }
+    st = bike_out_commit(out, &err);
+    if (st != BIKE_OK) {
+        bike_cli_error(cmd, "%s", err.msg);
+        return bike_cli_exit_code(st);
+    }
+    return BIKE_EXIT_OK;
 }
 
 int bike_cli_load_design(const char *cmd, const char *path,
@@ -261,6 +265,16 @@ int bike_cli_load_design(const char *cmd, const char *path,
         return BIKE_EXIT_USAGE;
     }
     return BIKE_EXIT_OK;
+}
+
+int bike_cli_start(const char *cmd, const char *path, const char *outdir,
+                   bike_design *d, bike_model *m, bike_out **out)
+{
+    *out = NULL;
+    if (bike_cli_load_design(cmd, path, d, m) != BIKE_EXIT_OK) {
+        return BIKE_EXIT_USAGE;
+    }
+    return bike_cli_open_out(cmd, outdir, out);
 }
 
 int bike_cli_positional(const char *cmd, const char *usage, const char *arg,

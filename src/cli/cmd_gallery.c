@@ -1,335 +1,98 @@
 /* cmd_gallery.c: `bikedesign gallery`: writes designs/README.md, a
  * generated list of every design JSON in the folder with its source and
- * its exact self-stable speeds.  Files are listed in byte order of their
- * names, so the output depends only on the designs. */
-#define _POSIX_C_SOURCE 200809L
+ * its exact self-stable speeds (app/gallery, report/report_gallery). */
 #include "bike_cli.h"
-#include "bike_eig.h"
+#include "bike_cli_opt.h"
+#include "bike_doc.h"
+#include "bike_gallery.h"
 #include "bike_io.h"
-#include "bike_model.h"
+#include "bike_report_gallery.h"
 
-#include <cjson/cJSON.h>
-#include <dirent.h>
-#include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 static const char USAGE[] = "bikedesign gallery [--designs DIR] [--json]";
 
-/* At most this many designs are listed (a folder of designs, not a
- * database). */
-#define GALLERY_MAX 4096
+static const char ABOUT[] =
+    "Writes DIR/README.md (default DIR: designs): a table of every "
+    "design JSON\nin DIR (not its subfolders) with its name, source, "
+    "description, exact\nself-stable speeds over [0, inf) and its "
+    "weave and capsize speeds.  The\nfile is generated: the same "
+    "designs give the same bytes.";
 
-static void help(void)
+static const char EPILOGUE[] =
+    "Exit: 0 ok, 2 bad usage or a design that does not load.";
+
+typedef struct gallery_args {
+    const char *dir;
+    int json;
+} gallery_args;
+
+static int parse(int argc, char **argv, gallery_args *a)
 {
-    printf("Usage: %s\n\n"
-           "Writes DIR/README.md (default DIR: designs): a table of every "
-           "design JSON\nin DIR (not its subfolders) with its name, source, "
-           "description, exact\nself-stable speeds over [0, inf) and its "
-           "weave and capsize speeds.  The\nfile is generated: the same "
-           "designs give the same bytes.\n\n"
-           "  --designs DIR  the folder (default designs)\n"
-           "  --json         print the list as one JSON object on stdout\n"
-           "  --help         this text\n\n"
-           "Exit: 0 ok, 2 bad usage or a design that does not load.\n",
-           USAGE);
+    const bike_opt opts[] = {
+        {.name = "--designs", .kind = BIKE_OPT_STRING, .arg = "DIR",
+         .def = "designs", .help = "the folder", .target = &a->dir,
+         .rule = "needs a folder"},
+        {.name = "--json", .kind = BIKE_OPT_FLAG,
+         .help = "print the list as one JSON object on stdout",
+         .target = &a->json},
+    };
+    const bike_cli_spec spec = {"gallery", USAGE, ABOUT, EPILOGUE, opts,
+                                sizeof(opts) / sizeof(opts[0]), NULL,
+                                0, NULL, NULL};
+
+    return bike_cli_parse(&spec, argc, argv);
 }
 
-typedef struct entry {
-    char *file;
-    bike_design d;
-    bike_stable_set set;
-    double weave, capsize;
-} entry;
-
-static int cmp_entry(const void *a, const void *b)
+/* DIR/README.md, atomically. */
+static int write_readme(const char *dir, const char *path,
+                        const bike_gallery *g, bike_err *err)
 {
-    return strcmp(((const entry *)a)->file, ((const entry *)b)->file);
-}
+    bike_doc *doc = bike_report_gallery_doc(dir, g);
+    char *text = bike_doc_markdown(doc, err);
+    int st;
 
-static int ends_with(const char *s, const char *suf)
-{
-    size_t n = strlen(s), m = strlen(suf);
-    return (n > m) && (strcmp(s + n - m, suf) == 0);
-}
-
-/* Appends s to the buffer, '|' and newlines made safe for a table cell. */
-typedef struct sbuf {
-    char *s;
-    size_t len, cap;
-    int oom;
-} sbuf;
-
-static void sb_add(sbuf *b, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void sb_add(sbuf *b, const char *fmt, ...)
-{
-    va_list ap;
-    int n;
-
-    if (b->oom) {
-        return;
+    bike_doc_free(doc);
+    if (text == NULL) {
+        return BIKE_ENOMEM;
     }
-    for (;;) {
-        va_start(ap, fmt);
-        n = vsnprintf(b->s + b->len, b->cap - b->len, fmt, ap);
-        va_end(ap);
-        if (n < 0) {
-            b->oom = 1;
-            return;
-        }
-        if ((size_t)n < b->cap - b->len) {
-            b->len += (size_t)n;
-            return;
-        }
-        {
-            size_t nc = 2 * b->cap + (size_t)n + 1;
-            char *p = realloc(b->s, nc);
-            if (p == NULL) {
-                b->oom = 1;
-                return;
-            }
-            b->s = p;
-            b->cap = nc;
-        }
-    }
-}
-
-static void sb_cell(sbuf *b, const char *s)
-{
-    char one[3];
-
-    if (s[0] == '\0') {
-        sb_add(b, "-");
-        return;
-    }
-    for (; *s != '\0'; s++) {
-        if (*s == '|') {
-            sb_add(b, "\\|");
-        } else if ((*s == '\n') || (*s == '\r')) {
-            sb_add(b, " ");
-        } else {
-            one[0] = *s;
-            one[1] = '\0';
-            sb_add(b, "%s", one);
-        }
-    }
-}
-
-static void sb_speed(sbuf *b, double x)
-{
-    if (isfinite(x)) {
-        sb_add(b, "%.3f", x);
-    } else {
-        sb_add(b, "none");
-    }
-}
-
-static char *readme(const char *dir, const entry *e, size_t n)
-{
-    sbuf b = {NULL, 0, 0, 0};
-    size_t i, k;
-
-    b.cap = 4096;
-    b.s = malloc(b.cap);
-    if (b.s == NULL) {
-        return NULL;
-    }
-    b.s[0] = '\0';
-    sb_add(&b, "# Designs\n\n"
-               "<!-- Generated by `bikedesign gallery --designs %s`; do not "
-               "edit by hand. -->\n\n",
-           dir);
-    sb_add(&b, "Every design JSON in this folder (%zu). Self-stable speeds "
-               "are the exact intervals over [0, inf) of the linearized "
-               "Whipple-Carvallo model (Meijaard et al. 2007): Routh-Hurwitz "
-               "conditions of the characteristic polynomial. The weave speed "
-               "is where the weave mode becomes stable, the capsize speed "
-               "where the capsize mode becomes unstable (none: stable at "
-               "every higher speed). Add a design with `bikedesign import` "
-               "or a search, then run `bikedesign gallery` again.\n\n",
-           n);
-    sb_add(&b, "| design | file | self-stable speeds [m/s] | weave [m/s] "
-               "| capsize [m/s] | source | description |\n"
-               "|---|---|---|---:|---:|---|---|\n");
-    for (i = 0; i < n; i++) {
-        sb_add(&b, "| ");
-        sb_cell(&b, e[i].d.name);
-        sb_add(&b, " | [%s](%s) | ", e[i].file, e[i].file);
-        if (e[i].set.n == 0) {
-            sb_add(&b, "none");
-        }
-        for (k = 0; k < e[i].set.n; k++) {
-            const bike_interval *iv = &e[i].set.iv[k];
-            if (isinf(iv->hi)) {
-                sb_add(&b, "%s[%.3f, inf)", (k > 0) ? " " : "", iv->lo);
-            } else {
-                sb_add(&b, "%s[%.3f, %.3f]", (k > 0) ? " " : "", iv->lo,
-                       iv->hi);
-            }
-        }
-        sb_add(&b, " | ");
-        sb_speed(&b, e[i].weave);
-        sb_add(&b, " | ");
-        sb_speed(&b, e[i].capsize);
-        sb_add(&b, " | ");
-        sb_cell(&b, e[i].d.source);
-        sb_add(&b, " | ");
-        sb_cell(&b, e[i].d.description);
-        sb_add(&b, " |\n");
-    }
-    if (b.oom) {
-        free(b.s);
-        return NULL;
-    }
-    return b.s;
+    st = bike_io_write_atomic(path, text, strlen(text), err);
+    free(text);
+    return st;
 }
 
 int bike_cmd_gallery(int argc, char **argv)
 {
-    const char *dir = "designs", *val;
-    char path[4096], *text = NULL;
-    int json = 0, r, st, i, code = BIKE_EXIT_OK;
-    entry *e = NULL;
-    size_t n = 0, k;
-    DIR *dh;
-    struct dirent *de;
+    gallery_args a = {NULL, 0};
+    bike_gallery g;
     bike_err err;
+    char path[4096];
+    int code, st, n;
 
-    for (i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0) {
-            help();
-            return BIKE_EXIT_OK;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if ((r = bike_cli_opt(argc, argv, &i, "--designs", &val)) !=
-                   0) {
-            if ((r < 0) || (val[0] == '\0')) {
-                return bike_cli_usage_error("gallery", USAGE,
-                                            "--designs: needs a folder");
-            }
-            dir = val;
-        } else {
-            return bike_cli_usage_error("gallery", USAGE,
-                                        "unexpected argument '%s'", argv[i]);
-        }
+    if ((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) {
+        return code;
     }
-    dh = opendir(dir);
-    if (dh == NULL) {
-        bike_cli_error("gallery", "%s: cannot open the folder", dir);
+    n = snprintf(path, sizeof(path), "%s/README.md", a.dir);
+    if ((n < 0) || ((size_t)n >= sizeof(path))) {
+        bike_cli_error("gallery", "%s: folder name too long", a.dir);
         return BIKE_EXIT_USAGE;
     }
-    e = calloc(GALLERY_MAX, sizeof(*e));
-    if (e == NULL) {
-        closedir(dh);
-        bike_cli_error("gallery", "out of memory");
-        return BIKE_EXIT_FAIL;
+    st = bike_gallery_run(a.dir, &g, &err);
+    if (st == BIKE_OK) {
+        st = write_readme(a.dir, path, &g, &err);
     }
-    while ((de = readdir(dh)) != NULL) {
-        struct stat sbf;
-        int len;
-        if ((de->d_name[0] == '.') || !ends_with(de->d_name, ".json")) {
-            continue;
-        }
-        len = snprintf(path, sizeof(path), "%s/%s", dir, de->d_name);
-        if ((len < 0) || ((size_t)len >= sizeof(path)) ||
-            (stat(path, &sbf) != 0) || !S_ISREG(sbf.st_mode)) {
-            continue;
-        }
-        if (n == GALLERY_MAX) {
-            bike_cli_error("gallery", "%s: more than %d designs", dir,
-                           GALLERY_MAX);
-            code = BIKE_EXIT_USAGE;
-            break;
-        }
-        e[n].file = strdup(de->d_name);
-        if (e[n].file == NULL) {
-            code = BIKE_EXIT_FAIL;
-            break;
-        }
-        n++;
-    }
-    closedir(dh);
-    if (code != BIKE_EXIT_OK) {
-        goto done;
-    }
-    qsort(e, n, sizeof(*e), cmp_entry);
-    for (k = 0; k < n; k++) {
-        bike_model m;
-        (void)snprintf(path, sizeof(path), "%s/%s", dir, e[k].file);
-        st = bike_io_load_design(path, &e[k].d, &err);
-        if (st == BIKE_OK) {
-            st = bike_model_from_params(&e[k].d.p, &m, &err);
-            if (st != BIKE_OK) {
-                bike_err_prefix(&err, path);
-            }
-        }
-        if (st != BIKE_OK) {
-            bike_cli_error("gallery", "%s", err.msg);
-            code = BIKE_EXIT_USAGE;
-            goto done;
-        }
-        st = bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &e[k].set, &err);
-        if (st != BIKE_OK) {
-            bike_cli_error("gallery", "%s: %s", path, err.msg);
-            code = BIKE_EXIT_FAIL;
-            goto done;
-        }
-        e[k].weave = bike_eig_weave_speed(&e[k].set);
-        e[k].capsize = bike_eig_capsize_speed(&e[k].set);
-    }
-    text = readme(dir, e, n);
-    if (text == NULL) {
-        bike_cli_error("gallery", "out of memory");
-        code = BIKE_EXIT_FAIL;
-        goto done;
-    }
-    (void)snprintf(path, sizeof(path), "%s/README.md", dir);
-    st = bike_io_write_atomic(path, text, strlen(text), &err);
     if (st != BIKE_OK) {
         bike_cli_error("gallery", "%s", err.msg);
-        code = bike_cli_exit_code(st);
-        goto done;
+        bike_gallery_free(&g);
+        return bike_cli_exit_code(st);
     }
-    fprintf(json ? stderr : stdout, "wrote %s (%zu designs)\n", path, n);
-    if (json) {
-        cJSON *o = cJSON_CreateObject(), *arr = cJSON_CreateArray();
-        cJSON_AddStringToObject(o, "readme", path);
-        for (k = 0; k < n; k++) {
-            cJSON *d = cJSON_CreateObject(), *iv = cJSON_CreateArray();
-            size_t q;
-            cJSON_AddStringToObject(d, "file", e[k].file);
-            cJSON_AddStringToObject(d, "design", e[k].d.name);
-            cJSON_AddStringToObject(d, "source", e[k].d.source);
-            cJSON_AddStringToObject(d, "description", e[k].d.description);
-            for (q = 0; q < e[k].set.n; q++) {
-                cJSON *pair = cJSON_CreateArray();
-                cJSON_AddItemToArray(pair,
-                                     cJSON_CreateNumber(e[k].set.iv[q].lo));
-                cJSON_AddItemToArray(pair, bike_cli_json_num(e[k].set.iv[q].hi));
-                cJSON_AddItemToArray(iv, pair);
-            }
-            cJSON_AddItemToObject(d, "stable_intervals", iv);
-            cJSON_AddItemToObject(d, "weave_speed", bike_cli_json_num(e[k].weave));
-            cJSON_AddItemToObject(d, "capsize_speed",
-                                  bike_cli_json_num(e[k].capsize));
-            cJSON_AddItemToArray(arr, d);
-        }
-        cJSON_AddItemToObject(o, "designs", arr);
-        bike_cli_print_json(o);
-    }
-done:
-    for (k = 0; k < n; k++) {
-        free(e[k].file);
-    }
-    free(e);
-    free(text);
+    fprintf(a.json ? stderr : stdout, "wrote %s (%zu designs)\n", path,
+            g.n);
+    code = a.json ? bike_cli_print_json("gallery",
+                                        bike_report_gallery_json(path, &g))
+                  : BIKE_EXIT_OK;
+    bike_gallery_free(&g);
     return code;
 }

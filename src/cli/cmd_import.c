@@ -1,10 +1,11 @@
 /* cmd_import.c: `bikedesign import FILE`: a BicycleParameters benchmark
  * text file (see bike_io_bp.h) as a design JSON. */
 #include "bike_cli.h"
+#include "bike_cli_opt.h"
 #include "bike_io.h"
 #include "bike_io_bp.h"
+#include "bike_report_json.h"
 
-#include <cjson/cJSON.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,23 +13,64 @@
 static const char USAGE[] =
     "bikedesign import FILE [-o OUT.json] [--name N] [--json]";
 
-static void help(void)
+static const char ABOUT[] =
+    "Reads a bicycle in the plain-text benchmark-parameter format of "
+    "the\nBicycleParameters Python package (one 'name = value' or "
+    "'name = value+/-u'\na line; '#' comments and blank lines allowed; "
+    "'lam' is lambda, the other\nnames are the benchmark names of "
+    "Meijaard et al. 2007) and writes it as a\ndesign JSON.  "
+    "Uncertainties are dropped with a note on stderr.";
+
+static const char EPILOGUE[] =
+    "Exit: 0 ok, 2 bad usage or input (the message names the line).";
+
+/* The longest design name (bike_design.name holds it and its NUL). */
+#define NAME_MAX_LEN (sizeof(((bike_design *)0)->name) - 1)
+
+typedef struct import_args {
+    const char *path, *outpath, *name;
+    int json;
+} import_args;
+
+static int parse_name(const char *s, void *target)
 {
-    printf("Usage: %s\n\n"
-           "Reads a bicycle in the plain-text benchmark-parameter format of "
-           "the\nBicycleParameters Python package (one 'name = value' or "
-           "'name = value+/-u'\na line; '#' comments and blank lines allowed; "
-           "'lam' is lambda, the other\nnames are the benchmark names of "
-           "Meijaard et al. 2007) and writes it as a\ndesign JSON.  "
-           "Uncertainties are dropped with a note on stderr.\n\n"
-           "  -o OUT.json  write the design there (atomically); default: "
-           "stdout\n"
-           "  --name N     the design's name (default: the file's base name "
-           "without\n               '.txt' and a trailing 'Benchmark')\n"
-           "  --json       print a summary as one JSON object on stdout\n"
-           "  --help       this text\n\n"
-           "Exit: 0 ok, 2 bad usage or input (the message names the line).\n",
-           USAGE);
+    size_t n = strlen(s);
+
+    if ((n == 0) || (n > NAME_MAX_LEN)) {
+        return -1;
+    }
+    *(const char **)target = s;
+    return 0;
+}
+
+static int parse(int argc, char **argv, import_args *a)
+{
+    char rule[64];
+    const bike_opt opts[] = {
+        {.name = "-o", .alias = "--out", .kind = BIKE_OPT_STRING,
+         .arg = "OUT.json", .show = "stdout", .target = &a->outpath,
+         .help = "write the design there (atomically)",
+         .rule = "needs a file name"},
+        {.name = "--name", .kind = BIKE_OPT_CALL, .arg = "N",
+         .show = "the file's base name without '.txt' and a trailing "
+                 "'Benchmark'",
+         .help = "the design's name", .target = &a->name,
+         .parse = parse_name, .rule = rule},
+        {.name = "--json", .kind = BIKE_OPT_FLAG,
+         .help = "print a summary as one JSON object on stdout",
+         .target = &a->json},
+    };
+    const bike_cli_spec spec = {"import", USAGE, ABOUT, EPILOGUE, opts,
+                                sizeof(opts) / sizeof(opts[0]), "input", 1,
+                                &a->path, NULL};
+    int code;
+
+    (void)snprintf(rule, sizeof(rule),
+                   "needs a name of 1 to %zu characters", NAME_MAX_LEN);
+    if ((code = bike_cli_parse(&spec, argc, argv)) != BIKE_CLI_RUN) {
+        return code;
+    }
+    return BIKE_CLI_RUN;
 }
 
 /* Default name: base name, without ".txt" and a trailing "Benchmark"
@@ -52,115 +94,69 @@ static void default_name(const char *path, char *name, size_t cap)
     }
 }
 
-int bike_cmd_import(int argc, char **argv)
+/* Reads the file into d; prints the error (exit 2) or the note. */
+static int load(const import_args *a, bike_design *d, size_t *nunc)
 {
-    const char *path = NULL, *outpath = NULL, *name = NULL, *val;
-    int json = 0, r, st, i;
-    size_t nunc = 0, k;
-    bike_design d;
+    const char *base = strrchr(a->path, '/');
     bike_err err;
-    char *text;
-    FILE *human;
 
-    for (i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0) {
-            help();
-            return BIKE_EXIT_OK;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if (((r = bike_cli_opt(argc, argv, &i, "-o", &val)) != 0) ||
-                   ((r = bike_cli_opt(argc, argv, &i, "--out", &val)) != 0)) {
-            if ((r < 0) || (val[0] == '\0')) {
-                return bike_cli_usage_error("import", USAGE,
-                                            "-o: needs a file name");
-            }
-            outpath = val;
-        } else if ((r = bike_cli_opt(argc, argv, &i, "--name", &val)) != 0) {
-            if ((r < 0) || (val[0] == '\0') ||
-                (strlen(val) >= sizeof(d.name))) {
-                return bike_cli_usage_error("import", USAGE,
-                                            "--name: needs a name of 1 to "
-                                            "%zu characters",
-                                            sizeof(d.name) - 1);
-            }
-            name = val;
-        } else if (bike_cli_positional("import", USAGE, argv[i], &path,
-                                       "input") != 0) {
-            return BIKE_EXIT_USAGE;
-        }
-    }
-    if (path == NULL) {
-        return bike_cli_usage_error("import", USAGE, "no input file given");
-    }
-    memset(&d, 0, sizeof(d));
-    st = bike_io_bp_load(path, &d.p, &nunc, &err);
-    if (st != BIKE_OK) {
+    memset(d, 0, sizeof(*d));
+    if (bike_io_bp_load(a->path, &d->p, nunc, &err) != BIKE_OK) {
         bike_cli_error("import", "%s", err.msg);
         return BIKE_EXIT_USAGE;
     }
-    if (name != NULL) {
-        (void)snprintf(d.name, sizeof(d.name), "%s", name);
+    if (a->name != NULL) {
+        (void)snprintf(d->name, sizeof(d->name), "%s", a->name);
     } else {
-        default_name(path, d.name, sizeof(d.name));
+        default_name(a->path, d->name, sizeof(d->name));
     }
-    {
-        const char *base = strrchr(path, '/');
-        base = (base != NULL) ? base + 1 : path;
-        (void)snprintf(d.source, sizeof(d.source),
-                       "BicycleParameters benchmark text file %s "
-                       "(nominal values)",
-                       base);
-    }
-    if (nunc > 0) {
+    base = (base != NULL) ? base + 1 : a->path;
+    (void)snprintf(d->source, sizeof(d->source),
+                   "BicycleParameters benchmark text file %s (nominal "
+                   "values)",
+                   base);
+    if (*nunc > 0) {
         bike_cli_error("import",
                        "%s: note: %zu uncertainties dropped (nominal values "
                        "kept)",
-                       path, nunc);
+                       a->path, *nunc);
+    }
+    return BIKE_EXIT_OK;
+}
+
+int bike_cmd_import(int argc, char **argv)
+{
+    import_args a = {NULL, NULL, NULL, 0};
+    size_t nunc = 0;
+    bike_design d;
+    bike_err err;
+    char *text;
+    int code, st;
+
+    if (((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) ||
+        ((code = load(&a, &d, &nunc)) != BIKE_EXIT_OK)) {
+        return code;
     }
     text = bike_io_design_json(&d);
     if (text == NULL) {
         bike_cli_error("import", "out of memory");
         return BIKE_EXIT_FAIL;
     }
-    if (outpath != NULL) {
-        st = bike_io_write_atomic(outpath, text, strlen(text), &err);
+    if (a.outpath != NULL) {
+        st = bike_io_write_atomic(a.outpath, text, strlen(text), &err);
         if (st != BIKE_OK) {
             free(text);
             bike_cli_error("import", "%s", err.msg);
             return bike_cli_exit_code(st);
         }
-    }
-    human = json ? stderr : stdout;
-    if (outpath != NULL) {
-        fprintf(human, "wrote %s (design \"%s\" from %s)\n", outpath,
-                d.name, path);
-    } else if (!json) {
+        fprintf(a.json ? stderr : stdout, "wrote %s (design \"%s\" from %s)\n",
+                a.outpath, d.name, a.path);
+    } else if (!a.json) {
         fputs(text, stdout);
     }
-    if (json) {
-        cJSON *o = cJSON_CreateObject();
-        cJSON *par = cJSON_CreateObject();
-        char *s;
-        cJSON_AddStringToObject(o, "file", path);
-        if (outpath != NULL) {
-            cJSON_AddStringToObject(o, "out", outpath);
-        } else {
-            cJSON_AddNullToObject(o, "out");
-        }
-        cJSON_AddStringToObject(o, "name", d.name);
-        cJSON_AddNumberToObject(o, "uncertainties_dropped", (double)nunc);
-        for (k = 0; k < BIKE_NPARAMS; k++) {
-            cJSON_AddNumberToObject(par, bike_params_table()[k].name,
-                                    bike_params_get(&d.p, k));
-        }
-        cJSON_AddItemToObject(o, "parameters", par);
-        s = cJSON_Print(o);
-        if (s != NULL) {
-            printf("%s\n", s);
-        }
-        free(s);
-        cJSON_Delete(o);
-    }
     free(text);
-    return BIKE_EXIT_OK;
+    return a.json ? bike_cli_print_json(
+                        "import", bike_report_json_import(&d, a.path,
+                                                          a.outpath, nunc))
+                  : BIKE_EXIT_OK;
 }

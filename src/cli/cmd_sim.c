@@ -2,12 +2,15 @@
  * design from an initial state, with no control or with roll feedback on
  * the steer torque, as a table, a figure and a summary. */
 #include "bike_cli.h"
+#include "bike_cli_opt.h"
 #include "bike_io.h"
+#include "bike_io_json.h"
 #include "bike_model.h"
-#include "bike_report_verify.h"
+#include "bike_report_json.h"
+#include "bike_report_response.h"
+#include "bike_response.h"
 #include "bike_sim.h"
 
-#include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,327 +25,230 @@ static const char USAGE[] =
     "                     [--x0 5,-2,0,0] [--rtol 1e-8] [--atol 1e-10]\n"
     "                     [--out DIR] [--json]";
 
-static void help(void)
-{
-    printf("Usage: %s\n\n"
-           "Time response of the linearized benchmark bicycle (Meijaard et "
-           "al. 2007)\nx' = A(v) x + B u, x = [roll, steer, roll rate, steer "
-           "rate], integrated\nwith SUNDIALS ARKODE (explicit Dormand-Prince "
-           "5(4), MATLAB ode45's method)\nand reported on a fixed time "
-           "grid.  Positive roll and steer are to the\nright.\n\n"
-           "  --speed V          forward speed [m/s] (required)\n"
-           "  --control LAW      none (default); roll-rate:K, steer torque\n"
-           "                     T_delta = -K roll_rate [K in N m s/rad]; or\n"
-           "                     roll-angle:K, T_delta = -K roll [N m/rad].\n"
-           "                     A negative K steers into the fall.\n"
-           "  --torque-limit N   saturate |T_delta| at N > 0 [N m]\n"
-           "  --duration T       final time [s] (default 5, > 0)\n"
-           "  --step H           output interval [s] (default 0.01, > 0, "
-           "<= T)\n"
-           "  --x0 A,B,C,D       initial roll [deg], steer [deg], roll rate "
-           "[deg/s],\n"
-           "                     steer rate [deg/s] (default 5,-2,0,0)\n"
-           "  --rtol R, --atol A integrator tolerances (default 1e-8, "
-           "1e-10; > 0)\n"
-           "  --out DIR          write simulation.csv (SI units), "
-           "simulation.png/.svg/\n"
-           "                     .pdf and summary.json\n"
-           "  --json             print the summary as one JSON object on "
-           "stdout\n"
-           "  --help             this text\n\n"
-           "The summary gives the final state, the peaks, whether the "
-           "response\ndecays (every state's peak over the last quarter of "
-           "the run below its\npeak over the first quarter), the "
-           "closed-loop eigenvalues of the linear\nlaw (without the torque "
-           "limit) and the slowest mode's time constant\n1 / |max Re|.  "
-           "A response that passes %g rad or rad/s is an integrator\n"
-           "failure: the rows before it are still written.  Exit: 0 ok, 1 "
-           "the\nintegration failed, 2 bad usage or input.\n",
-           USAGE, BIKE_SIM_BLOWUP);
-}
+static const char ABOUT[] =
+    "Time response of the linearized benchmark bicycle (Meijaard et "
+    "al. 2007)\nx' = A(v) x + B u, x = [roll, steer, roll rate, steer "
+    "rate], integrated\nwith SUNDIALS ARKODE (explicit Dormand-Prince "
+    "5(4), MATLAB ode45's method)\nand reported on a fixed time "
+    "grid.  Positive roll and steer are to the\nright.";
 
-static cJSON *vec_json(const double *x, size_t n)
-{
-    cJSON *a = cJSON_CreateArray();
-    size_t i;
+/* With the blow-up bound filled in by help_epilogue. */
+static const char EPILOGUE[] =
+    "The summary gives the final state, the peaks, whether the "
+    "response\ndecays (every state's peak over the last quarter of "
+    "the run below its\npeak over the first quarter), the "
+    "closed-loop eigenvalues of the linear\nlaw (without the torque "
+    "limit) and the slowest mode's time constant\n1 / |max Re|.  "
+    "A response that passes %g rad or rad/s is an integrator\n"
+    "failure: the rows before it are still written.  Exit: 0 ok, 1 "
+    "the\nintegration failed, 2 bad usage or input.";
 
-    for (i = 0; i < n; i++) {
-        cJSON_AddItemToArray(a, bike_cli_json_num(x[i]));
-    }
-    return a;
-}
+typedef struct sim_args {
+    const char *path, *outdir;
+    bike_sim_opts o;
+    double x0deg[4];
+    int json, have_speed, have_x0;
+} sim_args;
 
-/* Parses none | roll-rate:K | roll-angle:K. Returns 0 on success. */
-static int parse_control(const char *s, bike_control *c, double *k)
+/* none | roll-rate:K | roll-angle:K into o->control and o->gain. */
+static int parse_control(const char *s, void *target)
 {
     static const struct {
         const char *prefix;
         bike_control c;
     } LAWS[] = {{"roll-rate:", BIKE_CONTROL_ROLL_RATE},
                 {"roll-angle:", BIKE_CONTROL_ROLL_ANGLE}};
+    bike_sim_opts *o = target;
     size_t i;
 
     if (strcmp(s, "none") == 0) {
-        *c = BIKE_CONTROL_NONE;
-        *k = 0.0;
+        o->control = BIKE_CONTROL_NONE;
+        o->gain = 0.0;
         return 0;
     }
     for (i = 0; i < sizeof(LAWS) / sizeof(LAWS[0]); i++) {
         size_t n = strlen(LAWS[i].prefix);
         if (strncmp(s, LAWS[i].prefix, n) == 0) {
-            *c = LAWS[i].c;
-            return bike_cli_parse_double(s + n, k);
+            o->control = LAWS[i].c;
+            return bike_cli_parse_double(s + n, &o->gain);
         }
     }
     return -1;
 }
 
-int bike_cmd_sim(int argc, char **argv)
+static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
 {
-    const char *path = NULL, *outdir = NULL, *val;
-    int json = 0, have_speed = 0, st, r, code = BIKE_EXIT_OK, i, j;
-    bike_design d;
-    bike_model m;
-    bike_err err;
-    bike_sim_opts o;
-    bike_out *out = NULL;
-    bike_report_verify_sim s;
-    double x0deg[4];
-    char ctl[160], *text = NULL;
-    cJSON *js;
-    FILE *human;
+    bike_sim_opts *o = &a->o;
+    bike_opt opts[] = {
+        bike_cli_opt_speed("--speed", NULL, "forward speed [m/s] (required)",
+                           BIKE_RANGE_GE0, &o->speed),
+        {.name = "--control", .kind = BIKE_OPT_CALL, .arg = "LAW",
+         .def = "none", .target = o, .parse = parse_control,
+         .help = "none; roll-rate:K, steer torque T_delta = -K roll_rate "
+                 "[K in N m s/rad]; or roll-angle:K, T_delta = -K roll "
+                 "[N m/rad].  A negative K steers into the fall.",
+         .rule = "needs none, roll-rate:K or roll-angle:K with a finite "
+                 "gain K"},
+        {.name = "--torque-limit", .kind = BIKE_OPT_DOUBLE, .arg = "N",
+         .help = "saturate |T_delta| at N > 0 [N m]",
+         .target = &o->torque_limit, .range = BIKE_RANGE_GT0,
+         .what = "torque", .unit = "N m"},
+        {.name = "--duration", .kind = BIKE_OPT_DOUBLE, .arg = "T",
+         .def = BIKE_STR(BIKE_SIM_DURATION), .help = "final time [s], > 0",
+         .target = &o->duration, .range = BIKE_RANGE_GT0, .what = "time",
+         .unit = "s"},
+        {.name = "--step", .kind = BIKE_OPT_DOUBLE, .arg = "H",
+         .def = BIKE_STR(BIKE_SIM_STEP),
+         .help = "output interval [s], > 0, <= T", .target = &o->step,
+         .range = BIKE_RANGE_GT0, .what = "time", .unit = "s"},
+        {.name = "--x0", .kind = BIKE_OPT_LIST, .arg = "A,B,C,D",
+         .show = "5,-2,0,0", .target = a->x0deg, .given = &a->have_x0,
+         .n = 4,
+         .help = "initial roll [deg], steer [deg], roll rate [deg/s], "
+                 "steer rate [deg/s]",
+         .rule = "needs 4 finite numbers (deg, deg, deg/s, deg/s)"},
+        {.name = "--rtol", .kind = BIKE_OPT_DOUBLE, .arg = "R",
+         .def = BIKE_STR(BIKE_SIM_RTOL),
+         .help = "relative tolerance of the integrator, > 0",
+         .target = &o->rtol, .range = BIKE_RANGE_GT0},
+        {.name = "--atol", .kind = BIKE_OPT_DOUBLE, .arg = "A",
+         .def = BIKE_STR(BIKE_SIM_ATOL),
+         .help = "absolute tolerance of the integrator, > 0",
+         .target = &o->atol, .range = BIKE_RANGE_GT0},
+        bike_cli_opt_out("write simulation.csv (SI units), "
+                         "simulation.png/.svg/.pdf and summary.json",
+                         &a->outdir),
+        bike_cli_opt_json("print the summary as one JSON object on stdout",
+                          &a->json),
+    };
+    const bike_cli_spec spec = {"sim", USAGE, ABOUT, epi, opts,
+                                sizeof(opts) / sizeof(opts[0]), "design",
+                                1, &a->path, NULL};
+    int code, j;
 
-    bike_sim_defaults(&o);
-    for (i = 1; i < argc; i++) {
-        int k = i;
-        if (strcmp(argv[i], "--help") == 0) {
-            help();
-            return BIKE_EXIT_OK;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--speed", &val)) != 0) {
-            if ((r < 0) || (bike_cli_parse_double(val, &o.speed) != 0) ||
-                (o.speed < 0.0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--speed: needs a finite speed "
-                                            ">= 0 [m/s]");
-            }
-            have_speed = 1;
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--control", &val)) !=
-                   0) {
-            if ((r < 0) || (parse_control(val, &o.control, &o.gain) != 0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--control: needs none, "
-                                            "roll-rate:K or roll-angle:K "
-                                            "with a finite gain K");
-            }
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--torque-limit",
-                                     &val)) != 0) {
-            if ((r < 0) ||
-                (bike_cli_parse_double(val, &o.torque_limit) != 0) ||
-                !(o.torque_limit > 0.0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--torque-limit: needs a finite "
-                                            "torque > 0 [N m]");
-            }
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--duration", &val)) !=
-                   0) {
-            if ((r < 0) || (bike_cli_parse_double(val, &o.duration) != 0) ||
-                !(o.duration > 0.0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--duration: needs a finite "
-                                            "time > 0 [s]");
-            }
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--step", &val)) != 0) {
-            if ((r < 0) || (bike_cli_parse_double(val, &o.step) != 0) ||
-                !(o.step > 0.0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--step: needs a finite time > 0 "
-                                            "[s]");
-            }
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--x0", &val)) != 0) {
-            if ((r < 0) || (bike_cli_parse_list(val, x0deg, 4) != 0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--x0: needs 4 finite numbers "
-                                            "(deg, deg, deg/s, deg/s)");
-            }
-            for (j = 0; j < 4; j++) {
-                o.x0[j] = x0deg[j] * DEG;
-            }
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--rtol", &val)) != 0) {
-            if ((r < 0) || (bike_cli_parse_double(val, &o.rtol) != 0) ||
-                !(o.rtol > 0.0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--rtol: needs a finite number "
-                                            "> 0");
-            }
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--atol", &val)) != 0) {
-            if ((r < 0) || (bike_cli_parse_double(val, &o.atol) != 0) ||
-                !(o.atol > 0.0)) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--atol: needs a finite number "
-                                            "> 0");
-            }
-        } else if ((r = bike_cli_opt(argc, argv, &k, "--out", &val)) != 0) {
-            if ((r < 0) || (val[0] == '\0')) {
-                return bike_cli_usage_error("sim", USAGE,
-                                            "--out: needs a folder");
-            }
-            outdir = val;
-        } else if (bike_cli_positional("sim", USAGE, argv[i], &path,
-                                       "design") != 0) {
-            return BIKE_EXIT_USAGE;
-        }
-        i = k;
+    (void)snprintf(epi, cap, EPILOGUE, BIKE_SIM_BLOWUP);
+    opts[0].given = &a->have_speed;
+    if ((code = bike_cli_parse(&spec, argc, argv)) != BIKE_CLI_RUN) {
+        return code;
     }
-    if (path == NULL) {
-        return bike_cli_usage_error("sim", USAGE, "no design file given");
-    }
-    if (!have_speed) {
+    if (!a->have_speed) {
         return bike_cli_usage_error("sim", USAGE, "--speed is required");
     }
-    if (o.step > o.duration) {
+    if (o->step > o->duration) {
         return bike_cli_usage_error("sim", USAGE,
                                     "--step (%g s) must not exceed "
                                     "--duration (%g s)",
-                                    o.step, o.duration);
+                                    o->step, o->duration);
     }
-    if (bike_cli_load_design("sim", path, &d, &m) != BIKE_EXIT_OK) {
-        return BIKE_EXIT_USAGE;
+    for (j = 0; a->have_x0 && (j < 4); j++) {
+        o->x0[j] = a->x0deg[j] * DEG;
     }
+    return BIKE_CLI_RUN;
+}
 
-    /* The run, the eigenvalues of the linear closed loop (torque limit
-     * ignored), simulation.csv and the figure. */
-    if (outdir != NULL) {
-        st = bike_out_open(outdir, &out, &err);
-        if (st != BIKE_OK) {
-            bike_cli_error("sim", "%s", err.msg);
-            return bike_cli_exit_code(st);
-        }
-    }
-    st = bike_report_verify_sim_run(out, "simulation", d.name, &m, &o, NULL,
-                                    &s, &err);
-    if (st != BIKE_OK) {
-        if (out != NULL) {
-            bike_out_abort(out);
-        }
-        bike_cli_error("sim", "%s: %s", path, err.msg);
-        return bike_cli_exit_code(st);
-    }
-    if (s.failed) {
-        code = BIKE_EXIT_FAIL;
-    }
+static void print_human(FILE *f, const bike_design *d, const sim_args *a,
+                        const bike_response *s)
+{
+    const double *x = s->final_state;
+    char ctl[160];
+    int j;
 
-    bike_report_verify_control_text(ctl, sizeof(ctl), &o);
-    js = cJSON_CreateObject();
-    cJSON_AddStringToObject(js, "design", d.name);
-    cJSON_AddStringToObject(js, "file", path);
-    cJSON_AddNumberToObject(js, "speed", o.speed);
-    cJSON_AddStringToObject(js, "control", bike_sim_control_name(o.control));
-    cJSON_AddNumberToObject(js, "gain", o.gain);
-    cJSON_AddItemToObject(js, "torque_limit",
-                          (o.torque_limit > 0.0)
-                              ? bike_cli_json_num(o.torque_limit)
-                              : cJSON_CreateNull());
-    cJSON_AddNumberToObject(js, "duration", o.duration);
-    cJSON_AddNumberToObject(js, "step", o.step);
-    cJSON_AddItemToObject(js, "x0", vec_json(o.x0, 4));
-    cJSON_AddNumberToObject(js, "rtol", o.rtol);
-    cJSON_AddNumberToObject(js, "atol", o.atol);
-    cJSON_AddNumberToObject(js, "rows", (double)s.rows);
-    cJSON_AddItemToObject(js, "final_time",
-                          bike_cli_json_num(s.final_time));
-    cJSON_AddItemToObject(js, "final_state",
-                          (s.rows > 0) ? vec_json(s.final_state, 4)
-                                       : cJSON_CreateNull());
-    cJSON_AddNumberToObject(js, "peak_roll", s.peak[0]);
-    cJSON_AddNumberToObject(js, "peak_steer", s.peak[1]);
-    cJSON_AddNumberToObject(js, "peak_roll_rate", s.peak[2]);
-    cJSON_AddNumberToObject(js, "peak_steer_rate", s.peak[3]);
-    cJSON_AddNumberToObject(js, "peak_steer_torque", s.peak_torque);
-    cJSON_AddBoolToObject(js, "decays", s.decays);
-    cJSON_AddBoolToObject(js, "stable", s.stable);
-    {
-        cJSON *ev = cJSON_CreateArray();
-        for (j = 0; j < 4; j++) {
-            cJSON *pair = cJSON_CreateArray();
-            cJSON_AddItemToArray(pair, cJSON_CreateNumber(s.re[j]));
-            cJSON_AddItemToArray(pair, cJSON_CreateNumber(s.im[j]));
-            cJSON_AddItemToArray(ev, pair);
-        }
-        cJSON_AddItemToObject(js, "eigenvalues", ev);
-    }
-    cJSON_AddNumberToObject(js, "max_real_part", s.max_re);
-    cJSON_AddItemToObject(js, "slowest_time_constant", bike_cli_json_num(s.tau));
-    cJSON_AddBoolToObject(js, "failed", s.failed);
-    cJSON_AddItemToObject(js, "fail_time", s.failed
-                                               ? bike_cli_json_num(s.fail_time)
-                                               : cJSON_CreateNull());
-    cJSON_AddItemToObject(js, "fail_message",
-                          s.failed ? cJSON_CreateString(s.fail_msg)
-                                     : cJSON_CreateNull());
-    if (outdir != NULL) {
-        cJSON_AddStringToObject(js, "out", outdir);
-    }
-    text = cJSON_Print(js);
-    cJSON_Delete(js);
-    if (text == NULL) {
-        bike_cli_error("sim", "out of memory");
-        if (out != NULL) {
-            bike_out_abort(out);
-        }
-        return BIKE_EXIT_FAIL;
-    }
-    if (out != NULL) {
-        st = bike_out_write(out, "summary.json", text, &err);
-        if (st == BIKE_OK) {
-            st = bike_out_commit(out, &err);
-        } else {
-            bike_out_abort(out);
-        }
-        if (st != BIKE_OK) {
-            bike_cli_error("sim", "%s", err.msg);
-            code = bike_cli_exit_code(st);
-            goto done;
-        }
-    }
-
-    human = json ? stderr : stdout;
-    fprintf(human, "design: %s (%s)\n", d.name, path);
-    fprintf(human, "speed: %.6g m/s, control: %s\n", o.speed, ctl);
-    fprintf(human, "closed-loop eigenvalues [1/s]:");
+    fprintf(f, "design: %s (%s)\n", d->name, a->path);
+    fprintf(f, "speed: %.6g m/s, control: %s\n", a->o.speed,
+            bike_report_law_text(ctl, sizeof(ctl), s));
+    fprintf(f, "closed-loop eigenvalues [1/s]:");
     for (j = 0; j < 4; j++) {
-        fprintf(human, " %.6g%+.6gi", s.re[j], s.im[j]);
+        fprintf(f, " %.6g%+.6gi", s->re[j], s->im[j]);
     }
-    fprintf(human, "\n%s; slowest mode: max Re = %.6g 1/s, time constant "
-                   "%.6g s\n",
-            s.stable ? "stable" : "unstable", s.max_re, s.tau);
-    fprintf(human, "rows: %zu (0 to %.6g s every %.6g s)\n", s.rows,
-            (s.rows > 0) ? s.final_time : 0.0, o.step);
-    fprintf(human, "peaks: roll %.6g deg, steer %.6g deg, roll rate %.6g "
-                   "deg/s, steer rate %.6g deg/s, steer torque %.6g N m\n",
-            s.peak[0] / DEG, s.peak[1] / DEG, s.peak[2] / DEG,
-            s.peak[3] / DEG, s.peak_torque);
-    if (s.rows > 0) {
-        const double *x = s.final_state;
-        fprintf(human, "final state: roll %.6g deg, steer %.6g deg, roll "
-                       "rate %.6g deg/s, steer rate %.6g deg/s\n",
+    fprintf(f, "\n%s; slowest mode: max Re = %.6g 1/s, time constant "
+               "%.6g s\n",
+            s->stable ? "stable" : "unstable", s->max_re, s->tau);
+    fprintf(f, "rows: %zu (0 to %.6g s every %.6g s)\n", s->rows,
+            (s->rows > 0) ? s->final_time : 0.0, a->o.step);
+    fprintf(f, "peaks: roll %.6g deg, steer %.6g deg, roll rate %.6g "
+               "deg/s, steer rate %.6g deg/s, steer torque %.6g N m\n",
+            s->peak[0] / DEG, s->peak[1] / DEG, s->peak[2] / DEG,
+            s->peak[3] / DEG, s->peak_torque);
+    if (s->rows > 0) {
+        fprintf(f, "final state: roll %.6g deg, steer %.6g deg, roll "
+                   "rate %.6g deg/s, steer rate %.6g deg/s\n",
                 x[0] / DEG, x[1] / DEG, x[2] / DEG, x[3] / DEG);
     }
-    fprintf(human, "response %s\n", s.decays ? "decays" : "does not decay");
-    if (outdir != NULL) {
-        fprintf(human, "wrote %s/simulation.csv, simulation.png/.svg/.pdf, "
-                       "summary.json\n",
-                outdir);
+    fprintf(f, "response %s\n", s->decays ? "decays" : "does not decay");
+    if (a->outdir != NULL) {
+        fprintf(f, "wrote %s/simulation.csv, simulation.png/.svg/.pdf, "
+                   "summary.json\n",
+                a->outdir);
     }
-    if (s.failed) {
-        bike_cli_error("sim", "%s: integration failed: %s", path,
-                       s.fail_msg);
+}
+
+/* simulation.csv, the figure and summary.json (text) into out. */
+static int write_files(bike_out *out, const bike_design *d,
+                       const bike_response *s, const char *text,
+                       bike_err *err)
+{
+    int st = bike_report_response_files(out, "simulation", d->name, NULL,
+                                        bike_report_response_unstable(s), s,
+                                        err);
+    return (st == BIKE_OK) ? bike_out_write(out, "summary.json", text, err)
+                           : st;
+}
+
+int bike_cmd_sim(int argc, char **argv)
+{
+    sim_args a;
+    char epi[sizeof(EPILOGUE) + 32], *text = NULL;
+    bike_design d;
+    bike_model m;
+    bike_out *out = NULL;
+    bike_response s;
+    bike_err err;
+    int code, st;
+
+    memset(&a, 0, sizeof(a));
+    bike_sim_defaults(&a.o);
+    if ((code = parse(argc, argv, &a, epi, sizeof(epi))) != BIKE_CLI_RUN) {
+        return code;
     }
-    if (json) {
-        printf("%s\n", text);
+    if ((code = bike_cli_start("sim", a.path, a.outdir, &d, &m, &out)) !=
+        BIKE_EXIT_OK) {
+        return code;
+    }
+    /* The run, the eigenvalues of the linear closed loop (torque limit
+     * ignored), the table, the figure and the summary. */
+    st = bike_response_run(&m, &a.o, &s, &err);
+    if (st != BIKE_OK) {
+        bike_cli_error("sim", "%s: %s", a.path, err.msg);
+        code = bike_cli_exit_code(st);
+        goto done;
+    }
+    text = bike_json_finish(
+        bike_report_json_sim(&d, a.path, &a.o, &s, a.outdir));
+    if (text == NULL) {
+        bike_cli_error("sim", "out of memory");
+        code = BIKE_EXIT_FAIL;
+    } else if ((out != NULL) &&
+               ((st = write_files(out, &d, &s, text, &err)) != BIKE_OK)) {
+        bike_cli_error("sim", "%s", err.msg);
+        code = bike_cli_exit_code(st);
+    } else {
+        code = bike_cli_commit("sim", out);
+        out = NULL;
+    }
+    if (code == BIKE_EXIT_OK) {
+        print_human(a.json ? stderr : stdout, &d, &a, &s);
+        if (s.failed) {
+            bike_cli_error("sim", "%s: integration failed: %s", a.path,
+                           s.fail_msg);
+            code = BIKE_EXIT_FAIL;
+        }
+        if (a.json) {
+            bike_cli_print_text(text);
+        }
     }
 done:
+    bike_out_abort(out);
+    bike_response_free(&s);
     free(text);
     return code;
 }

@@ -184,7 +184,69 @@ int bike_cli_parse(const bike_cli_spec *s, int argc, char **argv)
             *s->opts[k].given = 1;
         }
     }
+    if ((s->what != NULL) &&
+        ((s->max_files == 1) ? (s->files[0] == NULL) : (*s->nfiles == 0))) {
+        return bike_cli_usage_error(s->cmd, s->usage, "no %s file%s given",
+                                    s->what, (s->max_files == 1) ? "" : "s");
+    }
     return BIKE_CLI_RUN;
+}
+
+bike_opt bike_cli_opt_speed(const char *name, const char *def,
+                            const char *help, bike_opt_range range,
+                            double *target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = name;
+    o.kind = BIKE_OPT_DOUBLE;
+    o.arg = "V";
+    o.def = def;
+    o.help = help;
+    o.target = target;
+    o.range = range;
+    o.what = "speed";
+    o.unit = "m/s";
+    return o;
+}
+
+bike_opt bike_cli_opt_from(double *target)
+{
+    return bike_cli_opt_speed("--from", "0", "lowest speed [m/s], >= 0",
+                              BIKE_RANGE_GE0, target);
+}
+
+bike_opt bike_cli_opt_to(double *target)
+{
+    return bike_cli_opt_speed("--to", "10", "highest speed [m/s]",
+                              BIKE_RANGE_GT0, target);
+}
+
+bike_opt bike_cli_opt_out(const char *help, const char **target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = "--out";
+    o.kind = BIKE_OPT_STRING;
+    o.arg = "DIR";
+    o.help = help;
+    o.target = (void *)target;
+    o.rule = "needs a folder";
+    return o;
+}
+
+bike_opt bike_cli_opt_json(const char *help, int *target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = "--json";
+    o.kind = BIKE_OPT_FLAG;
+    o.help = help;
+    o.target = target;
+    return o;
 }
 
 /* ---- --help --------------------------------------------------------- */

@@ -158,21 +158,30 @@ bike_json *bike_json_poly(const double *c, size_t deg)
     return a;
 }
 
+/* [lo, hi] or, with kinds, [lo, hi, lo_kind, hi_kind] pushed onto a. */
+static void push_pair(bike_json *a, double lo, double hi, const char *lk,
+                      const char *hk)
+{
+    bike_json *pair = bike_json_push(a, bike_json_array());
+
+    (void)bike_json_push(pair, bike_json_num(lo));
+    (void)bike_json_push(pair, bike_json_num(hi));
+    if (lk != NULL) {
+        (void)bike_json_push(pair, bike_json_str(lk));
+        (void)bike_json_push(pair, bike_json_str(hk));
+    }
+}
+
 bike_json *bike_json_intervals(const bike_stable_set *s, int with_kinds)
 {
     bike_json *a = bike_json_array();
     size_t i;
 
     for (i = 0; i < s->n; i++) {
-        bike_json *pair = bike_json_push(a, bike_json_array());
-        (void)bike_json_push(pair, bike_json_num(s->iv[i].lo));
-        (void)bike_json_push(pair, bike_json_num(s->iv[i].hi));
-        if (with_kinds) {
-            (void)bike_json_push(
-                pair, bike_json_str(bike_bound_name(s->iv[i].lo_kind)));
-            (void)bike_json_push(
-                pair, bike_json_str(bike_bound_name(s->iv[i].hi_kind)));
-        }
+        const bike_interval *v = &s->iv[i];
+        push_pair(a, v->lo, v->hi,
+                  with_kinds ? bike_bound_name(v->lo_kind) : NULL,
+                  bike_bound_name(v->hi_kind));
     }
     return a;
 }
@@ -183,15 +192,10 @@ bike_json *bike_json_gain_set(const bike_rlocus_set *s, int with_kinds)
     size_t i;
 
     for (i = 0; i < s->n; i++) {
-        bike_json *pair = bike_json_push(a, bike_json_array());
-        (void)bike_json_push(pair, bike_json_num(s->iv[i].lo));
-        (void)bike_json_push(pair, bike_json_num(s->iv[i].hi));
-        if (with_kinds) {
-            (void)bike_json_push(
-                pair, bike_json_str(bike_rlocus_end_name(s->iv[i].lo_kind)));
-            (void)bike_json_push(
-                pair, bike_json_str(bike_rlocus_end_name(s->iv[i].hi_kind)));
-        }
+        const bike_rlocus_interval *v = &s->iv[i];
+        push_pair(a, v->lo, v->hi,
+                  with_kinds ? bike_rlocus_end_name(v->lo_kind) : NULL,
+                  bike_rlocus_end_name(v->hi_kind));
     }
     return a;
 }

@@ -360,6 +360,29 @@ bike_doc_table *bike_doc_table_new(bike_doc *d, size_t ncols,
     return t;
 }
 
+bike_doc_table *bike_doc_table_head(bike_doc *d, const char *align,
+                                    const char *first, ...)
+{
+    bike_doc_table *t;
+    const char *name;
+    size_t n = 0;
+    va_list ap;
+
+    va_start(ap, first);
+    for (name = first; name != NULL; name = va_arg(ap, const char *)) {
+        n++;
+    }
+    va_end(ap);
+    t = bike_doc_table_new(d, n, align);
+    bike_doc_row(t);
+    va_start(ap, first);
+    for (name = first; name != NULL; name = va_arg(ap, const char *)) {
+        bike_doc_cellf(t, "%s", name);
+    }
+    va_end(ap);
+    return t;
+}
+
 void bike_doc_row(bike_doc_table *t)
 {
     row *r;

@@ -1,14 +1,15 @@
-/* report_analyze.c: report.md of `bikedesign analyze` (see
- * bike_report_analyze.h): the speeds of interest, the eigenvalues and
- * eigenvectors at each simulated speed read as growth or decay rates,
- * oscillation frequencies and roll-steer phase, the gains, the figures and
- * the parameter table. */
+/* report_analyze.c: the files of `bikedesign analyze` (see
+ * bike_report_analyze.h): the figures and tables of the runs, report.md
+ * built as a document, and summary.json. */
 #include "bike_report_analyze.h"
 
 #include "bike_params.h"
+#include "bike_report.h"
+#include "bike_report_response.h"
+#include "bike_report_rlocus.h"
+#include "bike_text.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,148 +27,161 @@ static const double IM_PRINT_ZERO = 1e-6;
 /* |lambda| below this is printed as a zero eigenvalue [1/s]. */
 static const double ZERO_EIG = 1e-9;
 
-void bike_report_analyze_mode(const double re[4], const double im[4],
-                              const bike_mode mode[4], const double vre[16],
-                              const double vim[16], size_t j,
-                              bike_analyze_mode *m)
-{
-    /* Row 0 is phi, row 1 delta of the state [phi, delta, phi', delta']. */
-    double pr = vre[0 * 4 + j], pi = vim[0 * 4 + j];
-    double dr = vre[1 * 4 + j], di = vim[1 * 4 + j];
-    double np = hypot(pr, pi), nd = hypot(dr, di);
+/* ---- files -------------------------------------------------------------- */
 
-    m->re = re[j];
-    m->im = im[j];
-    m->mode = mode[j];
-    if (np > 0.0) {
-        /* delta / phi = (dr + i di)(pr - i pi) / |phi|^2 */
-        double qr = dr * pr + di * pi, qi = di * pr - dr * pi;
-        m->steer_roll = nd / np;
-        m->phase_deg = atan2(qi, qr) * 180.0 / PI;
-        if (m->phase_deg <= -180.0) {
-            m->phase_deg += 360.0;
-        }
+static int eig_files(bike_out *out, bike_analysis *a, bike_err *err)
+{
+    bike_eig_table t;
+    int st;
+
+    t.n = a->grid.n;
+    t.v = a->grid.v;
+    t.re = a->grid.re;
+    t.im = a->grid.im;
+    t.mode = a->grid.mode;
+    st = bike_report_eig_csv(out, "eigenvalues.csv", &t, err);
+    if (st == BIKE_OK) {
+        st = bike_report_eig_plot(out, "eigenvalues", a->d.name, &t,
+                                  &a->sp.set, a->sp.weave, a->sp.capsize,
+                                  err);
+    }
+    if (st == BIKE_OK) {
+        (void)snprintf(a->eig_plot, sizeof(a->eig_plot), "eigenvalues");
+    }
+    return st;
+}
+
+static int gain_files(bike_out *out, const bike_analysis *a,
+                      const bike_analyze_gain *g, bike_err *err)
+{
+    char law[128];
+    int st;
+
+    st = bike_report_rlocus_plot(out, g->locus_plot, a->d.name, &g->g.rl,
+                                 err);
+    if ((st != BIKE_OK) || (g->sim_plot[0] == '\0')) {
+        return st;
+    }
+    (void)snprintf(law, sizeof(law), "%s feedback k = %.4g %s",
+                   bike_rlocus_feedback_name(g->g.fb), g->g.gain,
+                   bike_rlocus_gain_unit(g->g.fb));
+    return bike_report_response_files(out, g->sim_plot, a->d.name, law,
+                                      g->meas.failed, &g->g.sim, err);
+}
+
+int bike_report_analyze_files(bike_out *out, bike_analysis *a, bike_err *err)
+{
+    bike_err gerr;
+    char title[256];
+    size_t i;
+    int st;
+
+    st = eig_files(out, a, err);
+    for (i = 0; (i < a->nreg) && (st == BIKE_OK); i++) {
+        const bike_analyze_regime *r = &a->reg[i];
+        st = bike_report_response_files(out, r->plot, a->d.name,
+                                         "no control",
+                                         r->unstable || r->meas.failed,
+                                         &r->sim, err);
+    }
+    for (i = 0; (i < a->ngain) && (st == BIKE_OK); i++) {
+        st = gain_files(out, a, &a->gain[i], err);
+    }
+    if (st != BIKE_OK) {
+        return st;
+    }
+    (void)snprintf(title, sizeof(title), "Geometry of %s", a->d.name);
+    if (bike_report_geometry(out, "geometry", title, &a->d, 1, &gerr) ==
+        BIKE_OK) {
+        (void)snprintf(a->geom_plot, sizeof(a->geom_plot), "geometry");
     } else {
-        m->steer_roll = HUGE_VAL;
-        m->phase_deg = nan("");
+        (void)snprintf(a->geom_error, sizeof(a->geom_error), "%s", gerr.msg);
     }
+    return BIKE_OK;
 }
 
-typedef struct sbuf {
-    char *s;
-    size_t len, cap;
-    int oom;
-} sbuf;
+/* ---- report.md ---------------------------------------------------------- */
 
-static void add(sbuf *b, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void add(sbuf *b, const char *fmt, ...)
-{
-    va_list ap;
-    int n;
-
-    while (!b->oom) {
-        va_start(ap, fmt);
-        n = vsnprintf(b->s + b->len, b->cap - b->len, fmt, ap);
-        va_end(ap);
-        if (n < 0) {
-            b->oom = 1;
-        } else if ((size_t)n < b->cap - b->len) {
-            b->len += (size_t)n;
-            return;
-        } else {
-            size_t nc = 2 * b->cap + (size_t)n + 1;
-            char *p = realloc(b->s, nc);
-            if (p == NULL) {
-                b->oom = 1;
-            } else {
-                b->s = p;
-                b->cap = nc;
-            }
-        }
-    }
-}
-
-static void speed(sbuf *b, double v)
+static void speed(bike_doc_inline *t, double v)
 {
     if (isfinite(v)) {
-        add(b, "%.3f m/s", v);
+        bike_doc_printf(t, "%.3f m/s", v);
     } else {
-        add(b, "none");
+        bike_doc_printf(t, "none");
     }
 }
 
-static void eigenvalue(sbuf *b, double re, double im)
+static void eigenvalue(bike_doc_inline *t, double re, double im)
 {
     if (fabs(im) < IM_PRINT_ZERO) {
-        add(b, "%.4f", re);
+        bike_doc_printf(t, "%.4f", re);
     } else {
-        add(b, "%.4f %s %.4fi", re, (im < 0.0) ? "-" : "+", fabs(im));
+        bike_doc_printf(t, "%.4f %s %.4fi", re, (im < 0.0) ? "-" : "+",
+                        fabs(im));
     }
 }
 
 /* "grows at 1.23 1/s (doubles every 0.56 s)" / "decays ..." */
-static void rate_text(sbuf *b, double re)
+static void rate_text(bike_doc_inline *t, double re)
 {
     if (fabs(re) < ZERO_EIG) {
-        add(b, "neither grows nor decays (Re = 0)");
+        bike_doc_printf(t, "neither grows nor decays (Re = 0)");
     } else if (re > 0.0) {
-        add(b, "grows at %.3f 1/s (doubles every %.3g s)", re,
-            log(2.0) / re);
+        bike_doc_printf(t, "grows at %.3f 1/s (doubles every %.3g s)", re,
+                        log(2.0) / re);
     } else {
-        add(b, "decays at %.3f 1/s (halves every %.3g s)", -re,
-            log(2.0) / -re);
+        bike_doc_printf(t, "decays at %.3f 1/s (halves every %.3g s)", -re,
+                        log(2.0) / -re);
     }
 }
 
-static void phase_text(sbuf *b, const bike_analyze_mode *m)
+static void phase_text(bike_doc_inline *t, const bike_analyze_mode *m)
 {
     if (!isfinite(m->phase_deg)) {
-        add(b, "pure steer (no roll in the eigenvector)");
+        bike_doc_printf(t, "pure steer (no roll in the eigenvector)");
     } else if (m->im == 0.0) {
-        add(b, "steer/roll = %.3g, %s", m->steer_roll,
-            (fabs(m->phase_deg) < 90.0) ? "steer to the same side as the "
-                                          "roll"
-                                        : "steer to the side opposite the "
-                                          "roll");
+        bike_doc_printf(t, "steer/roll = %.3g, %s", m->steer_roll,
+                        (fabs(m->phase_deg) < 90.0)
+                            ? "steer to the same side as the roll"
+                            : "steer to the side opposite the roll");
     } else {
-        add(b, "steer/roll amplitude %.3g, steer %s roll by %.0f deg",
-            m->steer_roll, (m->phase_deg >= 0.0) ? "leads" : "lags",
-            fabs(m->phase_deg));
+        bike_doc_printf(t, "steer/roll amplitude %.3g, steer %s roll by "
+                           "%.0f deg",
+                        m->steer_roll,
+                        (m->phase_deg >= 0.0) ? "leads" : "lags",
+                        fabs(m->phase_deg));
     }
 }
 
-static void modes_table(sbuf *b, const bike_analyze_mode *m)
+static void modes_table(bike_doc *d, const bike_analyze_mode *m)
 {
+    bike_doc_table *t = bike_doc_table_head(
+        d, "--r--", "mode", "eigenvalue [1/s]",
+        "growth (+) / decay (-) rate [1/s]", "frequency [Hz] (period)",
+        "eigenvector: steer vs roll", (const char *)NULL);
     size_t j;
 
-    add(b, "| mode | eigenvalue [1/s] | growth (+) / decay (-) rate "
-           "[1/s] | frequency [Hz] (period) | eigenvector: steer vs roll "
-           "|\n|---|---|---:|---|---|\n");
     for (j = 0; j < 4; j++) {
+        bike_doc_inline *c;
         if ((j > 0) && (m[j].im < 0.0) && (m[j - 1].im == -m[j].im) &&
             (m[j - 1].re == m[j].re)) {
             continue; /* the conjugate twin says nothing new */
         }
-        add(b, "| %s | ", bike_mode_name(m[j].mode));
-        eigenvalue(b, m[j].re, m[j].im);
+        bike_doc_row(t);
+        bike_doc_cellf(t, "%s", bike_mode_name(m[j].mode));
+        c = bike_doc_cell(t);
+        eigenvalue(c, m[j].re, m[j].im);
         if (m[j].im != 0.0) {
-            add(b, " (and conjugate)");
+            bike_doc_printf(c, " (and conjugate)");
         }
-        add(b, " | %+.4f | ", m[j].re);
+        bike_doc_cellf(t, "%+.4f", m[j].re);
         if (m[j].im != 0.0) {
             double f = fabs(m[j].im) / (2.0 * PI);
-            add(b, "%.4f (%.3f s)", f, 1.0 / f);
+            bike_doc_cellf(t, "%.4f (%.3f s)", f, 1.0 / f);
         } else {
-            add(b, "- (real)");
+            bike_doc_cellf(t, "- (real)");
         }
-        add(b, " | ");
-        phase_text(b, &m[j]);
-        add(b, " |\n");
+        phase_text(bike_doc_cell(t), &m[j]);
     }
 }
 
@@ -184,367 +198,448 @@ static size_t dominant(const bike_analyze_mode *m)
     return best;
 }
 
-static void measured_text(sbuf *b, const bike_analyze_measured *s,
+static void measured_text(bike_doc *d, const bike_analyze_measured *s,
                           const bike_analyze_mode *dom)
 {
+    bike_doc_inline *p;
+
     if (!s->have) {
         return;
     }
-    add(b, "Read off the simulated roll angle: ");
+    p = bike_doc_para(d);
+    bike_doc_printf(p, "Read off the simulated roll angle: ");
     if (isfinite(s->rate)) {
-        add(b, "envelope %s at %.3f 1/s", (s->rate > 0.0) ? "grows" : "decays",
-            fabs(s->rate));
+        bike_doc_printf(p, "envelope %s at %.3f 1/s",
+                        (s->rate > 0.0) ? "grows" : "decays", fabs(s->rate));
     } else {
-        add(b, "no envelope rate measurable");
+        bike_doc_printf(p, "no envelope rate measurable");
     }
     if (isfinite(s->freq_hz)) {
-        add(b, ", oscillation %.4f Hz from zero crossings", s->freq_hz);
+        bike_doc_printf(p, ", oscillation %.4f Hz from zero crossings",
+                        s->freq_hz);
     }
-    add(b, " (dominant eigenvalue: rate %+.3f 1/s", dom->re);
+    bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s", dom->re);
     if (fabs(dom->im) >= IM_PRINT_ZERO) {
-        add(b, ", %.4f Hz", fabs(dom->im) / (2.0 * PI));
+        bike_doc_printf(p, ", %.4f Hz", fabs(dom->im) / (2.0 * PI));
     }
-    add(b, ").");
+    bike_doc_printf(p, ").");
     if (isfinite(s->rate) &&
         (fabs(s->rate - dom->re) > MEASURE_RTOL * fabs(dom->re))) {
-        add(b, " The reading differs from the dominant rate by %.0f%%: the "
-               "other modes have not died away within the run, so the "
-               "envelope is a sum of modes.",
-            100.0 * fabs(s->rate - dom->re) / fabs(dom->re));
+        bike_doc_printf(p, " The reading differs from the dominant rate by "
+                           "%.0f%%: the other modes have not died away "
+                           "within the run, so the envelope is a sum of "
+                           "modes.",
+                        100.0 * fabs(s->rate - dom->re) / fabs(dom->re));
     }
     if (isfinite(s->t_fall)) {
-        add(b, " Roll passes 90 deg at t = %.2f s: the bicycle has fallen "
-               "(the linear model holds for small angles only, so the "
-               "figure clips the angles at +/-90 deg).",
-            s->t_fall);
+        bike_doc_printf(p, " Roll passes 90 deg at t = %.2f s: the bicycle "
+                           "has fallen (the linear model holds for small "
+                           "angles only, so the figure clips the angles at "
+                           "+/-90 deg).",
+                        s->t_fall);
     }
     if (s->failed) {
-        add(b, " The run stopped early: the state grew past the blow-up "
-               "bound.");
+        bike_doc_printf(p, " The run stopped early: the state grew past the "
+                           "blow-up bound.");
     } else if (!isfinite(s->t_fall)) {
-        add(b, " After %.3g s roll is %.3g deg and steer %.3g deg.", s->t_end,
-            s->final_phi * 180.0 / PI, s->final_delta * 180.0 / PI);
+        bike_doc_printf(p, " After %.3g s roll is %.3g deg and steer %.3g "
+                           "deg.",
+                        s->t_end, s->final_phi * 180.0 / PI,
+                        s->final_delta * 180.0 / PI);
     }
-    add(b, "\n\n");
 }
 
-static void regime(sbuf *b, const bike_analysis *a, size_t i)
+/* The first letter of s in upper case (ASCII), then the rest. */
+static void capitalized(bike_doc_inline *t, const char *s)
 {
-    const bike_analyze_regime *r = &a->reg[i];
-    const bike_analyze_mode *m = r->m;
-    size_t dom = dominant(m), j;
-    int stable = (m[dom].re < 0.0);
+    char c = s[0];
 
-    add(b, "### %zu. %c%s: v = %.3f m/s\n\n", i + 1,
-        ((r->label[0] >= 'a') && (r->label[0] <= 'z'))
-            ? (char)(r->label[0] - 'a' + 'A')
-            : r->label[0],
-        r->label + 1, r->v);
-    add(b, "Speed chosen as %s.\n\n", r->why);
-    modes_table(b, m);
-    add(b, "\n");
-    if ((m[0].mode == BIKE_MODE_WEAVE) && (fabs(m[0].im) < IM_PRINT_ZERO)) {
-        add(b, "Below the weave onset the weave is not yet an oscillation: "
-               "its two eigenvalues are real (they meet and turn into a "
-               "complex pair at v_d).\n\n");
+    if ((c >= 'a') && (c <= 'z')) {
+        c = (char)(c - 'a' + 'A');
     }
-    if (stable) {
-        add(b, "Every eigenvalue has a negative real part: the bicycle "
-               "recovers by itself. The slowest mode, %s, ",
-            bike_mode_name(m[dom].mode));
-        rate_text(b, m[dom].re);
-        if (m[dom].im != 0.0) {
-            add(b, " while oscillating at %.3f Hz",
-                fabs(m[dom].im) / (2.0 * PI));
-        }
-        add(b, "; it sets how fast the lean and steer die out.\n\n");
-    } else {
-        add(b, "Unstable:");
-        for (j = 0; j < 4; j++) {
-            if ((m[j].re > 0.0) && !((j > 0) && (m[j].im < 0.0))) {
-                add(b, " the %s mode ", bike_mode_name(m[j].mode));
-                rate_text(b, m[j].re);
-                if (m[j].im != 0.0) {
-                    add(b, " and oscillates at %.3f Hz (",
-                        fabs(m[j].im) / (2.0 * PI));
-                    phase_text(b, &m[j]);
-                    add(b, ")");
-                } else {
-                    add(b, " without oscillating (");
-                    phase_text(b, &m[j]);
-                    add(b, ")");
-                }
-                add(b, ";");
-            }
-        }
-        add(b, " left alone the bicycle %s.\n\n",
-            (m[dom].im != 0.0) ? "weaves with a growing amplitude"
-                               : "falls over to one side");
-    }
-    measured_text(b, &r->sim, &m[dom]);
-    if (r->plot[0] != '\0') {
-        add(b, "![simulation at %.3f m/s](%s.png)\n\n", r->v, r->plot);
-    }
+    bike_doc_printf(t, "%c%s", c, (s[0] != '\0') ? s + 1 : "");
 }
 
-static void gain_section(sbuf *b, const bike_analyze_gain *g)
+static void unstable_text(bike_doc_inline *p, const bike_analyze_mode *m,
+                          size_t dom)
 {
     size_t j;
 
-    add(b, "### %c%s feedback at %.3g m/s\n\n",
-        ((g->feedback[0] >= 'a') && (g->feedback[0] <= 'z'))
-            ? (char)(g->feedback[0] - 'a' + 'A')
-            : g->feedback[0],
-        g->feedback + 1, g->v);
-    add(b, "Stabilizing gains (exact, Routh-Hurwitz in k): %s.\n\n",
-        g->stabilizing);
-    if (!g->chosen) {
-        add(b, "No gain chosen: %s\n\n", g->outcome);
-    } else {
-        add(b, "Chosen gain k = %.4g %s: stable with every closed-loop "
-               "oscillation within the bandwidth, fastest decay of the "
-               "slowest mode. %s\n\n",
-            g->k, g->unit, g->sign_meaning);
-        add(b, "| closed-loop eigenvalue [1/s] | decay rate [1/s] | "
-               "frequency [rad/s] | frequency [Hz] |\n"
-               "|---|---:|---:|---:|\n");
-        for (j = 0; j < 4; j++) {
-            add(b, "| ");
-            eigenvalue(b, g->cl_re[j], g->cl_im[j]);
-            add(b, " | %.4f | %.4f | %.4f |\n", -g->cl_re[j],
-                fabs(g->cl_im[j]), fabs(g->cl_im[j]) / (2.0 * PI));
+    bike_doc_printf(p, "Unstable:");
+    for (j = 0; j < 4; j++) {
+        if ((m[j].re > 0.0) && !((j > 0) && (m[j].im < 0.0))) {
+            bike_doc_printf(p, " the %s mode ", bike_mode_name(m[j].mode));
+            rate_text(p, m[j].re);
+            if (m[j].im != 0.0) {
+                bike_doc_printf(p, " and oscillates at %.3f Hz (",
+                                fabs(m[j].im) / (2.0 * PI));
+            } else {
+                bike_doc_printf(p, " without oscillating (");
+            }
+            phase_text(p, &m[j]);
+            bike_doc_printf(p, ");");
         }
-        add(b, "\n");
     }
-    if (g->locus_plot[0] != '\0') {
-        add(b, "![root locus](%s.png)\n\n", g->locus_plot);
+    bike_doc_printf(p, " left alone the bicycle %s.",
+                    (m[dom].im != 0.0) ? "weaves with a growing amplitude"
+                                       : "falls over to one side");
+}
+
+static void regime(bike_doc *d, const bike_analysis *a, size_t i)
+{
+    const bike_analyze_regime *r = &a->reg[i];
+    const bike_analyze_mode *m = r->m;
+    size_t dom = dominant(m);
+    bike_doc_inline *h, *p;
+    char alt[64];
+
+    h = bike_doc_heading(d, 3, "%zu. ", i + 1);
+    capitalized(h, r->label);
+    bike_doc_printf(h, ": v = %.3f m/s", r->v);
+    bike_doc_printf(bike_doc_para(d), "Speed chosen as %s.", r->why);
+    modes_table(d, m);
+    if ((m[0].mode == BIKE_MODE_WEAVE) && (fabs(m[0].im) < IM_PRINT_ZERO)) {
+        bike_doc_printf(bike_doc_para(d),
+                        "Below the weave onset the weave is not yet an "
+                        "oscillation: its two eigenvalues are real (they "
+                        "meet and turn into a complex pair at v_d).");
     }
-    if (g->sim.have) {
+    p = bike_doc_para(d);
+    if (m[dom].re < 0.0) {
+        bike_doc_printf(p, "Every eigenvalue has a negative real part: the "
+                           "bicycle recovers by itself. The slowest mode, "
+                           "%s, ",
+                        bike_mode_name(m[dom].mode));
+        rate_text(p, m[dom].re);
+        if (m[dom].im != 0.0) {
+            bike_doc_printf(p, " while oscillating at %.3f Hz",
+                            fabs(m[dom].im) / (2.0 * PI));
+        }
+        bike_doc_printf(p, "; it sets how fast the lean and steer die out.");
+    } else {
+        unstable_text(p, m, dom);
+    }
+    measured_text(d, &r->meas, &m[dom]);
+    (void)snprintf(alt, sizeof(alt), "simulation at %.3f m/s", r->v);
+    bike_doc_figure(d, r->plot, alt, NULL);
+}
+
+static void gain_choice(bike_doc *d, const bike_analyze_gain *ag)
+{
+    const bike_gain *g = &ag->g;
+    const bike_rlocus_result *r = &g->rl;
+    bike_doc_table *t;
+    size_t j;
+
+    bike_doc_printf(bike_doc_para(d),
+                    "Chosen gain k = %.4g %s: stable with every closed-loop "
+                    "oscillation within the bandwidth, fastest decay of "
+                    "the slowest mode. %s",
+                    g->gain, bike_rlocus_gain_unit(g->fb),
+                    bike_rlocus_sign_meaning(g->fb, g->gain));
+    t = bike_doc_table_head(d, "-rrr", "closed-loop eigenvalue [1/s]",
+                            "decay rate [1/s]", "frequency [rad/s]",
+                            "frequency [Hz]", (const char *)NULL);
+    for (j = 0; j < 4; j++) {
+        bike_doc_row(t);
+        eigenvalue(bike_doc_cell(t), r->cl_re[j], r->cl_im[j]);
+        bike_doc_cellf(t, "%.4f", -r->cl_re[j]);
+        bike_doc_cellf(t, "%.4f", fabs(r->cl_im[j]));
+        bike_doc_cellf(t, "%.4f", fabs(r->cl_im[j]) / (2.0 * PI));
+    }
+}
+
+static void gain_section(bike_doc *d, const bike_analyze_gain *ag)
+{
+    const bike_gain *g = &ag->g;
+    const char *fb = bike_rlocus_feedback_name(g->fb);
+    bike_text set = BIKE_TEXT_INIT;
+    bike_doc_inline *h;
+
+    h = bike_doc_heading(d, 3, "%s", "");
+    capitalized(h, fb);
+    bike_doc_printf(h, " feedback at %.3g m/s", g->speed);
+    bike_text_gain_set(&set, &g->rl.exact, 6, " and ");
+    bike_doc_printf(bike_doc_para(d),
+                    "Stabilizing gains (exact, Routh-Hurwitz in k): %s.",
+                    bike_text_str(&set));
+    bike_text_free(&set);
+    if (g->outcome != BIKE_RLOCUS_CHOSEN) {
+        bike_doc_printf(bike_doc_para(d), "No gain chosen: %s",
+                        (g->outcome == BIKE_RLOCUS_NONE_STABLE)
+                            ? "no gain of this feedback stabilizes the "
+                              "bicycle at this speed."
+                            : "stabilizing gains exist, but none keeps "
+                              "every closed-loop oscillation within the "
+                              "bandwidth.");
+    } else {
+        gain_choice(d, ag);
+    }
+    bike_doc_figure(d, ag->locus_plot, "root locus", NULL);
+    if (ag->meas.have) {
         bike_analyze_mode dom;
-        size_t best = 0;
+        size_t j, best = 0;
         for (j = 1; j < 4; j++) {
-            if (g->cl_re[j] > g->cl_re[best]) {
+            if (g->rl.cl_re[j] > g->rl.cl_re[best]) {
                 best = j;
             }
         }
-        dom.re = g->cl_re[best];
-        dom.im = g->cl_im[best];
-        measured_text(b, &g->sim, &dom);
+        dom.re = g->rl.cl_re[best];
+        dom.im = g->rl.cl_im[best];
+        measured_text(d, &ag->meas, &dom);
     }
-    if (g->sim_plot[0] != '\0') {
-        add(b, "![closed-loop simulation](%s.png)\n\n", g->sim_plot);
+    if (ag->sim_plot[0] != '\0') {
+        bike_doc_figure(d, ag->sim_plot, "closed-loop simulation", NULL);
     }
 }
 
-char *bike_report_analyze_md(const bike_analysis *a)
+static void speeds_section(bike_doc *d, const bike_analysis *a)
+{
+    bike_doc_table *t;
+    bike_text set = BIKE_TEXT_INIT;
+
+    bike_doc_heading(d, 2, "Speeds of interest");
+    t = bike_doc_table_head(d, "-r-", "speed", "value", "what happens",
+                            (const char *)NULL);
+    bike_doc_row(t);
+    bike_doc_cellf(t, "weave onset v_d");
+    speed(bike_doc_cell(t), a->sp.onset);
+    bike_doc_cellf(t, "the two real weave roots meet and turn into an "
+                      "oscillatory pair");
+    bike_doc_row(t);
+    bike_doc_cellf(t, "weave speed v_w");
+    speed(bike_doc_cell(t), a->sp.weave);
+    bike_doc_cellf(t, "the weave pair crosses into the left half plane "
+                      "(Hopf): the oscillation stops growing");
+    bike_doc_row(t);
+    bike_doc_cellf(t, "capsize speed v_c");
+    speed(bike_doc_cell(t), a->sp.capsize);
+    bike_doc_cellf(t, "the real capsize root crosses zero: above it the "
+                      "bicycle slowly falls over");
+    bike_text_speed_set(&set, &a->sp.set, 6, ", ", " m/s");
+    bike_doc_printf(bike_doc_para(d),
+                    "Self-stable speeds (exact, within %g to %g m/s): %s.",
+                    a->o.from, a->o.to, bike_text_str(&set));
+    bike_text_free(&set);
+    if (a->eig_plot[0] != '\0') {
+        bike_doc_figure(d, a->eig_plot, "eigenvalues vs speed",
+                        "Real parts (top) and imaginary parts (bottom) of "
+                        "the four eigenvalues; the green band is the "
+                        "self-stable range.");
+    }
+}
+
+static void params_section(bike_doc *d, const bike_analysis *a)
 {
     const bike_param_info *tab = bike_params_table();
-    sbuf b = {NULL, 0, 0, 0};
+    bike_doc_table *t;
     size_t i;
 
-    b.cap = 16384;
-    b.s = malloc(b.cap);
-    if (b.s == NULL) {
-        return NULL;
+    bike_doc_heading(d, 2, "Parameters");
+    t = bike_doc_table_head(d, "-r--", "parameter", "value", "unit",
+                            "meaning", (const char *)NULL);
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        bike_doc_row(t);
+        bike_doc_cellf(t, "%s", tab[i].name);
+        bike_doc_cellf(t, "%.6g", bike_params_get(&a->d.p, i));
+        bike_doc_cellf(t, "%s", tab[i].unit);
+        bike_doc_cellf(t, "%s", tab[i].description);
     }
-    b.s[0] = '\0';
-    add(&b, "# Analysis of %s\n\n", a->d->name);
-    add(&b, "Design file `%s`.", a->path);
-    if (a->d->description[0] != '\0') {
-        add(&b, " %s.", a->d->description);
-    }
-    if (a->d->source[0] != '\0') {
-        add(&b, " Source: %s.", a->d->source);
-    }
-    add(&b, "\n\nLinearized Whipple-Carvallo bicycle (Meijaard, "
-            "Papadopoulos, Ruina & Schwab 2007), state [roll phi, steer "
-            "delta, roll rate, steer rate], positive to the right. "
-            "Generated by `bikedesign analyze`.\n\n");
+    bike_doc_printf(bike_doc_para(d), "Total mass %.3f kg.",
+                    bike_params_total_mass(&a->d.p));
+}
 
-    add(&b, "## Speeds of interest\n\n");
-    add(&b, "| speed | value | what happens |\n|---|---:|---|\n");
-    add(&b, "| weave onset v_d | ");
-    speed(&b, a->onset);
-    add(&b, " | the two real weave roots meet and turn into an oscillatory "
-            "pair |\n| weave speed v_w | ");
-    speed(&b, a->weave);
-    add(&b, " | the weave pair crosses into the left half plane (Hopf): "
-            "the oscillation stops growing |\n| capsize speed v_c | ");
-    speed(&b, a->capsize);
-    add(&b, " | the real capsize root crosses zero: above it the bicycle "
-            "slowly falls over |\n\n");
-    add(&b, "Self-stable speeds (exact, within %g to %g m/s): ", a->from,
-        a->to);
-    if (a->set.n == 0) {
-        add(&b, "none.\n\n");
-    }
-    for (i = 0; i < a->set.n; i++) {
-        if (isinf(a->set.iv[i].hi)) {
-            add(&b, "%s[%.6f, inf) m/s", (i > 0) ? ", " : "",
-                a->set.iv[i].lo);
-        } else {
-            add(&b, "%s[%.6f, %.6f] m/s", (i > 0) ? ", " : "",
-                a->set.iv[i].lo, a->set.iv[i].hi);
-        }
-        add(&b, (i + 1 == a->set.n) ? ".\n\n" : "");
-    }
-    if (a->eig_plot[0] != '\0') {
-        add(&b, "![eigenvalues vs speed](%s.png)\n\n"
-                "Real parts (top) and imaginary parts (bottom) of the four "
-                "eigenvalues; the green band is the self-stable range.\n\n",
-            a->eig_plot);
-    }
+static void intro(bike_doc *d, const bike_analysis *a)
+{
+    bike_doc_inline *p;
 
-    add(&b, "## Simulations in each regime\n\n");
-    add(&b, "Uncontrolled, %g s from x0 = [%.3g deg, %.3g deg, %.3g deg/s, "
-            "%.3g deg/s]. Each table reads the eigenvalues of A(v) and "
-            "their eigenvectors: the real part is the growth (+) or decay "
-            "(-) rate, the imaginary part the oscillation frequency, and "
-            "the eigenvector's steer component relative to its roll "
-            "component gives the amplitude ratio and phase between steer "
-            "and roll in that mode.\n\n",
-        a->sim_duration, a->x0[0] * 180.0 / PI, a->x0[1] * 180.0 / PI,
-        a->x0[2] * 180.0 / PI, a->x0[3] * 180.0 / PI);
+    bike_doc_heading(d, 1, "Analysis of %s", a->d.name);
+    p = bike_doc_para(d);
+    bike_doc_printf(p, "Design file ");
+    bike_doc_code(p, "%s", a->path);
+    bike_doc_printf(p, ".");
+    if (a->d.description[0] != '\0') {
+        bike_doc_printf(p, " %s.", a->d.description);
+    }
+    if (a->d.source[0] != '\0') {
+        bike_doc_printf(p, " Source: %s.", a->d.source);
+    }
+    p = bike_doc_para(d);
+    bike_doc_printf(p, "Linearized Whipple-Carvallo bicycle (Meijaard, "
+                       "Papadopoulos, Ruina & Schwab 2007), state [roll "
+                       "phi, steer delta, roll rate, steer rate], positive "
+                       "to the right. Generated by ");
+    bike_doc_code(p, "bikedesign analyze");
+    bike_doc_printf(p, ".");
+}
+
+bike_doc *bike_report_analyze_doc(const bike_analysis *a)
+{
+    bike_doc *d = bike_doc_new(a->d.name);
+    size_t i;
+
+    intro(d, a);
+    speeds_section(d, a);
+    bike_doc_heading(d, 2, "Simulations in each regime");
+    bike_doc_printf(bike_doc_para(d),
+                    "Uncontrolled, %g s from x0 = [%.3g deg, %.3g deg, "
+                    "%.3g deg/s, %.3g deg/s]. Each table reads the "
+                    "eigenvalues of A(v) and their eigenvectors: the real "
+                    "part is the growth (+) or decay (-) rate, the "
+                    "imaginary part the oscillation frequency, and the "
+                    "eigenvector's steer component relative to its roll "
+                    "component gives the amplitude ratio and phase between "
+                    "steer and roll in that mode.",
+                    a->o.duration, a->x0[0] * 180.0 / PI,
+                    a->x0[1] * 180.0 / PI, a->x0[2] * 180.0 / PI,
+                    a->x0[3] * 180.0 / PI);
     if (a->nreg == 0) {
-        add(&b, "No regime speeds in the range.\n\n");
+        bike_doc_printf(bike_doc_para(d), "No regime speeds in the range.");
     }
     for (i = 0; i < a->nreg; i++) {
-        regime(&b, a, i);
+        regime(d, a, i);
     }
-
     if (a->ngain > 0) {
-        add(&b, "## Feedback control of steer torque\n\n"
-                "T_delta = -k y with y the roll rate or roll angle; the "
-                "gain is read from the root locus (closed-loop eigenvalues "
-                "over k). A human's arm control bandwidth is about 10 "
-                "rad/s, so every closed-loop oscillation must stay below "
-                "it.\n\n");
+        bike_doc_heading(d, 2, "Feedback control of steer torque");
+        bike_doc_printf(bike_doc_para(d),
+                        "T_delta = -k y with y the roll rate or roll "
+                        "angle; the gain is read from the root locus "
+                        "(closed-loop eigenvalues over k). A human's arm "
+                        "control bandwidth is about 10 rad/s, so every "
+                        "closed-loop oscillation must stay below it.");
         for (i = 0; i < a->ngain; i++) {
-            gain_section(&b, &a->gain[i]);
+            gain_section(d, &a->gain[i]);
         }
     }
-
-    add(&b, "## Geometry\n\n");
+    bike_doc_heading(d, 2, "Geometry");
     if (a->geom_plot[0] != '\0') {
-        add(&b, "![geometry](%s.png)\n\n", a->geom_plot);
+        bike_doc_figure(d, a->geom_plot, "geometry", NULL);
     } else {
-        add(&b, "Not drawn.\n\n");
+        bike_doc_printf(bike_doc_para(d), "Not drawn.");
     }
-
-    add(&b, "## Parameters\n\n| parameter | value | unit | meaning |\n"
-            "|---|---:|---|---|\n");
-    for (i = 0; i < BIKE_NPARAMS; i++) {
-        add(&b, "| %s | %.6g | %s | %s |\n", tab[i].name,
-            bike_params_get(&a->d->p, i), tab[i].unit, tab[i].description);
+    params_section(d, a);
+    if (a->geom_error[0] != '\0') {
+        bike_doc_heading(d, 2, "Not in this report");
+        bike_doc_printf(bike_doc_item(bike_doc_list_new(d)),
+                        "Geometry drawing: %s.", a->geom_error);
     }
-    add(&b, "\nTotal mass %.3f kg.\n", bike_params_total_mass(&a->d->p));
-    if (a->missing[0] != '\0') {
-        add(&b, "\n## Not in this report\n\n%s\n", a->missing);
-    }
-    if (b.oom) {
-        free(b.s);
+    if (bike_doc_status(d) != BIKE_OK) {
+        bike_doc_free(d);
         return NULL;
     }
-    return b.s;
+    return d;
 }
 
-/* ---- reading a simulation --------------------------------------------- */
+/* ---- summary.json ------------------------------------------------------- */
 
-/* Least-squares slope of y against x over m points; NAN when m < 2. */
-static double slope(const double *x, const double *y, size_t m)
+static bike_json *modes_json(const bike_analyze_mode *m)
 {
-    double mx = 0.0, my = 0.0, sxx = 0.0, sxy = 0.0;
+    bike_json *arr = bike_json_array();
+    size_t j;
+
+    for (j = 0; j < 4; j++) {
+        bike_json *o = bike_json_push(arr, bike_json_object());
+        bike_json_put_str(o, "mode", bike_mode_name(m[j].mode));
+        bike_json_put_num(o, "re", m[j].re);
+        bike_json_put_num(o, "im", m[j].im);
+        bike_json_put_num(o, "frequency_hz", fabs(m[j].im) / (2.0 * PI));
+        bike_json_put_num(o, "steer_roll_ratio", m[j].steer_roll);
+        bike_json_put_num(o, "steer_roll_phase_deg", m[j].phase_deg);
+    }
+    return arr;
+}
+
+static bike_json *measured_json(const bike_analyze_measured *s)
+{
+    bike_json *o;
+
+    if (!s->have) {
+        return bike_json_null();
+    }
+    o = bike_json_object();
+    bike_json_put_bool(o, "failed", s->failed);
+    bike_json_put_num(o, "roll_envelope_rate", s->rate);
+    bike_json_put_num(o, "roll_frequency_hz", s->freq_hz);
+    bike_json_put_num(o, "final_phi", s->final_phi);
+    bike_json_put_num(o, "final_delta", s->final_delta);
+    return o;
+}
+
+static bike_json *gains_json(const bike_analysis *a)
+{
+    bike_json *arr = bike_json_array();
     size_t i;
 
-    if (m < 2) {
-        return nan("");
+    for (i = 0; i < a->ngain; i++) {
+        const bike_gain *g = &a->gain[i].g;
+        int chosen = (g->outcome == BIKE_RLOCUS_CHOSEN);
+        bike_json *r = bike_json_push(arr, bike_json_object());
+        bike_text set = BIKE_TEXT_INIT;
+        bike_json_put_str(r, "feedback", bike_rlocus_feedback_name(g->fb));
+        bike_json_put_num(r, "speed", g->speed);
+        if (chosen) {
+            bike_json_put_num(r, "gain", g->gain);
+        } else {
+            bike_json_put_null(r, "gain");
+        }
+        bike_json_put_str(r, "unit", bike_rlocus_gain_unit(g->fb));
+        bike_text_gain_set(&set, &g->rl.exact, 6, " and ");
+        bike_json_put_str(r, "stabilizing_gains",
+                          set.oom ? NULL : bike_text_str(&set));
+        bike_text_free(&set);
+        bike_json_put(r, "closed_loop_eigenvalues",
+                      bike_json_complex(g->rl.cl_re, g->rl.cl_im,
+                                        chosen ? 4 : 0));
+        bike_json_put(r, "simulation", measured_json(&a->gain[i].meas));
     }
-    for (i = 0; i < m; i++) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= (double)m;
-    my /= (double)m;
-    for (i = 0; i < m; i++) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
-    }
-    return (sxx > 0.0) ? sxy / sxx : nan("");
+    return arr;
 }
 
-/* Roll angle past which the bicycle has fallen [rad] (90 deg). */
-static const double FALL_ANGLE = 1.5707963267948966;
-
-/* Samples with |phi| below this are left out of log fits [rad]. */
-static const double PHI_FLOOR = 1e-12;
-
-void bike_report_analyze_measure(const double *t, const double *x, size_t n,
-                                 int failed, bike_analyze_measured *s)
+bike_json *bike_report_analyze_json(const bike_analysis *a,
+                                    const char *outdir)
 {
-    double first = nan(""), last = nan("");
-    size_t ncross = 0, i, half, np = 0, nl = 0;
-    double *pt, *pl;
+    const bike_speeds *sp = &a->sp;
+    bike_json *o = bike_json_object(), *arr;
+    size_t i;
 
-    memset(s, 0, sizeof(*s));
-    s->have = 1;
-    s->failed = failed;
-    s->rate = nan("");
-    s->freq_hz = nan("");
-    if (n == 0) {
-        return;
+    bike_json_put_str(o, "design", a->d.name);
+    bike_json_put_str(o, "file", a->path);
+    bike_json_put_num(o, "from", a->o.from);
+    bike_json_put_num(o, "to", a->o.to);
+    bike_json_put(o, "stable_intervals", bike_json_intervals(&sp->set, 0));
+    bike_json_put_num(o, "weave_speed", sp->weave);
+    bike_json_put_num(o, "capsize_speed", sp->capsize);
+    bike_json_put_num(o, "lowest_stable_speed", sp->lowest);
+    bike_json_put_num(o, "weave_onset_speed", sp->onset);
+    arr = bike_json_put(o, "speeds_of_interest", bike_json_array());
+    if (isfinite(sp->onset)) {
+        (void)bike_json_push(arr, bike_json_num(sp->onset));
     }
-    s->final_phi = x[4 * (n - 1)];
-    s->final_delta = x[4 * (n - 1) + 1];
-    s->t_end = t[n - 1];
-    s->t_fall = nan("");
-    for (i = 0; i < n; i++) {
-        if (fabs(x[4 * i]) > FALL_ANGLE) {
-            s->t_fall = t[i];
-            break;
-        }
+    if (isfinite(sp->weave)) {
+        (void)bike_json_push(arr, bike_json_num(sp->weave));
     }
-    for (i = 0; i + 1 < n; i++) {
-        double a = x[4 * i], b = x[4 * (i + 1)];
-        if (((a < 0.0) && (b >= 0.0)) || ((a > 0.0) && (b <= 0.0))) {
-            double tc = t[i] + (t[i + 1] - t[i]) * a / (a - b);
-            if (ncross == 0) {
-                first = tc;
-            }
-            last = tc;
-            ncross++;
-        }
+    if (isfinite(sp->capsize)) {
+        (void)bike_json_push(arr, bike_json_num(sp->capsize));
     }
-    if (ncross >= 3) {
-        double halfper = (last - first) / (double)(ncross - 1);
-        s->freq_hz = 1.0 / (2.0 * halfper);
+    arr = bike_json_put(o, "regimes", bike_json_array());
+    for (i = 0; i < a->nreg; i++) {
+        const bike_analyze_regime *g = &a->reg[i];
+        bike_json *r = bike_json_push(arr, bike_json_object());
+        bike_json_put_str(r, "regime", g->label);
+        bike_json_put_num(r, "speed", g->v);
+        bike_json_put(r, "modes", modes_json(g->m));
+        bike_json_put(r, "simulation", measured_json(&g->meas));
+        bike_json_put_str(r, "plot", g->plot);
     }
-    pt = malloc(2 * n * sizeof(double));
-    if (pt == NULL) {
-        return;
+    bike_json_put(o, "gains", gains_json(a));
+    if (a->geom_error[0] != '\0') {
+        char msg[BIKE_ERR_MSG + 32];
+        (void)snprintf(msg, sizeof(msg), "- Geometry drawing: %s.\n",
+                       a->geom_error);
+        bike_json_put_str(o, "missing", msg);
     }
-    pl = pt + n;
-    half = n / 2;
-    /* Peaks of |phi| (local maxima) in the second half. */
-    for (i = (half > 0) ? half : 1; i + 1 < n; i++) {
-        double a = fabs(x[4 * (i - 1)]), b = fabs(x[4 * i]);
-        double c = fabs(x[4 * (i + 1)]);
-        if ((b > a) && (b >= c) && (b > PHI_FLOOR)) {
-            pt[np] = t[i];
-            pl[np] = log(b);
-            np++;
-        }
+    if (outdir != NULL) {
+        bike_json_put_str(o, "out", outdir);
     }
-    if ((ncross >= 3) && (np >= 2)) {
-        s->rate = slope(pt, pl, np);
-    } else {
-        for (i = n - n / 4; i < n; i++) {
-            if (fabs(x[4 * i]) > PHI_FLOOR) {
-                pt[nl] = t[i];
-                pl[nl] = log(fabs(x[4 * i]));
-                nl++;
-            }
-        }
-        s->rate = slope(pt, pl, nl);
-    }
-    free(pt);
+    return o;
 }

@@ -104,6 +104,36 @@ void bike_text_free(bike_text *b)
     b->cap = 0;
 }
 
+const char *bike_text_num(char *buf, size_t cap, const char *fmt, double x,
+                          const char *none)
+{
+    if (isfinite(x)) {
+        (void)snprintf(buf, cap, fmt, x);
+    } else {
+        (void)snprintf(buf, cap, "%s", none);
+    }
+    return buf;
+}
+
+void bike_text_cell_speed_set(bike_doc_table *t, const bike_stable_set *s,
+                              int prec)
+{
+    bike_text b = BIKE_TEXT_INIT;
+
+    bike_text_speed_set(&b, s, prec, " ", NULL);
+    /* Out of memory: the cell's own allocation will fail too and mark the
+     * document. */
+    bike_doc_cellf(t, "%s", b.oom ? "" : bike_text_str(&b));
+    bike_text_free(&b);
+}
+
+void bike_text_cell_speed(bike_doc_table *t, double v)
+{
+    char b[32];
+
+    bike_doc_cellf(t, "%s", bike_text_num(b, sizeof(b), "%.3f", v, "none"));
+}
+
 void bike_text_speed_set(bike_text *b, const bike_stable_set *s, int prec,
                          const char *sep, const char *unit)
 {

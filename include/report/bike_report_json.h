@@ -1,0 +1,49 @@
+/* bike_report_json.h: the JSON objects of the single-design commands
+ * (eig, sim, gains) and of import and export: one serializer per result,
+ * used for --json and for summary.json alike.  The reports of analyze,
+ * search, compare and gallery have theirs beside their documents
+ * (bike_report_analyze.h, bike_report_search.h, bike_report_compare.h).
+ *
+ * Every function returns a new object (NULL when out of memory; a broken
+ * part shows as bike_json_text returning NULL); outdir, when not NULL, is
+ * recorded as "out".
+ */
+#ifndef BIKE_REPORT_JSON_H
+#define BIKE_REPORT_JSON_H
+
+#include <stddef.h>
+
+#include "bike_gain.h"
+#include "bike_io.h"
+#include "bike_io_json.h"
+#include "bike_response.h"
+#include "bike_rlocus.h"
+#include "bike_speeds.h"
+
+/* `eig`: the exact set within the range (with the kinds of its ends), the
+ * swept set, the speeds of interest. */
+bike_json *bike_report_json_eig(const bike_design *d, const char *path,
+                                const bike_speeds *sp, size_t points,
+                                const bike_stable_set *sweep,
+                                const char *outdir);
+
+/* `sim`: the options of the run (o) and what it showed (s). */
+bike_json *bike_report_json_sim(const bike_design *d, const char *path,
+                                const bike_sim_opts *o,
+                                const bike_response *s, const char *outdir);
+
+/* `gains`: the transfer function, the gain sets, the choice and its
+ * closed loop. */
+bike_json *bike_report_json_gains(const bike_design *d, const char *path,
+                                  const bike_gain *g, const char *outdir);
+
+/* `import`: the design read from path (nunc uncertainties dropped);
+ * outpath NULL: printed on stdout. */
+bike_json *bike_report_json_import(const bike_design *d, const char *path,
+                                   const char *outpath, size_t nunc);
+
+/* `export`: the design of path as text; outpath NULL: stdout. */
+bike_json *bike_report_json_export(const bike_design *d, const char *path,
+                                   const char *outpath, const char *text);
+
+#endif

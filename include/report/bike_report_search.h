@@ -1,0 +1,36 @@
+/* bike_report_search.h: the result folder of `bikedesign search` from the
+ * verified winner (bike_winner.h): best.json, history.csv, the figures of
+ * the verification (sim_*.csv/.png/..., gains_*_rootlocus.*, _gains.*,
+ * _simulation.*), eigenvalues.* (winner against the base), geometry.*,
+ * report.md (a document) and summary.json, which is also what --json
+ * prints (one serializer; --json adds where the folder is). */
+#ifndef BIKE_REPORT_SEARCH_H
+#define BIKE_REPORT_SEARCH_H
+
+#include "bike_doc.h"
+#include "bike_err.h"
+#include "bike_io.h"
+#include "bike_io_json.h"
+#include "bike_winner.h"
+
+/* Every file but report.md and summary.json into out. */
+int bike_report_search_files(bike_out *out, const bike_winner *w,
+                             bike_err *err);
+
+/* report.md: the config, the result, the variables, the top candidates,
+ * the starts, the figures and the verification with its verdict.  NULL
+ * when out of memory. */
+bike_doc *bike_report_search_doc(const bike_winner *w);
+
+/* summary.json and --json: the config that ran (objective and
+ * constraints included), the result, the winner's variables and sets, the
+ * top candidates, every start and the verification.  With outdir (the
+ * result folder; --json) also "best_design" (its best.json) and "out";
+ * summary.json is written without them, so that a result folder's files
+ * do not depend on where it is. */
+bike_json *bike_report_search_json(const bike_winner *w, const char *outdir);
+
+/* The objective that ran, in words (report.md). */
+const char *bike_report_search_objective_text(const bike_search_config *c);
+
+#endif

@@ -1,0 +1,254 @@
+/* report_compare.c: the figures, compare.md and compare.json of
+ * `bikedesign compare` (see bike_report_compare.h). */
+#include "bike_report_compare.h"
+
+#include "bike_params.h"
+#include "bike_report.h"
+#include "bike_text.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static const double TWO_PI = 6.283185307179586476925286766559;
+
+void bike_report_compare_figures(bike_out *out, const bike_compare *c,
+                                 bike_compare_figures *f)
+{
+    bike_eig_series *ser = calloc(c->n, sizeof(*ser));
+    bike_err err;
+    size_t i;
+
+    f->overlay_error[0] = '\0';
+    f->geom_error[0] = '\0';
+    if (ser == NULL) {
+        (void)snprintf(f->overlay_error, sizeof(f->overlay_error),
+                       "out of memory");
+    } else {
+        for (i = 0; i < c->n; i++) {
+            const bike_compare_item *it = &c->it[i];
+            ser[i].label = it->d.name;
+            ser[i].t.n = it->grid.n;
+            ser[i].t.v = it->grid.v;
+            ser[i].t.re = it->grid.re;
+            ser[i].t.im = it->grid.im;
+            ser[i].t.mode = it->grid.mode;
+            ser[i].set = it->sp.set;
+        }
+        if (bike_report_eig_overlay(out, "eigenvalues_overlay",
+                                    "Real parts of the eigenvalues vs speed",
+                                    ser, c->n, &err) != BIKE_OK) {
+            (void)snprintf(f->overlay_error, sizeof(f->overlay_error), "%s",
+                           err.msg);
+        }
+        free(ser);
+    }
+    /* One figure per design: the multi-panel figure of the report module
+     * gets cramped beyond one panel; compare.md sets them side by side. */
+    for (i = 0; (i < c->n) && (f->geom_error[0] == '\0'); i++) {
+        char name[32], title[192];
+        (void)snprintf(name, sizeof(name), "geometry_%zu", i + 1);
+        (void)snprintf(title, sizeof(title), "Geometry of %s",
+                       c->it[i].d.name);
+        if (bike_report_geometry(out, name, title, &c->it[i].d, 1, &err) !=
+            BIKE_OK) {
+            (void)snprintf(f->geom_error, sizeof(f->geom_error), "%s",
+                           err.msg);
+        }
+    }
+}
+
+static void main_table(bike_doc *d, const bike_compare *c)
+{
+    bike_doc_table *t = bike_doc_table_head(
+        d, NULL, "design", "file", "self-stable [m/s]", "weave [m/s]",
+        "capsize [m/s]", "lowest [m/s]", "f_w [Hz]", "mass [kg]", "xT [m]",
+        "zT [m]", (const char *)NULL);
+    size_t i;
+
+    for (i = 0; i < c->n; i++) {
+        const bike_compare_item *it = &c->it[i];
+        bike_doc_row(t);
+        bike_doc_cellf(t, "%s", it->d.name);
+        bike_doc_code(bike_doc_cell(t), "%s", it->path);
+        bike_text_cell_speed_set(t, &it->sp.set, 3);
+        bike_text_cell_speed(t, it->sp.weave);
+        bike_text_cell_speed(t, it->sp.capsize);
+        bike_text_cell_speed(t, it->sp.lowest);
+        if (isfinite(it->weave_im)) {
+            bike_doc_cellf(t, "%.4f", it->weave_im / TWO_PI);
+        } else {
+            bike_doc_cellf(t, "-");
+        }
+        bike_doc_cellf(t, "%.3f", it->mass);
+        bike_doc_cellf(t, "%.4f", it->xT);
+        bike_doc_cellf(t, "%.4f", it->zT);
+    }
+}
+
+/* Whether parameter k differs in some design from the first. */
+static int any_differs(const bike_compare *c, size_t k)
+{
+    size_t i;
+
+    for (i = 1; i < c->n; i++) {
+        if (bike_compare_differs(c, i, k)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static void params_table(bike_doc *d, const bike_compare *c)
+{
+    const bike_param_info *tab = bike_params_table();
+    bike_doc_table *t = NULL;
+    bike_doc_inline *p;
+    bike_text align = BIKE_TEXT_INIT;
+    size_t i, k;
+
+    bike_doc_heading(d, 2, "Parameters that differ from %s",
+                     c->it[0].d.name);
+    for (k = 0; k < BIKE_NPARAMS; k++) {
+        if (!any_differs(c, k)) {
+            continue;
+        }
+        if (t == NULL) {
+            bike_text_add(&align, "--");
+            for (i = 0; i < c->n; i++) {
+                bike_text_add(&align, "r");
+            }
+            t = bike_doc_table_new(d, c->n + 2, bike_text_str(&align));
+            bike_text_free(&align);
+            bike_doc_row(t);
+            bike_doc_cellf(t, "parameter");
+            bike_doc_cellf(t, "unit");
+            for (i = 0; i < c->n; i++) {
+                bike_doc_cellf(t, "%s", c->it[i].d.name);
+            }
+        }
+        bike_doc_row(t);
+        bike_doc_cellf(t, "%s", tab[k].name);
+        bike_doc_cellf(t, "%s", tab[k].unit);
+        for (i = 0; i < c->n; i++) {
+            bike_doc_cellf(t, "%.6g%s", bike_params_get(&c->it[i].d.p, k),
+                           ((i > 0) && bike_compare_differs(c, i, k)) ? " *"
+                                                                      : "");
+        }
+    }
+    if (t == NULL) {
+        bike_doc_printf(bike_doc_para(d),
+                        "None: all designs have the same parameters.");
+    } else {
+        p = bike_doc_para(d);
+        bike_doc_code(p, "*");
+        bike_doc_printf(p, ": differs from %s.", c->it[0].d.name);
+    }
+}
+
+static void figures(bike_doc *d, const bike_compare *c,
+                    const bike_compare_figures *f)
+{
+    bike_doc_table *t;
+    size_t i;
+
+    bike_doc_heading(d, 2, "Eigenvalues");
+    if (f->overlay_error[0] == '\0') {
+        bike_doc_printf(bike_doc_para(d),
+                        "Real parts of the eigenvalues against speed, one "
+                        "colour per design; the bars under the axis mark "
+                        "each design's self-stable range.");
+        bike_doc_figure(d, "eigenvalues_overlay", "eigenvalues", NULL);
+    } else {
+        bike_doc_printf(bike_doc_para(d), "Figure not available: %s",
+                        f->overlay_error);
+    }
+    bike_doc_heading(d, 2, "Geometry");
+    if (f->geom_error[0] != '\0') {
+        bike_doc_printf(bike_doc_para(d), "Figure not available: %s",
+                        f->geom_error);
+        return;
+    }
+    bike_doc_printf(bike_doc_para(d),
+                    "Side views to scale: wheels, rear frame and fork, "
+                    "steer axis with the trail, mass centres with their "
+                    "masses.");
+    t = bike_doc_table_new(d, c->n, NULL);
+    bike_doc_row(t);
+    for (i = 0; i < c->n; i++) {
+        bike_doc_cellf(t, "%s", c->it[i].d.name);
+    }
+    bike_doc_row(t);
+    for (i = 0; i < c->n; i++) {
+        char base[32], alt[160];
+        (void)snprintf(base, sizeof(base), "geometry_%zu", i + 1);
+        (void)snprintf(alt, sizeof(alt), "geometry of %s", c->it[i].d.name);
+        bike_doc_image(bike_doc_cell(t), base, alt);
+    }
+}
+
+bike_doc *bike_report_compare_doc(const bike_compare *c,
+                                  const bike_compare_figures *f)
+{
+    bike_doc *d = bike_doc_new("Comparison");
+
+    bike_doc_heading(d, 1, "Comparison of %zu designs", c->n);
+    bike_doc_printf(bike_doc_para(d),
+                    "Linearized Whipple-Carvallo model (Meijaard et al. "
+                    "2007). Self-stable speeds are exact (Routh-Hurwitz "
+                    "conditions of the characteristic polynomial), listed "
+                    "where they meet %g to %g m/s. f_w is the weave "
+                    "frequency |Im(lambda)|/(2 pi) at the lowest stable "
+                    "speed; the mass centre is in the benchmark frame (x "
+                    "forward from the rear contact, z down).",
+                    c->from, c->to);
+    main_table(d, c);
+    params_table(d, c);
+    if (f != NULL) {
+        figures(d, c, f);
+    }
+    if (bike_doc_status(d) != BIKE_OK) {
+        bike_doc_free(d);
+        return NULL;
+    }
+    return d;
+}
+
+bike_json *bike_report_compare_json(const bike_compare *c, const char *outdir)
+{
+    const bike_param_info *tab = bike_params_table();
+    bike_json *o = bike_json_object(), *arr;
+    size_t i, k;
+
+    bike_json_put_num(o, "from", c->from);
+    bike_json_put_num(o, "to", c->to);
+    arr = bike_json_put(o, "designs", bike_json_array());
+    for (i = 0; i < c->n; i++) {
+        const bike_compare_item *it = &c->it[i];
+        bike_json *d = bike_json_push(arr, bike_json_object()), *diff;
+        bike_json_put_str(d, "design", it->d.name);
+        bike_json_put_str(d, "file", it->path);
+        bike_json_put(d, "stable_intervals",
+                      bike_json_intervals(&it->sp.set, 0));
+        bike_json_put_num(d, "weave_speed", it->sp.weave);
+        bike_json_put_num(d, "capsize_speed", it->sp.capsize);
+        bike_json_put_num(d, "lowest_stable_speed", it->sp.lowest);
+        bike_json_put_num(d, "weave_frequency_at_lowest", it->weave_im);
+        bike_json_put_num(d, "weave_frequency_at_lowest_hz",
+                          it->weave_im / TWO_PI);
+        bike_json_put_num(d, "total_mass", it->mass);
+        bike_json_put_num(d, "xT", it->xT);
+        bike_json_put_num(d, "zT", it->zT);
+        diff = bike_json_put(d, "differs_from_first", bike_json_object());
+        for (k = 0; k < BIKE_NPARAMS; k++) {
+            if (bike_compare_differs(c, i, k)) {
+                bike_json_put_num(diff, tab[k].name,
+                                  bike_params_get(&it->d.p, k));
+            }
+        }
+    }
+    if (outdir != NULL) {
+        bike_json_put_str(o, "out", outdir);
+    }
+    return o;
+}

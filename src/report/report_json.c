@@ -1,0 +1,210 @@
+/* report_json.c: the JSON objects of eig, sim, gains, import and export
+ * (see bike_report_json.h). */
+#include "bike_report_json.h"
+
+#include "bike_params.h"
+
+#include <math.h>
+
+bike_json *bike_report_json_eig(const bike_design *d, const char *path,
+                                const bike_speeds *sp, size_t points,
+                                const bike_stable_set *sweep,
+                                const char *outdir)
+{
+    bike_json *o = bike_json_object();
+
+    bike_json_put_str(o, "design", d->name);
+    bike_json_put_str(o, "file", path);
+    bike_json_put_num(o, "from", sp->from);
+    bike_json_put_num(o, "to", sp->to);
+    bike_json_put_size(o, "points", points);
+    bike_json_put(o, "stable_intervals", bike_json_intervals(&sp->set, 0));
+    bike_json_put(o, "stable_interval_kinds",
+                  bike_json_intervals(&sp->set, 1));
+    bike_json_put(o, "sweep_intervals", bike_json_intervals(sweep, 0));
+    bike_json_put_num(o, "weave_speed", sp->weave);
+    bike_json_put_num(o, "capsize_speed", sp->capsize);
+    bike_json_put_num(o, "lowest_stable_speed", sp->lowest);
+    bike_json_put_num(o, "weave_onset_speed", sp->onset);
+    if (outdir != NULL) {
+        bike_json_put_str(o, "out", outdir);
+    }
+    return o;
+}
+
+bike_json *bike_report_json_sim(const bike_design *d, const char *path,
+                                const bike_sim_opts *o,
+                                const bike_response *s, const char *outdir)
+{
+    bike_json *j = bike_json_object();
+
+    bike_json_put_str(j, "design", d->name);
+    bike_json_put_str(j, "file", path);
+    bike_json_put_num(j, "speed", o->speed);
+    bike_json_put_str(j, "control", bike_sim_control_name(o->control));
+    bike_json_put_num(j, "gain", o->gain);
+    if (o->torque_limit > 0.0) {
+        bike_json_put_num(j, "torque_limit", o->torque_limit);
+    } else {
+        bike_json_put_null(j, "torque_limit");
+    }
+    bike_json_put_num(j, "duration", o->duration);
+    bike_json_put_num(j, "step", o->step);
+    bike_json_put(j, "x0", bike_json_nums(o->x0, 4));
+    bike_json_put_num(j, "rtol", o->rtol);
+    bike_json_put_num(j, "atol", o->atol);
+    bike_json_put_size(j, "rows", s->rows);
+    bike_json_put_num(j, "final_time", s->final_time);
+    bike_json_put(j, "final_state", (s->rows > 0)
+                                        ? bike_json_nums(s->final_state, 4)
+                                        : bike_json_null());
+    bike_json_put_num(j, "peak_roll", s->peak[0]);
+    bike_json_put_num(j, "peak_steer", s->peak[1]);
+    bike_json_put_num(j, "peak_roll_rate", s->peak[2]);
+    bike_json_put_num(j, "peak_steer_rate", s->peak[3]);
+    bike_json_put_num(j, "peak_steer_torque", s->peak_torque);
+    bike_json_put_bool(j, "decays", s->decays);
+    bike_json_put_bool(j, "stable", s->stable);
+    bike_json_put(j, "eigenvalues", bike_json_complex(s->re, s->im, 4));
+    bike_json_put_num(j, "max_real_part", s->max_re);
+    bike_json_put_num(j, "slowest_time_constant", s->tau);
+    bike_json_put_bool(j, "failed", s->failed);
+    if (s->failed) {
+        bike_json_put_num(j, "fail_time", s->fail_time);
+        bike_json_put_str(j, "fail_message", s->fail_msg);
+    } else {
+        bike_json_put_null(j, "fail_time");
+        bike_json_put_null(j, "fail_message");
+    }
+    if (outdir != NULL) {
+        bike_json_put_str(j, "out", outdir);
+    }
+    return j;
+}
+
+/* The closed loop at the chosen gain, or null. */
+static bike_json *gains_sim(const bike_gain *g)
+{
+    const bike_response *s = &g->sim;
+    bike_json *j;
+
+    if (!g->have_sim) {
+        return bike_json_null();
+    }
+    j = bike_json_object();
+    bike_json_put(j, "x0", bike_json_nums(s->x0, 4));
+    bike_json_put_num(j, "duration", s->duration);
+    bike_json_put_size(j, "rows", s->rows);
+    bike_json_put(j, "final_state", (s->rows > 0)
+                                        ? bike_json_nums(s->final_state, 4)
+                                        : bike_json_null());
+    bike_json_put_bool(j, "decays", s->decays);
+    bike_json_put_bool(j, "failed", s->failed);
+    return j;
+}
+
+static bike_json *transfer_json(const bike_gain *g)
+{
+    const bike_rlocus_tf *tf = &g->rl.tf;
+    bike_json *j = bike_json_object();
+
+    bike_json_put_str(j, "output", (g->fb == BIKE_RLOCUS_ROLL_RATE)
+                                       ? "phi_dot [rad/s]"
+                                       : "phi [rad]");
+    bike_json_put_str(j, "input", "T_delta [N m]");
+    bike_json_put_str(j, "order", "descending powers of s");
+    bike_json_put(j, "numerator", bike_json_poly(tf->num, tf->num_deg));
+    bike_json_put(j, "denominator", bike_json_poly(tf->den, 4));
+    bike_json_put(j, "poles", bike_json_complex(tf->pole_re, tf->pole_im, 4));
+    bike_json_put(j, "zeros",
+                  bike_json_complex(tf->zero_re, tf->zero_im, tf->nzeros));
+    return j;
+}
+
+bike_json *bike_report_json_gains(const bike_design *d, const char *path,
+                                  const bike_gain *g, const char *outdir)
+{
+    const bike_rlocus_result *r = &g->rl;
+    int chosen = (r->outcome == BIKE_RLOCUS_CHOSEN);
+    bike_json *j = bike_json_object(), *kr;
+
+    bike_json_put_str(j, "design", d->name);
+    bike_json_put_str(j, "file", path);
+    bike_json_put_num(j, "speed", g->speed);
+    bike_json_put_str(j, "feedback", bike_rlocus_feedback_name(g->fb));
+    bike_json_put_str(j, "gain_unit", bike_rlocus_gain_unit(g->fb));
+    bike_json_put_num(j, "max_freq", r->max_freq);
+    kr = bike_json_put(j, "k_range", bike_json_array());
+    (void)bike_json_push(kr, bike_json_num(r->klo));
+    (void)bike_json_push(kr, bike_json_num(r->khi));
+    bike_json_put_str(j, "outcome", bike_gain_outcome_text(r->outcome));
+    bike_json_put_num(j, "gain", r->gain);
+    bike_json_put(j, "stabilizing_gains", bike_json_gain_set(&r->exact, 0));
+    bike_json_put(j, "stabilizing_gain_kinds",
+                  bike_json_gain_set(&r->exact, 1));
+    bike_json_put(j, "sampled_stabilizing_gains",
+                  bike_json_gain_set(&r->sampled, 0));
+    bike_json_put(j, "closed_loop_eigenvalues",
+                  bike_json_complex(r->cl_re, r->cl_im, chosen ? 4 : 0));
+    bike_json_put(j, "damping", bike_json_nums(r->damping, chosen ? 4 : 0));
+    bike_json_put(j, "frequencies", bike_json_nums(r->freq, chosen ? 4 : 0));
+    bike_json_put_num(j, "max_real_part", r->maxre);
+    if (chosen) {
+        bike_json_put_str(j, "gain_sign",
+                          (r->gain < 0.0) ? "negative" : "positive");
+        bike_json_put_bool(j, "steers_into_fall", r->steers_into_fall);
+        bike_json_put_str(j, "sign_meaning",
+                          bike_rlocus_sign_meaning(g->fb, r->gain));
+    } else {
+        bike_json_put_null(j, "gain_sign");
+        bike_json_put_null(j, "steers_into_fall");
+        bike_json_put_null(j, "sign_meaning");
+    }
+    bike_json_put_num(j, "peak_steer_torque",
+                      g->have_sim ? g->sim.peak_torque : nan(""));
+    bike_json_put(j, "simulation", gains_sim(g));
+    bike_json_put(j, "transfer_function", transfer_json(g));
+    bike_json_put_size(j, "samples", r->locus.n);
+    if (outdir != NULL) {
+        bike_json_put_str(j, "out", outdir);
+    }
+    return j;
+}
+
+/* The 26 parameters by their table names. */
+static bike_json *params_json(const bike_params *p)
+{
+    const bike_param_info *tab = bike_params_table();
+    bike_json *j = bike_json_object();
+    size_t k;
+
+    for (k = 0; k < BIKE_NPARAMS; k++) {
+        bike_json_put_num(j, tab[k].name, bike_params_get(p, k));
+    }
+    return j;
+}
+
+bike_json *bike_report_json_import(const bike_design *d, const char *path,
+                                   const char *outpath, size_t nunc)
+{
+    bike_json *j = bike_json_object();
+
+    bike_json_put_str(j, "file", path);
+    bike_json_put_str(j, "out", outpath);
+    bike_json_put_str(j, "name", d->name);
+    bike_json_put_size(j, "uncertainties_dropped", nunc);
+    bike_json_put(j, "parameters", params_json(&d->p));
+    return j;
+}
+
+bike_json *bike_report_json_export(const bike_design *d, const char *path,
+                                   const char *outpath, const char *text)
+{
+    bike_json *j = bike_json_object();
+
+    bike_json_put_str(j, "file", path);
+    bike_json_put_str(j, "name", d->name);
+    bike_json_put_str(j, "out", outpath);
+    bike_json_put_str(j, "text", text);
+    return j;
+}

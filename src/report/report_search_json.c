@@ -1,0 +1,241 @@
+/* report_search_json.c: summary.json of `bikedesign search`, which is also
+ * what --json prints (see bike_report_search.h). */
+#include "bike_report_search.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static bike_json *variables_json(const bike_winner *w)
+{
+    const bike_search_config *c = &w->sf->cfg;
+    const bike_search_result *r = w->r;
+    bike_json *o = bike_json_object();
+    size_t i;
+
+    for (i = 0; i < c->nvars; i++) {
+        bike_json *v = bike_json_put(o, c->var[i].name, bike_json_object());
+        bike_json_put_num(v, "value", r->top[0].x[i]);
+        bike_json_put_num(v, "base", w->base_x[i]);
+        bike_json_put_num(v, "lower", c->var[i].lo);
+        bike_json_put_num(v, "upper", c->var[i].hi);
+        bike_json_put_str(v, "unit", bike_search_var_unit(&c->var[i]));
+        bike_json_put_str(v, "at_bound", r->at_lower[i]   ? "lower"
+                                         : r->at_upper[i] ? "upper"
+                                                          : "none");
+    }
+    return o;
+}
+
+/* The objective that ran, from the config's fields (the one place that
+ * names it in JSON). */
+static bike_json *objective_json(const bike_search_config *c)
+{
+    bike_json *o = bike_json_object();
+
+    bike_json_put_str(o, "type",
+                      (c->objective == BIKE_OBJ_CRUISE) ? "cruise" : "lowest");
+    bike_json_put_str(o, "description",
+                      bike_report_search_objective_text(c));
+    bike_json_put_num(o, "cruise_speed", c->cruise_speed);
+    bike_json_put_num(o, "min_width", c->min_width);
+    return o;
+}
+
+/* The constraints that ran (0: off), as the config names them, and the
+ * two that always hold. */
+static bike_json *constraints_json(const bike_search_config *c)
+{
+    bike_json *o = bike_json_object(), *a;
+
+    a = bike_json_put(o, "always", bike_json_array());
+    (void)bike_json_push(a, bike_json_str("realizable"));
+    (void)bike_json_push(a, bike_json_str("0 < xT < w"));
+    if (c->has_offset) {
+        a = bike_json_put(o, "fork_offset", bike_json_array());
+        (void)bike_json_push(a, bike_json_num(c->offset_lo));
+        (void)bike_json_push(a, bike_json_num(c->offset_hi));
+    } else {
+        bike_json_put_null(o, "fork_offset");
+    }
+    bike_json_put_num(o, "sigma", c->sigma);
+    bike_json_put_num(o, "min_width", c->min_width);
+    bike_json_put_num(o, "max_weave_freq", c->max_weave_freq);
+    return o;
+}
+
+static bike_json *sim_json(const bike_response *s)
+{
+    bike_json *o = bike_json_object();
+
+    bike_json_put_num(o, "speed", s->speed);
+    bike_json_put_str(o, "control", bike_sim_control_name(s->control));
+    bike_json_put(o, "eigenvalues", bike_json_complex(s->re, s->im, 4));
+    bike_json_put_num(o, "max_real_part", s->max_re);
+    bike_json_put_num(o, "weave_real_part", s->weave_re);
+    bike_json_put_num(o, "weave_frequency_hz", s->weave_freq);
+    bike_json_put_num(o, "measured_rate", s->sim_rate);
+    bike_json_put_num(o, "measured_frequency_hz", s->sim_freq);
+    bike_json_put_bool(o, "stable", s->stable);
+    bike_json_put_bool(o, "decays", s->decays);
+    bike_json_put_bool(o, "failed", s->failed);
+    bike_json_put_num(o, "peak_roll", s->peak[0]);
+    bike_json_put_num(o, "peak_steer", s->peak[1]);
+    bike_json_put_num(o, "peak_steer_torque", s->peak_torque);
+    bike_json_put_num(o, "final_time", s->final_time);
+    return o;
+}
+
+static bike_json *gain_json(const bike_verify_gain *g)
+{
+    int chosen = !g->self_stable && (g->g.outcome == BIKE_RLOCUS_CHOSEN);
+    int sim = chosen && g->g.have_sim;
+    bike_json *j = bike_json_object();
+
+    bike_json_put_str(j, "name", g->name);
+    bike_json_put_str(j, "feedback", bike_rlocus_feedback_name(g->fb));
+    bike_json_put_num(j, "speed", g->speed);
+    bike_json_put_bool(j, "self_stable", g->self_stable);
+    bike_json_put_str(j, "outcome",
+                      g->self_stable ? "self-stable: no control needed"
+                                     : bike_gain_outcome_text(g->g.outcome));
+    bike_json_put_num(j, "gain", chosen ? g->g.gain : nan(""));
+    bike_json_put_str(j, "gain_unit", bike_rlocus_gain_unit(g->fb));
+    bike_json_put(j, "stabilizing_gains",
+                  g->self_stable ? bike_json_null()
+                                 : bike_json_gain_set(&g->g.rl.exact, 0));
+    bike_json_put(j, "closed_loop_eigenvalues",
+                  bike_json_complex(g->g.rl.cl_re, g->g.rl.cl_im,
+                                    chosen ? 4 : 0));
+    bike_json_put_str(j, "sign_meaning",
+                      chosen ? bike_rlocus_sign_meaning(g->fb, g->g.gain)
+                             : NULL);
+    bike_json_put(j, "simulation",
+                  sim ? sim_json(&g->g.sim) : bike_json_null());
+    bike_json_put_num(j, "peak_steer_torque",
+                      sim ? g->g.sim.peak_torque : nan(""));
+    bike_json_put_bool(j, "ok", g->ok);
+    return j;
+}
+
+static bike_json *verification_json(const bike_verify *v)
+{
+    bike_json *o = bike_json_object(), *arr;
+    size_t i;
+
+    bike_json_put_bool(o, "passed", v->passed);
+    arr = bike_json_put(o, "simulations", bike_json_array());
+    for (i = 0; i < v->nsim; i++) {
+        const bike_verify_sim *s = &v->sim[i];
+        bike_json *j = bike_json_push(arr, sim_json(&s->r));
+        bike_json_put_str(j, "name", s->name);
+        bike_json_put_str(j, "role", s->role);
+        bike_json_put_bool(j, "expected_stable", s->expect_stable);
+        bike_json_put_bool(j, "agrees", s->agrees);
+    }
+    arr = bike_json_put(o, "gains", bike_json_array());
+    for (i = 0; i < v->ngain; i++) {
+        (void)bike_json_push(arr, gain_json(&v->gain[i]));
+    }
+    return o;
+}
+
+static void put_config(bike_json *o, const bike_winner *w)
+{
+    const bike_search_file *sf = w->sf;
+    const bike_search_config *c = &sf->cfg;
+
+    bike_json_put_str(o, "name", sf->name);
+    bike_json_put_str(o, "config", w->cfg_path);
+    bike_json_put_str(o, "base", sf->base_path);
+    bike_json_put_num(o, "seed", (double)c->seed);
+    bike_json_put_str(o, "global", c->global_alg);
+    bike_json_put_str(o, "local", c->local_alg);
+    bike_json_put_size(o, "starts", c->starts);
+    bike_json_put_size(o, "max_evals", c->max_evals);
+    bike_json_put_str(o, "scorer",
+                      (c->scorer == BIKE_SCORER_EXACT) ? "exact" : "sweep");
+    bike_json_put_num(o, "cruise_speed", c->cruise_speed);
+}
+
+static bike_json *top_json(const bike_winner *w)
+{
+    const bike_search_config *c = &w->sf->cfg;
+    const bike_search_result *r = w->r;
+    bike_json *arr = bike_json_array();
+    size_t i, j;
+
+    for (i = 0; i < r->ntop; i++) {
+        bike_json *t = bike_json_push(arr, bike_json_object()), *x;
+        bike_json_put_num(t, "score", r->top[i].ev.score);
+        bike_json_put_bool(t, "feasible", r->top[i].ev.feasible);
+        bike_json_put_size(t, "start", r->top[i].start);
+        x = bike_json_put(t, "variables", bike_json_object());
+        for (j = 0; j < c->nvars; j++) {
+            bike_json_put_num(x, c->var[j].name, r->top[i].x[j]);
+        }
+    }
+    return arr;
+}
+
+static bike_json *starts_json(const bike_search_result *r)
+{
+    bike_json *arr = bike_json_array();
+    size_t i;
+
+    for (i = 0; i < r->nstarts; i++) {
+        bike_json *t = bike_json_push(arr, bike_json_object());
+        bike_json_put_num(t, "seed", (double)r->starts[i].seed);
+        bike_json_put_size(t, "evaluations", r->starts[i].evals);
+        bike_json_put_num(t, "best", r->starts[i].best);
+        bike_json_put_num(t, "global_status", r->starts[i].global_status);
+        bike_json_put_num(t, "local_status", r->starts[i].local_status);
+    }
+    return arr;
+}
+
+/* The winner's variables that ended at a bound, by name. */
+static bike_json *bound_json(const bike_winner *w)
+{
+    const bike_search_config *c = &w->sf->cfg;
+    bike_json *arr = bike_json_array();
+    size_t n;
+
+    for (n = 0; n < c->nvars; n++) {
+        if (w->r->at_lower[n] || w->r->at_upper[n]) {
+            (void)bike_json_push(arr, bike_json_str(c->var[n].name));
+        }
+    }
+    return arr;
+}
+
+bike_json *bike_report_search_json(const bike_winner *w, const char *outdir)
+{
+    const bike_search_candidate *c = &w->r->top[0];
+    bike_json *o = bike_json_object();
+    char bp[4200];
+
+    put_config(o, w);
+    bike_json_put_size(o, "evaluations", w->r->evaluations);
+    bike_json_put_num(o, "seconds", w->seconds);
+    bike_json_put_bool(o, "feasible", c->ev.feasible);
+    bike_json_put_num(o, "score", c->ev.score);
+    bike_json_put_num(o, "lowest_stable_speed",
+                      c->ev.feasible ? c->ev.lowest : nan(""));
+    bike_json_put(o, "stable_intervals", bike_json_intervals(&w->best_set, 0));
+    bike_json_put(o, "base_stable_intervals",
+                  bike_json_intervals(&w->base_set, 0));
+    bike_json_put(o, "variables", variables_json(w));
+    bike_json_put(o, "top", top_json(w));
+    bike_json_put(o, "start_results", starts_json(w->r));
+    bike_json_put(o, "verification", verification_json(&w->v));
+    bike_json_put(o, "objective", objective_json(&w->sf->cfg));
+    bike_json_put(o, "constraints", constraints_json(&w->sf->cfg));
+    bike_json_put_bool(o, "verified", w->v.passed);
+    bike_json_put(o, "bound_variables", bound_json(w));
+    if (outdir != NULL) {
+        (void)snprintf(bp, sizeof(bp), "%s/best.json", outdir);
+        bike_json_put_str(o, "best_design", bp);
+        bike_json_put_str(o, "out", outdir);
+    }
+    return o;
+}

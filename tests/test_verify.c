@@ -1,0 +1,199 @@
+/* test_verify.c: the verification of a search winner and its verdict
+ * (bike_verify.h), with the benchmark bicycle as the "winner".
+ *
+ * Reference: Meijaard, Papadopoulos, Ruina & Schwab (2007), Proc. R. Soc.
+ * A 463:1955-1982, Table 2: the benchmark is self-stable between the weave
+ * speed 4.292382 m/s and the capsize speed 6.024262 m/s.  The seed lab's
+ * deliverable 6: roll-rate feedback at 2 m/s and roll-angle feedback at
+ * 8 m/s each have a stabilizing gain within 10 rad/s; roll-angle feedback
+ * at 2 m/s has none (no real k satisfies the Routh-Hurwitz conditions,
+ * tests/cli/test_gains.sh). */
+#include "bike_test.h"
+
+#include "bike_model.h"
+#include "bike_params.h"
+#include "bike_verify.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct fixture {
+    bike_search_file *sf;
+    bike_model m;
+    bike_stable_set set;
+    bike_search_eval ev;
+    bike_verify v;
+} fixture;
+
+static int setup(void **state)
+{
+    fixture *f = calloc(1, sizeof(*f));
+    bike_params p;
+    bike_err err;
+
+    if (f == NULL) {
+        return -1;
+    }
+    f->sf = calloc(1, sizeof(*f->sf));
+    bike_params_benchmark(&p);
+    if ((f->sf == NULL) || (bike_model_from_params(&p, &f->m, &err) !=
+                            BIKE_OK) ||
+        (bike_eig_stable_exact(&f->m, 0.0, HUGE_VAL, &f->set, &err) !=
+         BIKE_OK)) {
+        return -1;
+    }
+    f->sf->cfg.cruise_speed = 6.0;
+    f->ev.feasible = 1;
+    f->ev.lowest = f->set.iv[0].lo;
+    f->ev.upper = f->set.iv[0].hi;
+    *state = f;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fixture *f = *state;
+
+    bike_verify_free(&f->v);
+    free(f->sf);
+    free(f);
+    return 0;
+}
+
+static void gain(bike_search_file *sf, const char *fb, double v)
+{
+    (void)snprintf(sf->gains[sf->ngains].feedback,
+                   sizeof(sf->gains[0].feedback), "%s", fb);
+    sf->gains[sf->ngains++].speed = v;
+}
+
+static void count_failure(void *ctx, const bike_check *c)
+{
+    (void)c;
+    (*(int *)ctx)++;
+}
+
+/* The default plan: a response inside the range (the middle of [4.292,
+ * 6.0]) decays, one just below (0.9 x 4.292) does not; both gains exist.
+ * Every check passes. */
+static void test_default_plan_passes(void **state)
+{
+    fixture *f = *state;
+    bike_err err;
+    int nfail = 0;
+
+    gain(f->sf, "roll-rate", 2.0);
+    gain(f->sf, "roll-angle", 8.0);
+    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->m, &f->set, &f->v,
+                                     &err),
+                     BIKE_OK);
+    assert_close(f->set.iv[0].lo, 4.292382, 1e-6, 0.0);
+    assert_int_equal(f->v.nsim, 2);
+    assert_string_equal(f->v.sim[0].name, "sim_inside");
+    assert_close(f->v.sim[0].r.speed, 0.5 * (f->set.iv[0].lo + 6.0), 1e-15,
+                 0.0);
+    assert_true(f->v.sim[0].expect_stable && f->v.sim[0].r.decays);
+    assert_string_equal(f->v.sim[1].name, "sim_below");
+    assert_close(f->v.sim[1].r.speed, BIKE_VERIFY_BELOW_FACTOR *
+                                          f->set.iv[0].lo, 1e-15, 0.0);
+    assert_false(f->v.sim[1].expect_stable || f->v.sim[1].r.decays);
+    assert_int_equal(f->v.ngain, 2);
+    assert_string_equal(f->v.gain[0].name, "gains_rollrate_2ms");
+    assert_string_equal(f->v.gain[1].name, "gains_rollangle_8ms");
+    assert_true(f->v.gain[0].ok && f->v.gain[1].ok);
+    assert_true(f->v.gain[0].g.gain < 0.0);
+    assert_true(f->v.passed);
+    assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_RANGE));
+    assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_LINEAR));
+    assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_GAIN));
+    bike_verify_failures(&f->v, count_failure, &nfail);
+    assert_int_equal(nfail, 0);
+}
+
+typedef struct reasons {
+    int n;
+    bike_check_kind kind;
+    char text[256];
+} reasons;
+
+static void keep_reason(void *ctx, const bike_check *c)
+{
+    reasons *r = ctx;
+
+    r->n++;
+    r->kind = c->kind;
+    (void)snprintf(r->text, sizeof(r->text), "%s", c->reason);
+}
+
+/* Listed speeds and a gain that cannot be had: the responses agree, a
+ * gain inside the stable set is not run (no control needed), and the
+ * missing roll-angle gain at 2 m/s fails the gain part of the verdict,
+ * with its reason, and the verdict as a whole. */
+static void test_missing_gain_fails_gain_part(void **state)
+{
+    fixture *f = *state;
+    bike_err err;
+    reasons r = {0, BIKE_CHECK_RANGE, ""};
+
+    f->sf->nsim = 2;
+    f->sf->sim_speeds[0] = 5.0;
+    f->sf->sim_speeds[1] = 2.5;
+    gain(f->sf, "roll-rate", 5.0);
+    gain(f->sf, "roll-angle", 2.0);
+    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->m, &f->set, &f->v,
+                                     &err),
+                     BIKE_OK);
+    assert_string_equal(f->v.sim[0].name, "sim_5ms");
+    assert_string_equal(f->v.sim[1].name, "sim_2p5ms");
+    assert_true(f->v.sim[0].agrees && f->v.sim[1].agrees);
+    assert_true(f->v.gain[0].self_stable && f->v.gain[0].ok);
+    assert_false(f->v.gain[1].self_stable || f->v.gain[1].ok);
+    assert_int_equal(f->v.gain[1].g.outcome, BIKE_RLOCUS_NONE_STABLE);
+    assert_false(f->v.passed);
+    assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_RANGE));
+    assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_LINEAR));
+    assert_false(bike_verify_kind_passed(&f->v, BIKE_CHECK_GAIN));
+    bike_verify_failures(&f->v, keep_reason, &r);
+    assert_int_equal(r.n, 1);
+    assert_int_equal(r.kind, BIKE_CHECK_GAIN);
+    assert_string_equal(r.text,
+                        "roll-angle feedback at 2 m/s: no gain stabilizes");
+}
+
+/* No stable interval and no listed speed: nothing to verify is a failed
+ * range check with its reason, and no response is run. */
+static void test_nothing_to_verify(void **state)
+{
+    fixture *f = *state;
+    bike_stable_set none;
+    bike_err err;
+    reasons r = {0, BIKE_CHECK_LINEAR, ""};
+
+    none.n = 0;
+    f->ev.feasible = 0;
+    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->m, &none, &f->v,
+                                     &err),
+                     BIKE_OK);
+    assert_int_equal(f->v.nsim, 0);
+    assert_false(f->v.have_range);
+    assert_false(f->v.passed);
+    assert_false(bike_verify_kind_passed(&f->v, BIKE_CHECK_RANGE));
+    bike_verify_failures(&f->v, keep_reason, &r);
+    assert_int_equal(r.n, 1);
+    assert_int_equal(r.kind, BIKE_CHECK_RANGE);
+    assert_string_equal(r.text,
+                        "the winner has no self-stable speed to verify");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_default_plan_passes, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_missing_gain_fails_gain_part,
+                                        setup, teardown),
+        cmocka_unit_test_setup_teardown(test_nothing_to_verify, setup,
+                                        teardown),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
