@@ -57,7 +57,9 @@ int bike_io_write_atomic(const char *path, const char *text, size_t len,
 typedef struct bike_out bike_out;
 
 /* Starts a result folder that will become `dir`.  Creates the staging
- * folder; fails (BIKE_EIO) if the parent of dir cannot be written. */
+ * folder; fails (BIKE_EIO) if the parent of dir cannot be written or dir
+ * exists and is not a folder, so that commands open their folder before
+ * they compute. */
 int bike_out_open(const char *dir, bike_out **out, bike_err *err);
 
 /* Path of a file called name inside the staging folder (valid until the

@@ -526,6 +526,14 @@ int bike_out_open(const char *dir, bike_out **outp, bike_err *err)
                                 "folder it points to",
                                 dir);
         }
+        /* Found now, before any work, rather than at the commit. */
+        if ((lstat(out->dir, &ls) == 0) && !S_ISDIR(ls.st_mode)) {
+            int st2 = bike_err_set(err, BIKE_EIO,
+                                   "%s: exists and is not a folder",
+                                   out->dir);
+            free(out);
+            return st2;
+        }
     }
     st = bike_io_mkdirs(parent, err);
     if (st != BIKE_OK) {
