@@ -74,11 +74,12 @@ int bike_cli_print_json(const char *cmd, struct bike_json *o);
 void bike_cli_print_text(const char *text);
 
 /* Opens the result folder dir (bike_out_open) before any work is done, so
- * that a destination that cannot be written is found at once; NULL dir:
+ * that a destination that cannot be written is found at once, and sets
+ * its figure formats (BIKE_PLOT_* bits, bike_cli_opt_formats); NULL dir:
  * *out = NULL.  On failure prints "bikedesign: CMD: MSG" and returns the
  * exit code; BIKE_EXIT_OK otherwise. */
 struct bike_out;
-int bike_cli_open_out(const char *cmd, const char *dir,
+int bike_cli_open_out(const char *cmd, const char *dir, unsigned formats,
                       struct bike_out **out);
 
 /* Publishes out (bike_out_commit; nothing when out is NULL).  Returns the
@@ -97,7 +98,7 @@ int bike_cli_load_design(const char *cmd, const char *path,
  * bike_cli_open_out) before any work.  Returns the exit code of a failure
  * (its message printed) or BIKE_EXIT_OK. */
 int bike_cli_start(const char *cmd, const char *path, const char *outdir,
-                   struct bike_design *d, struct bike_model *m,
+                   unsigned formats, struct bike_design *d, struct bike_model *m,
                    struct bike_out **out);
 
 /* A command-line word that is not a known option: an unknown option

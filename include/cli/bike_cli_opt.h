@@ -86,6 +86,10 @@ bike_opt bike_cli_opt_to(double *target);
 /* --out DIR ("needs a folder"). */
 bike_opt bike_cli_opt_out(const char *help, const char **target);
 
+/* --formats LIST: the figure formats (default png,svg; any of png, svg,
+ * pdf), into a bit mask of the report layer's BIKE_PLOT_*. */
+bike_opt bike_cli_opt_formats(unsigned *target);
+
 /* --json. */
 bike_opt bike_cli_opt_json(const char *help, int *target);
 

@@ -3,6 +3,7 @@
 #include "bike_io.h"
 #include "bike_io_json.h"
 #include "bike_model.h"
+#include "bike_report.h"
 
 #include <errno.h>
 #include <math.h>
@@ -215,7 +216,8 @@ void bike_cli_print_text(const char *text)
     printf("%s\n", text);
 }
 
-int bike_cli_open_out(const char *cmd, const char *dir, bike_out **out)
+int bike_cli_open_out(const char *cmd, const char *dir, unsigned formats,
+                      bike_out **out)
 {
     bike_err err;
     int st;
@@ -229,6 +231,7 @@ int bike_cli_open_out(const char *cmd, const char *dir, bike_out **out)
         bike_cli_error(cmd, "%s", err.msg);
         return bike_cli_exit_code(st);
     }
+    bike_plot_set_formats(*out, formats);
     return BIKE_EXIT_OK;
 }
 
@@ -268,13 +271,13 @@ int bike_cli_load_design(const char *cmd, const char *path,
 }
 
 int bike_cli_start(const char *cmd, const char *path, const char *outdir,
-                   bike_design *d, bike_model *m, bike_out **out)
+                   unsigned formats, bike_design *d, bike_model *m, bike_out **out)
 {
     *out = NULL;
     if (bike_cli_load_design(cmd, path, d, m) != BIKE_EXIT_OK) {
         return BIKE_EXIT_USAGE;
     }
-    return bike_cli_open_out(cmd, outdir, out);
+    return bike_cli_open_out(cmd, outdir, formats, out);
 }
 
 int bike_cli_positional(const char *cmd, const char *usage, const char *arg,

@@ -35,6 +35,7 @@ static const char EPILOGUE[] =
     "Exit: 0 ok, 1 the work failed, 2 bad usage or input.";
 
 typedef struct analyze_args {
+    unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     bike_analyze_opts o;
     int json;
@@ -44,6 +45,7 @@ static int parse(int argc, char **argv, analyze_args *a)
 {
     const bike_opt opts[] = {
         bike_cli_opt_out("the report folder (required)", &a->outdir),
+        bike_cli_opt_formats(&a->formats),
         bike_cli_opt_from(&a->o.from),
         bike_cli_opt_to(&a->o.to),
         bike_cli_opt_speed("--rate-speed", BIKE_STR(BIKE_ANALYZE_RATE_SPEED),
@@ -140,7 +142,7 @@ int bike_cmd_analyze(int argc, char **argv)
     if ((code = parse(argc, argv, &args)) != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("analyze", args.path, args.outdir, &d, &m,
+    if ((code = bike_cli_start("analyze", args.path, args.outdir, args.formats, &d, &m,
                                &out)) != BIKE_EXIT_OK) {
         return code;
     }

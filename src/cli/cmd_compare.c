@@ -34,6 +34,7 @@ static const char EPILOGUE[] = "Exit: 0 ok, 2 bad usage or input.";
 static const double TWO_PI = 6.283185307179586476925286766559;
 
 typedef struct compare_args {
+    unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char **paths, *outdir;
     size_t n, points;
     double from, to;
@@ -53,6 +54,7 @@ static int parse(int argc, char **argv, compare_args *a)
                          "eigenvalues_overlay.png and geometry_N.png, one "
                          "per design (also .svg, .pdf)",
                          &a->outdir),
+        bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the result as one JSON object on stdout",
                           &a->json),
     };
@@ -168,7 +170,7 @@ static int run(const compare_args *a, bike_compare *c, bike_out **out)
             return (st == BIKE_ENOMEM) ? BIKE_EXIT_FAIL : BIKE_EXIT_USAGE;
         }
     }
-    if ((code = bike_cli_open_out("compare", a->outdir, out)) !=
+    if ((code = bike_cli_open_out("compare", a->outdir, a->formats, out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

@@ -33,6 +33,7 @@ static const char EPILOGUE[] =
     "2 bad usage or input.";
 
 typedef struct eig_args {
+    unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     double from, to;
     size_t points;
@@ -51,6 +52,7 @@ static int parse(int argc, char **argv, eig_args *a)
         bike_cli_opt_out("write eigenvalues.csv and "
                          "eigenvalues.png/.svg/.pdf",
                          &a->outdir),
+        bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the result as one JSON object on stdout",
                           &a->json),
     };
@@ -160,7 +162,7 @@ int bike_cmd_eig(int argc, char **argv)
     if (code != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("eig", a.path, a.outdir, &d, &m, &out)) !=
+    if ((code = bike_cli_start("eig", a.path, a.outdir, a.formats, &d, &m, &out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

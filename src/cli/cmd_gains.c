@@ -41,6 +41,7 @@ static const char EPILOGUE[] =
     "the bandwidth),\n2 bad usage or input.";
 
 typedef struct gains_args {
+    unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     double speed, krange[2];
     bike_rlocus_feedback fb;
@@ -85,6 +86,7 @@ static int parse(int argc, char **argv, gains_args *a)
                          "gains.png/.svg/.pdf and, at the chosen gain, "
                          "simulation.csv and simulation.png/.svg/.pdf",
                          &a->outdir),
+        bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the result as one JSON object on stdout",
                           &a->json),
     };
@@ -234,7 +236,7 @@ int bike_cmd_gains(int argc, char **argv)
     if ((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("gains", a.path, a.outdir, &d, &m, &out)) !=
+    if ((code = bike_cli_start("gains", a.path, a.outdir, a.formats, &d, &m, &out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

@@ -49,6 +49,7 @@ static const char EPILOGUE[] =
     "(nothing is written).";
 
 typedef struct search_args {
+    unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     size_t seed, starts, evals, threads;
     int json, quiet, have_seed, have_starts, have_evals, have_threads;
@@ -61,6 +62,7 @@ static int parse(int argc, char **argv, search_args *a)
         {.name = "--out", .kind = BIKE_OPT_STRING, .arg = "DIR",
          .show = "results/<config name>", .help = "result folder",
          .target = &a->outdir, .rule = "needs a folder"},
+        bike_cli_opt_formats(&a->formats),
         {.name = "--seed", .kind = BIKE_OPT_SIZE, .arg = "N",
          .help = "seed of the search (overrides the config)",
          .target = &a->seed, .given = &a->have_seed, .lo = 0,
@@ -267,7 +269,7 @@ int bike_cmd_search(int argc, char **argv)
         return BIKE_EXIT_FAIL;
     }
     if (((code = load(&a, sf)) == BIKE_EXIT_OK) &&
-        ((code = bike_cli_open_out("search", a.outdir, &out)) ==
+        ((code = bike_cli_open_out("search", a.outdir, a.formats, &out)) ==
          BIKE_EXIT_OK)) {
         code = run_search(&a, sf, &res, &seconds);
         if (code == BIKE_EXIT_OK) {

@@ -44,6 +44,7 @@ static const char EPILOGUE[] =
     "the\nintegration failed, 2 bad usage or input.";
 
 typedef struct sim_args {
+    unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     bike_sim_opts o;
     double x0deg[4];
@@ -118,6 +119,7 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
         bike_cli_opt_out("write simulation.csv (SI units), "
                          "simulation.png/.svg/.pdf and summary.json",
                          &a->outdir),
+        bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the summary as one JSON object on stdout",
                           &a->json),
     };
@@ -210,7 +212,7 @@ int bike_cmd_sim(int argc, char **argv)
     if ((code = parse(argc, argv, &a, epi, sizeof(epi))) != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("sim", a.path, a.outdir, &d, &m, &out)) !=
+    if ((code = bike_cli_start("sim", a.path, a.outdir, a.formats, &d, &m, &out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

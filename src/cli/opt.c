@@ -1,6 +1,7 @@
 /* opt.c: option tables: argv parsing and --help (see bike_cli_opt.h). */
 #include "bike_cli.h"
 #include "bike_cli_opt.h"
+#include "bike_report.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -234,6 +235,30 @@ bike_opt bike_cli_opt_out(const char *help, const char **target)
     o.help = help;
     o.target = (void *)target;
     o.rule = "needs a folder";
+    return o;
+}
+
+static int parse_formats(const char *value, void *target)
+{
+    bike_err err;
+
+    return (bike_plot_formats_parse(value, (unsigned *)target, &err) ==
+            BIKE_OK) ? 0 : -1;
+}
+
+bike_opt bike_cli_opt_formats(unsigned *target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = "--formats";
+    o.kind = BIKE_OPT_CALL;
+    o.arg = "LIST";
+    o.def = "png,svg";
+    o.help = "figure formats, comma-separated: png, svg, pdf";
+    o.target = target;
+    o.parse = parse_formats;
+    o.rule = "a comma-separated list of png, svg and pdf";
     return o;
 }
 

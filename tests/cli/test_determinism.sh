@@ -85,7 +85,7 @@ twice sim sim "$d1" --speed 5
 twice sim-control sim "$d1" --speed 2 --control roll-rate:-25
 twice gains gains "$d1" --speed 3 --feedback roll-rate
 twice compare compare "$d1" "$d2"
-twice analyze analyze "$d1"
+twice analyze analyze "$d1" --formats png,svg,pdf
 # The search: a small config (4 starts of 300 evaluations) so that it
 # takes seconds, run twice with 1 thread and once with 2.
 "$BIKE" search --help > /dev/null 2> "$TMP/probe.err"
@@ -105,8 +105,8 @@ EOF
     same "search-threads-1-vs-2" s1 s3
 fi
 # Every PDF carries the fixed date (SOURCE_DATE_EPOCH unset: 2000-01-01).
-# Figures are PNG and SVG unless PDF is asked for, so there may be none
-# here; tests/test_report_plot.c writes PDFs and checks their date.
+# Figures are PNG and SVG unless PDF is asked for: the analyze run asks
+# (tests/test_report_plot.c checks the date of a PDF figure too).
 npdf=0
 for f in "$TMP"/r1/*.pdf; do
     [ -f "$f" ] || continue
