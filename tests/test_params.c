@@ -225,6 +225,145 @@ static void test_boundary_and_com(void **state)
                  1e-15, 0.0);
 }
 
+
+/* The Browser rear frame as published by BicycleParameters
+ * (bicycles/Browser/Parameters/BrowserBenchmark.txt, J. K. Moore): IBxx
+ * 0.52962890621, IByy 1.3163960125, IBzz 0.756786895402, IBxz
+ * -0.116285607878 with their +/- sigmas.  IByy exceeds IBxx + IBzz (the sum
+ * of the x-z principal moments) by 0.0299782 kg m^2, 2.3 % of IByy: more
+ * than 3 sigma of the excess (3 x 0.00578), less than 3 % of IByy. */
+static void browser_rear_frame(bike_params *p, double sigma[BIKE_NPARAMS])
+{
+    size_t i;
+
+    bike_params_benchmark(p);
+    p->mB = 9.86;
+    p->IBxx = 0.52962890621;
+    p->IByy = 1.3163960125;
+    p->IBzz = 0.756786895402;
+    p->IBxz = -0.116285607878;
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        sigma[i] = 0.0;
+    }
+    sigma[bike_params_find("IBxx")] = 0.00247550148476;
+    sigma[bike_params_find("IByy")] = 0.00400774617153;
+    sigma[bike_params_find("IBzz")] = 0.00330394515109;
+    sigma[bike_params_find("IBxz")] = 0.00114783359707;
+}
+
+/* bike_params.h, measured data: the excess, its first-order sigma and the
+ * tolerance max(3 sigma, 3 % of the largest moment), by hand. */
+static void test_measured_rule(void **state)
+{
+    bike_params p;
+    double sigma[BIKE_NPARAMS];
+    bike_params_violation v[BIKE_PARAMS_NBODIES];
+    size_t n = 99;
+    bike_err err;
+    double sx, sy, sz, ex;
+
+    (void)state;
+    browser_rear_frame(&p, sigma);
+    /* Strict: refused. */
+    assert_int_equal(bike_params_check(&p, &err), BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "\"IByy\""));
+    /* Measured: accepted, reported. */
+    assert_int_equal(bike_params_check_measured(&p, sigma, 0, v, &n, &err),
+                     BIKE_OK);
+    assert_int_equal(n, 1);
+    assert_string_equal(v[0].body, "rear frame");
+    assert_string_equal(v[0].key, "IByy");
+    ex = 1.3163960125 - (0.52962890621 + 0.756786895402);
+    assert_close(v[0].excess, ex, 1e-12, 0.0);
+    sx = 0.00247550148476;
+    sy = 0.00400774617153;
+    sz = 0.00330394515109;
+    assert_close(v[0].sigma, sqrt(sx * sx + sy * sy + sz * sz), 1e-14, 0.0);
+    assert_close(v[0].tolerance, 0.03 * 1.3163960125, 1e-14, 0.0);
+    assert_close(v[0].moments[2], 1.3163960125, 0.0, 0.0);
+    assert_close(v[0].moments[0] + v[0].moments[1],
+                 0.52962890621 + 0.756786895402, 1e-15, 0.0);
+    assert_int_equal(v[0].beyond, 0);
+    /* Without uncertainties the 3 % branch still admits it. */
+    assert_int_equal(bike_params_check_measured(&p, NULL, 0, v, &n, &err),
+                     BIKE_OK);
+    assert_close(v[0].sigma, 0.0, 0.0, 0.0);
+    /* Beyond 3 %: refused, the message names the key and the tolerance;
+     * allowed as unphysical it is listed with beyond = 1. */
+    p.IByy = 1.3163960125 + 0.02;
+    assert_int_equal(bike_params_check_measured(&p, sigma, 0, v, &n, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "\"IByy\""));
+    assert_non_null(strstr(err.msg, "measured-data tolerance"));
+    assert_int_equal(bike_params_check_measured(&p, sigma, 1, v, &n, &err),
+                     BIKE_OK);
+    assert_int_equal(n, 1);
+    assert_int_equal(v[0].beyond, 1);
+    /* Large sigmas: the 3 sigma branch (sigma of the excess 0.04). */
+    sigma[bike_params_find("IByy")] = 0.04;
+    assert_int_equal(bike_params_check_measured(&p, sigma, 0, v, &n, &err),
+                     BIKE_OK);
+    assert_close(v[0].tolerance, 3.0 * sqrt(sx * sx + 0.04 * 0.04 + sz * sz),
+                 1e-14, 0.0);
+    /* A negative or non-finite sigma is refused, naming the key. */
+    sigma[bike_params_find("IBzz")] = -1e-3;
+    assert_int_equal(bike_params_check_measured(&p, sigma, 0, v, &n, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "\"IBzz\""));
+}
+
+/* The other excess: the larger x-z principal moment exceeds the sum of the
+ * smaller and yy.  Yellow's front frame (BicycleParameters
+ * bicycles/Yellow/Parameters/YellowBenchmark.txt): 0.00227 kg m^2 over, 1.5
+ * % of the largest, within 3 sigma (0.00786); its gradient is
+ * ((xx - zz)/h, -1, -(xx - zz)/h, 4 xz/h), h = hypot(xx - zz, 2 xz). */
+static void test_measured_rule_plane(void **state)
+{
+    bike_params p;
+    double sigma[BIKE_NPARAMS] = {0};
+    bike_params_violation v[BIKE_PARAMS_NBODIES];
+    size_t n = 0;
+    bike_err err;
+    double xx = 0.145204096638, yy = 0.120010862686, zz = 0.0292310723185;
+    double xz = -0.0193850131223, h = hypot(xx - zz, 2.0 * xz), g[4], var;
+    double s[4] = {0.000640851479448, 0.00250714868146, 0.00034384832588,
+                   0.000517327473538};
+
+    (void)state;
+    bike_params_benchmark(&p);
+    p.mH = 2.45;
+    p.IHxx = xx;
+    p.IHyy = yy;
+    p.IHzz = zz;
+    p.IHxz = xz;
+    sigma[bike_params_find("IHxx")] = s[0];
+    sigma[bike_params_find("IHyy")] = s[1];
+    sigma[bike_params_find("IHzz")] = s[2];
+    sigma[bike_params_find("IHxz")] = s[3];
+    assert_int_equal(bike_params_check_measured(&p, sigma, 0, v, &n, &err),
+                     BIKE_OK);
+    assert_int_equal(n, 1);
+    assert_string_equal(v[0].body, "front frame");
+    assert_string_equal(v[0].key, "IHxx");
+    assert_close(v[0].excess, h - yy, 1e-13, 0.0);
+    g[0] = (xx - zz) / h;
+    g[1] = -1.0;
+    g[2] = -g[0];
+    g[3] = 4.0 * xz / h;
+    var = (g[0] * s[0]) * (g[0] * s[0]) + (g[1] * s[1]) * (g[1] * s[1]) +
+          (g[2] * s[2]) * (g[2] * s[2]) + (g[3] * s[3]) * (g[3] * s[3]);
+    assert_close(v[0].sigma, sqrt(var), 1e-13, 0.0);
+    assert_close(v[0].tolerance, 3.0 * sqrt(var), 1e-13, 0.0);
+    assert_close(v[0].excess, 0.00227, 0.01, 0.0);
+    /* Strict: refused. */
+    assert_int_equal(bike_params_check(&p, &err), BIKE_EINVAL);
+    /* The measured rule relaxes only the triangle inequality. */
+    p.IHxz = 0.1; /* IHxx IHzz < IHxz^2: not PSD */
+    assert_int_equal(bike_params_check_measured(&p, sigma, 1, v, &n, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "positive semi-definite"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -233,6 +372,8 @@ int main(void)
         cmocka_unit_test(test_table),
         cmocka_unit_test(test_negative_mass),
         cmocka_unit_test(test_triangle),
+        cmocka_unit_test(test_measured_rule),
+        cmocka_unit_test(test_measured_rule_plane),
         cmocka_unit_test(test_not_psd),
         cmocka_unit_test(test_skate_spin),
         cmocka_unit_test(test_lambda),

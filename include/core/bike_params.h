@@ -89,6 +89,48 @@ void bike_params_tms(bike_params *p);
  * spin inertia.  On failure err names the parameter and the rule. */
 int bike_params_check(const bike_params *p, bike_err *err);
 
+/* ---- measured data ------------------------------------------------------
+ * Measured inertia tensors are imperfect: the bicycles measured by Moore
+ * (BicycleParameters package; Moore 2012, PhD thesis, UC Davis) miss the
+ * triangle inequality by up to 2.3 % of the largest principal moment, more
+ * than the stated uncertainties (the compound-pendulum yy and the
+ * torsional-pendulum xx, zz come from different rigs).  The measured-data
+ * rule accepts a body whose excess (the largest principal moment minus the
+ * sum of the other two) is at most
+ *     max(BIKE_MEASURED_NSIGMA * sigma, BIKE_MEASURED_FRAC * largest),
+ * sigma being the first-order standard deviation of the excess from the
+ * parameters' standard deviations (taken as independent), and reports it.
+ * Every other rule stays as strict as bike_params_check.  Candidates made
+ * by the search are always checked strictly. */
+#define BIKE_MEASURED_NSIGMA 3.0
+#define BIKE_MEASURED_FRAC 0.03
+
+/* The four bodies: rear wheel, front wheel, rear frame, front frame. */
+#define BIKE_PARAMS_NBODIES 4
+
+typedef struct bike_params_violation {
+    const char *body;  /* "rear frame", ... (static text) */
+    const char *key;   /* the moment that is too large: IByy, or IBxx for the
+                          x-z plane's larger principal moment */
+    double moments[3]; /* principal moments: x-z larger, x-z smaller, yy
+                          [kg m^2] */
+    double excess;     /* largest minus the sum of the other two, > 0 */
+    double sigma;      /* its standard deviation (0: no uncertainties) */
+    double tolerance;  /* the rule's bound [kg m^2] */
+    int beyond;        /* 1: excess > tolerance (allowed as unphysical) */
+} bike_params_violation;
+
+/* bike_params_check with the measured-data rule for the triangle
+ * inequality.  sigma (may be NULL) holds the standard deviations in table
+ * order (finite, >= 0).  A body within the rule is accepted and listed in
+ * viol[0 .. *nviol - 1]; beyond it the check fails (BIKE_EINVAL naming the
+ * key, the moments, the excess and the tolerance), unless
+ * allow_unphysical is set, when it is listed too with beyond = 1. */
+int bike_params_check_measured(const bike_params *p, const double *sigma,
+                               int allow_unphysical,
+                               bike_params_violation viol[BIKE_PARAMS_NBODIES],
+                               size_t *nviol, bike_err *err);
+
 /* Total mass and mass centre (Meijaard et al. 2007, eq. A1-A3). */
 double bike_params_total_mass(const bike_params *p);
 void bike_params_total_com(const bike_params *p, double *xT, double *zT);

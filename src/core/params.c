@@ -138,57 +138,155 @@ void bike_params_total_com(const bike_params *p, double *xT, double *zT)
           mT;
 }
 
+/* One body of the check: its name, its parameters' table indices (the
+ * wheels' zz is their xx and their xz is none) and the messages' keys. */
+typedef struct body_spec {
+    const char *body;
+    size_t m, xx, yy, zz, xz; /* table indices; xz = BIKE_NPARAMS: none */
+} body_spec;
+
+/* The measured-data rule of bike_params_check_measured (NULL: strict). */
+typedef struct measured_rule {
+    const double *sigma; /* [BIKE_NPARAMS] or NULL */
+    int allow_unphysical;
+    bike_params_violation *viol; /* room for BIKE_PARAMS_NBODIES */
+    size_t *nviol;
+} measured_rule;
+
+static double get_or0(const bike_params *p, size_t i)
+{
+    return (i < BIKE_NPARAMS) ? bike_params_get(p, i) : 0.0;
+}
+
+static double sig_or0(const double *sigma, size_t i)
+{
+    return ((sigma != NULL) && (i < BIKE_NPARAMS)) ? sigma[i] : 0.0;
+}
+
 /* Checks one rigid body with inertia tensor [[xx, 0, xz], [0, yy, 0],
  * [xz, 0, zz]] (the benchmark's bodies are symmetric about the x-z plane).
  * Its principal moments are yy and the eigenvalues of the x-z block; they
- * must be >= 0 and each must not exceed the sum of the other two. */
-static int check_body(const char *body, double m, double xx, double yy,
-                      double zz, double xz, const char *kxx, const char *kyy,
-                      const char *kzz, const char *kxz, bike_err *err)
+ * must be >= 0 and each must not exceed the sum of the other two.  Only
+ * two excesses are possible: yy - (xx + zz) (the x-z moments sum to the
+ * trace xx + zz), and p1 - p2 - yy = hypot(xx - zz, 2 xz) - yy. */
+static int check_body(const body_spec *b, const bike_params *p,
+                      const measured_rule *rule, bike_err *err)
 {
+    const bike_param_info *tab = bike_params_table();
+    const char *kxx = tab[b->xx].name, *kyy = tab[b->yy].name;
+    const char *kxz = (b->xz < BIKE_NPARAMS) ? tab[b->xz].name : kxx;
+    double m = get_or0(p, b->m), xx = get_or0(p, b->xx);
+    double yy = get_or0(p, b->yy), zz = get_or0(p, b->zz);
+    double xz = get_or0(p, b->xz);
     double mean = 0.5 * (xx + zz);
-    double rad = hypot(0.5 * (xx - zz), xz);
-    double p1 = mean + rad; /* principal moments of the x-z block */
-    double p2 = mean - rad;
+    double h = hypot(xx - zz, 2.0 * xz); /* p1 - p2 */
+    double p1 = mean + 0.5 * h; /* principal moments of the x-z block */
+    double p2 = mean - 0.5 * h;
     double scale = fabs(xx) + fabs(yy) + fabs(zz) + fabs(xz);
     double tol = BIKE_INERTIA_RTOL * scale;
-    const double pm[3] = {p1, p2, yy};
-    size_t i;
+    double ex[2], grad[2][4];
+    size_t i, k;
 
     if ((xx < 0.0) || (yy < 0.0) || (zz < 0.0)) {
-        const char *k = (xx < 0.0) ? kxx : ((yy < 0.0) ? kyy : kzz);
+        const char *key =
+            (xx < 0.0) ? kxx : ((yy < 0.0) ? kyy : tab[b->zz].name);
         return bike_err_set(err, BIKE_EINVAL,
                             "\"%s\": moment of inertia of the %s must be "
                             ">= 0",
-                            k, body);
+                            key, b->body);
     }
     if (p2 < -tol) {
         return bike_err_set(err, BIKE_EINVAL,
                             "\"%s\": the %s inertia tensor is not positive "
                             "semi-definite (%s*%s < %s^2)",
-                            kxz, body, kxx, kzz, kxz);
+                            kxz, b->body, kxx, tab[b->zz].name, kxz);
     }
-    for (i = 0; i < 3; i++) {
-        double others = pm[(i + 1) % 3] + pm[(i + 2) % 3];
-        if (pm[i] > others + tol) {
+    /* The two possible excesses and their gradients with respect to
+     * (xx, yy, zz, xz). */
+    ex[0] = yy - (xx + zz);
+    grad[0][0] = -1.0;
+    grad[0][1] = 1.0;
+    grad[0][2] = -1.0;
+    grad[0][3] = 0.0;
+    ex[1] = h - yy;
+    grad[1][0] = (h > 0.0) ? (xx - zz) / h : 0.0;
+    grad[1][1] = -1.0;
+    grad[1][2] = -grad[1][0];
+    grad[1][3] = (h > 0.0) ? 4.0 * xz / h : 0.0;
+    for (k = 0; k < 2; k++) {
+        const size_t idx[4] = {b->xx, b->yy, b->zz, b->xz};
+        bike_params_violation *v;
+        double var = 0.0, largest = fmax(p1, yy);
+        if (!(ex[k] > tol)) {
+            continue;
+        }
+        if (rule == NULL) {
             return bike_err_set(err, BIKE_EINVAL,
                                 "\"%s\": the %s principal moments of inertia "
                                 "break the triangle inequality (a principal "
                                 "moment exceeds the sum of the other two; no "
                                 "rigid body has that)",
-                                (i == 2) ? kyy : kxx, body);
+                                (k == 0) ? kyy : kxx, b->body);
         }
+        for (i = 0; i < 4; i++) {
+            /* A wheel's zz is its xx: the gradients add. */
+            double s = sig_or0(rule->sigma, idx[i]);
+            double gi = grad[k][i];
+            if ((i == 0) && (b->zz == b->xx)) {
+                gi += grad[k][2];
+            } else if ((i == 2) && (b->zz == b->xx)) {
+                continue;
+            }
+            var += (gi * s) * (gi * s);
+        }
+        v = &rule->viol[*rule->nviol];
+        v->body = b->body;
+        v->key = (k == 0) ? kyy : kxx;
+        v->moments[0] = p1;
+        v->moments[1] = p2;
+        v->moments[2] = yy;
+        v->excess = ex[k];
+        v->sigma = sqrt(var);
+        v->tolerance = fmax(BIKE_MEASURED_NSIGMA * v->sigma,
+                            BIKE_MEASURED_FRAC * largest);
+        v->beyond = (ex[k] > v->tolerance);
+        if (v->beyond && !rule->allow_unphysical) {
+            return bike_err_set(
+                err, BIKE_EINVAL,
+                "\"%s\": the %s principal moments of inertia (%.6g, %.6g, "
+                "%.6g kg m^2) break the triangle inequality by %.3g kg m^2, "
+                "beyond the measured-data tolerance %.3g kg m^2 (the larger "
+                "of %g sigma = %.3g and %g%% of the largest moment); no "
+                "rigid body has that",
+                v->key, b->body, p1, p2, yy, ex[k], v->tolerance,
+                BIKE_MEASURED_NSIGMA, BIKE_MEASURED_NSIGMA * v->sigma,
+                100.0 * BIKE_MEASURED_FRAC);
+        }
+        (*rule->nviol)++;
+        break; /* at most one excess per body (they exclude each other) */
     }
     if ((m == 0.0) && (scale > 0.0)) {
         return bike_err_set(err, BIKE_EINVAL,
                             "\"%s\": the %s has no mass but has inertia; a "
                             "massless body must have zero inertia",
-                            kxx, body);
+                            kxx, b->body);
     }
     return BIKE_OK;
 }
 
-int bike_params_check(const bike_params *p, bike_err *err)
+/* Index of a field in the table (offsetof order). */
+#define IX(field) (offsetof(bike_params, field) / sizeof(double))
+
+/* Wheels are planar-symmetric: Izz = Ixx (Meijaard et al. 2007, 3.1). */
+static const body_spec BODIES[BIKE_PARAMS_NBODIES] = {
+    {"rear wheel", IX(mR), IX(IRxx), IX(IRyy), IX(IRxx), BIKE_NPARAMS},
+    {"front wheel", IX(mF), IX(IFxx), IX(IFyy), IX(IFxx), BIKE_NPARAMS},
+    {"rear frame", IX(mB), IX(IBxx), IX(IByy), IX(IBzz), IX(IBxz)},
+    {"front frame", IX(mH), IX(IHxx), IX(IHyy), IX(IHzz), IX(IHxz)},
+};
+
+static int check(const bike_params *p, const measured_rule *rule,
+                 bike_err *err)
 {
     static const double HALF_PI = 1.57079632679489661923;
     size_t i;
@@ -229,26 +327,11 @@ int bike_params_check(const bike_params *p, bike_err *err)
                             "\"mB\": the total mass mR + mB + mH + mF must "
                             "be > 0");
     }
-    /* Wheels are planar-symmetric: Izz = Ixx (Meijaard et al. 2007, 3.1). */
-    st = check_body("rear wheel", p->mR, p->IRxx, p->IRyy, p->IRxx, 0.0,
-                    "IRxx", "IRyy", "IRxx", "IRxx", err);
-    if (st != BIKE_OK) {
-        return st;
-    }
-    st = check_body("front wheel", p->mF, p->IFxx, p->IFyy, p->IFxx, 0.0,
-                    "IFxx", "IFyy", "IFxx", "IFxx", err);
-    if (st != BIKE_OK) {
-        return st;
-    }
-    st = check_body("rear frame", p->mB, p->IBxx, p->IByy, p->IBzz, p->IBxz,
-                    "IBxx", "IByy", "IBzz", "IBxz", err);
-    if (st != BIKE_OK) {
-        return st;
-    }
-    st = check_body("front frame", p->mH, p->IHxx, p->IHyy, p->IHzz,
-                    p->IHxz, "IHxx", "IHyy", "IHzz", "IHxz", err);
-    if (st != BIKE_OK) {
-        return st;
+    for (i = 0; i < BIKE_PARAMS_NBODIES; i++) {
+        st = check_body(&BODIES[i], p, rule, err);
+        if (st != BIKE_OK) {
+            return st;
+        }
     }
     if ((p->rR == 0.0) && (p->IRyy != 0.0)) {
         return bike_err_set(err, BIKE_EINVAL,
@@ -261,4 +344,35 @@ int bike_params_check(const bike_params *p, bike_err *err)
                             "cannot have spin inertia");
     }
     return BIKE_OK;
+}
+
+int bike_params_check(const bike_params *p, bike_err *err)
+{
+    return check(p, NULL, err);
+}
+
+int bike_params_check_measured(const bike_params *p, const double *sigma,
+                               int allow_unphysical,
+                               bike_params_violation viol[BIKE_PARAMS_NBODIES],
+                               size_t *nviol, bike_err *err)
+{
+    measured_rule rule;
+    size_t i;
+
+    *nviol = 0;
+    if (sigma != NULL) {
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            if (!isfinite(sigma[i]) || (sigma[i] < 0.0)) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "\"%s\": the standard deviation must be "
+                                    "a finite number >= 0",
+                                    TABLE[i].name);
+            }
+        }
+    }
+    rule.sigma = sigma;
+    rule.allow_unphysical = allow_unphysical;
+    rule.viol = viol;
+    rule.nviol = nviol;
+    return check(p, &rule, err);
 }
