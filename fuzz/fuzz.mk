@@ -25,7 +25,7 @@ LIB_OBJ := $(patsubst src/%.c,$(FB)/%.o,$(LIB_SRC))
 
 # name: harness, needed loader source, seed files
 HARNESSES := design
-SEEDS_design := $(wildcard designs/*.json)
+SEEDS_design := $(wildcard designs/*.json designs/measured/*.json)
 ifneq ($(wildcard src/io/io_search.c),)
 ifneq ($(wildcard fuzz/fuzz_config.c),)
 HARNESSES += config
@@ -35,7 +35,8 @@ endif
 ifneq ($(wildcard src/io/io_bp.c),)
 ifneq ($(wildcard fuzz/fuzz_import.c),)
 HARNESSES += import
-SEEDS_import := $(wildcard tests/cli/data/*.txt tests/data/*.txt designs/imports/*.txt)
+SEEDS_import := $(wildcard tests/cli/data/*.txt tests/data/*.txt designs/imports/*.txt \
+                  tests/data/bp/bicycles/*/*/*.txt)
 endif
 endif
 BINS := $(patsubst %,$(FB)/fuzz_%,$(HARNESSES))

@@ -225,6 +225,139 @@ static void test_long_escaped_strings(void **state)
     free(s);
 }
 
+
+/* DESIGN.md, files: a design may carry "uncertainty": {"KEY": sigma}; it
+ * round-trips exactly with "measured" and "allow_unphysical" (here also an
+ * empty object, which is kept as present). */
+static void test_uncertainty_round_trip(void **state)
+{
+    bike_design a, b;
+    bike_err err;
+    char *text;
+    size_t k;
+
+    (void)state;
+    for (k = 0; k < 2; k++) {
+        memset(&a, 0, sizeof(a));
+        bike_params_benchmark(&a.p);
+        snprintf(a.name, sizeof(a.name), "u%zu", k);
+        a.has_uncertainty = 1;
+        a.measured = (int)k;
+        a.allow_unphysical = (int)k;
+        if (k == 1) {
+            a.has_sigma[0] = 1;
+            a.sigma[0] = 0.002;
+            a.has_sigma[2] = 1;
+            a.sigma[2] = 0.1 / 3.0; /* 17 digits */
+            a.has_sigma[25] = 1;
+            a.sigma[25] = 0.0;
+        }
+        text = bike_io_design_json(&a);
+        assert_non_null(text);
+        assert_int_equal(bike_io_parse_design(text, strlen(text), "t.json",
+                                              &b, &err),
+                         BIKE_OK);
+        assert_int_equal(b.has_uncertainty, 1);
+        assert_int_equal(b.measured, a.measured);
+        assert_int_equal(b.allow_unphysical, a.allow_unphysical);
+        assert_memory_equal(b.sigma, a.sigma, sizeof(a.sigma));
+        assert_memory_equal(b.has_sigma, a.has_sigma, sizeof(a.has_sigma));
+        assert_memory_equal(&b.p, &a.p, sizeof(a.p));
+        free(text);
+    }
+    /* Absent: not written, read back absent. */
+    memset(&a, 0, sizeof(a));
+    bike_params_benchmark(&a.p);
+    text = bike_io_design_json(&a);
+    assert_null(strstr(text, "uncertainty"));
+    assert_null(strstr(text, "measured"));
+    assert_int_equal(bike_io_parse_design(text, strlen(text), "t.json", &b,
+                                          &err),
+                     BIKE_OK);
+    assert_int_equal(b.has_uncertainty, 0);
+    free(text);
+}
+
+/* bike_io.h: the uncertainty object is validated: unknown key, negative,
+ * non-finite, non-number, duplicate, not an object; the flags are
+ * booleans. */
+static void test_uncertainty_errors(void **state)
+{
+    static const struct {
+        const char *add, *want1, *want2;
+    } CASES[] = {
+        {"\"uncertainty\": {\"wheelbase\": 0.01}", "\"wheelbase\"",
+         "unknown key"},
+        {"\"uncertainty\": {\"w\": -0.01}", "\"uncertainty\": \"w\"",
+         ">= 0"},
+        {"\"uncertainty\": {\"IBxx\": 1e400}", "\"IBxx\"", "finite"},
+        {"\"uncertainty\": {\"c\": \"0.01\"}", "\"c\"", "standard deviation"},
+        {"\"uncertainty\": {\"c\": 0.01, \"c\": 0.02}", "\"c\"", "duplicate"},
+        {"\"uncertainty\": [0.01]", "\"uncertainty\"", "must be an object"},
+        {"\"measured\": 1", "\"measured\"", "true or false"},
+        {"\"allow_unphysical\": \"yes\"", "\"allow_unphysical\"",
+         "true or false"},
+    };
+    size_t i;
+
+    (void)state;
+    for (i = 0; i < sizeof(CASES) / sizeof(CASES[0]); i++) {
+        char with[512];
+        char *t;
+        (void)snprintf(with, sizeof(with), "{%s, ", CASES[i].add);
+        t = edited("{", with);
+        expect_parse_error(t, CASES[i].want1, CASES[i].want2);
+        free(t);
+    }
+}
+
+/* bike_params.h, measured data: the loader applies the measured-data rule
+ * to a design marked "measured".  Browser's rear frame (BicycleParameters
+ * BrowserBenchmark.txt) breaks the triangle inequality by 2.3 %: refused as
+ * a plain design, accepted as measured (reported), refused beyond 3 %
+ * unless "allow_unphysical". */
+static void test_measured_designs(void **state)
+{
+    static const char RF[] = "\"IBxx\": 0.52962890621, \"IByy\": "
+                             "1.3163960125, \"IBzz\": 0.756786895402, "
+                             "\"IBxz\": -0.116285607878";
+    static const char RF4[] = "\"IBxx\": 0.52962890621, \"IByy\": "
+                              "1.3463960125, \"IBzz\": 0.756786895402, "
+                              "\"IBxz\": -0.116285607878";
+    const char *from = "\"IBxx\": 9.2, \"IByy\": 11, \"IBzz\": 2.8, "
+                       "\"IBxz\": 2.4";
+    bike_design d;
+    bike_err err;
+    char *t, *u;
+
+    (void)state;
+    t = edited(from, RF);
+    expect_parse_error(t, "\"IByy\"", "triangle inequality");
+    u = malloc(strlen(t) + 64);
+    assert_non_null(u);
+    strcpy(u, "{\"measured\": true, ");
+    strcat(u, t + 1);
+    assert_int_equal(bike_io_parse_design(u, strlen(u), "m.json", &d, &err),
+                     BIKE_OK);
+    assert_int_equal(d.nviol, 1);
+    assert_string_equal(d.viol[0].body, "rear frame");
+    free(t);
+    free(u);
+    t = edited(from, RF4);
+    u = malloc(strlen(t) + 64);
+    assert_non_null(u);
+    strcpy(u, "{\"measured\": true, ");
+    strcat(u, t + 1);
+    expect_parse_error(u, "\"IByy\"", "measured-data tolerance");
+    strcpy(u, "{\"measured\": true, \"allow_unphysical\": true, ");
+    strcat(u, t + 1);
+    assert_int_equal(bike_io_parse_design(u, strlen(u), "m.json", &d, &err),
+                     BIKE_OK);
+    assert_int_equal(d.viol[0].beyond, 1);
+    free(t);
+    free(u);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -238,6 +371,9 @@ int main(void)
         cmocka_unit_test(test_unphysical),
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_long_escaped_strings),
+        cmocka_unit_test(test_uncertainty_round_trip),
+        cmocka_unit_test(test_uncertainty_errors),
+        cmocka_unit_test(test_measured_designs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

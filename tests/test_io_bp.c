@@ -1,11 +1,18 @@
-/* test_io_bp.c: the BicycleParameters benchmark text format (bike_io_bp.h).
+/* test_io_bp.c: the BicycleParameters text files (bike_io_bp.h):
+ * parameter files and raw measurement files.
  *
- * Format: moorepants/BicycleParameters, data/bicycles/Benchmark/Parameters/
- * BenchmarkBenchmark.txt ("name = value+/-uncertainty", "lam" for lambda).
- * Values: Meijaard et al. 2007, Table 1 (the benchmark bicycle). */
+ * Format: moorepants/BicycleParameters, data/bicycles/NAME/Parameters/
+ * NAMEBenchmark.txt ("name = value+/-uncertainty", "lam" for lambda) and
+ * NAME/RawData/NAMEMeasured.txt.  Values: Meijaard et al. 2007, Table 1
+ * (the benchmark bicycle), and every file of the package's data folder,
+ * copied with its licence in tests/data/bp/ (read relative to the
+ * repository root, where `make unit` runs the tests). */
 #include "bike_test.h"
 
+#include "bike_eig.h"
+#include "bike_io.h"
 #include "bike_io_bp.h"
+#include "bike_model.h"
 #include "bike_params.h"
 
 #include <stdlib.h>
@@ -119,6 +126,51 @@ static void test_forms(void **state)
     free(t);
 }
 
+/* The package's reader (io.load_parameter_text_file): a trailing
+ * "# comment" is cut; comma-separated values are averaged as the
+ * `uncertainties` package does (independent values: mean, sigma =
+ * sqrt(sum sigma_i^2) / n); "(m+/-u)e-03" scales both. */
+static void test_comments_and_averages(void **state)
+{
+    char *t = malloc(sizeof(BENCH) + 400);
+    bike_io_bp_result *r = malloc(sizeof(*r));
+    bike_err err;
+    char *at;
+    int iw = bike_params_find("w"), ih = bike_params_find("IHzz");
+
+    (void)state;
+    assert_non_null(t);
+    assert_non_null(r);
+    strcpy(t, "w = 1.00+/-0.003 , 1.04+/-0.004  # two tapes: averaged\n");
+    strcat(t, strstr(BENCH, "\n") + 1);
+    at = strstr(t, "IHzz = 0.00708+/-0.0");
+    memcpy(at, "IHzz=(7.08+/-1)e-03 ", 20);
+    assert_int_equal(bike_io_bp_read(t, strlen(t), "t.txt", NULL, r, &err),
+                     BIKE_OK);
+    assert_int_equal(r->kind, BIKE_IO_BP_PARAMETERS);
+    assert_close(r->p.w, 1.02, 1e-15, 0.0);
+    assert_close(r->sigma[iw], 0.0025, 1e-14, 0.0); /* sqrt(9+16)e-3 / 2 */
+    assert_true(r->p.IHzz == 7.08e-03);
+    assert_close(r->sigma[ih], 1e-03, 1e-15, 0.0);
+    assert_int_equal(r->n_uncertain, 26);
+    /* Mixed, negative and non-numeric standard deviations are refused. */
+    strcpy(t, BENCH);
+    at = strstr(t, "c = 0.08+/-0.0");
+    memcpy(at, "c=0.08+/-1, 9 ", 14);
+    assert_int_equal(bike_io_bp_read(t, strlen(t), "t.txt", NULL, r, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "line 2: \"c\": either every value"));
+    strcpy(t, BENCH);
+    at = strstr(t, "c = 0.08+/-0.0");
+    memcpy(at, "c = 0.08+/--1 ", 14);
+    assert_int_equal(bike_io_bp_read(t, strlen(t), "t.txt", NULL, r, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "line 2: \"c\": the standard deviation"));
+    assert_non_null(strstr(err.msg, ">= 0"));
+    free(t);
+    free(r);
+}
+
 /* Replaces line `line` (1-based) of BENCH by `repl` (NULL: deletes it)
  * and expects an error that names "line N". */
 static void expect_line_error(int line, const char *repl, int want_line,
@@ -217,18 +269,449 @@ static void test_unphysical(void **state)
     assert_non_null(strstr(err.msg, "mB"));
 }
 
+
+/* ---- the package's files ------------------------------------------------*/
+
+#define BP_DIR "tests/data/bp/bicycles/"
+
+static char *read_text(const char *path)
+{
+    char *text = NULL;
+    size_t len = 0;
+    bike_err err;
+
+    if (bike_io_read_file(path, &text, &len, &err) != BIKE_OK) {
+        print_error("%s (run the tests from the repository root)\n",
+                    err.msg);
+        fail();
+    }
+    return text;
+}
+
+static void read_bp(const char *name, const char *kind,
+                    const bike_io_bp_opts *o, bike_io_bp_result *r)
+{
+    char path[256];
+    bike_err err;
+
+    (void)snprintf(path, sizeof(path), BP_DIR "%s/%s/%s%s.txt", name,
+                   (kind[0] == 'B') ? "Parameters" : "RawData", name, kind);
+    if (bike_io_bp_read_file(path, o, r, &err) != BIKE_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+}
+
+/* The weave and capsize speeds of the package's Parameters files, computed
+ * by the package itself (its own eigenvalue routine, bisected to 1e-10
+ * m/s): the reference table of ../shared/reference/bicycleparameters/
+ * README.md (BicycleParameters 1.4.0.dev0).  NAN: no capsize speed. */
+static const struct {
+    const char *name;
+    double weave, capsize;
+    size_t nviol, nnotes;
+} PUBLISHED[12] = {
+    {"Balanceassistv1", 3.4421339120, 4.3526211918, 0, 0},
+    {"Benchmark", 4.2923825363, 6.0242620154, 0, 0},
+    {"Browser", 4.1953756310, 4.3501115006, 1, 0},
+    {"Browserins", 4.0326672913, 4.2949479688, 0, 0},
+    {"Crescendo", 4.8046252754, 6.1052154723, 0, 0},
+    {"Fisher", 3.8039937184, 6.1348012472, 0, 0},
+    {"Pista", 3.6743182651, 5.4652489396, 0, 0},
+    {"Rigid", 5.0083877167, 6.4290536046, 0, 1},
+    {"Silver", 3.9858318447, 7.8956099536, 0, 4},
+    {"Tms", 2.8410083234, NAN, 0, 0},
+    {"Yellow", 3.4768887463, 4.6841799468, 1, 0},
+    {"Yellowrev", 3.7592036311, NAN, 1, 0},
+};
+
+/* Every Parameters file of the package imports, and its weave and capsize
+ * speeds (exact Routh-Hurwitz set) are the package's to 1e-9 m/s.  Three
+ * are accepted only by the measured-data rule (Browser's rear frame,
+ * Yellow's and Yellowrev's front frames); Silver's four redundant keys and
+ * Rigid's handlebar and fork are checked and noted. */
+static void test_all_parameter_files(void **state)
+{
+    bike_io_bp_result *r = malloc(sizeof(*r));
+    size_t i;
+
+    (void)state;
+    assert_non_null(r);
+    for (i = 0; i < 12; i++) {
+        bike_model m;
+        bike_stable_set set;
+        bike_err err;
+        read_bp(PUBLISHED[i].name, "Benchmark", NULL, r);
+        assert_int_equal(r->kind, BIKE_IO_BP_PARAMETERS);
+        assert_int_equal(r->nviol, PUBLISHED[i].nviol);
+        assert_int_equal(r->nnotes, PUBLISHED[i].nnotes);
+        /* Tms has no +/-, Balanceassistv1 none on g. */
+        assert_int_equal(r->n_uncertain,
+                         (strcmp(PUBLISHED[i].name, "Tms") == 0)
+                             ? 0
+                             : ((PUBLISHED[i].name[1] == 'a') ? 25 : 26));
+        assert_int_equal(bike_model_from_params(&r->p, &m, &err), BIKE_OK);
+        assert_int_equal(bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &set, &err),
+                         BIKE_OK);
+        assert_close(bike_eig_weave_speed(&set), PUBLISHED[i].weave, 0.0,
+                     1e-9);
+        assert_close(bike_eig_capsize_speed(&set), PUBLISHED[i].capsize,
+                     0.0, 1e-9);
+    }
+    read_bp("Browser", "Benchmark", NULL, r);
+    assert_string_equal(r->viol[0].key, "IByy");
+    read_bp("Yellow", "Benchmark", NULL, r);
+    assert_string_equal(r->viol[0].body, "front frame");
+    read_bp("Silver", "Benchmark", NULL, r);
+    assert_non_null(strstr(r->notes[0], "\"IRzz\" checked"));
+    assert_non_null(strstr(r->notes[3], "\"yH\" checked"));
+    read_bp("Rigid", "Benchmark", NULL, r);
+    assert_non_null(strstr(r->notes[0], "checked against the front frame H"));
+    free(r);
+}
+
+/* The resolution of the number printed after "KEY = " (value: 0, sigma:
+ * 1) in text: 10^-(decimals), times its exponent. */
+static double printed_resolution(const char *text, const char *key,
+                                 int which)
+{
+    char pat[32];
+    const char *at, *s, *dot;
+    int dec = 0;
+    double e = 1.0;
+
+    (void)snprintf(pat, sizeof(pat), "\n%s = ", key);
+    at = strstr(text, pat);
+    if ((at == NULL) && (strncmp(text, pat + 1, strlen(pat + 1)) == 0)) {
+        at = text - 1;
+    }
+    assert_non_null(at);
+    s = at + strlen(pat);
+    if (which == 1) {
+        s = strstr(s, "+/-");
+        assert_non_null(s);
+        s += 3;
+    }
+    dot = s;
+    while ((*dot != '\0') && (*dot != '.') && (*dot != '+') &&
+           (*dot != '\n') && (*dot != 'e')) {
+        dot++;
+    }
+    if (*dot == '.') {
+        const char *d = dot + 1;
+        while ((*d >= '0') && (*d <= '9')) {
+            dec++;
+            d++;
+        }
+        if (*d == 'e') {
+            e = pow(10.0, strtod(d + 1, NULL));
+        }
+    }
+    return pow(10.0, -dec) * e;
+}
+
+/* Raw measurements against the package's Parameters file of the same
+ * bicycle: every value and standard deviation equal to the digits printed
+ * (half a unit of the last printed digit; the files hold 12 significant
+ * digits, Balanceassistv1's only those its uncertainties justify).  For
+ * the offset geometry (Rigid, Balanceassistv1) the package gives lambda the
+ * sigma of its first guess atan(c / (a + b)) as a new independent variable
+ * (bicycle.lambda_from_abc); with that rule (BIKE_LAM_SIGMA_PACKAGE) the
+ * sigmas agree too, and with the exact derivatives they differ (Rigid's
+ * trail: 1.0049e-4 m against the package's 1.4436e-4 m). */
+static void compare_raw(const char *name, bike_lam_sigma ls,
+                        int sigmas_equal)
+{
+    bike_io_bp_result *raw = malloc(sizeof(*raw)), *ref = malloc(sizeof(*ref));
+    bike_io_bp_opts o;
+    char path[256], *text;
+    size_t i;
+
+    assert_non_null(raw);
+    assert_non_null(ref);
+    bike_io_bp_opts_default(&o);
+    o.lam_sigma = ls;
+    read_bp(name, "Measured", &o, raw);
+    read_bp(name, "Benchmark", NULL, ref);
+    (void)snprintf(path, sizeof(path), BP_DIR "%s/Parameters/%sBenchmark.txt",
+                   name, name);
+    text = read_text(path);
+    assert_int_equal(raw->kind, BIKE_IO_BP_RAW);
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        const char *k = bike_io_bp_name(i);
+        double want = bike_params_get(&ref->p, i);
+        double got = bike_params_get(&raw->p, i);
+        double res = printed_resolution(text, k, 0);
+        if ((strcmp(k, "g") == 0) && (strcmp(name, "Balanceassistv1") == 0)) {
+            assert_close(got, want, 0.0, 0.0); /* printed without +/- */
+            continue;
+        }
+        assert_close(got, want, 1e-15, 0.5 * res * (1.0 + 1e-9));
+        if (sigmas_equal) {
+            res = printed_resolution(text, k, 1);
+            assert_close(raw->sigma[i], ref->sigma[i], 1e-15,
+                         0.5 * res * (1.0 + 1e-9));
+        }
+    }
+    free(text);
+    free(raw);
+    free(ref);
+}
+
+static void test_raw_against_parameters(void **state)
+{
+    static const char *const WGF[7] = {"Browser", "Browserins", "Crescendo",
+                                       "Fisher", "Pista", "Yellow",
+                                       "Yellowrev"};
+    bike_io_bp_result *r = malloc(sizeof(*r));
+    bike_io_bp_opts o;
+    size_t i;
+
+    (void)state;
+    for (i = 0; i < 7; i++) {
+        compare_raw(WGF[i], BIKE_LAM_SIGMA_EXACT, 1);
+    }
+    compare_raw("Rigid", BIKE_LAM_SIGMA_PACKAGE, 1);
+    compare_raw("Balanceassistv1", BIKE_LAM_SIGMA_PACKAGE, 1);
+    compare_raw("Rigid", BIKE_LAM_SIGMA_EXACT, 0);
+    compare_raw("Balanceassistv1", BIKE_LAM_SIGMA_EXACT, 0);
+    /* The documented difference: Rigid's trail. */
+    assert_non_null(r);
+    bike_io_bp_opts_default(&o);
+    read_bp("Rigid", "Measured", &o, r);
+    assert_close(r->sigma[1], 1.0049e-4, 1e-4, 0.0);
+    o.lam_sigma = BIKE_LAM_SIGMA_PACKAGE;
+    read_bp("Rigid", "Measured", &o, r);
+    assert_close(r->sigma[1], 0.000144359307346, 1e-10, 0.0);
+    free(r);
+}
+
+/* Every raw file imports, except Silver's (rider dimensions only): Gyro's
+ * flywheel is dropped with a note, Rigid's and Rigidcl's front frames are
+ * combined from handlebar and fork, unused keys are noted. */
+static void test_all_raw_files(void **state)
+{
+    static const char *const OK[12] = {
+        "Balanceassistv1", "Browser", "Browserins", "Crescendo",
+        "Fisher", "Gyro", "Pista", "Rigid",
+        "Rigidcl", "Stratos", "Yellow", "Yellowrev"};
+    bike_io_bp_result *r = malloc(sizeof(*r));
+    bike_err err;
+    size_t i, k;
+    int fly = 0, comb = 0, unused = 0, rider = 0;
+
+    (void)state;
+    assert_non_null(r);
+    for (i = 0; i < 12; i++) {
+        read_bp(OK[i], "Measured", NULL, r);
+        assert_int_equal(r->kind, BIKE_IO_BP_RAW);
+        assert_int_equal(r->n_uncertain, 26);
+        for (k = 0; k < r->nnotes; k++) {
+            fly += (strstr(r->notes[k], "flywheel D dropped (mass 2.4494") !=
+                    NULL);
+            comb += (strstr(r->notes[k], "combined from the handlebar G") !=
+                     NULL);
+            unused += (strstr(r->notes[k], "not used: aB4 (line 4)") != NULL);
+            rider += (strstr(r->notes[k], "rider dimensions not used") !=
+                      NULL);
+        }
+    }
+    assert_int_equal(fly, 1);    /* Gyro */
+    assert_int_equal(comb, 2);   /* Rigid, Rigidcl */
+    assert_int_equal(unused, 1); /* Gyro's aB4 has no alphaB4 */
+    assert_int_equal(rider, 10); /* all but Fisher and Pista */
+    assert_int_equal(bike_io_bp_read_file(BP_DIR
+                                          "Silver/RawData/SilverMeasured.txt",
+                                          NULL, r, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "line 1: \"lcs\": no bicycle "
+                                    "measurements"));
+    assert_int_equal(bike_io_bp_read_file(BP_DIR "MeasuredTemplate.txt",
+                                          NULL, r, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "line 1: \"dF\": expected a number"));
+    free(r);
+}
+
+/* Makes every line of text that starts with prefix a comment. */
+static void comment_out(char *text, const char *prefix)
+{
+    size_t n = strlen(prefix), i = 0;
+
+    while (text[i] != '\0') {
+        if (strncmp(text + i, prefix, n) == 0) {
+            text[i] = '#';
+        }
+        while ((text[i] != '\0') && (text[i] != '\n')) {
+            i++;
+        }
+        if (text[i] == '\n') {
+            i++;
+        }
+    }
+}
+
+/* Reads text with `from` replaced by `to` (first occurrence). */
+static int read_changed_o(const char *path, const char *from,
+                          const char *to, const bike_io_bp_opts *o,
+                          bike_io_bp_result *r, bike_err *err)
+{
+    char *text = read_text(path), *buf, *at;
+    size_t nf = strlen(from), nt = strlen(to), n = strlen(text);
+    int st;
+
+    at = strstr(text, from);
+    assert_non_null(at);
+    buf = malloc(n - nf + nt + 1);
+    assert_non_null(buf);
+    memcpy(buf, text, (size_t)(at - text));
+    memcpy(buf + (at - text), to, nt);
+    strcpy(buf + (at - text) + nt, at + nf);
+    st = bike_io_bp_read(buf, strlen(buf), "x.txt", o, r, err);
+    free(buf);
+    free(text);
+    return st;
+}
+
+static int read_changed(const char *path, const char *from, const char *to,
+                        bike_io_bp_result *r, bike_err *err)
+{
+    return read_changed_o(path, from, to, NULL, r, err);
+}
+
+static void expect_msg(const bike_err *err, const char *a, const char *b)
+{
+    if ((strstr(err->msg, a) == NULL) ||
+        ((b != NULL) && (strstr(err->msg, b) == NULL))) {
+        print_error("message '%s' lacks '%s' or '%s'\n", err->msg, a,
+                    (b != NULL) ? b : "");
+        fail();
+    }
+}
+
+/* Redundant keys: a contradiction names both keys and the line; within 3
+ * sigma + 1e-9 relative they agree.  Handlebar G and fork S: without H
+ * they make it (equal to the package's H of Rigid to its 12 digits); a
+ * contradicting or partial H is refused. */
+static void test_redundant_and_extra_bodies(void **state)
+{
+    const char *silver = BP_DIR "Silver/Parameters/SilverBenchmark.txt";
+    const char *rigid = BP_DIR "Rigid/Parameters/RigidBenchmark.txt";
+    bike_io_bp_result *r = malloc(sizeof(*r)), *ref = malloc(sizeof(*ref));
+    bike_err err;
+    char *text;
+
+    (void)state;
+    assert_non_null(r);
+    assert_non_null(ref);
+    assert_int_equal(read_changed(silver, "IRzz = 0.078+/-0.0",
+                                  "IRzz = 0.079+/-0.0", r, &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "line 9: \"IRzz\" = 0.079 contradicts \"IRxx\" = 0.078 "
+                     "(line 7)",
+               "3 sigma");
+    assert_int_equal(read_changed(silver, "IRzz = 0.078+/-0.0",
+                                  "IRzz = 0.079+/-0.0005", r, &err),
+                     BIKE_OK); /* 0.001 <= 3 x 0.0005 */
+    assert_int_equal(read_changed(silver, "yB = 0.0+/-0.0", "yB = 0.01", r,
+                                  &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "line 11: \"yB\" = 0.01 must be 0", "x-z plane");
+    /* Rigid without H: combined from G and S. */
+    read_bp("Rigid", "Benchmark", NULL, ref);
+    text = read_text(rigid);
+    comment_out(text, "IH");
+    comment_out(text, "mH ");
+    comment_out(text, "xH ");
+    comment_out(text, "zH ");
+    assert_int_equal(bike_io_bp_read(text, strlen(text), "x.txt", NULL, r,
+                                     &err),
+                     BIKE_OK);
+    assert_non_null(strstr(r->notes[0], "front frame H combined"));
+    assert_close(r->p.mH, ref->p.mH, 1e-15, 0.0);
+    assert_close(r->p.xH, ref->p.xH, 1e-11, 0.0);
+    assert_close(r->p.zH, ref->p.zH, 1e-11, 0.0);
+    assert_close(r->p.IHxx, ref->p.IHxx, 1e-11, 0.0);
+    assert_close(r->p.IHyy, ref->p.IHyy, 1e-11, 0.0);
+    assert_close(r->p.IHzz, ref->p.IHzz, 1e-11, 0.0);
+    assert_close(r->p.IHxz, ref->p.IHxz, 1e-11, 0.0);
+    free(text);
+    /* H contradicting G + S, or given in part. */
+    assert_int_equal(read_changed(rigid, "IHxx = 0.343873849682+/-",
+                                  "IHxx = 0.363873849682+/-", r, &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "line 11: \"IHxx\" = 0.363873849682 contradicts the "
+                     "handlebar G and fork S (\"IGxx\", \"ISxx\")",
+               "parallel-axis theorem");
+    assert_int_equal(read_changed(rigid, "IHzz = ", "#Hzz = ", r, &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "\"IHzz\": missing", "partly given");
+    assert_int_equal(read_changed(rigid, "ISzz = ", "#Szz = ", r, &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "\"ISzz\": missing", "handlebar G and fork S");
+    free(r);
+    free(ref);
+}
+
+/* Raw files: a missing period names the key and the line of the angle that
+ * needs it; a key of the other kind of file is refused; a violation beyond
+ * the measured-data tolerance only with allow_unphysical. */
+static void test_raw_errors(void **state)
+{
+    const char *browser = BP_DIR "Browser/RawData/BrowserMeasured.txt";
+    const char *params = BP_DIR "Browser/Parameters/BrowserBenchmark.txt";
+    bike_io_bp_result *r = malloc(sizeof(*r));
+    bike_io_bp_opts o;
+    bike_err err;
+
+    (void)state;
+    assert_non_null(r);
+    assert_int_equal(read_changed(browser, "TtB2 = ", "# TtB2 = ", r, &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "x.txt: line 17: \"TtB2\": missing", "alphaB2");
+    assert_int_equal(read_changed(browser, "TcH1 = ", "# TcH1 = ", r, &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "\"TcH1\": missing", NULL);
+    assert_int_equal(read_changed(browser, "lF = 0.293", "lam = 0.3", r,
+                                  &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "line 2: \"lP\": a raw measurement, but line 1 "
+                     "(\"lam\") makes this a benchmark parameter file",
+               NULL);
+    /* Browser's rear frame is 2.3 % over: beyond a 2 % tolerance it would
+     * fail; make it 4 % over. */
+    assert_int_equal(read_changed(params, "IByy = 1.3163960125",
+                                  "IByy = 1.3463960125", r, &err),
+                     BIKE_EINVAL);
+    expect_msg(&err, "\"IByy\"", "beyond the measured-data tolerance");
+    bike_io_bp_opts_default(&o);
+    o.allow_unphysical = 1;
+    assert_int_equal(read_changed_o(params, "IByy = 1.3163960125",
+                                    "IByy = 1.3463960125", &o, r, &err),
+                     BIKE_OK);
+    assert_int_equal(r->nviol, 1);
+    assert_int_equal(r->viol[0].beyond, 1);
+    free(r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_benchmark_file),
         cmocka_unit_test(test_round_trip_exact),
         cmocka_unit_test(test_forms),
+        cmocka_unit_test(test_comments_and_averages),
         cmocka_unit_test(test_unknown_name),
         cmocka_unit_test(test_no_number),
         cmocka_unit_test(test_duplicate),
         cmocka_unit_test(test_non_finite),
         cmocka_unit_test(test_missing),
         cmocka_unit_test(test_unphysical),
+        cmocka_unit_test(test_all_parameter_files),
+        cmocka_unit_test(test_raw_against_parameters),
+        cmocka_unit_test(test_all_raw_files),
+        cmocka_unit_test(test_redundant_and_extra_bodies),
+        cmocka_unit_test(test_raw_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

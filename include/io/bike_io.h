@@ -35,16 +35,33 @@ typedef struct bike_design {
     char name[128];        /* "name", or the file's base name */
     char description[512]; /* optional */
     char source[512];      /* optional */
+    /* Optional "uncertainty": {"KEY": sigma, ...}: standard deviations by
+     * parameter name (table order here), finite and >= 0. */
+    int has_uncertainty;                    /* the object is present */
+    double sigma[BIKE_NPARAMS];             /* 0 where not given */
+    unsigned char has_sigma[BIKE_NPARAMS];  /* 1: the key is given */
+    /* Optional "measured": true: measured data, checked with the
+     * measured-data rule (bike_params_check_measured) instead of
+     * bike_params_check; "allow_unphysical": true also accepts a
+     * triangle-inequality violation beyond its tolerance. */
+    int measured;
+    int allow_unphysical;
+    /* Violations the measured-data rule accepted (set by the loader). */
+    size_t nviol;
+    bike_params_violation viol[BIKE_PARAMS_NBODIES];
 } bike_design;
 
 /* Parses and checks a design from JSON text (text[len] must be NUL); `path`
- * is used in messages. */
+ * is used in messages.  "uncertainty" must be an object of benchmark
+ * parameter names with finite numbers >= 0 (an unknown or duplicate key,
+ * a negative or non-finite sigma is an error naming the key). */
 int bike_io_parse_design(const char *text, size_t len, const char *path,
                          bike_design *d, bike_err *err);
 int bike_io_load_design(const char *path, bike_design *d, bike_err *err);
 
-/* The JSON text of a design (keys in table order, 17 significant digits so
- * that values round-trip exactly).  The caller frees the string. */
+/* The JSON text of a design (keys in table order, the shortest digits that
+ * round-trip exactly; "measured" and "allow_unphysical" when set, then
+ * "uncertainty" when present).  The caller frees the string. */
 char *bike_io_design_json(const bike_design *d);
 
 /* Writes text to path atomically (temporary file in the same folder, fsync,

@@ -1,13 +1,41 @@
-/* bike_io_bp.h: the plain-text benchmark-parameter format of the
- * BicycleParameters Python package (moorepants/BicycleParameters,
- * data/bicycles/NAME/Parameters/NAMEBenchmark.txt), part of the io module.
+/* bike_io_bp.h: the plain-text files of the BicycleParameters Python
+ * package (J. K. Moore and contributors, moorepants/BicycleParameters),
+ * part of the io module: benchmark parameters
+ * (bicycles/NAME/Parameters/NAMEBenchmark.txt) and raw measurements
+ * (bicycles/NAME/RawData/NAMEMeasured.txt).
  *
- * One parameter a line, `name = value` or `name = value+/-uncertainty`
- * (the `uncertainties` package's text, also `(value+/-u)e-05`); blank lines
- * and lines starting with # are allowed.  Names are the benchmark names of
- * bike_params_table() except `lam` for lambda.  Every parameter must appear
- * exactly once.  Uncertainties are dropped (the count is returned so the
- * caller can say so).
+ * One quantity a line, `name = value`, `name = value+/-sigma` (the
+ * `uncertainties` package's text, also `(value+/-sigma)e-05`), or several
+ * comma-separated values (repeated measurements), which are averaged as
+ * the package does: the mean, with sigma = sqrt(sum sigma_i^2) / n (every
+ * value an independent measurement); either every value of a line has
+ * +/- or none.  Blank lines, lines starting with # and trailing `# comment`s
+ * are allowed.  Every name at most once.
+ *
+ * Parameter files: the 26 benchmark parameters (`lam` is lambda), and
+ *  - redundant keys, checked for consistency and dropped with a note:
+ *    IRzz = IRxx and IFzz = IFxx (wheels are symmetric about their axle),
+ *    yB = yH = 0 and IBxy = IByz = IHxy = IHyz = 0 (the bicycle is
+ *    symmetric about its x-z plane);
+ *  - the handlebar G and the fork S measured apart (mG, xG, zG, IGxx,
+ *    IGyy, IGzz, IGxz and the same with S): combined into the front frame
+ *    H by mass, mass centre and the parallel-axis theorem when H is
+ *    absent (bike_body_combine_sigma), checked against H when both are
+ *    given;
+ *  - a flywheel D (mD, IDxx, IDyy): dropped with a note (the benchmark
+ *    model has no body spinning apart from the wheels).
+ * Two values agree when |a - b| <= BIKE_IO_BP_AGREE_NSIGMA sqrt(sa^2 +
+ * sb^2) + BIKE_IO_BP_AGREE_RTOL max(1, |a|, |b|) (SI units); otherwise the
+ * file is refused, naming both keys and the line.
+ *
+ * Raw measurement files (the keys of bike_raw_table(), plus the rider's
+ * dimensions and a few other keys that are noted and not used): the 26
+ * parameters and their uncertainties are computed by bike_measure_compute.
+ * A file is a raw one when it holds a key that only raw files have.
+ *
+ * Both kinds are then checked with the measured-data rule
+ * (bike_params_check_measured): a triangle-inequality violation within the
+ * tolerance is accepted and reported in the result.
  */
 #ifndef BIKE_IO_BP_H
 #define BIKE_IO_BP_H
@@ -15,28 +43,79 @@
 #include <stddef.h>
 
 #include "bike_err.h"
+#include "bike_measure.h"
 #include "bike_params.h"
+
+/* Agreement of redundant values (see above). */
+#define BIKE_IO_BP_AGREE_NSIGMA 3.0
+#define BIKE_IO_BP_AGREE_RTOL 1e-9
+
+/* Room for notes; a last note says how many more there were. */
+#define BIKE_IO_BP_MAX_NOTES 16
+#define BIKE_IO_BP_NOTE_LEN 400
 
 /* The format's name of parameter i of bike_params_table() ("lam" for
  * lambda, else the table's name). */
 const char *bike_io_bp_name(size_t i);
 
-/* Parses text (text[len] must be NUL).  On success p holds the 26
- * parameters and *n_uncertain (may be NULL) the number of values that came
- * with an uncertainty.  Errors (BIKE_EINVAL) name `path`, the line number
- * and the rule: unknown name, no number, duplicate, non-finite value, a
- * missing parameter; the result must also pass bike_params_check. */
+typedef enum bike_io_bp_kind {
+    BIKE_IO_BP_PARAMETERS = 0, /* NAMEBenchmark.txt */
+    BIKE_IO_BP_RAW = 1         /* NAMEMeasured.txt */
+} bike_io_bp_kind;
+
+typedef struct bike_io_bp_opts {
+    int allow_unphysical;     /* accept a triangle-inequality violation
+                                 beyond the measured-data tolerance */
+    bike_lam_sigma lam_sigma; /* raw files: lambda's uncertainty rule */
+} bike_io_bp_opts;
+
+/* Defaults: strict beyond the tolerance, exact lambda uncertainty. */
+void bike_io_bp_opts_default(bike_io_bp_opts *o);
+
+typedef struct bike_io_bp_result {
+    bike_io_bp_kind kind;
+    bike_params p;
+    double sigma[BIKE_NPARAMS];           /* standard deviations (0: none) */
+    unsigned char has_sigma[BIKE_NPARAMS]; /* 1: a standard deviation was
+                                              given or computed */
+    size_t n_uncertain;                   /* parameters with has_sigma */
+    size_t nnotes;                        /* what was checked, dropped,
+                                             combined or not used */
+    char notes[BIKE_IO_BP_MAX_NOTES][BIKE_IO_BP_NOTE_LEN];
+    size_t nviol;                         /* accepted violations */
+    bike_params_violation viol[BIKE_PARAMS_NBODIES];
+} bike_io_bp_result;
+
+/* Parses text (text[len] must be NUL) of either kind.  Errors
+ * (BIKE_EINVAL) name `path`, the line and the key: unknown name, no
+ * number, a negative sigma, a duplicate, a non-finite value, a missing
+ * parameter or measurement (with the line of the key that needs it), a
+ * contradiction between redundant keys (both keys named), a raw file
+ * without bicycle measurements, or a body that breaks the measured-data
+ * rule. */
+int bike_io_bp_read(const char *text, size_t len, const char *path,
+                    const bike_io_bp_opts *o, bike_io_bp_result *r,
+                    bike_err *err);
+
+/* Reads a file (bike_io_read_file) and parses it. */
+int bike_io_bp_read_file(const char *path, const bike_io_bp_opts *o,
+                         bike_io_bp_result *r, bike_err *err);
+
+/* The parameters of bike_io_bp_read with the default options, and the
+ * number of them that came with an uncertainty (n_uncertain may be NULL). */
 int bike_io_bp_parse(const char *text, size_t len, const char *path,
                      bike_params *p, size_t *n_uncertain, bike_err *err);
-
-/* Reads and parses a file (bike_io_read_file, then bike_io_bp_parse). */
 int bike_io_bp_load(const char *path, bike_params *p, size_t *n_uncertain,
                     bike_err *err);
 
-/* The text of p in the same format: an optional `# comment` header line
+/* The text of p as a parameter file: an optional `# comment` header line
  * (NULL: none), then one `name = value` line per parameter in table order,
- * each value in the shortest form that reads back exactly.  The caller
- * frees the string; NULL when out of memory. */
+ * each value in the shortest form that reads back exactly; with sigma (may
+ * be NULL) and has_sigma (NULL: all), `name = value+/-sigma` where given.
+ * The caller frees the string; NULL when out of memory. */
 char *bike_io_bp_text(const bike_params *p, const char *comment);
+char *bike_io_bp_text_sigma(const bike_params *p, const double *sigma,
+                            const unsigned char *has_sigma,
+                            const char *comment);
 
 #endif

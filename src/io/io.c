@@ -116,6 +116,50 @@ static int copy_string(const cJSON *item, const char *path, const char *key,
     return BIKE_OK;
 }
 
+/* "uncertainty": {"KEY": sigma, ...}, KEY a parameter name, sigma a
+ * finite number >= 0. */
+static int parse_uncertainty(const cJSON *obj, const char *path,
+                             bike_design *d, bike_err *err)
+{
+    const cJSON *item;
+    const char *dup;
+
+    if (!cJSON_IsObject(obj)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "%s: \"uncertainty\": must be an object of "
+                            "standard deviations by parameter name",
+                            path);
+    }
+    dup = duplicate_key(obj);
+    if (dup != NULL) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "%s: \"uncertainty\": " KEY_FMT ": duplicate key",
+                            path, KEY_ARG(dup));
+    }
+    d->has_uncertainty = 1;
+    for (item = obj->child; item != NULL; item = item->next) {
+        const char *key = item->string;
+        int k = bike_params_find(key);
+        if (k < 0) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"uncertainty\": " KEY_FMT ": unknown "
+                                "key (standard deviations are given by the "
+                                "26 benchmark parameter names)",
+                                path, KEY_ARG(key));
+        }
+        if (!cJSON_IsNumber(item) || !isfinite(item->valuedouble) ||
+            (item->valuedouble < 0.0)) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"uncertainty\": \"%s\": must be a "
+                                "finite standard deviation >= 0 (%s)",
+                                path, key, bike_params_table()[k].unit);
+        }
+        d->sigma[k] = item->valuedouble;
+        d->has_sigma[k] = 1;
+    }
+    return BIKE_OK;
+}
+
 /* cJSON parses 1e400 as inf and accepts NaN-free text only; values it
  * cannot represent come back non-finite, which we reject here. */
 int bike_io_parse_design(const char *text, size_t len, const char *path,
@@ -182,11 +226,26 @@ int bike_io_parse_design(const char *text, size_t len, const char *path,
         } else if (strcmp(key, "source") == 0) {
             st = copy_string(item, path, key, d->source, sizeof(d->source),
                              err);
+        } else if ((strcmp(key, "measured") == 0) ||
+                   (strcmp(key, "allow_unphysical") == 0)) {
+            if (!cJSON_IsBool(item)) {
+                st = bike_err_set(err, BIKE_EINVAL,
+                                  "%s: \"%s\": must be true or false", path,
+                                  key);
+            } else if (key[0] == 'm') {
+                d->measured = cJSON_IsTrue(item);
+            } else {
+                d->allow_unphysical = cJSON_IsTrue(item);
+            }
+        } else if (strcmp(key, "uncertainty") == 0) {
+            st = parse_uncertainty(item, path, d, err);
         } else {
             st = bike_err_set(err, BIKE_EINVAL,
                               "%s: " KEY_FMT ": unknown key (a design has "
                               "the 26 benchmark parameters and optional "
-                              "\"name\", \"description\", \"source\")",
+                              "\"name\", \"description\", \"source\", "
+                              "\"measured\", \"allow_unphysical\", "
+                              "\"uncertainty\")",
                               path, KEY_ARG(key));
         }
         if (st != BIKE_OK) {
@@ -201,7 +260,14 @@ int bike_io_parse_design(const char *text, size_t len, const char *path,
             goto fail;
         }
     }
-    st = bike_params_check(&d->p, err);
+    if (d->measured || d->allow_unphysical) {
+        st = bike_params_check_measured(&d->p,
+                                        d->has_uncertainty ? d->sigma : NULL,
+                                        d->allow_unphysical, d->viol,
+                                        &d->nviol, err);
+    } else {
+        st = bike_params_check(&d->p, err);
+    }
     if (st != BIKE_OK) {
         bike_err_prefix(err, path);
         goto fail;
@@ -246,6 +312,22 @@ static char *json_literal(const char *text)
     return q;
 }
 
+/* Shortest %g form of v that reads back exactly ("0" for zero). */
+static void json_number(char *num, size_t cap, double v)
+{
+    int prec;
+
+    for (prec = 1; prec <= 17; prec++) {
+        (void)snprintf(num, cap, "%.*g", prec, v);
+        if (strtod(num, NULL) == v) {
+            break;
+        }
+    }
+    if (v == 0.0) {
+        (void)snprintf(num, cap, "0");
+    }
+}
+
 char *bike_io_design_json(const bike_design *d)
 {
     static const char *const SKEYS[3] = {"name", "description", "source"};
@@ -256,7 +338,7 @@ char *bike_io_design_json(const bike_design *d)
     char *buf = NULL;
 
     /* Size first: each escaped string, and 26 numbers of at most 24
-     * characters with their keys. */
+     * characters with their keys, twice (values and uncertainties). */
     for (i = 0; i < 3; i++) {
         if (svals[i][0] != '\0') {
             lit[i] = json_literal(svals[i]);
@@ -266,7 +348,7 @@ char *bike_io_design_json(const bike_design *d)
             cap += strlen(SKEYS[i]) + strlen(lit[i]) + 8;
         }
     }
-    cap += BIKE_NPARAMS * 48;
+    cap += 2 * BIKE_NPARAMS * 48 + 128;
     buf = malloc(cap);
     if (buf == NULL) {
         goto done;
@@ -278,23 +360,38 @@ char *bike_io_design_json(const bike_design *d)
                                     SKEYS[i], lit[i]);
         }
     }
+    if (d->measured) {
+        pos += (size_t)snprintf(buf + pos, cap - pos, "  \"measured\": true,\n");
+    }
+    if (d->allow_unphysical) {
+        pos += (size_t)snprintf(buf + pos, cap - pos,
+                                "  \"allow_unphysical\": true,\n");
+    }
     for (i = 0; i < BIKE_NPARAMS; i++) {
-        double v = bike_params_get(&d->p, i);
         char num[32];
-        int prec;
-        /* Shortest form that reads back exactly. */
-        for (prec = 1; prec <= 17; prec++) {
-            (void)snprintf(num, sizeof(num), "%.*g", prec, v);
-            if (strtod(num, NULL) == v) {
-                break;
-            }
-        }
-        if (v == 0.0) {
-            (void)snprintf(num, sizeof(num), "0");
-        }
+        json_number(num, sizeof(num), bike_params_get(&d->p, i));
         pos += (size_t)snprintf(buf + pos, cap - pos, "  \"%s\": %s%s\n",
                                 tab[i].name, num,
-                                (i + 1 < BIKE_NPARAMS) ? "," : "");
+                                ((i + 1 < BIKE_NPARAMS) ||
+                                 d->has_uncertainty)
+                                    ? ","
+                                    : "");
+    }
+    if (d->has_uncertainty) {
+        const char *sep = "";
+        pos += (size_t)snprintf(buf + pos, cap - pos, "  \"uncertainty\": {");
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            char num[32];
+            if (!d->has_sigma[i]) {
+                continue;
+            }
+            json_number(num, sizeof(num), d->sigma[i]);
+            pos += (size_t)snprintf(buf + pos, cap - pos, "%s\n    \"%s\": %s",
+                                    sep, tab[i].name, num);
+            sep = ",";
+        }
+        pos += (size_t)snprintf(buf + pos, cap - pos, "%s}\n",
+                                (sep[0] != '\0') ? "\n  " : "");
     }
     (void)snprintf(buf + pos, cap - pos, "}\n");
 done:

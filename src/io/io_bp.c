@@ -1,13 +1,18 @@
-/* io_bp.c: read and write the benchmark-parameter text files of the
- * BicycleParameters Python package (see bike_io_bp.h).
+/* io_bp.c: read and write the text files of the BicycleParameters Python
+ * package (see bike_io_bp.h): benchmark parameter files and raw
+ * measurement files.
  *
- * Grammar of a line, after stripping leading and trailing white space:
- *   empty | '#' anything | NAME ws* '=' ws* VALUE
+ * Grammar of a line, after cutting a `# comment` and white space:
+ *   empty | NAME ws* '=' ws* VALUE (ws* ',' ws* VALUE)*
  *   VALUE = NUMBER [ws* '+/-' ws* NUMBER]
  *         | '(' NUMBER ws* '+/-' ws* NUMBER ')' EXPONENT   (uncertainties'
  *           shared-exponent form, e.g. "(1.2+/-0.1)e-05")
- * NUMBER is what strtod reads (finite).  Anything else is an error that
- * names the line.
+ * NUMBER is what strtod reads (finite); a standard deviation must be >= 0.
+ * Anything else is an error that names the line.  The package's reader
+ * (io.load_parameter_text_file) cuts comments and averages repeated values
+ * the same way; where it would silently take the last of two lines with
+ * the same name, or a value that is not a number, this reader refuses the
+ * file.
  */
 #include "bike_io_bp.h"
 #include "bike_io.h"
@@ -15,12 +20,19 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* Longest line kept for parsing; longer lines are an error. */
 #define BP_LINE_MAX 1024
+
+/* Longest name kept (every known name is shorter). */
+#define BP_NAME_MAX 16
+
+/* Distinct names a file can hold (each known name at most once). */
+#define BP_MAX_ENTRIES 256
 
 const char *bike_io_bp_name(size_t i)
 {
@@ -35,6 +47,13 @@ const char *bike_io_bp_name(size_t i)
     return tab[i].name;
 }
 
+void bike_io_bp_opts_default(bike_io_bp_opts *o)
+{
+    memset(o, 0, sizeof(*o));
+    o->allow_unphysical = 0;
+    o->lam_sigma = BIKE_LAM_SIGMA_EXACT;
+}
+
 static int find_bp_name(const char *name)
 {
     size_t i;
@@ -46,6 +65,124 @@ static int find_bp_name(const char *name)
     }
     return -1;
 }
+
+/* ---- names of the two kinds ---------------------------------------------*/
+
+/* Redundant keys of parameter files: the value they must have is another
+ * parameter's (equals) or zero (equals == NULL). */
+typedef struct redundant {
+    const char *name;
+    const char *equals;
+    const char *why;
+} redundant;
+
+static const redundant REDUNDANT[] = {
+    {"IRzz", "IRxx", "a wheel is symmetric about its axle"},
+    {"IFzz", "IFxx", "a wheel is symmetric about its axle"},
+    {"yB", NULL, "the bicycle is symmetric about its x-z plane"},
+    {"yH", NULL, "the bicycle is symmetric about its x-z plane"},
+    {"IBxy", NULL, "the bicycle is symmetric about its x-z plane"},
+    {"IByz", NULL, "the bicycle is symmetric about its x-z plane"},
+    {"IHxy", NULL, "the bicycle is symmetric about its x-z plane"},
+    {"IHyz", NULL, "the bicycle is symmetric about its x-z plane"},
+};
+#define NREDUNDANT (sizeof(REDUNDANT) / sizeof(REDUNDANT[0]))
+
+/* Extra bodies of parameter files: handlebar G and fork S (7 keys each,
+ * in bike_body order), flywheel D. */
+static const char *const GS_KEYS[2][7] = {
+    {"mG", "xG", "zG", "IGxx", "IGyy", "IGzz", "IGxz"},
+    {"mS", "xS", "zS", "ISxx", "ISyy", "ISzz", "ISxz"},
+};
+static const char *const H_KEYS[7] = {"mH",   "xH",   "zH",  "IHxx",
+                                      "IHyy", "IHzz", "IHxz"};
+static const char *const D_KEYS[3] = {"mD", "IDxx", "IDyy"};
+
+/* Keys of raw files that the benchmark parameters do not use. */
+typedef struct ignored {
+    const char *name;
+    int rider; /* 1: a dimension of the rider's position on the bicycle */
+} ignored;
+
+static const ignored IGNORED[] = {
+    {"lcs", 1},   {"hbb", 1},  {"lsp", 1},  {"lst", 1},
+    {"lamst", 1}, {"whb", 1},  {"LhbF", 1}, {"LhbR", 1},
+    {"xcl", 0},   {"zcl", 0},  {"ds1", 0},  {"ds3", 0},
+};
+#define NIGNORED (sizeof(IGNORED) / sizeof(IGNORED[0]))
+
+enum { KNOWN_PAR = 1, KNOWN_RAW = 2 };
+
+static int find_in(const char *const *list, size_t n, const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        if (strcmp(list[i], name) == 0) {
+            return (int)i;
+        }
+    }
+    return -1;
+}
+
+static int find_redundant(const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < NREDUNDANT; i++) {
+        if (strcmp(REDUNDANT[i].name, name) == 0) {
+            return (int)i;
+        }
+    }
+    return -1;
+}
+
+static int find_ignored(const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < NIGNORED; i++) {
+        if (strcmp(IGNORED[i].name, name) == 0) {
+            return (int)i;
+        }
+    }
+    return -1;
+}
+
+/* Which kinds of file know the name (KNOWN_PAR | KNOWN_RAW, 0: none). */
+static int known(const char *name)
+{
+    int k = 0;
+
+    if ((find_bp_name(name) >= 0) || (find_redundant(name) >= 0) ||
+        (find_in(&GS_KEYS[0][0], 14, name) >= 0) ||
+        (find_in(D_KEYS, 3, name) >= 0)) {
+        k |= KNOWN_PAR;
+    }
+    if ((bike_raw_find(name) >= 0) || (find_ignored(name) >= 0)) {
+        k |= KNOWN_RAW;
+    }
+    return k;
+}
+
+/* ---- the line reader ----------------------------------------------------*/
+
+typedef struct entry {
+    char name[BP_NAME_MAX];
+    size_t line;
+    size_t n;      /* values on the line (averaged) */
+    double mean;   /* their mean */
+    double sigma;  /* sqrt(sum sigma_i^2) / n */
+    int has_sigma; /* the values came with +/- */
+    int kinds;     /* known() */
+} entry;
+
+typedef struct bp_file {
+    const char *path;
+    entry e[BP_MAX_ENTRIES];
+    size_t n;
+    size_t last_line;
+} bp_file;
 
 static const char *skip_ws(const char *s)
 {
@@ -78,90 +215,162 @@ static int read_number(const char **s, double *x, int *nonfinite)
     return 0;
 }
 
-/* Parses VALUE (s is the text after '=', trailing space removed). */
-static int parse_value(const char *s, double *x, int *uncertain,
-                       int *nonfinite)
+/* Why a value did not parse. */
+enum { PV_OK = 0, PV_SYNTAX, PV_NONFINITE, PV_NEGATIVE };
+
+/* Parses one VALUE (s: the text of it, trailing space removed). */
+static int parse_value(const char *s, double *x, double *u, int *uncertain)
 {
-    double u;
+    int nonfinite = 0;
 
     *uncertain = 0;
+    *u = 0.0;
     s = skip_ws(s);
     if (*s == '(') {
         const char *num0;
         size_t numlen;
         s = skip_ws(s + 1);
         num0 = s;
-        if (read_number(&s, x, nonfinite) != 0) {
-            return -1;
+        if (read_number(&s, x, &nonfinite) != 0) {
+            return nonfinite ? PV_NONFINITE : PV_SYNTAX;
         }
         numlen = (size_t)(s - num0);
         s = skip_ws(s);
         if (strncmp(s, "+/-", 3) != 0) {
-            return -1;
+            return PV_SYNTAX;
         }
         s = skip_ws(s + 3);
-        if (read_number(&s, &u, nonfinite) != 0) {
-            return -1;
+        if (read_number(&s, u, &nonfinite) != 0) {
+            return nonfinite ? PV_NONFINITE : PV_SYNTAX;
         }
         s = skip_ws(s);
         if (*s != ')') {
-            return -1;
+            return PV_SYNTAX;
         }
         s++;
         if ((*s == 'e') || (*s == 'E')) {
             /* Re-read mantissa and exponent as one literal so the value is
-             * the correctly rounded one, as if written "1.2e-05". */
+             * the correctly rounded one, as if written "1.2e-05"; the
+             * standard deviation gets the same exponent. */
             char buf[128];
             const char *b = buf;
+            double scale;
             int n = snprintf(buf, sizeof(buf), "%.*s%s", (int)numlen, num0,
                              s);
             if ((n < 0) || ((size_t)n >= sizeof(buf)) ||
-                (read_number(&b, x, nonfinite) != 0) || (*b != '\0')) {
-                return -1;
+                (read_number(&b, x, &nonfinite) != 0) || (*b != '\0')) {
+                return nonfinite ? PV_NONFINITE : PV_SYNTAX;
             }
+            n = snprintf(buf, sizeof(buf), "1%s", s);
+            b = buf;
+            if ((n < 0) || ((size_t)n >= sizeof(buf)) ||
+                (read_number(&b, &scale, &nonfinite) != 0)) {
+                return nonfinite ? PV_NONFINITE : PV_SYNTAX;
+            }
+            *u *= scale;
         } else if (*s != '\0') {
-            return -1;
+            return PV_SYNTAX;
         }
         *uncertain = 1;
-        return 0;
+    } else {
+        if (read_number(&s, x, &nonfinite) != 0) {
+            return nonfinite ? PV_NONFINITE : PV_SYNTAX;
+        }
+        s = skip_ws(s);
+        if (*s == '\0') {
+            return PV_OK;
+        }
+        if (strncmp(s, "+/-", 3) != 0) {
+            return PV_SYNTAX;
+        }
+        s = skip_ws(s + 3);
+        if (read_number(&s, u, &nonfinite) != 0) {
+            return nonfinite ? PV_NONFINITE : PV_SYNTAX;
+        }
+        s = skip_ws(s);
+        if (*s != '\0') {
+            return PV_SYNTAX;
+        }
+        *uncertain = 1;
     }
-    if (read_number(&s, x, nonfinite) != 0) {
-        return -1;
+    if (!isfinite(*u)) {
+        return PV_NONFINITE;
     }
-    s = skip_ws(s);
-    if (*s == '\0') {
-        return 0;
+    if (*u < 0.0) {
+        return PV_NEGATIVE;
     }
-    if (strncmp(s, "+/-", 3) != 0) {
-        return -1;
-    }
-    s = skip_ws(s + 3);
-    if (read_number(&s, &u, nonfinite) != 0) {
-        return -1;
-    }
-    s = skip_ws(s);
-    if (*s != '\0') {
-        return -1;
-    }
-    *uncertain = 1;
-    return 0;
+    return PV_OK;
 }
 
-int bike_io_bp_parse(const char *text, size_t len, const char *path,
-                     bike_params *p, size_t *n_uncertain, bike_err *err)
+/* Parses the comma-separated VALUEs of a line into e (mean and sigma). */
+static int parse_values(bp_file *f, char *val, entry *e, bike_err *err)
 {
-    size_t seen_line[BIKE_NPARAMS] = {0};
-    size_t lineno = 0, pos = 0, nunc = 0, i;
-    bike_params q;
-    char line[BP_LINE_MAX];
-    int st;
+    double sum = 0.0, var = 0.0;
+    size_t n = 0;
+    int with = -1;
+    char *item = val;
 
-    memset(&q, 0, sizeof(q));
+    while (1) {
+        char *comma = strchr(item, ',');
+        char *end;
+        double x, u;
+        int unc, pv;
+        if (comma != NULL) {
+            *comma = '\0';
+        }
+        end = item + strlen(item);
+        while ((end > item) && isspace((unsigned char)end[-1])) {
+            *--end = '\0';
+        }
+        pv = parse_value(item, &x, &u, &unc);
+        if (pv != PV_OK) {
+            static const char *const WHY[] = {
+                "", "expected a number, optionally with +/-uncertainty",
+                "must be a finite number",
+                "the standard deviation after +/- must be >= 0"};
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: line %zu: \"%s\": %s", f->path,
+                                e->line, e->name, WHY[pv]);
+        }
+        if ((with >= 0) && (with != unc)) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: line %zu: \"%s\": either every value "
+                                "has a +/-uncertainty or none",
+                                f->path, e->line, e->name);
+        }
+        with = unc;
+        sum += x;
+        var += u * u;
+        n++;
+        if (comma == NULL) {
+            break;
+        }
+        item = comma + 1;
+    }
+    e->n = n;
+    e->mean = (n == 1) ? sum : sum / (double)n;
+    e->sigma = sqrt(var) / (double)n;
+    e->has_sigma = (with == 1);
+    if (!isfinite(e->mean) || !isfinite(e->sigma)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "%s: line %zu: \"%s\": must be a finite number",
+                            f->path, e->line, e->name);
+    }
+    return BIKE_OK;
+}
+
+static int read_lines(bp_file *f, const char *text, size_t len,
+                      bike_err *err)
+{
+    size_t lineno = 0, pos = 0, i;
+    char line[BP_LINE_MAX];
+
+    f->n = 0;
     while (pos < len) {
         size_t start = pos, n;
-        char *name, *eq, *end, *val;
-        double x;
-        int idx, uncertain, nonfinite;
+        char *name, *eq, *end, *hash;
+        entry *e;
+        int st;
 
         while ((pos < len) && (text[pos] != '\n')) {
             pos++;
@@ -173,82 +382,583 @@ int bike_io_bp_parse(const char *text, size_t len, const char *path,
         lineno++;
         if (memchr(text + start, '\0', n) != NULL) {
             return bike_err_set(err, BIKE_EINVAL,
-                                "%s: line %zu: contains a NUL byte", path,
+                                "%s: line %zu: contains a NUL byte", f->path,
                                 lineno);
         }
         if (n >= sizeof(line)) {
             return bike_err_set(err, BIKE_EINVAL,
                                 "%s: line %zu: longer than %d characters",
-                                path, lineno, BP_LINE_MAX - 1);
+                                f->path, lineno, BP_LINE_MAX - 1);
         }
         memcpy(line, text + start, n);
         line[n] = '\0';
+        hash = strchr(line, '#'); /* a comment runs to the end of line */
+        if (hash != NULL) {
+            *hash = '\0';
+        }
         /* Trim (this also drops a '\r' of CRLF files). */
-        end = line + n;
+        end = line + strlen(line);
         while ((end > line) && isspace((unsigned char)end[-1])) {
             *--end = '\0';
         }
         name = (char *)skip_ws(line);
-        if ((*name == '\0') || (*name == '#')) {
+        if (*name == '\0') {
             continue;
         }
         eq = strchr(name, '=');
         if (eq == NULL) {
             return bike_err_set(err, BIKE_EINVAL,
                                 "%s: line %zu: expected 'name = value'",
-                                path, lineno);
+                                f->path, lineno);
         }
-        val = eq + 1;
         end = eq;
         while ((end > name) && isspace((unsigned char)end[-1])) {
             end--;
         }
         *end = '\0';
-        idx = find_bp_name(name);
-        if (idx < 0) {
+        if ((strlen(name) >= BP_NAME_MAX) || (known(name) == 0)) {
             return bike_err_set(err, BIKE_EINVAL,
-                                "%s: line %zu: \"%s\": unknown parameter "
+                                "%s: line %zu: \"%.64s\": unknown parameter "
                                 "name",
-                                path, lineno, name);
+                                f->path, lineno, name);
         }
-        if (seen_line[idx] != 0) {
+        for (i = 0; i < f->n; i++) {
+            if (strcmp(f->e[i].name, name) == 0) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: line %zu: \"%s\": duplicate (first "
+                                    "on line %zu)",
+                                    f->path, lineno, name, f->e[i].line);
+            }
+        }
+        if (f->n >= BP_MAX_ENTRIES) {
             return bike_err_set(err, BIKE_EINVAL,
-                                "%s: line %zu: \"%s\": duplicate (first on "
-                                "line %zu)",
-                                path, lineno, name, seen_line[idx]);
+                                "%s: line %zu: more than %d quantities",
+                                f->path, lineno, BP_MAX_ENTRIES);
         }
-        if (parse_value(val, &x, &uncertain, &nonfinite) != 0) {
-            return bike_err_set(err, BIKE_EINVAL,
-                                "%s: line %zu: \"%s\": %s", path, lineno,
-                                name,
-                                nonfinite ? "must be a finite number"
-                                          : "expected a number, optionally "
-                                            "with +/-uncertainty");
+        e = &f->e[f->n];
+        memset(e, 0, sizeof(*e));
+        memcpy(e->name, name, strlen(name) + 1);
+        e->line = lineno;
+        e->kinds = known(name);
+        st = parse_values(f, eq + 1, e, err);
+        if (st != BIKE_OK) {
+            return st;
         }
-        seen_line[idx] = lineno;
-        *bike_params_at(&q, (size_t)idx) = x;
-        if (uncertain) {
-            nunc++;
+        f->n++;
+    }
+    f->last_line = lineno;
+    return BIKE_OK;
+}
+
+static const entry *find_entry(const bp_file *f, const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < f->n; i++) {
+        if (strcmp(f->e[i].name, name) == 0) {
+            return &f->e[i];
         }
     }
+    return NULL;
+}
+
+/* ---- results ------------------------------------------------------------*/
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void note(bike_io_bp_result *r, const char *fmt, ...)
+{
+    va_list ap;
+
+    if (r->nnotes + 1 < BIKE_IO_BP_MAX_NOTES) {
+        va_start(ap, fmt);
+        (void)vsnprintf(r->notes[r->nnotes], BIKE_IO_BP_NOTE_LEN, fmt, ap);
+        va_end(ap);
+        r->nnotes++;
+    } else if (r->nnotes + 1 == BIKE_IO_BP_MAX_NOTES) {
+        (void)snprintf(r->notes[r->nnotes], BIKE_IO_BP_NOTE_LEN,
+                       "(further notes omitted)");
+        r->nnotes++;
+    }
+}
+
+/* Appends ", NAME" (or "NAME" first) to a note under construction. */
+static void list_add(char *buf, size_t cap, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+static void list_add(char *buf, size_t cap, const char *fmt, ...)
+{
+    size_t n = strlen(buf);
+    va_list ap;
+
+    if (n + 4 >= cap) {
+        return;
+    }
+    if (n > 0) {
+        buf[n++] = ',';
+        buf[n++] = ' ';
+        buf[n] = '\0';
+    }
+    va_start(ap, fmt);
+    (void)vsnprintf(buf + n, cap - n, fmt, ap);
+    va_end(ap);
+}
+
+/* True when a and b agree by the rule of bike_io_bp.h. */
+static int agree(double a, double sa, double b, double sb)
+{
+    double tol = BIKE_IO_BP_AGREE_NSIGMA * sqrt(sa * sa + sb * sb) +
+                 BIKE_IO_BP_AGREE_RTOL * fmax(1.0, fmax(fabs(a), fabs(b)));
+
+    return fabs(a - b) <= tol;
+}
+
+static const char AGREE_RULE[] = "3 sigma + 1e-9 relative";
+
+static void body_get(const bp_file *f, const char *const keys[7],
+                     bike_body *b, bike_body *sb, int *any_sigma)
+{
+    double v[7], s[7];
+    size_t i;
+
+    for (i = 0; i < 7; i++) {
+        const entry *e = find_entry(f, keys[i]);
+        v[i] = e->mean;
+        s[i] = e->has_sigma ? e->sigma : 0.0;
+        *any_sigma |= e->has_sigma;
+    }
+    b->m = v[0];
+    b->x = v[1];
+    b->z = v[2];
+    b->Ixx = v[3];
+    b->Iyy = v[4];
+    b->Izz = v[5];
+    b->Ixz = v[6];
+    sb->m = s[0];
+    sb->x = s[1];
+    sb->z = s[2];
+    sb->Ixx = s[3];
+    sb->Iyy = s[4];
+    sb->Izz = s[5];
+    sb->Ixz = s[6];
+}
+
+static double body_field(const bike_body *b, size_t i)
+{
+    const double v[7] = {b->m, b->x, b->z, b->Ixx, b->Iyy, b->Izz, b->Ixz};
+    return v[i];
+}
+
+/* Handlebar G and fork S of a parameter file: combined into H, or checked
+ * against it. */
+static int parameters_gs(const bp_file *f, bike_io_bp_result *r,
+                         bike_err *err)
+{
+    const entry *first = NULL, *hfirst = NULL;
+    bike_body G, S, sG, sS, H, sH;
+    size_t i, j, nh = 0;
+    int any_sigma = 0;
+
+    for (i = 0; i < 2; i++) {
+        for (j = 0; j < 7; j++) {
+            const entry *e = find_entry(f, GS_KEYS[i][j]);
+            if ((e != NULL) && ((first == NULL) || (e->line < first->line))) {
+                first = e;
+            }
+        }
+    }
+    if (first == NULL) {
+        return BIKE_OK;
+    }
+    for (i = 0; i < 2; i++) {
+        for (j = 0; j < 7; j++) {
+            if (find_entry(f, GS_KEYS[i][j]) == NULL) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: line %zu: \"%s\": missing (the "
+                                    "handlebar G and fork S measured apart, "
+                                    "line %zu has \"%s\", need all of "
+                                    "mG xG zG IGxx IGyy IGzz IGxz and the "
+                                    "same with S)",
+                                    f->path, f->last_line, GS_KEYS[i][j],
+                                    first->line, first->name);
+            }
+        }
+    }
+    for (j = 0; j < 7; j++) {
+        const entry *e = find_entry(f, H_KEYS[j]);
+        if (e != NULL) {
+            nh++;
+            if ((hfirst == NULL) || (e->line < hfirst->line)) {
+                hfirst = e;
+            }
+        }
+    }
+    body_get(f, GS_KEYS[0], &G, &sG, &any_sigma);
+    body_get(f, GS_KEYS[1], &S, &sS, &any_sigma);
+    bike_body_combine_sigma(&G, &sG, &S, &sS, &H, &sH);
+    if (nh == 0) {
+        for (j = 0; j < 7; j++) {
+            int k = find_bp_name(H_KEYS[j]);
+            *bike_params_at(&r->p, (size_t)k) = body_field(&H, j);
+            r->sigma[k] = body_field(&sH, j);
+            r->has_sigma[k] = (unsigned char)any_sigma;
+        }
+        note(r,
+             "front frame H combined from the handlebar G and the fork S "
+             "(line %zu on) by mass, mass centre and the parallel-axis "
+             "theorem: mH = %.6g kg, xH = %.6g m, zH = %.6g m",
+             first->line, H.m, H.x, H.z);
+        return BIKE_OK;
+    }
+    if (nh < 7) {
+        for (j = 0; j < 7; j++) {
+            if (find_entry(f, H_KEYS[j]) == NULL) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: line %zu: \"%s\": missing (the "
+                                    "front frame H is partly given, line "
+                                    "%zu has \"%s\"; give all of it, or none "
+                                    "to combine it from G and S)",
+                                    f->path, f->last_line, H_KEYS[j],
+                                    hfirst->line, hfirst->name);
+            }
+        }
+    }
+    for (j = 0; j < 7; j++) {
+        const entry *e = find_entry(f, H_KEYS[j]);
+        double s = e->has_sigma ? e->sigma : 0.0;
+        if (!agree(e->mean, s, body_field(&H, j), body_field(&sH, j))) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: line %zu: \"%s\" = %.12g contradicts "
+                                "the handlebar G and fork S (\"%s\", "
+                                "\"%s\") combined by the parallel-axis "
+                                "theorem: %.12g +/- %.3g (rule: agree "
+                                "within %s)",
+                                f->path, e->line, e->name, e->mean,
+                                GS_KEYS[0][j], GS_KEYS[1][j],
+                                body_field(&H, j), body_field(&sH, j),
+                                AGREE_RULE);
+        }
+    }
+    note(r,
+         "handlebar G and fork S (line %zu on) checked against the front "
+         "frame H (parallel-axis theorem, within %s) and dropped",
+         first->line, AGREE_RULE);
+    return BIKE_OK;
+}
+
+static int read_parameters(const bp_file *f, bike_io_bp_result *r,
+                           bike_err *err)
+{
+    size_t i;
+    int st;
+
+    r->kind = BIKE_IO_BP_PARAMETERS;
+    for (i = 0; i < f->n; i++) {
+        const entry *e = &f->e[i];
+        int k = find_bp_name(e->name);
+        if (k >= 0) {
+            *bike_params_at(&r->p, (size_t)k) = e->mean;
+            r->sigma[k] = e->has_sigma ? e->sigma : 0.0;
+            r->has_sigma[k] = (unsigned char)e->has_sigma;
+        }
+    }
+    st = parameters_gs(f, r, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
     for (i = 0; i < BIKE_NPARAMS; i++) {
-        if (seen_line[i] == 0) {
+        int given = (find_entry(f, bike_io_bp_name(i)) != NULL);
+        if (!given && (find_in(H_KEYS, 7, bike_io_bp_name(i)) >= 0) &&
+            (find_entry(f, "mG") != NULL)) {
+            given = 1; /* combined from G and S */
+        }
+        if (!given) {
             return bike_err_set(err, BIKE_EINVAL,
                                 "%s: line %zu: \"%s\": missing parameter "
                                 "(end of file)",
-                                path, lineno, bike_io_bp_name(i));
+                                f->path, f->last_line, bike_io_bp_name(i));
         }
     }
-    st = bike_params_check(&q, err);
-    if (st != BIKE_OK) {
-        bike_err_prefix(err, path);
-        return st;
+    for (i = 0; i < NREDUNDANT; i++) {
+        const redundant *rd = &REDUNDANT[i];
+        const entry *e = find_entry(f, rd->name);
+        double want = 0.0, swant = 0.0, s;
+        if (e == NULL) {
+            continue;
+        }
+        s = e->has_sigma ? e->sigma : 0.0;
+        if (rd->equals != NULL) {
+            int k = find_bp_name(rd->equals);
+            want = bike_params_get(&r->p, (size_t)k);
+            swant = r->sigma[k];
+        }
+        if (!agree(e->mean, s, want, swant)) {
+            const entry *o =
+                (rd->equals != NULL) ? find_entry(f, rd->equals) : NULL;
+            if (o != NULL) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: line %zu: \"%s\" = %.12g "
+                                    "contradicts \"%s\" = %.12g (line %zu): "
+                                    "they must be equal, %s (rule: agree "
+                                    "within %s)",
+                                    f->path, e->line, e->name, e->mean,
+                                    rd->equals, want, o->line, rd->why,
+                                    AGREE_RULE);
+            }
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: line %zu: \"%s\" = %.12g must be 0: "
+                                "%s (rule: within %s)",
+                                f->path, e->line, e->name, e->mean, rd->why,
+                                AGREE_RULE);
+        }
+        note(r, "line %zu: \"%s\" checked (%s %s: %s) and dropped", e->line,
+             e->name, (rd->equals != NULL) ? "equals" : "is",
+             (rd->equals != NULL) ? rd->equals : "0", rd->why);
     }
-    *p = q;
-    if (n_uncertain != NULL) {
-        *n_uncertain = nunc;
+    {
+        const entry *e = find_entry(f, "mD");
+        if ((e != NULL) || (find_entry(f, "IDxx") != NULL) ||
+            (find_entry(f, "IDyy") != NULL)) {
+            note(r,
+                 "flywheel D (mD, IDxx, IDyy) dropped: the benchmark model "
+                 "has no body spinning apart from the wheels");
+        }
     }
     return BIKE_OK;
+}
+
+/* The line of raw key k, or of the key that needs it, or the end. */
+static size_t raw_line(const bp_file *f, int k, int cause)
+{
+    const bike_raw_info *t = bike_raw_table();
+    const entry *e = (k >= 0) ? find_entry(f, t[k].name) : NULL;
+
+    if ((e == NULL) && (cause >= 0)) {
+        e = find_entry(f, t[cause].name);
+    }
+    return (e != NULL) ? e->line : f->last_line;
+}
+
+static int read_raw(const bp_file *f, const bike_io_bp_opts *o,
+                    bike_io_bp_result *r, bike_err *err)
+{
+    const bike_raw_info *t = bike_raw_table();
+    bike_raw *raw = calloc(1, sizeof(*raw));
+    bike_measure_result *mr = calloc(1, sizeof(*mr));
+    char avg[BIKE_IO_BP_NOTE_LEN] = "", rider[BIKE_IO_BP_NOTE_LEN] = "";
+    char other[BIKE_IO_BP_NOTE_LEN] = "", unused[BIKE_IO_BP_NOTE_LEN] = "";
+    size_t i, nbike = 0;
+    int st = BIKE_OK;
+
+    r->kind = BIKE_IO_BP_RAW;
+    if ((raw == NULL) || (mr == NULL)) {
+        st = bike_err_set(err, BIKE_ENOMEM, "%s: out of memory", f->path);
+        goto done;
+    }
+    for (i = 0; i < f->n; i++) {
+        const entry *e = &f->e[i];
+        int k = bike_raw_find(e->name);
+        if (k >= 0) {
+            raw->x[k] = e->mean;
+            raw->sigma[k] = e->has_sigma ? e->sigma : 0.0;
+            raw->have[k] = 1;
+            nbike++;
+        }
+    }
+    if (nbike == 0) {
+        st = bike_err_set(err, BIKE_EINVAL,
+                          "%s: line %zu: \"%s\": no bicycle measurements: "
+                          "the file holds only the rider's dimensions (or "
+                          "other keys the benchmark model does not use), "
+                          "so the benchmark parameters cannot be computed",
+                          f->path, (f->n > 0) ? f->e[0].line : f->last_line,
+                          (f->n > 0) ? f->e[0].name : "");
+        goto done;
+    }
+    st = bike_measure_compute(raw, o->lam_sigma, mr, err);
+    if (st != BIKE_OK) {
+        char msg[BIKE_ERR_MSG];
+        (void)snprintf(msg, sizeof(msg), "%s", err->msg);
+        st = bike_err_set(err, st, "%s: line %zu: %s", f->path,
+                          raw_line(f, mr->bad, mr->cause), msg);
+        goto done;
+    }
+    r->p = mr->p;
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        r->sigma[i] = mr->sigma[i];
+        r->has_sigma[i] = 1;
+    }
+    for (i = 0; i < f->n; i++) {
+        const entry *e = &f->e[i];
+        int k = bike_raw_find(e->name);
+        if (e->n > 1) {
+            list_add(avg, sizeof(avg), "%s (%zu)", e->name, e->n);
+        }
+        if (k < 0) {
+            int g = find_ignored(e->name);
+            list_add(IGNORED[g].rider ? rider : other, sizeof(rider), "%s",
+                     e->name);
+        } else if (!mr->used[k]) {
+            list_add(unused, sizeof(unused), "%s (line %zu)", e->name,
+                     e->line);
+        }
+    }
+    (void)t;
+    note(r,
+         "raw measurements: the 26 benchmark parameters computed by the "
+         "method of Moore et al. 2009 and Moore 2012 (BicycleParameters), "
+         "geometry from %s, uncertainties to first order (%s)",
+         mr->geometry_hd ? "the perpendicular offsets h1-h5, d1-d4, d"
+                         : "w, gamma and f",
+         (mr->geometry_hd && (o->lam_sigma == BIKE_LAM_SIGMA_PACKAGE))
+             ? "lambda's as the package takes it"
+             : "exact derivatives");
+    if (avg[0] != '\0') {
+        note(r, "repeated values averaged (mean; sigma = sqrt(sum "
+                "sigma_i^2) / n): %s",
+             avg);
+    }
+    if (mr->split) {
+        note(r,
+             "front frame H combined from the handlebar G (%.6g kg at x = "
+             "%.6g, z = %.6g m) and the fork S (%.6g kg at x = %.6g, z = "
+             "%.6g m) by the parallel-axis theorem",
+             mr->G.m, mr->G.x, mr->G.z, mr->S.m, mr->S.x, mr->S.z);
+    }
+    if (mr->flywheel) {
+        note(r,
+             "flywheel D dropped (mass %.6g +/- %.2g kg, IDxx = %.6g +/- "
+             "%.2g, IDyy = %.6g +/- %.2g kg m^2): the benchmark model has no "
+             "body spinning apart from the front wheel",
+             mr->mD, mr->s_mD, mr->IDxx, mr->s_IDxx, mr->IDyy, mr->s_IDyy);
+    }
+    if (rider[0] != '\0') {
+        note(r, "rider dimensions not used (the bicycle is imported "
+                "without its rider): %s",
+             rider);
+    }
+    if (other[0] != '\0') {
+        note(r, "not part of the benchmark model, not used: %s", other);
+    }
+    if (unused[0] != '\0') {
+        note(r, "given but not needed by the computation, not used: %s",
+             unused);
+    }
+done:
+    free(raw);
+    free(mr);
+    return st;
+}
+
+int bike_io_bp_read(const char *text, size_t len, const char *path,
+                    const bike_io_bp_opts *o, bike_io_bp_result *r,
+                    bike_err *err)
+{
+    bp_file *f = calloc(1, sizeof(*f));
+    bike_io_bp_opts def;
+    const entry *par_only = NULL, *raw_only = NULL;
+    size_t i;
+    int st;
+
+    memset(r, 0, sizeof(*r));
+    if (o == NULL) {
+        bike_io_bp_opts_default(&def);
+        o = &def;
+    }
+    if (f == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "%s: out of memory", path);
+    }
+    f->path = path;
+    st = read_lines(f, text, len, err);
+    if (st != BIKE_OK) {
+        goto done;
+    }
+    for (i = 0; i < f->n; i++) {
+        const entry *e = &f->e[i];
+        if ((e->kinds == KNOWN_PAR) && (par_only == NULL)) {
+            par_only = e;
+        } else if ((e->kinds == KNOWN_RAW) && (raw_only == NULL)) {
+            raw_only = e;
+        }
+    }
+    if ((par_only != NULL) && (raw_only != NULL)) {
+        const entry *late =
+            (par_only->line > raw_only->line) ? par_only : raw_only;
+        const entry *early = (late == par_only) ? raw_only : par_only;
+        st = bike_err_set(err, BIKE_EINVAL,
+                          "%s: line %zu: \"%s\": %s, but line %zu (\"%s\") "
+                          "makes this a %s file",
+                          f->path, late->line, late->name,
+                          (late == par_only) ? "a benchmark parameter"
+                                             : "a raw measurement",
+                          early->line, early->name,
+                          (early == par_only) ? "benchmark parameter"
+                                              : "raw measurement");
+        goto done;
+    }
+    st = (raw_only != NULL) ? read_raw(f, o, r, err)
+                            : read_parameters(f, r, err);
+    if (st != BIKE_OK) {
+        goto done;
+    }
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        r->n_uncertain += r->has_sigma[i];
+        if (!isfinite(r->sigma[i])) {
+            st = bike_err_set(err, BIKE_EINVAL,
+                              "%s: \"%s\": its standard deviation is not "
+                              "finite (the uncertainties are too large)",
+                              path, bike_io_bp_name(i));
+            goto done;
+        }
+    }
+    st = bike_params_check_measured(&r->p, r->sigma, o->allow_unphysical,
+                                    r->viol, &r->nviol, err);
+    if (st != BIKE_OK) {
+        bike_err_prefix(err, path);
+    }
+done:
+    free(f);
+    return st;
+}
+
+int bike_io_bp_read_file(const char *path, const bike_io_bp_opts *o,
+                         bike_io_bp_result *r, bike_err *err)
+{
+    char *text = NULL;
+    size_t len = 0;
+    int st = bike_io_read_file(path, &text, &len, err);
+
+    if (st != BIKE_OK) {
+        memset(r, 0, sizeof(*r));
+        return st;
+    }
+    st = bike_io_bp_read(text, len, path, o, r, err);
+    free(text);
+    return st;
+}
+
+int bike_io_bp_parse(const char *text, size_t len, const char *path,
+                     bike_params *p, size_t *n_uncertain, bike_err *err)
+{
+    bike_io_bp_result *r = malloc(sizeof(*r));
+    int st;
+
+    if (r == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "%s: out of memory", path);
+    }
+    st = bike_io_bp_read(text, len, path, NULL, r, err);
+    if (st == BIKE_OK) {
+        *p = r->p;
+        if (n_uncertain != NULL) {
+            *n_uncertain = r->n_uncertain;
+        }
+    }
+    free(r);
+    return st;
 }
 
 int bike_io_bp_load(const char *path, bike_params *p, size_t *n_uncertain,
@@ -265,6 +975,8 @@ int bike_io_bp_load(const char *path, bike_params *p, size_t *n_uncertain,
     free(text);
     return st;
 }
+
+/* ---- writing ------------------------------------------------------------*/
 
 /* Shortest %g form of x that strtod reads back as x. */
 static void exact_number(char *buf, size_t cap, double x)
@@ -283,9 +995,11 @@ static void exact_number(char *buf, size_t cap, double x)
     }
 }
 
-char *bike_io_bp_text(const bike_params *p, const char *comment)
+char *bike_io_bp_text_sigma(const bike_params *p, const double *sigma,
+                            const unsigned char *has_sigma,
+                            const char *comment)
 {
-    size_t cap = 64 * (BIKE_NPARAMS + 1) + 16, pos = 0, i;
+    size_t cap = 96 * (BIKE_NPARAMS + 1) + 16, pos = 0, i;
     char *buf;
     int n;
 
@@ -310,10 +1024,15 @@ char *bike_io_bp_text(const bike_params *p, const char *comment)
         buf[pos] = '\0';
     }
     for (i = 0; i < BIKE_NPARAMS; i++) {
-        char num[40];
+        char num[40], unc[48] = "";
         exact_number(num, sizeof(num), bike_params_get(p, i));
-        n = snprintf(buf + pos, cap - pos, "%s = %s\n", bike_io_bp_name(i),
-                     num);
+        if ((sigma != NULL) && ((has_sigma == NULL) || has_sigma[i])) {
+            char s[40];
+            exact_number(s, sizeof(s), sigma[i]);
+            (void)snprintf(unc, sizeof(unc), "+/-%s", s);
+        }
+        n = snprintf(buf + pos, cap - pos, "%s = %s%s\n", bike_io_bp_name(i),
+                     num, unc);
         if ((n < 0) || ((size_t)n >= cap - pos)) {
             free(buf);
             return NULL;
@@ -321,4 +1040,9 @@ char *bike_io_bp_text(const bike_params *p, const char *comment)
         pos += (size_t)n;
     }
     return buf;
+}
+
+char *bike_io_bp_text(const bike_params *p, const char *comment)
+{
+    return bike_io_bp_text_sigma(p, NULL, NULL, comment);
 }
