@@ -89,6 +89,18 @@ struct bike_model;
 int bike_cli_load_design(const char *cmd, const char *path,
                          struct bike_design *d, struct bike_model *m);
 
+/* The text of an accepted triangle-inequality violation of measured data
+ * (bike_params_check_measured): the body, its principal moments, the
+ * excess and the tolerance, into buf. */
+struct bike_params_violation;
+const char *bike_cli_violation_text(char *buf, size_t cap,
+                                    const struct bike_params_violation *v);
+
+/* Prints "bikedesign: CMD: FILE: warning: ..." for each of n violations. */
+void bike_cli_warn_violations(const char *cmd, const char *path,
+                              const struct bike_params_violation *v,
+                              size_t n);
+
 /* A command-line word that is not a known option: an unknown option
  * ("-x", "--x") is a usage error; otherwise it becomes *path, unless a
  * WHAT file was given already ("one WHAT file only").  Prints the usage

@@ -244,11 +244,61 @@ void bike_cli_print_json(struct cJSON *o)
     cJSON_Delete(o);
 }
 
+const char *bike_cli_violation_text(char *buf, size_t cap,
+                                    const bike_params_violation *v)
+{
+    double largest = fmax(v->moments[0], v->moments[2]);
+    size_t nk = strlen(v->key);
+    char sig[64] = "", what[96];
+
+    if (v->sigma > 0.0) {
+        (void)snprintf(sig, sizeof(sig), "%g sigma = %.3g, ",
+                       BIKE_MEASURED_NSIGMA, BIKE_MEASURED_NSIGMA * v->sigma);
+    }
+    if ((nk >= 2) && (strcmp(v->key + nk - 2, "yy") == 0)) {
+        (void)snprintf(what, sizeof(what), "%s", v->key);
+    } else {
+        (void)snprintf(what, sizeof(what),
+                       "the larger principal moment in the x-z plane");
+    }
+    (void)snprintf(buf, cap,
+                   "the %s's principal moments of inertia (%.6g, %.6g, "
+                   "%.6g kg m^2) break the triangle inequality: %s exceeds "
+                   "the sum of the other two by %.3g kg m^2 (%.2g%% of the "
+                   "largest); %s the measured-data tolerance %.3g kg m^2 (the "
+                   "larger of %s%g%% of the largest): %s",
+                   v->body, v->moments[0], v->moments[1], v->moments[2],
+                   what, v->excess,
+                   (largest > 0.0) ? 100.0 * v->excess / largest : 0.0,
+                   v->beyond ? "beyond" : "within", v->tolerance, sig,
+                   100.0 * BIKE_MEASURED_FRAC,
+                   v->beyond ? "accepted only because unphysical data are "
+                               "allowed (--allow-unphysical)"
+                             : "accepted as measurement error");
+    return buf;
+}
+
+void bike_cli_warn_violations(const char *cmd, const char *path,
+                              const bike_params_violation *v, size_t n)
+{
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        char buf[512];
+        bike_cli_error(cmd, "%s: warning: %s", path,
+                       bike_cli_violation_text(buf, sizeof(buf), &v[i]));
+    }
+}
+
 int bike_cli_load_design(const char *cmd, const char *path,
                          struct bike_design *d, struct bike_model *m)
 {
     bike_err err;
     int st = bike_io_load_design(path, d, &err);
+
+    if (st == BIKE_OK) {
+        bike_cli_warn_violations(cmd, path, d->viol, d->nviol);
+    }
 
     if (st == BIKE_OK) {
         st = bike_model_from_params(&d->p, m, &err);

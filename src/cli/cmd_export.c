@@ -66,7 +66,11 @@ int bike_cmd_export(int argc, char **argv)
     (void)snprintf(comment, sizeof(comment),
                    "%s: benchmark parameters (SI units), bikedesign export",
                    d.name);
-    text = bike_io_bp_text(&d.p, comment);
+    /* Standard deviations go with their values (value+/-sigma), so that
+     * import reads back the same design. */
+    text = d.has_uncertainty
+               ? bike_io_bp_text_sigma(&d.p, d.sigma, d.has_sigma, comment)
+               : bike_io_bp_text(&d.p, comment);
     if (text == NULL) {
         bike_cli_error("export", "out of memory");
         return BIKE_EXIT_FAIL;

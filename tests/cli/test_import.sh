@@ -12,8 +12,12 @@ expect_exit import_no_file 2 "$BIKE" import
 expect_exit import_bad_opt 2 "$BIKE" import --bogus "$DATA/benchmark_bp.txt"
 
 expect_exit import_ok 0 "$BIKE" import "$DATA/benchmark_bp.txt" -o "$TMP/a.json"
-expect_err import_note "26 uncertainties dropped"
 grep -q '"name": "benchmark_bp"' "$TMP/a.json" && ok import_name || not_ok import_name "$(head -3 "$TMP/a.json")"
+# The +/- standard deviations are kept (here all 0.0), the design is marked
+# measured.
+grep -q '"uncertainty": {' "$TMP/a.json" && grep -q '"IFyy": 0$' "$TMP/a.json" \
+    && grep -q '"measured": true' "$TMP/a.json" \
+    && ok import_keeps_uncertainty || not_ok import_keeps_uncertainty "$(tail -5 "$TMP/a.json")"
 
 # The imported design is the benchmark: eig finds the published speeds.
 expect_exit import_eig 0 "$BIKE" eig "$TMP/a.json" --json
@@ -30,11 +34,12 @@ if cmp -s "$TMP/a.txt" "$TMP/b.txt"; then ok export_round_trip; else
 grep -v source "$TMP/a.json" > "$TMP/a.strip"; grep -v source "$TMP/b.json" > "$TMP/b.strip"
 if cmp -s "$TMP/a.strip" "$TMP/b.strip"; then ok import_round_trip; else
     not_ok import_round_trip "$(diff "$TMP/a.strip" "$TMP/b.strip" | head -5)"; fi
-grep -q '^lam = 0.3141592653589793$' "$TMP/a.txt" && ok export_lam || not_ok export_lam "$(grep lam "$TMP/a.txt")"
+grep -q '^lam = 0.3141592653589793+/-0.0$' "$TMP/a.txt" && ok export_lam || not_ok export_lam "$(grep lam "$TMP/a.txt")"
 
 expect_exit import_name_opt 0 "$BIKE" import "$DATA/benchmark_bp.txt" --name myb --json
 [ "$(json_get '["name"]')" = '"myb"' ] && ok import_json_name || not_ok import_json_name "$(cat "$TMP/out")"
-[ "$(json_get '["uncertainties_dropped"]')" = '26' ] && ok import_json_unc || not_ok import_json_unc "$(cat "$TMP/out")"
+[ "$(json_get '["uncertain_parameters"]')" = '26' ] && ok import_json_unc || not_ok import_json_unc "$(cat "$TMP/out")"
+[ "$(json_get '["notes"]')" = '[]' ] && ok import_json_notes || not_ok import_json_notes "$(cat "$TMP/out")"
 
 expect_exit export_json 0 "$BIKE" export "$TMP/a.json" --json
 json_get '["text"]' | grep -q 'IFyy = 0.28' && ok export_json_text || not_ok export_json_text "$(cat "$TMP/out")"
