@@ -8,6 +8,7 @@
 #include "bike_eig.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_modes.h"
 #include "bike_params.h"
 #include "bike_report.h"
 #include "bike_report_analyze.h"
@@ -129,30 +130,31 @@ static void choose_regimes(bike_analysis *a)
     }
 }
 
-/* Eigenvalues and eigenvector readings at the regime speed. */
+/* Eigenvalues and eigenvector readings at the regime speed, named by
+ * continuity in speed (bike_modes.h) and ordered weave, weave, capsize,
+ * caster. */
 static int eig_at(bike_eig_ws *ws, const bike_model *m, double v,
                   bike_analyze_mode out[4])
 {
     double A[16], re[4], im[4], vre[16], vim[16];
-    bike_mode mode[4], dummy[4];
-    double sre[4], sim_[4];
-    size_t j;
+    bike_mode mode[4], by_index[4];
+    size_t order[4], k;
     int st;
 
     bike_model_A(m, v, A);
     st = bike_eig_vectors(ws, A, re, im, vre, vim);
+    if (st == BIKE_OK) {
+        st = bike_modes_at(ws, m, v, re, im, order, mode, NULL);
+    }
     if (st != BIKE_OK) {
         return st;
     }
-    /* bike_eig_vectors orders as bike_eig_values (sorted); name them. */
-    memcpy(sre, re, sizeof(re));
-    memcpy(sim_, im, sizeof(im));
-    bike_eig_sort(sre, sim_, dummy);
-    for (j = 0; j < 4; j++) {
-        mode[j] = dummy[j];
+    for (k = 0; k < 4; k++) {
+        by_index[order[k]] = mode[k];
     }
-    for (j = 0; j < 4; j++) {
-        bike_report_analyze_mode(re, im, mode, vre, vim, j, &out[j]);
+    for (k = 0; k < 4; k++) {
+        bike_report_analyze_mode(re, im, by_index, vre, vim, order[k],
+                                 &out[k]);
     }
     return BIKE_OK;
 }
@@ -470,6 +472,7 @@ int bike_cmd_analyze(int argc, char **argv)
     bike_out *out = NULL;
     double *v = NULL, *re = NULL, *im = NULL;
     bike_mode *mode = NULL;
+    bike_modes_info minfo;
     char *md = NULL, *js = NULL;
     cJSON *o;
 
@@ -572,7 +575,7 @@ int bike_cmd_analyze(int argc, char **argv)
     a->weave = bike_eig_weave_speed(&a->set);
     a->capsize = bike_eig_capsize_speed(&a->set);
     a->lowest = bike_eig_lowest_stable(&a->set);
-    a->onset = bike_eig_weave_onset(&m, from, to);
+    a->onset = bike_modes_weave_onset(ws, &m, from, to);
     choose_regimes(a);
     for (k = 0; k < a->nreg; k++) {
         st = eig_at(ws, &m, a->reg[k].v, a->reg[k].m);
@@ -589,6 +592,14 @@ int bike_cmd_analyze(int argc, char **argv)
                    : from + (to - from) * (double)k / (double)(points - 1);
     }
     st = bike_eig_sweep(ws, &m, v, points, re, im, mode);
+    if (st == BIKE_OK) {
+        st = bike_modes_name(ws, &m, v, points, re, im, mode, &minfo);
+    }
+    if ((st == BIKE_OK) && minfo.ambiguous) {
+        bike_cli_error("analyze", "%s: note: mode names ambiguous from %.6g "
+                                  "m/s: %s",
+                       path, minfo.ambiguous_from, minfo.reason);
+    }
     if (st != BIKE_OK) {
         bike_cli_error("analyze", "%s: eigenvalue sweep failed", path);
         code = BIKE_EXIT_FAIL;

@@ -6,6 +6,7 @@
 #include "bike_eig.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_modes.h"
 #include "bike_params.h"
 #include "bike_report.h"
 
@@ -99,7 +100,7 @@ static int analyse(item *it, bike_eig_ws *ws, double from, double to,
     bike_stable_set full;
     double A[16], re[4], im[4];
     bike_mode mode[4];
-    size_t i;
+    size_t i, order[4];
     int st;
 
     st = bike_eig_stable_exact(&it->m, 0.0, HUGE_VAL, &full, err);
@@ -123,8 +124,14 @@ static int analyse(item *it, bike_eig_ws *ws, double from, double to,
             return bike_err_set(err, st, "eigenvalues at %g m/s failed",
                                 it->lowest);
         }
-        bike_eig_sort(re, im, mode);
-        it->weave_im = (mode[0] == BIKE_MODE_WEAVE) ? fabs(im[0]) : 0.0;
+        st = bike_modes_at(ws, &it->m, it->lowest, re, im, order, mode,
+                           NULL);
+        if (st != BIKE_OK) {
+            return bike_err_set(err, st, "eigenvalues at %g m/s failed",
+                                it->lowest);
+        }
+        it->weave_im =
+            (mode[0] == BIKE_MODE_WEAVE) ? fabs(im[order[0]]) : nan("");
     }
     it->mass = bike_params_total_mass(&it->d.p);
     bike_params_total_com(&it->d.p, &it->xT, &it->zT);

@@ -4,6 +4,7 @@
 #include "bike_eig.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_modes.h"
 #include "bike_report.h"
 
 #include <cjson/cJSON.h>
@@ -89,6 +90,7 @@ int bike_cmd_eig(int argc, char **argv)
     double *v = NULL, *re = NULL, *im = NULL;
     bike_mode *mode = NULL;
     double weave, capsize, lowest, onset;
+    bike_modes_info minfo;
     FILE *human;
 
     for (i = 1; i < (size_t)argc; i++) {
@@ -159,6 +161,10 @@ int bike_cmd_eig(int argc, char **argv)
                    : from + (to - from) * (double)i / (double)(points - 1);
     }
     st = bike_eig_sweep(ws, &m, v, points, re, im, mode);
+    if (st == BIKE_OK) {
+        /* Names by continuity in speed (bike_modes.h), not by shape. */
+        st = bike_modes_name(ws, &m, v, points, re, im, mode, &minfo);
+    }
     if (st != BIKE_OK) {
         bike_err_set(&err, st, "the eigenvalues could not be computed "
                                "(LAPACK dgeev did not converge)");
@@ -180,7 +186,7 @@ int bike_cmd_eig(int argc, char **argv)
     weave = bike_eig_weave_speed(&exact);
     capsize = bike_eig_capsize_speed(&exact);
     lowest = bike_eig_lowest_stable(&exact);
-    onset = bike_eig_weave_onset(&m, from, to);
+    onset = bike_modes_weave_onset(ws, &m, from, to);
 
     if (outdir != NULL) {
         bike_out *out;
@@ -228,6 +234,10 @@ int bike_cmd_eig(int argc, char **argv)
     if (isfinite(onset)) {
         fprintf(human, "weave turns oscillatory at %.8g m/s\n", onset);
     }
+    if (minfo.ambiguous) {
+        fprintf(human, "mode names: ambiguous from %.6g m/s: %s\n",
+                minfo.ambiguous_from, minfo.reason);
+    }
     if (json) {
         cJSON *o = cJSON_CreateObject();
         cJSON_AddStringToObject(o, "design", d.name);
@@ -245,6 +255,10 @@ int bike_cmd_eig(int argc, char **argv)
         cJSON_AddItemToObject(o, "capsize_speed", bike_cli_json_num(capsize));
         cJSON_AddItemToObject(o, "lowest_stable_speed", bike_cli_json_num(lowest));
         cJSON_AddItemToObject(o, "weave_onset_speed", bike_cli_json_num(onset));
+        cJSON_AddItemToObject(o, "mode_names_ambiguous_from",
+                              bike_cli_json_num(minfo.ambiguous
+                                                    ? minfo.ambiguous_from
+                                                    : nan("")));
         if (outdir != NULL) {
             cJSON_AddStringToObject(o, "out", outdir);
         }
