@@ -296,6 +296,97 @@ addi("lam_beyond_90deg", bp(lam="2.0"), 2, "\"lambda\"")
 addi("impossible_inertia", bp(IByy="100"), 2, "\"IByy\"")
 addi("massless_with_inertia", bp(mH="0"), 2, "\"IHxx\"")
 
+
+# ---- measured data, uncertainties (issue 12) -----------------------------
+# A design's "uncertainty" object (src/io/io.c) and the measured-data rule
+# (bike_params_check_measured); BicycleParameters files with redundant keys,
+# uncertainties and raw measurements (src/io/io_bp.c, src/core/measure.c).
+add("uncertainty_negative", text(BENCH + [("uncertainty", {"w": -0.002})]),
+    2, "\"uncertainty\": \"w\": must be a finite standard deviation >= 0")
+add("uncertainty_unknown_key",
+    text(BENCH + [("uncertainty", {"wheelbase": 0.002})]), 2,
+    "\"uncertainty\": \"wheelbase\": unknown key")
+add("uncertainty_not_object", text(BENCH + [("uncertainty", 0.1)]), 2,
+    "\"uncertainty\": must be an object")
+add("measured_not_bool", text(BENCH + [("measured", "yes")]), 2,
+    "\"measured\": must be true or false")
+# Browser's rear frame (BicycleParameters BrowserBenchmark.txt) with IByy
+# raised from 1.3164 to 1.3464: 4.5 % over the triangle inequality, beyond
+# the measured-data tolerance (3 % of the largest moment).
+add("measured_beyond_tolerance",
+    text([("measured", True)] + with_(IBxx=0.52962890621, IByy=1.3463960125,
+                                      IBzz=0.756786895402,
+                                      IBxz=-0.116285607878)),
+    2, "\"IByy\": the rear frame principal moments")
+
+addi("redundant_contradiction", bp(extra=["IRzz = 0.0604+/-0.0"]), 2,
+     "line 28: \"IRzz\" = 0.0604 contradicts \"IRxx\" = 0.0603 (line 8)")
+addi("negative_uncertainty",
+     bp().replace("w = 1.02+/-0.0", "w = 1.02+/--0.002"), 2,
+     "line 2: \"w\": the standard deviation after +/- must be >= 0")
+addi("mixed_kinds", bp(extra=["TcB1 = 1.7"]), 2,
+     "line 28: \"TcB1\": a raw measurement, but line 3 (\"c\")")
+addi("handlebar_partial", bp(extra=["mG = 3.35+/-0.01"]), 2,
+     "\"xG\": missing (the handlebar G and fork S measured apart, line 28")
+
+# Raw measurements of the Browser bicycle (BicycleParameters
+# bicycles/Browser/RawData/BrowserMeasured.txt, J. K. Moore et al., BSD
+# licence; rider dimensions left out), one quantity removed or broken.
+RAW = """lF = 0.293+/-0.001
+lP = 1.05+/-0.001
+nF = 13
+lR = 0.29325+/-0.001
+nR = 13
+aB1 = 0.098+/-0.003
+aB2 = 0.169+/-0.003
+aB3 = -0.294+/-0.003
+aH1 = 0.474+/-0.003
+aH2 = 0.383+/-0.003
+aH3 = 0.215+/-0.003
+mF = 2.02+/-0.02
+mP = 5.56+/-0.02
+mB = 9.86+/-0.02
+mH = 3.22+/-0.02
+alphaB1 = 3.4+/-0.2
+alphaB2 = 138.7+/-0.2
+alphaB3 = 229.8+/-0.2
+mR = 3.11+/-0.02
+alphaH1 = 346.7+/-0.2
+alphaH2 = 28.1+/-0.2
+alphaH3 = 287.0+/-0.2
+f = 0.0705+/-0.001
+dF = 28.06+/-0.01
+dP = 0.03+/-0.0001
+w = 1.121+/-0.002
+dR = 27.85+/-0.01
+gamma = 67.1+/-0.2
+g = 9.81 +/- 0.01
+TcB1 = 1.71730688911+/-4.98313880734e-06
+TcF1 = 1.4811273727+/-7.31000200392e-06
+TcH1 = 1.60185105189+/-6.90549490599e-06
+TcR1 = 1.36108970039+/-3.90671672693e-06
+TtB1 = 2.09957410356+/-8.09275635443e-05
+TtB2 = 2.37671750273+/-2.4333984297e-05
+TtB3 = 1.83976940999+/-1.02546435087e-05
+TtF1 = 0.787577011406+/-1.46269721914e-06
+TtH1 = 1.36879552035+/-5.95874853641e-06
+TtH2 = 1.29527226157+/-6.44254076091e-06
+TtH3 = 0.760950957261+/-2.80094376959e-06
+TtP1 = 1.89399317145+/-5.93377589066e-06
+TtR1 = 0.796564786052+/-1.16766813788e-06
+"""
+addi("raw_ok", RAW, 0, "")
+addi("raw_missing_period", RAW.replace("TtB2 = 2.37671750273+/-2.4333984297e-05\n",
+                                       ""), 2,
+     "line 17: \"TtB2\": missing (torsional pendulum period, hung [s]), "
+     "needed with \"alphaB2\"")
+addi("raw_orientation_gap", RAW.replace("alphaB2 = 138.7+/-0.2\n", ""), 2,
+     "\"alphaB2\": missing")
+addi("raw_zero_turns", RAW.replace("nF = 13", "nF = 0"), 2,
+     "line 3: \"nF\": must be > 0")
+addi("raw_rider_only", "lcs = 0.46\nhbb = 0.315\nlsp = 0.2\n", 2,
+     "line 1: \"lcs\": no bicycle measurements")
+
 addc("ok_small", cgood, 0, "")  # valid: used for the --out cases
 
 for f, content, code, msg in cases:
