@@ -69,6 +69,10 @@ typedef struct bike_body {
     double Ixx, Iyy, Izz, Ixz; /* [kg m^2] */
 } bike_body;
 
+/* The body's fields as an array m, x, z, Ixx, Iyy, Izz, Ixz, and back. */
+void bike_body_set(bike_body *b, const double v[7]);
+void bike_body_get(const bike_body *b, double v[7]);
+
 /* How the steer axis tilt's uncertainty is found when lambda comes from
  * the perpendicular offsets (h, d geometry). */
 typedef enum bike_lam_sigma {

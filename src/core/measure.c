@@ -511,7 +511,24 @@ static void combine_c(const cx a[7], const cx b[7], cx out[7])
     }
 }
 
-#define P(field) ps->par[offsetof(bike_params, field) / sizeof(double)]
+#define IX(field) (offsetof(bike_params, field) / sizeof(double))
+#define P(field) ps->par[IX(field)]
+
+/* The parameters of the rear frame (b = BODY_B) or the front frame
+ * (BODY_H) from m, x, z, Ixx, Iyy, Izz, Ixz. */
+static void set_body(pass *ps, int b, const cx v[7])
+{
+    static const size_t RB[7] = {IX(mB),   IX(xB),   IX(zB),  IX(IBxx),
+                                 IX(IByy), IX(IBzz), IX(IBxz)};
+    static const size_t RH[7] = {IX(mH),   IX(xH),   IX(zH),  IX(IHxx),
+                                 IX(IHyy), IX(IHzz), IX(IHxz)};
+    const size_t *ix = (b == BODY_B) ? RB : RH;
+    size_t i;
+
+    for (i = 0; i < 7; i++) {
+        ps->par[ix[i]] = v[i];
+    }
+}
 
 static int run(pass *ps, bike_err *err)
 {
@@ -638,13 +655,7 @@ static int run(pass *ps, bike_err *err)
     if (st != BIKE_OK) {
         return st;
     }
-    P(mB) = B[0];
-    P(xB) = B[1];
-    P(zB) = B[2];
-    P(IBxx) = B[3];
-    P(IByy) = B[4];
-    P(IBzz) = B[5];
-    P(IBxz) = B[6];
+    set_body(ps, BODY_B, B);
 
     /* Front frame: whole (H), or fork S and handlebar G. */
     for (i = 0; i < BODY_NKEYS; i++) {
@@ -698,13 +709,7 @@ static int run(pass *ps, bike_err *err)
             return st;
         }
     }
-    P(mH) = H[0];
-    P(xH) = H[1];
-    P(zH) = H[2];
-    P(IHxx) = H[3];
-    P(IHyy) = H[4];
-    P(IHzz) = H[5];
-    P(IHxz) = H[6];
+    set_body(ps, BODY_H, H);
 
     /* Flywheel in the front wheel. */
     if (ps->have[K_MD] || ps->have[K_TCD] || ps->have[K_TTD]) {
@@ -723,6 +728,7 @@ static int run(pass *ps, bike_err *err)
 }
 
 #undef P
+#undef IX
 
 /* Outputs of a pass, in one vector: the 26 parameters, G, S, then the
  * flywheel's mass and inertias. */
@@ -744,7 +750,20 @@ static void outputs(const pass *ps, cx out[NOUT])
     out[BIKE_NPARAMS + 16] = ps->IDyy;
 }
 
-static void body_from(const double *v, bike_body *b)
+/* Adds (d out / d x_j * sigma_j)^2 of a perturbed pass to var. */
+static void accumulate(const pass *ps, double sigma, double var[NOUT])
+{
+    cx out[NOUT];
+    size_t i;
+
+    outputs(ps, out);
+    for (i = 0; i < NOUT; i++) {
+        double d = cimag(out[i]) / CSTEP * sigma;
+        var[i] += d * d;
+    }
+}
+
+void bike_body_set(bike_body *b, const double v[7])
 {
     b->m = v[0];
     b->x = v[1];
@@ -753,6 +772,17 @@ static void body_from(const double *v, bike_body *b)
     b->Iyy = v[4];
     b->Izz = v[5];
     b->Ixz = v[6];
+}
+
+void bike_body_get(const bike_body *b, double v[7])
+{
+    v[0] = b->m;
+    v[1] = b->x;
+    v[2] = b->z;
+    v[3] = b->Ixx;
+    v[4] = b->Iyy;
+    v[5] = b->Izz;
+    v[6] = b->Ixz;
 }
 
 static void init_pass(pass *ps, const bike_raw *raw, bike_lam_sigma ls)
@@ -819,11 +849,7 @@ int bike_measure_compute(const bike_raw *raw, bike_lam_sigma lam_sigma,
         if (st != BIKE_OK) {
             return st; /* cannot happen: the real pass succeeded */
         }
-        outputs(&ps, out);
-        for (i = 0; i < NOUT; i++) {
-            double d = cimag(out[i]) / CSTEP * s;
-            var[i] += d * d;
-        }
+        accumulate(&ps, s, var);
         if (hd) {
             double d = cimag(ps.lam_guess) / CSTEP * s;
             guess_var += d * d;
@@ -840,11 +866,7 @@ int bike_measure_compute(const bike_raw *raw, bike_lam_sigma lam_sigma,
         if (st != BIKE_OK) {
             return st;
         }
-        outputs(&ps, out);
-        for (i = 0; i < NOUT; i++) {
-            double d = cimag(out[i]) / CSTEP * s;
-            var[i] += d * d;
-        }
+        accumulate(&ps, s, var);
     }
     for (i = 0; i < BIKE_NPARAMS; i++) {
         *bike_params_at(&r->p, i) = val[i];
@@ -861,10 +883,10 @@ int bike_measure_compute(const bike_raw *raw, bike_lam_sigma lam_sigma,
         for (i = 0; i < 14; i++) {
             sd[i] = sqrt(var[BIKE_NPARAMS + i]);
         }
-        body_from(val + BIKE_NPARAMS, &r->G);
-        body_from(val + BIKE_NPARAMS + 7, &r->S);
-        body_from(sd, &r->sG);
-        body_from(sd + 7, &r->sS);
+        bike_body_set(&r->G, val + BIKE_NPARAMS);
+        bike_body_set(&r->S, val + BIKE_NPARAMS + 7);
+        bike_body_set(&r->sG, sd);
+        bike_body_set(&r->sS, sd + 7);
     }
     r->flywheel = raw->have[K_MD] || raw->have[K_TCD] || raw->have[K_TTD];
     if (r->flywheel) {
@@ -882,13 +904,13 @@ int bike_measure_compute(const bike_raw *raw, bike_lam_sigma lam_sigma,
 
 static void body_to_c(const bike_body *b, cx v[7])
 {
-    v[0] = b->m;
-    v[1] = b->x;
-    v[2] = b->z;
-    v[3] = b->Ixx;
-    v[4] = b->Iyy;
-    v[5] = b->Izz;
-    v[6] = b->Ixz;
+    double r[7];
+    size_t i;
+
+    bike_body_get(b, r);
+    for (i = 0; i < 7; i++) {
+        v[i] = r[i];
+    }
 }
 
 void bike_body_combine(const bike_body *a, const bike_body *b, bike_body *ab)
@@ -903,7 +925,7 @@ void bike_body_combine(const bike_body *a, const bike_body *b, bike_body *ab)
     for (i = 0; i < 7; i++) {
         o[i] = creal(vo[i]);
     }
-    body_from(o, ab);
+    bike_body_set(ab, o);
 }
 
 void bike_body_combine_sigma(const bike_body *a, const bike_body *sa,
@@ -941,5 +963,5 @@ void bike_body_combine_sigma(const bike_body *a, const bike_body *sa,
     for (i = 0; i < 7; i++) {
         o[i] = sqrt(var[i]);
     }
-    body_from(o, sab);
+    bike_body_set(sab, o);
 }

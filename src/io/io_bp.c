@@ -125,28 +125,31 @@ static int find_in(const char *const *list, size_t n, const char *name)
     return -1;
 }
 
-static int find_redundant(const char *name)
+/* Index of name in an array of n structs of the given size whose first
+ * member is the name (const char *), or -1. */
+static int find_named(const void *tab, size_t n, size_t size,
+                      const char *name)
 {
     size_t i;
 
-    for (i = 0; i < NREDUNDANT; i++) {
-        if (strcmp(REDUNDANT[i].name, name) == 0) {
+    for (i = 0; i < n; i++) {
+        const char *const *k =
+            (const char *const *)(const void *)((const char *)tab + i * size);
+        if (strcmp(*k, name) == 0) {
             return (int)i;
         }
     }
     return -1;
 }
 
+static int find_redundant(const char *name)
+{
+    return find_named(REDUNDANT, NREDUNDANT, sizeof(REDUNDANT[0]), name);
+}
+
 static int find_ignored(const char *name)
 {
-    size_t i;
-
-    for (i = 0; i < NIGNORED; i++) {
-        if (strcmp(IGNORED[i].name, name) == 0) {
-            return (int)i;
-        }
-    }
-    return -1;
+    return find_named(IGNORED, NIGNORED, sizeof(IGNORED[0]), name);
 }
 
 /* Which kinds of file know the name (KNOWN_PAR | KNOWN_RAW, 0: none). */
@@ -218,10 +221,27 @@ static int read_number(const char **s, double *x, int *nonfinite)
 /* Why a value did not parse. */
 enum { PV_OK = 0, PV_SYNTAX, PV_NONFINITE, PV_NEGATIVE };
 
+/* Reads ws* "+/-" ws* NUMBER ws* at *s, advancing *s. */
+static int read_pm(const char **s, double *u)
+{
+    int nonfinite = 0;
+
+    *s = skip_ws(*s);
+    if (strncmp(*s, "+/-", 3) != 0) {
+        return PV_SYNTAX;
+    }
+    *s = skip_ws(*s + 3);
+    if (read_number(s, u, &nonfinite) != 0) {
+        return nonfinite ? PV_NONFINITE : PV_SYNTAX;
+    }
+    *s = skip_ws(*s);
+    return PV_OK;
+}
+
 /* Parses one VALUE (s: the text of it, trailing space removed). */
 static int parse_value(const char *s, double *x, double *u, int *uncertain)
 {
-    int nonfinite = 0;
+    int nonfinite = 0, pv;
 
     *uncertain = 0;
     *u = 0.0;
@@ -235,15 +255,10 @@ static int parse_value(const char *s, double *x, double *u, int *uncertain)
             return nonfinite ? PV_NONFINITE : PV_SYNTAX;
         }
         numlen = (size_t)(s - num0);
-        s = skip_ws(s);
-        if (strncmp(s, "+/-", 3) != 0) {
-            return PV_SYNTAX;
+        pv = read_pm(&s, u);
+        if (pv != PV_OK) {
+            return pv;
         }
-        s = skip_ws(s + 3);
-        if (read_number(&s, u, &nonfinite) != 0) {
-            return nonfinite ? PV_NONFINITE : PV_SYNTAX;
-        }
-        s = skip_ws(s);
         if (*s != ')') {
             return PV_SYNTAX;
         }
@@ -276,18 +291,13 @@ static int parse_value(const char *s, double *x, double *u, int *uncertain)
         if (read_number(&s, x, &nonfinite) != 0) {
             return nonfinite ? PV_NONFINITE : PV_SYNTAX;
         }
-        s = skip_ws(s);
-        if (*s == '\0') {
+        if (*skip_ws(s) == '\0') {
             return PV_OK;
         }
-        if (strncmp(s, "+/-", 3) != 0) {
-            return PV_SYNTAX;
+        pv = read_pm(&s, u);
+        if (pv != PV_OK) {
+            return pv;
         }
-        s = skip_ws(s + 3);
-        if (read_number(&s, u, &nonfinite) != 0) {
-            return nonfinite ? PV_NONFINITE : PV_SYNTAX;
-        }
-        s = skip_ws(s);
         if (*s != '\0') {
             return PV_SYNTAX;
         }
@@ -531,25 +541,15 @@ static void body_get(const bp_file *f, const char *const keys[7],
         s[i] = e->has_sigma ? e->sigma : 0.0;
         *any_sigma |= e->has_sigma;
     }
-    b->m = v[0];
-    b->x = v[1];
-    b->z = v[2];
-    b->Ixx = v[3];
-    b->Iyy = v[4];
-    b->Izz = v[5];
-    b->Ixz = v[6];
-    sb->m = s[0];
-    sb->x = s[1];
-    sb->z = s[2];
-    sb->Ixx = s[3];
-    sb->Iyy = s[4];
-    sb->Izz = s[5];
-    sb->Ixz = s[6];
+    bike_body_set(b, v);
+    bike_body_set(sb, s);
 }
 
 static double body_field(const bike_body *b, size_t i)
 {
-    const double v[7] = {b->m, b->x, b->z, b->Ixx, b->Iyy, b->Izz, b->Ixz};
+    double v[7];
+
+    bike_body_get(b, v);
     return v[i];
 }
 
