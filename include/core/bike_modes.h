@@ -18,7 +18,9 @@
  * whatever shape the other two take.
  *
  * The two groups (weave; capsize and caster) are followed with adaptive
- * speed steps: the roots at the next speed are matched to the current
+ * speed steps (at most BIKE_MODES_HMAX max(1, v): the roots grow about
+ * linearly with speed, so the steps do too and any speed is reached in few
+ * of them): the roots at the next speed are matched to the current
  * ones by the permutation of least total distance, and a step is accepted
  * only when every root moves less than BIKE_MODES_MATCH_FRAC of the
  * distance between the nearest roots of different groups (before and
@@ -44,7 +46,8 @@
 #include "bike_err.h"
 #include "bike_model.h"
 
-/* Step control of the tracking [m/s], and the matching margin. */
+/* Step control of the tracking (relative to max(1, v) [m/s]), and the
+ * matching margin. */
 #define BIKE_MODES_HMAX 0.05
 #define BIKE_MODES_HMIN 1e-9
 #define BIKE_MODES_MATCH_FRAC 0.25

@@ -35,7 +35,11 @@ static void help(void)
            "The intervals are those of the exact stable set that meet the "
            "range, with\ntheir true ends (which may lie outside it); an "
            "upper end is null when the\nbicycle stays stable at every "
-           "higher speed (the capsize condition never\nfails).  Exit: 0 "
+           "higher speed (the capsize condition never\nfails).  The modes "
+           "(weave, capsize, caster; the CSV's labels and the figure's\n"
+           "colours) are named by following the roots in speed from v = 0; "
+           "where that\ndoes not name them, they are \"other\" and "
+           "mode_names_ambiguous_from says\nfrom which speed.  Exit: 0 "
            "ok (also when no speed is stable), 1 the computation\nfailed, "
            "2 bad usage or input.\n",
            USAGE);

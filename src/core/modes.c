@@ -198,7 +198,7 @@ static int tracker_to(tracker *t, double target)
         double v1, re[4], im[4], move, sep0, sep1;
         int g1[4];
         size_t p[4], i;
-        h = fmin(h, BIKE_MODES_HMAX);
+        h = fmin(h, BIKE_MODES_HMAX * fmax(1.0, t->v));
         v1 = (t->v + h >= target) ? target : t->v + h;
         st = roots(t, v1, re, im);
         if (st != BIKE_OK) {
@@ -234,7 +234,7 @@ static int tracker_to(tracker *t, double target)
         memcpy(t->im, im, sizeof(im));
         memcpy(t->group, g1, sizeof(g1));
         h = 2.0 * h;
-        t->h = fmin(h, BIKE_MODES_HMAX);
+        t->h = h;
     }
     return BIKE_OK;
 }
