@@ -305,7 +305,8 @@ static void read_bp(const char *name, const char *kind,
 /* The weave and capsize speeds of the package's Parameters files, computed
  * by the package itself (its own eigenvalue routine, bisected to 1e-10
  * m/s): the reference table of ../shared/reference/bicycleparameters/
- * README.md (BicycleParameters 1.4.0.dev0).  NAN: no capsize speed. */
+ * README.md (BicycleParameters 1.4.0.dev0).  NONE: no capsize speed. */
+#define NONE (-1.0)
 static const struct {
     const char *name;
     double weave, capsize;
@@ -320,9 +321,9 @@ static const struct {
     {"Pista", 3.6743182651, 5.4652489396, 0, 0},
     {"Rigid", 5.0083877167, 6.4290536046, 0, 1},
     {"Silver", 3.9858318447, 7.8956099536, 0, 4},
-    {"Tms", 2.8410083234, NAN, 0, 0},
+    {"Tms", 2.8410083234, NONE, 0, 0},
     {"Yellow", 3.4768887463, 4.6841799468, 1, 0},
-    {"Yellowrev", 3.7592036311, NAN, 1, 0},
+    {"Yellowrev", 3.7592036311, NONE, 1, 0},
 };
 
 /* Every Parameters file of the package imports, and its weave and capsize
@@ -355,7 +356,9 @@ static void test_all_parameter_files(void **state)
                          BIKE_OK);
         assert_close(bike_eig_weave_speed(&set), PUBLISHED[i].weave, 0.0,
                      1e-9);
-        assert_close(bike_eig_capsize_speed(&set), PUBLISHED[i].capsize,
+        assert_close(bike_eig_capsize_speed(&set),
+                     (PUBLISHED[i].capsize == NONE) ? nan("")
+                                                    : PUBLISHED[i].capsize,
                      0.0, 1e-9);
     }
     read_bp("Browser", "Benchmark", NULL, r);

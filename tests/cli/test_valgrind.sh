@@ -86,6 +86,8 @@ for t in "$root"/tests/cli/data/*_bp.txt; do
     break
 done
 vg import-bad 0 2 import "$root/tests/bad/import_duplicate.txt" -o "$TMP/vg.json"
+vg import-raw 0 0 import "$root/tests/data/bp/bicycles/Rigid/RawData/RigidMeasured.txt" -o "$TMP/vg-raw.json"
+vg eig-measured 0 0 eig "$root/designs/measured/browser.json" --json
 vg search-bad 0 2 search "$root/tests/bad/config_bounds_reversed.json"
 wait
 for f in "$TMP"/bg-*.log; do
