@@ -14,6 +14,7 @@
 #include "bike_eig.h"
 #include "bike_err.h"
 #include "bike_model.h"
+#include "bike_modes.h"
 
 typedef struct bike_speeds {
     double from, to;      /* the range [m/s]; to may be HUGE_VAL */
@@ -23,7 +24,9 @@ typedef struct bike_speeds {
     double capsize;       /* capsize speed of set [m/s], NAN: none */
     double lowest;        /* lowest stable speed of set [m/s], NAN: none */
     double onset;         /* weave onset v_d in [from, to] [m/s], NAN: none
-                             (or to not finite) */
+                             (or to not finite): where the weave's two
+                             real roots meet, the roots followed in speed
+                             (bike_modes_weave_onset) */
 } bike_speeds;
 
 /* Fills s for the model m over [from, to], 0 <= from < to. */
@@ -35,11 +38,16 @@ typedef struct bike_speeds_grid {
     size_t n;         /* speeds */
     double *v;        /* [n] m/s: from + (to - from) i / (n - 1), the last
                          exactly to */
-    double *re, *im;  /* [4 n], ordered as bike_eig_sort */
+    double *re, *im;  /* [4 n], named by following the roots in speed
+                         (bike_modes_name): weave, weave, capsize,
+                         caster, or bike_eig_sort's order where the
+                         names are ambiguous */
     bike_mode *mode;  /* [4 n] */
+    bike_modes_info modes; /* where the names are ambiguous, and why */
 } bike_speeds_grid;
 
-/* Eigenvalues of m at n >= 2 speeds over [from, to] (bike_eig_sweep).
+/* Eigenvalues of m at n >= 2 speeds over [from, to] (bike_eig_sweep),
+ * named by bike_modes_name.
  * BIKE_ENOMEM, or BIKE_EFAIL when LAPACK does not converge. */
 int bike_speeds_grid_run(const bike_model *m, double from, double to,
                          size_t n, bike_speeds_grid *g, bike_err *err);

@@ -93,6 +93,13 @@ struct bike_model;
 int bike_cli_load_design(const char *cmd, const char *path,
                          struct bike_design *d, struct bike_model *m);
 
+/* Prints "bikedesign: CMD: FILE: warning: ..." for each of n accepted
+ * measured-data violations (bike_params_violation_text). */
+struct bike_params_violation;
+void bike_cli_warn_violations(const char *cmd, const char *path,
+                              const struct bike_params_violation *v,
+                              size_t n);
+
 /* The start of a command on one design: loads path (as
  * bike_cli_load_design), then opens the result folder outdir (NULL: none;
  * bike_cli_open_out) before any work.  Returns the exit code of a failure

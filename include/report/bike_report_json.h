@@ -15,16 +15,19 @@
 
 #include "bike_gain.h"
 #include "bike_io.h"
+#include "bike_io_bp.h"
 #include "bike_io_json.h"
 #include "bike_response.h"
 #include "bike_rlocus.h"
 #include "bike_speeds.h"
 
 /* `eig`: the exact set within the range (with the kinds of its ends), the
- * swept set, the speeds of interest. */
+ * swept set, the speeds of interest, and from which speed the mode names
+ * are ambiguous (modes may be NULL: never). */
 bike_json *bike_report_json_eig(const bike_design *d, const char *path,
                                 const bike_speeds *sp, size_t points,
                                 const bike_stable_set *sweep,
+                                const bike_modes_info *modes,
                                 const char *outdir);
 
 /* `sim`: the options of the run (o) and what it showed (s). */
@@ -37,10 +40,12 @@ bike_json *bike_report_json_sim(const bike_design *d, const char *path,
 bike_json *bike_report_json_gains(const bike_design *d, const char *path,
                                   const bike_gain *g, const char *outdir);
 
-/* `import`: the design read from path (nunc uncertainties dropped);
- * outpath NULL: printed on stdout. */
-bike_json *bike_report_json_import(const bike_design *d, const char *path,
-                                   const char *outpath, size_t nunc);
+/* `import`: the design d read from path (what the reader found: r, its
+ * kind, uncertainties, notes and accepted violations); outpath NULL:
+ * printed on stdout. */
+bike_json *bike_report_json_import(const bike_design *d,
+                                   const bike_io_bp_result *r,
+                                   const char *path, const char *outpath);
 
 /* `export`: the design of path as text; outpath NULL: stdout. */
 bike_json *bike_report_json_export(const bike_design *d, const char *path,

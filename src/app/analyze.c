@@ -87,27 +87,31 @@ static void choose_regimes(bike_analysis *a)
     }
 }
 
-/* Eigenvalues and eigenvector readings at the regime speed. */
+/* Eigenvalues and eigenvector readings at the regime speed, named by
+ * continuity in speed (bike_modes.h) and ordered weave, weave, capsize,
+ * caster. */
 static int eig_at(bike_eig_ws *ws, const bike_model *m, double v,
                   bike_analyze_mode out[4])
 {
     double A[16], re[4], im[4], vre[16], vim[16];
-    bike_mode mode[4];
-    double sre[4], sim_[4];
-    size_t j;
+    bike_mode mode[4], by_index[4];
+    size_t order[4], k;
     int st;
 
     bike_model_A(m, v, A);
     st = bike_eig_vectors(ws, A, re, im, vre, vim);
+    if (st == BIKE_OK) {
+        st = bike_modes_at(ws, m, v, re, im, order, mode, NULL);
+    }
     if (st != BIKE_OK) {
         return st;
     }
-    /* bike_eig_vectors orders as bike_eig_values (sorted); name them. */
-    memcpy(sre, re, sizeof(re));
-    memcpy(sim_, im, sizeof(im));
-    bike_eig_sort(sre, sim_, mode);
-    for (j = 0; j < 4; j++) {
-        bike_analyze_mode_read(re, im, mode, vre, vim, j, &out[j]);
+    for (k = 0; k < 4; k++) {
+        by_index[order[k]] = mode[k];
+    }
+    for (k = 0; k < 4; k++) {
+        bike_analyze_mode_read(re, im, by_index, vre, vim, order[k],
+                               &out[k]);
     }
     return BIKE_OK;
 }

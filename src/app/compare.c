@@ -59,6 +59,7 @@ static int analyse(const bike_compare *c, bike_compare_item *it,
 {
     double A[16], re[4], im[4];
     bike_mode mode[4];
+    size_t order[4];
     int st;
 
     st = bike_speeds_run(&it->m, c->from, c->to, &it->sp, err);
@@ -73,8 +74,14 @@ static int analyse(const bike_compare *c, bike_compare_item *it,
             return bike_err_set(err, st, "eigenvalues at %g m/s failed",
                                 it->sp.lowest);
         }
-        bike_eig_sort(re, im, mode);
-        it->weave_im = (mode[0] == BIKE_MODE_WEAVE) ? fabs(im[0]) : 0.0;
+        st = bike_modes_at(ws, &it->m, it->sp.lowest, re, im, order, mode,
+                           NULL);
+        if (st != BIKE_OK) {
+            return bike_err_set(err, st, "eigenvalues at %g m/s failed",
+                                it->sp.lowest);
+        }
+        it->weave_im =
+            (mode[0] == BIKE_MODE_WEAVE) ? fabs(im[order[0]]) : nan("");
     }
     it->mass = bike_params_total_mass(&it->d.p);
     bike_params_total_com(&it->d.p, &it->xT, &it->zT);

@@ -27,7 +27,16 @@ int bike_speeds_run(const bike_model *m, double from, double to,
     s->weave = bike_eig_weave_speed(&s->set);
     s->capsize = bike_eig_capsize_speed(&s->set);
     s->lowest = bike_eig_lowest_stable(&s->set);
-    s->onset = isfinite(to) ? bike_eig_weave_onset(m, from, to) : nan("");
+    if (isfinite(to)) {
+        bike_eig_ws *ws = bike_eig_ws_alloc();
+        if (ws == NULL) {
+            return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+        }
+        s->onset = bike_modes_weave_onset(ws, m, from, to);
+        bike_eig_ws_free(ws);
+    } else {
+        s->onset = nan("");
+    }
     return BIKE_OK;
 }
 
@@ -60,6 +69,11 @@ int bike_speeds_grid_run(const bike_model *m, double from, double to,
                       : from + (to - from) * (double)i / (double)(n - 1);
     }
     st = bike_eig_sweep(ws, m, g->v, n, g->re, g->im, g->mode);
+    if (st == BIKE_OK) {
+        /* Names by continuity in speed (bike_modes.h), not by shape. */
+        st = bike_modes_name(ws, m, g->v, n, g->re, g->im, g->mode,
+                             &g->modes);
+    }
     bike_eig_ws_free(ws);
     if (st != BIKE_OK) {
         return bike_err_set(err, st, "the eigenvalues could not be computed "

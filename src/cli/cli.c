@@ -251,11 +251,27 @@ int bike_cli_commit(const char *cmd, bike_out *out)
     return BIKE_EXIT_OK;
 }
 
+void bike_cli_warn_violations(const char *cmd, const char *path,
+                              const bike_params_violation *v, size_t n)
+{
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        char buf[512];
+        bike_cli_error(cmd, "%s: warning: %s", path,
+                       bike_params_violation_text(buf, sizeof(buf), &v[i]));
+    }
+}
+
 int bike_cli_load_design(const char *cmd, const char *path,
                          struct bike_design *d, struct bike_model *m)
 {
     bike_err err;
     int st = bike_io_load_design(path, d, &err);
+
+    if (st == BIKE_OK) {
+        bike_cli_warn_violations(cmd, path, d->viol, d->nviol);
+    }
 
     if (st == BIKE_OK) {
         st = bike_model_from_params(&d->p, m, &err);

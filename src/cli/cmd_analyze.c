@@ -160,6 +160,12 @@ int bike_cmd_analyze(int argc, char **argv)
         out = NULL;
     }
     bike_out_abort(out);
+    if ((code == BIKE_EXIT_OK) && a->grid.modes.ambiguous) {
+        bike_cli_error("analyze",
+                       "%s: note: mode names ambiguous from %.6g m/s: %s",
+                       args.path, a->grid.modes.ambiguous_from,
+                       a->grid.modes.reason);
+    }
     if (code == BIKE_EXIT_OK) {
         print_human(args.json ? stderr : stdout, a, args.outdir);
         if (args.json) {

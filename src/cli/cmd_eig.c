@@ -81,7 +81,8 @@ static void print_set(FILE *f, const char *label, const bike_stable_set *s)
 }
 
 static void print_human(FILE *f, const bike_design *d, const char *path,
-                        const bike_speeds *sp, const bike_stable_set *sweep)
+                        const bike_speeds *sp, const bike_stable_set *sweep,
+                        const bike_modes_info *modes)
 {
     fprintf(f, "design: %s (%s)\n", d->name, path);
     print_set(f, "self-stable speeds [m/s] (exact):", &sp->set);
@@ -98,6 +99,10 @@ static void print_human(FILE *f, const bike_design *d, const char *path,
     }
     if (isfinite(sp->onset)) {
         fprintf(f, "weave turns oscillatory at %.8g m/s\n", sp->onset);
+    }
+    if (modes->ambiguous) {
+        fprintf(f, "mode names: ambiguous from %.6g m/s: %s\n",
+                modes->ambiguous_from, modes->reason);
     }
 }
 
@@ -156,6 +161,7 @@ int bike_cmd_eig(int argc, char **argv)
     bike_speeds sp;
     bike_speeds_grid g = {0};
     bike_stable_set sweep;
+    bike_modes_info modes;
     bike_err err;
     int code = parse(argc, argv, &a), st;
 
@@ -179,13 +185,15 @@ int bike_cmd_eig(int argc, char **argv)
         out = NULL;
     }
     bike_out_abort(out);
+    modes = g.modes;
     bike_speeds_grid_free(&g);
     if (code != BIKE_EXIT_OK) {
         return code;
     }
-    print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep);
+    print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep, &modes);
     return a.json ? bike_cli_print_json(
                         "eig", bike_report_json_eig(&d, a.path, &sp, a.points,
-                                                    &sweep, a.outdir))
+                                                    &sweep, &modes,
+                                                    a.outdir))
                   : BIKE_EXIT_OK;
 }

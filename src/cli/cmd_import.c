@@ -1,5 +1,6 @@
-/* cmd_import.c: `bikedesign import FILE`: a BicycleParameters benchmark
- * text file (see bike_io_bp.h) as a design JSON. */
+/* cmd_import.c: `bikedesign import FILE`: a BicycleParameters text file
+ * (benchmark parameters or raw measurements, see bike_io_bp.h) as a design
+ * JSON with its uncertainties. */
 #include "bike_cli.h"
 #include "bike_cli_opt.h"
 #include "bike_io.h"
@@ -11,25 +12,40 @@
 #include <string.h>
 
 static const char USAGE[] =
-    "bikedesign import FILE [-o OUT.json] [--name N] [--json]";
+    "bikedesign import FILE [-o OUT.json] [--name N] [--source S]\n"
+    "                        [--allow-unphysical] [--json]";
 
 static const char ABOUT[] =
-    "Reads a bicycle in the plain-text benchmark-parameter format of "
-    "the\nBicycleParameters Python package (one 'name = value' or "
-    "'name = value+/-u'\na line; '#' comments and blank lines allowed; "
-    "'lam' is lambda, the other\nnames are the benchmark names of "
-    "Meijaard et al. 2007) and writes it as a\ndesign JSON.  "
-    "Uncertainties are dropped with a note on stderr.";
+    "Reads a bicycle from a text file of the BicycleParameters Python "
+    "package\n(J. K. Moore et al.) and writes it as a design JSON:\n"
+    "  - NAMEBenchmark.txt: the benchmark parameters ('lam' is lambda), "
+    "each\n    'name = value' or 'name = value+/-sigma'; redundant keys "
+    "(IRzz, IFzz,\n    yB, yH, ...) are checked and dropped; a handlebar G "
+    "and fork S measured\n    apart are combined into the front frame H "
+    "(or checked against it);\n"
+    "  - NAMEMeasured.txt: raw measurements (lengths, angles, masses, "
+    "pendulum\n    periods); the 26 parameters are computed as the package "
+    "does (Moore\n    et al. 2009, Moore 2012), with first-order "
+    "uncertainties.\n"
+    "Comma-separated repeated values are averaged; '#' starts a comment.  "
+    "The\ndesign keeps the standard deviations (\"uncertainty\") and is "
+    "marked\n\"measured\": a principal moment of inertia may exceed the "
+    "sum of the\nother two by up to max(" BIKE_STR(BIKE_MEASURED_NSIGMA)
+    " sigma, 3% of the largest) (measurement\nerror), with a warning.  "
+    "Notes on what was checked, combined or dropped go\nto stderr.";
 
 static const char EPILOGUE[] =
-    "Exit: 0 ok, 2 bad usage or input (the message names the line).";
+    "Exit: 0 ok, 1 the output could not be written, 2 bad usage or input "
+    "(the\nmessage names the line and the key).";
 
-/* The longest design name (bike_design.name holds it and its NUL). */
+/* The longest design name and source (bike_design holds them and a
+ * NUL). */
 #define NAME_MAX_LEN (sizeof(((bike_design *)0)->name) - 1)
+#define SOURCE_MAX_LEN (sizeof(((bike_design *)0)->source) - 1)
 
 typedef struct import_args {
-    const char *path, *outpath, *name;
-    int json;
+    const char *path, *outpath, *name, *source;
+    int json, allow_unphysical;
 } import_args;
 
 static int parse_name(const char *s, void *target)
@@ -43,9 +59,20 @@ static int parse_name(const char *s, void *target)
     return 0;
 }
 
+static int parse_source(const char *s, void *target)
+{
+    size_t n = strlen(s);
+
+    if ((n == 0) || (n > SOURCE_MAX_LEN)) {
+        return -1;
+    }
+    *(const char **)target = s;
+    return 0;
+}
+
 static int parse(int argc, char **argv, import_args *a)
 {
-    char rule[64];
+    char rule[64], srule[64];
     const bike_opt opts[] = {
         {.name = "-o", .alias = "--out", .kind = BIKE_OPT_STRING,
          .arg = "OUT.json", .show = "stdout", .target = &a->outpath,
@@ -53,9 +80,17 @@ static int parse(int argc, char **argv, import_args *a)
          .rule = "needs a file name"},
         {.name = "--name", .kind = BIKE_OPT_CALL, .arg = "N",
          .show = "the file's base name without '.txt' and a trailing "
-                 "'Benchmark'",
+                 "'Benchmark' or 'Measured'",
          .help = "the design's name", .target = &a->name,
          .parse = parse_name, .rule = rule},
+        {.name = "--source", .kind = BIKE_OPT_CALL, .arg = "S",
+         .show = "the file's name",
+         .help = "the design's \"source\"", .target = &a->source,
+         .parse = parse_source, .rule = srule},
+        {.name = "--allow-unphysical", .kind = BIKE_OPT_FLAG,
+         .help = "accept a triangle-inequality violation beyond the "
+                 "tolerance (the design records \"allow_unphysical\")",
+         .target = &a->allow_unphysical},
         {.name = "--json", .kind = BIKE_OPT_FLAG,
          .help = "print a summary as one JSON object on stdout",
          .target = &a->json},
@@ -63,24 +98,22 @@ static int parse(int argc, char **argv, import_args *a)
     const bike_cli_spec spec = {"import", USAGE, ABOUT, EPILOGUE, opts,
                                 sizeof(opts) / sizeof(opts[0]), "input", 1,
                                 &a->path, NULL};
-    int code;
 
     (void)snprintf(rule, sizeof(rule),
                    "needs a name of 1 to %zu characters", NAME_MAX_LEN);
-    if ((code = bike_cli_parse(&spec, argc, argv)) != BIKE_CLI_RUN) {
-        return code;
-    }
-    return BIKE_CLI_RUN;
+    (void)snprintf(srule, sizeof(srule),
+                   "needs a text of 1 to %zu characters", SOURCE_MAX_LEN);
+    return bike_cli_parse(&spec, argc, argv);
 }
 
-/* Default name: base name, without ".txt" and a trailing "Benchmark"
- * (BicycleParameters names its files NAMEBenchmark.txt). */
+/* Default name: base name, without ".txt" and a trailing "Benchmark" or
+ * "Measured" (BicycleParameters names its files NAMEBenchmark.txt and
+ * NAMEMeasured.txt). */
 static void default_name(const char *path, char *name, size_t cap)
 {
+    static const char *const SUFFIX[2] = {"Benchmark", "Measured"};
     const char *base = strrchr(path, '/');
-    size_t n;
-    static const char SUFFIX[] = "Benchmark";
-    size_t ls = sizeof(SUFFIX) - 1;
+    size_t n, k;
 
     base = (base != NULL) ? base + 1 : path;
     (void)snprintf(name, cap, "%s", base);
@@ -89,74 +122,136 @@ static void default_name(const char *path, char *name, size_t cap)
         name[n - 4] = '\0';
         n -= 4;
     }
-    if ((n > ls) && (strcmp(name + n - ls, SUFFIX) == 0)) {
-        name[n - ls] = '\0';
+    for (k = 0; k < 2; k++) {
+        size_t ls = strlen(SUFFIX[k]);
+        if ((n > ls) && (strcmp(name + n - ls, SUFFIX[k]) == 0)) {
+            name[n - ls] = '\0';
+            break;
+        }
     }
 }
 
-/* Reads the file into d; prints the error (exit 2) or the note. */
-static int load(const import_args *a, bike_design *d, size_t *nunc)
+/* The design of an imported file: its parameters, uncertainties and
+ * accepted violations, marked as measured data. */
+static void fill_design(const bike_io_bp_result *r, const import_args *a,
+                        bike_design *d)
 {
-    const char *base = strrchr(a->path, '/');
-    bike_err err;
+    size_t k;
 
     memset(d, 0, sizeof(*d));
-    if (bike_io_bp_load(a->path, &d->p, nunc, &err) != BIKE_OK) {
-        bike_cli_error("import", "%s", err.msg);
-        return BIKE_EXIT_USAGE;
-    }
+    d->p = r->p;
     if (a->name != NULL) {
         (void)snprintf(d->name, sizeof(d->name), "%s", a->name);
     } else {
         default_name(a->path, d->name, sizeof(d->name));
     }
-    base = (base != NULL) ? base + 1 : a->path;
-    (void)snprintf(d->source, sizeof(d->source),
-                   "BicycleParameters benchmark text file %s (nominal "
-                   "values)",
-                   base);
-    if (*nunc > 0) {
-        bike_cli_error("import",
-                       "%s: note: %zu uncertainties dropped (nominal values "
-                       "kept)",
-                       a->path, *nunc);
+    if (a->source != NULL) {
+        (void)snprintf(d->source, sizeof(d->source), "%s", a->source);
+    } else {
+        const char *base = strrchr(a->path, '/');
+        base = (base != NULL) ? base + 1 : a->path;
+        (void)snprintf(d->source, sizeof(d->source),
+                       "BicycleParameters %s file %s (J. K. Moore et al., "
+                       "moorepants/BicycleParameters)",
+                       (r->kind == BIKE_IO_BP_RAW) ? "raw measurement"
+                                                   : "benchmark parameter",
+                       base);
+    }
+    d->measured = 1;
+    d->has_uncertainty = (r->n_uncertain > 0);
+    for (k = 0; k < BIKE_NPARAMS; k++) {
+        d->sigma[k] = r->sigma[k];
+        d->has_sigma[k] = r->has_sigma[k];
+    }
+    for (k = 0; k < r->nviol; k++) {
+        if (r->viol[k].beyond) {
+            d->allow_unphysical = 1;
+        }
+    }
+    d->nviol = r->nviol;
+    memcpy(d->viol, r->viol, sizeof(d->viol));
+}
+
+/* Reads the file into r and d; prints the error (exit 2, 1 out of
+ * memory). */
+static int load(const import_args *a, bike_io_bp_result *r, bike_design *d)
+{
+    bike_io_bp_opts opts;
+    bike_err err;
+    int st;
+
+    bike_io_bp_opts_default(&opts);
+    opts.allow_unphysical = a->allow_unphysical;
+    st = bike_io_bp_read_file(a->path, &opts, r, &err);
+    if (st != BIKE_OK) {
+        bike_cli_error("import", "%s", err.msg);
+        return (st == BIKE_ENOMEM) ? BIKE_EXIT_FAIL : BIKE_EXIT_USAGE;
+    }
+    fill_design(r, a, d);
+    return BIKE_EXIT_OK;
+}
+
+/* Writes text to the output file or stdout, then the notes and
+ * warnings. */
+static int write_out(const import_args *a, const bike_io_bp_result *r,
+                     const bike_design *d, const char *text)
+{
+    bike_err err;
+    size_t k;
+    int st;
+
+    if (a->outpath != NULL) {
+        st = bike_io_write_atomic(a->outpath, text, strlen(text), &err);
+        if (st != BIKE_OK) {
+            bike_cli_error("import", "%s", err.msg);
+            return bike_cli_exit_code(st);
+        }
+    }
+    for (k = 0; k < r->nnotes; k++) {
+        bike_cli_error("import", "%s: note: %s", a->path, r->notes[k]);
+    }
+    bike_cli_warn_violations("import", a->path, r->viol, r->nviol);
+    if (a->outpath != NULL) {
+        fprintf(a->json ? stderr : stdout,
+                "wrote %s (design \"%s\" from %s)\n", a->outpath, d->name,
+                a->path);
+    } else if (!a->json) {
+        fputs(text, stdout);
     }
     return BIKE_EXIT_OK;
 }
 
 int bike_cmd_import(int argc, char **argv)
 {
-    import_args a = {NULL, NULL, NULL, 0};
-    size_t nunc = 0;
-    bike_design d;
-    bike_err err;
-    char *text;
-    int code, st;
+    import_args a = {NULL, NULL, NULL, NULL, 0, 0};
+    bike_io_bp_result *r = NULL;
+    bike_design *d = NULL;
+    char *text = NULL;
+    int code;
 
-    if (((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) ||
-        ((code = load(&a, &d, &nunc)) != BIKE_EXIT_OK)) {
+    if ((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) {
         return code;
     }
-    text = bike_io_design_json(&d);
-    if (text == NULL) {
+    r = malloc(sizeof(*r));
+    d = malloc(sizeof(*d));
+    if ((r == NULL) || (d == NULL)) {
         bike_cli_error("import", "out of memory");
-        return BIKE_EXIT_FAIL;
-    }
-    if (a.outpath != NULL) {
-        st = bike_io_write_atomic(a.outpath, text, strlen(text), &err);
-        if (st != BIKE_OK) {
-            free(text);
-            bike_cli_error("import", "%s", err.msg);
-            return bike_cli_exit_code(st);
+        code = BIKE_EXIT_FAIL;
+    } else if ((code = load(&a, r, d)) == BIKE_EXIT_OK) {
+        text = bike_io_design_json(d);
+        if (text == NULL) {
+            bike_cli_error("import", "out of memory");
+            code = BIKE_EXIT_FAIL;
+        } else {
+            code = write_out(&a, r, d, text);
         }
-        fprintf(a.json ? stderr : stdout, "wrote %s (design \"%s\" from %s)\n",
-                a.outpath, d.name, a.path);
-    } else if (!a.json) {
-        fputs(text, stdout);
+    }
+    if ((code == BIKE_EXIT_OK) && a.json) {
+        code = bike_cli_print_json(
+            "import", bike_report_json_import(d, r, a.path, a.outpath));
     }
     free(text);
-    return a.json ? bike_cli_print_json(
-                        "import", bike_report_json_import(&d, a.path,
-                                                          a.outpath, nunc))
-                  : BIKE_EXIT_OK;
+    free(r);
+    free(d);
+    return code;
 }

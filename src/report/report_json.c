@@ -9,6 +9,7 @@
 bike_json *bike_report_json_eig(const bike_design *d, const char *path,
                                 const bike_speeds *sp, size_t points,
                                 const bike_stable_set *sweep,
+                                const bike_modes_info *modes,
                                 const char *outdir)
 {
     bike_json *o = bike_json_object();
@@ -26,6 +27,10 @@ bike_json *bike_report_json_eig(const bike_design *d, const char *path,
     bike_json_put_num(o, "capsize_speed", sp->capsize);
     bike_json_put_num(o, "lowest_stable_speed", sp->lowest);
     bike_json_put_num(o, "weave_onset_speed", sp->onset);
+    bike_json_put_num(o, "mode_names_ambiguous_from",
+                      ((modes != NULL) && modes->ambiguous)
+                          ? modes->ambiguous_from
+                          : nan(""));
     if (outdir != NULL) {
         bike_json_put_str(o, "out", outdir);
     }
@@ -184,16 +189,40 @@ static bike_json *params_json(const bike_params *p)
     return j;
 }
 
-bike_json *bike_report_json_import(const bike_design *d, const char *path,
-                                   const char *outpath, size_t nunc)
+bike_json *bike_report_json_import(const bike_design *d,
+                                   const bike_io_bp_result *r,
+                                   const char *path, const char *outpath)
 {
+    const bike_param_info *tab = bike_params_table();
     bike_json *j = bike_json_object();
+    bike_json *unc = bike_json_object(), *notes = bike_json_array();
+    bike_json *warn = bike_json_array();
+    size_t k;
 
     bike_json_put_str(j, "file", path);
     bike_json_put_str(j, "out", outpath);
     bike_json_put_str(j, "name", d->name);
-    bike_json_put_size(j, "uncertainties_dropped", nunc);
+    bike_json_put_str(j, "kind", (r->kind == BIKE_IO_BP_RAW)
+                                     ? "raw measurements"
+                                     : "benchmark parameters");
+    bike_json_put_size(j, "uncertain_parameters", r->n_uncertain);
     bike_json_put(j, "parameters", params_json(&d->p));
+    for (k = 0; k < BIKE_NPARAMS; k++) {
+        if (r->has_sigma[k]) {
+            bike_json_put_num(unc, tab[k].name, r->sigma[k]);
+        }
+    }
+    bike_json_put(j, "uncertainty", unc);
+    for (k = 0; k < r->nnotes; k++) {
+        bike_json_push(notes, bike_json_str(r->notes[k]));
+    }
+    bike_json_put(j, "notes", notes);
+    for (k = 0; k < r->nviol; k++) {
+        char buf[512];
+        bike_json_push(warn, bike_json_str(bike_params_violation_text(
+                                 buf, sizeof(buf), &r->viol[k])));
+    }
+    bike_json_put(j, "warnings", warn);
     return j;
 }
 
