@@ -113,7 +113,7 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libbike.a
 	  $(LIBS) -lcmocka
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/cli/main.d $(TEST_BIN:=.d) \
-         $(BUILD)/bench.d $(BUILD)/bench_search.d
+         $(BUILD)/bench.d $(BUILD)/bench_search.d $(BUILD)/bench_sens.d
 
 # No file includes a header of a higher layer; the core uses no cJSON or
 # PLplot.
@@ -150,9 +150,9 @@ fuzz fuzz-short:
 	@$(MAKE) --no-print-directory -f fuzz/fuzz.mk \
 	  FUZZ_SECONDS=$(if $(filter fuzz-short,$@),20,$(FUZZ_SECONDS)) run
 
-bench: build $(BUILD)/bench $(BUILD)/bench_search
+bench: build $(BUILD)/bench $(BUILD)/bench_search $(BUILD)/bench_sens
 	@mkdir -p results/bench
-	@{ $(BUILD)/bench && $(BUILD)/bench_search; } | \
+	@{ $(BUILD)/bench && $(BUILD)/bench_search && $(BUILD)/bench_sens; } | \
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt
 
@@ -160,6 +160,9 @@ $(BUILD)/bench: bench/bench.c $(BUILD)/libbike.a
 	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
 
 $(BUILD)/bench_search: bench/bench_search.c $(BUILD)/libbike.a
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+
+$(BUILD)/bench_sens: bench/bench_sens.c $(BUILD)/libbike.a
 	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
 
 run: deps

@@ -3,97 +3,40 @@
  *
  * The matrix formulas are Meijaard, Papadopoulos, Ruina & Schwab (2007),
  * Proc. R. Soc. A 463:1955-1982, Appendix A (eqs. A1-A24), in the form the
- * seed lab gives them (compute_benchmark_bicycle_matrices.m).
+ * seed lab gives them (compute_benchmark_bicycle_matrices.m).  They are
+ * written once, for any scalar type, in model_tmpl.h; this file holds the
+ * double instance (sens.c the dual-number and complex ones).
  */
 #include "bike_model.h"
 
 #include <math.h>
 #include <string.h>
 
+/* The double instance of the template: plain operators, so each formula
+ * rounds as written (model_tmpl.h). */
+#define TS double
+#define TP bike_params
+#define TFN(name) model_##name##_d
+#define T_ADD(a, b) ((a) + (b))
+#define T_SUB(a, b) ((a) - (b))
+#define T_MUL(a, b) ((a) * (b))
+#define T_DIV(a, b) ((a) / (b))
+#define T_NEG(a) (-(a))
+#define T_SIN(a) sin(a)
+#define T_COS(a) cos(a)
+#define T_K(x) (x)
+#define T_POS(a) ((a) > 0.0)
+#include "model_tmpl.h"
+
 int bike_model_from_params(const bike_params *p, bike_model *m,
                            bike_err *err)
 {
-    double mT, xT, zT, ITxx, ITxz, ITzz, IRzz, IFzz;
-    double mA, xA, zA, IAxx, IAxz, IAzz, uA, IAll, IAlx, IAlz;
-    double mu, SR, SF, ST, SA, sl, cl, det;
+    double det;
 
-    sl = sin(p->lambda);
-    cl = cos(p->lambda);
-
-    /* A1-A3: total mass and mass centre. */
-    mT = p->mR + p->mB + p->mH + p->mF;
-    if (!(mT > 0.0)) {
+    if (model_matrices_d(p, m->M, m->C1, m->K0, m->K2) != 0) {
         return bike_err_set(err, BIKE_EINVAL,
                             "\"mB\": the total mass must be > 0");
     }
-    xT = (p->xB * p->mB + p->xH * p->mH + p->w * p->mF) / mT;
-    zT = (-p->rR * p->mR + p->zB * p->mB + p->zH * p->mH - p->rF * p->mF) /
-         mT;
-
-    /* A4-A6: total inertia about the rear contact point. Wheels are
-     * symmetric: IRzz = IRxx, IFzz = IFxx. */
-    IRzz = p->IRxx;
-    IFzz = p->IFxx;
-    ITxx = p->IRxx + p->IBxx + p->IHxx + p->IFxx + p->mR * p->rR * p->rR +
-           p->mB * p->zB * p->zB + p->mH * p->zH * p->zH +
-           p->mF * p->rF * p->rF;
-    ITxz = p->IBxz + p->IHxz - p->mB * p->xB * p->zB -
-           p->mH * p->xH * p->zH + p->mF * p->w * p->rF;
-    ITzz = IRzz + p->IBzz + p->IHzz + IFzz + p->mB * p->xB * p->xB +
-           p->mH * p->xH * p->xH + p->mF * p->w * p->w;
-
-    /* A7-A12: the front assembly A = H + F. */
-    mA = p->mH + p->mF;
-    if (mA > 0.0) {
-        xA = (p->xH * p->mH + p->w * p->mF) / mA;
-        zA = (p->zH * p->mH - p->rF * p->mF) / mA;
-    } else {
-        xA = p->w; /* massless front: the location does not matter */
-        zA = -p->rF;
-    }
-    IAxx = p->IHxx + p->IFxx + p->mH * (p->zH - zA) * (p->zH - zA) +
-           p->mF * (p->rF + zA) * (p->rF + zA);
-    IAxz = p->IHxz - p->mH * (p->xH - xA) * (p->zH - zA) +
-           p->mF * (p->w - xA) * (p->rF + zA);
-    IAzz = p->IHzz + IFzz + p->mH * (p->xH - xA) * (p->xH - xA) +
-           p->mF * (p->w - xA) * (p->w - xA);
-    /* A13-A16: offset of A's mass centre from the steer axis, and its
-     * inertias about the steer axis. */
-    uA = (xA - p->w - p->c) * cl - zA * sl;
-    IAll = mA * uA * uA + IAxx * sl * sl + 2.0 * IAxz * sl * cl +
-           IAzz * cl * cl;
-    IAlx = -mA * uA * zA + IAxx * sl + IAxz * cl;
-    IAlz = mA * uA * xA + IAxz * sl + IAzz * cl;
-
-    /* A17-A20: trail ratio and gyrostatic coefficients. A skate (zero
-     * radius) has no spin inertia, so its gyrostatic term is zero. */
-    mu = p->c / p->w * cl;
-    SR = (p->rR > 0.0) ? (p->IRyy / p->rR) : 0.0;
-    SF = (p->rF > 0.0) ? (p->IFyy / p->rF) : 0.0;
-    ST = SR + SF;
-    SA = mA * uA + mu * mT * xT;
-
-    /* A21-A24. */
-    m->M[0] = ITxx;
-    m->M[1] = IAlx + mu * ITxz;
-    m->M[2] = m->M[1];
-    m->M[3] = IAll + 2.0 * mu * IAlz + mu * mu * ITzz;
-
-    m->K0[0] = mT * zT;
-    m->K0[1] = -SA;
-    m->K0[2] = -SA;
-    m->K0[3] = -SA * sl;
-
-    m->K2[0] = 0.0;
-    m->K2[1] = (ST - mT * zT) / p->w * cl;
-    m->K2[2] = 0.0;
-    m->K2[3] = (SA + SF * sl) / p->w * cl;
-
-    m->C1[0] = 0.0;
-    m->C1[1] = mu * ST + SF * cl + ITxz / p->w * cl - mu * mT * zT;
-    m->C1[2] = -(mu * ST + SF * cl);
-    m->C1[3] = IAlz / p->w * cl + mu * (SA + ITzz / p->w * cl);
-
     m->g = p->g;
 
     {
@@ -160,31 +103,9 @@ void bike_model_B(const bike_model *m, double B[8])
     B[3 * 2 + 1] = m->Minv[3];
 }
 
-/* det([[a11 s^2 + b11 s + k11, a12 s^2 + b12 s + k12],
- *      [a21 s^2 + b21 s + k21, a22 s^2 + b22 s + k22]]) expanded. */
 void bike_model_charpoly_v(const bike_model *m, double P[BIKE_CHARPOLY_NCOEF])
 {
-    const double *a = m->M, *b = m->C1;
-    double k0[4], k2[4];
-    size_t i;
-
-    for (i = 0; i < 4; i++) {
-        k0[i] = m->g * m->K0[i];
-        k2[i] = m->K2[i];
-    }
-    P[0] = a[0] * a[3] - a[1] * a[2];
-    P[1] = a[0] * b[3] + b[0] * a[3] - a[1] * b[2] - b[1] * a[2];
-    /* s^2: a11 k22 + b11 b22 + k11 a22 - a12 k21 - b12 b21 - k12 a21 */
-    P[2] = a[0] * k0[3] + k0[0] * a[3] - a[1] * k0[2] - k0[1] * a[2];
-    P[3] = a[0] * k2[3] + k2[0] * a[3] - a[1] * k2[2] - k2[1] * a[2] +
-           b[0] * b[3] - b[1] * b[2];
-    /* s^1: b11 k22 + k11 b22 - b12 k21 - k12 b21 */
-    P[4] = b[0] * k0[3] + k0[0] * b[3] - b[1] * k0[2] - k0[1] * b[2];
-    P[5] = b[0] * k2[3] + k2[0] * b[3] - b[1] * k2[2] - k2[1] * b[2];
-    /* s^0: det(k0 + v^2 k2) */
-    P[6] = k0[0] * k0[3] - k0[1] * k0[2];
-    P[7] = k0[0] * k2[3] + k2[0] * k0[3] - k0[1] * k2[2] - k2[1] * k0[2];
-    P[8] = k2[0] * k2[3] - k2[1] * k2[2];
+    model_charpoly_v_d(m->M, m->C1, m->K0, m->K2, m->g, P);
 }
 
 void bike_model_charpoly(const bike_model *m, double v, double a[5])

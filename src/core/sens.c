@@ -1,0 +1,730 @@
+/* sens.c: exact derivatives of the stable-set ends (see bike_sens.h).
+ *
+ * Method.  Forward-mode automatic differentiation with dual numbers
+ * x + x' e, e^2 = 0 (Griewank & Walther 2008, Evaluating Derivatives,
+ * 2nd ed., SIAM, ch. 3): the parameters are seeded with a direction dp,
+ * the template model_tmpl.h (Meijaard et al. 2007, Appendix A) computes
+ * M, C1, K0, K2 and the coefficients P of the characteristic polynomial
+ * with their derivatives along dp, and each end's condition c(u) is
+ * evaluated at its fixed u = v^2 to give dc/dp along dp.  The value parts
+ * round exactly as the double instance in model.c.  Implicit
+ * differentiation of c(u*(p), p) = 0 then gives dv/dp along dp.
+ *
+ * The same template instantiated with double complex gives the
+ * complex-step matrices (Squire & Trapp 1998, SIAM Review 40:110-112;
+ * Martins, Sturdza & Alonso 2003, ACM TOMS 29:245-262), which the tests
+ * use as an independent check of the dual numbers.
+ */
+#include "bike_sens.h"
+
+#include "bike_model.h"
+
+#include <math.h>
+#include <string.h>
+
+/* glibc defines C11's CMPLX only for GCC >= 4.7; clang has the builtin. */
+#ifndef CMPLX
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
+
+/* ---- dual numbers ----------------------------------------------------- */
+
+typedef struct dual {
+    double v; /* value */
+    double d; /* derivative along the seeded direction */
+} dual;
+
+static inline dual d_make(double v, double d)
+{
+    dual r;
+    r.v = v;
+    r.d = d;
+    return r;
+}
+
+static inline dual d_add(dual a, dual b)
+{
+    return d_make(a.v + b.v, a.d + b.d);
+}
+
+static inline dual d_sub(dual a, dual b)
+{
+    return d_make(a.v - b.v, a.d - b.d);
+}
+
+static inline dual d_mul(dual a, dual b)
+{
+    return d_make(a.v * b.v, a.d * b.v + a.v * b.d);
+}
+
+/* (a / b)' = (a' - (a / b) b') / b */
+static inline dual d_div(dual a, dual b)
+{
+    double q = a.v / b.v;
+    return d_make(q, (a.d - q * b.d) / b.v);
+}
+
+static inline dual d_neg(dual a)
+{
+    return d_make(-a.v, -a.d);
+}
+
+static inline dual d_sin(dual a)
+{
+    return d_make(sin(a.v), cos(a.v) * a.d);
+}
+
+static inline dual d_cos(dual a)
+{
+    return d_make(cos(a.v), -sin(a.v) * a.d);
+}
+
+/* The 26 parameters, named as the members of bike_params. */
+#define SENS_FIELDS(X)                                                       \
+    X(w) X(c) X(lambda) X(g) X(rR) X(rF) X(mR) X(mB) X(mH) X(mF) X(xB)     \
+    X(zB) X(xH) X(zH) X(IRxx) X(IRyy) X(IBxx) X(IByy) X(IBzz) X(IBxz)      \
+    X(IHxx) X(IHyy) X(IHzz) X(IHxz) X(IFxx) X(IFyy)
+
+#define SENS_MEMBER(f) dual f;
+typedef struct dual_params {
+    SENS_FIELDS(SENS_MEMBER)
+} dual_params;
+#undef SENS_MEMBER
+
+#define TS dual
+#define TP dual_params
+#define TFN(name) model_##name##_dual
+#define T_ADD(a, b) d_add((a), (b))
+#define T_SUB(a, b) d_sub((a), (b))
+#define T_MUL(a, b) d_mul((a), (b))
+#define T_DIV(a, b) d_div((a), (b))
+#define T_NEG(a) d_neg(a)
+#define T_SIN(a) d_sin(a)
+#define T_COS(a) d_cos(a)
+#define T_K(x) d_make((x), 0.0)
+#define T_POS(a) ((a).v > 0.0)
+#include "model_tmpl.h"
+
+/* ---- complex step ------------------------------------------------------ */
+
+#define SENS_MEMBER(f) double complex f;
+typedef struct cplx_params {
+    SENS_FIELDS(SENS_MEMBER)
+} cplx_params;
+#undef SENS_MEMBER
+
+#define TS double complex
+#define TP cplx_params
+#define TFN(name) model_##name##_cplx
+#define T_ADD(a, b) ((a) + (b))
+#define T_SUB(a, b) ((a) - (b))
+#define T_MUL(a, b) ((a) * (b))
+#define T_DIV(a, b) ((a) / (b))
+#define T_NEG(a) (-(a))
+#define T_SIN(a) csin(a)
+#define T_COS(a) ccos(a)
+#define T_K(x) CMPLX((x), 0.0)
+#define T_POS(a) (creal(a) > 0.0)
+#include "model_tmpl.h"
+
+/* dp in table order as a bike_params, so that members can be named. */
+static void dir_params(const double dp[BIKE_NPARAMS], bike_params *q)
+{
+    size_t i;
+
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        *bike_params_at(q, i) = dp[i];
+    }
+}
+
+static int dual_pass(const bike_params *p, const double dp[BIKE_NPARAMS],
+                     dual M[4], dual C1[4], dual K0[4], dual K2[4], dual *g,
+                     dual P[BIKE_CHARPOLY_NCOEF])
+{
+    bike_params q;
+    dual_params x;
+
+    dir_params(dp, &q);
+#define SENS_SEED(f) x.f = d_make(p->f, q.f);
+    SENS_FIELDS(SENS_SEED)
+#undef SENS_SEED
+    if (model_matrices_dual(&x, M, C1, K0, K2) != 0) {
+        return BIKE_EINVAL;
+    }
+    *g = x.g;
+    model_charpoly_v_dual(M, C1, K0, K2, x.g, P);
+    return BIKE_OK;
+}
+
+int bike_sens_dmodel_eval(const bike_params *p,
+                          const double dp[BIKE_NPARAMS],
+                          bike_sens_dmodel *dm, bike_err *err)
+{
+    dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
+    size_t i;
+
+    if (dual_pass(p, dp, M, C1, K0, K2, &g, P) != BIKE_OK) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "\"mB\": the total mass must be > 0");
+    }
+    for (i = 0; i < 4; i++) {
+        dm->M[i] = M[i].v;
+        dm->dM[i] = M[i].d;
+        dm->C1[i] = C1[i].v;
+        dm->dC1[i] = C1[i].d;
+        dm->K0[i] = K0[i].v;
+        dm->dK0[i] = K0[i].d;
+        dm->K2[i] = K2[i].v;
+        dm->dK2[i] = K2[i].d;
+    }
+    dm->g = g.v;
+    dm->dg = g.d;
+    for (i = 0; i < BIKE_CHARPOLY_NCOEF; i++) {
+        dm->P[i] = P[i].v;
+        dm->dP[i] = P[i].d;
+    }
+    return BIKE_OK;
+}
+
+int bike_sens_model_cstep(const bike_params *p,
+                          const double dp[BIKE_NPARAMS], double h,
+                          bike_sens_cmodel *cm, bike_err *err)
+{
+    bike_params q;
+    cplx_params x;
+
+    dir_params(dp, &q);
+#define SENS_SEED(f) x.f = CMPLX(p->f, h * q.f);
+    SENS_FIELDS(SENS_SEED)
+#undef SENS_SEED
+    if (model_matrices_cplx(&x, cm->M, cm->C1, cm->K0, cm->K2) != 0) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "\"mB\": the total mass must be > 0");
+    }
+    cm->g = x.g;
+    model_charpoly_v_cplx(cm->M, cm->C1, cm->K0, cm->K2, x.g, cm->P);
+    return BIKE_OK;
+}
+
+/* ---- the conditions at a speed ---------------------------------------- */
+
+/* Condition c of eig.c at u = v^2 from the coefficients P, in double:
+ * its value, its derivative in u, and the sum of the magnitudes of its
+ * terms (the scale of its rounding error). */
+static void cond_eval(const double P[BIKE_CHARPOLY_NCOEF], int c, double u,
+                      double *val, double *dcdu, double *scale)
+{
+    double r = P[4] + P[5] * u, s = P[2] + P[3] * u;
+    double a0 = P[6] + (P[7] + P[8] * u) * u;
+    double sr = fabs(P[4]) + fabs(P[5] * u), ss = fabs(P[2]) + fabs(P[3] * u);
+    double sa0 = fabs(P[6]) + fabs(P[7] * u) + fabs(P[8] * u * u);
+
+    switch (c) {
+    case BIKE_SENS_A3:
+        *val = P[1];
+        *dcdu = 0.0;
+        *scale = fabs(P[1]);
+        break;
+    case BIKE_SENS_A2:
+        *val = s;
+        *dcdu = P[3];
+        *scale = ss;
+        break;
+    case BIKE_SENS_A1:
+        *val = r;
+        *dcdu = P[5];
+        *scale = sr;
+        break;
+    case BIKE_SENS_A0:
+        *val = a0;
+        *dcdu = P[7] + 2.0 * P[8] * u;
+        *scale = sa0;
+        break;
+    default: /* D3 / v^2 = P1 r s - P0 r^2 - P1^2 a0 */
+        *val = P[1] * r * s - P[0] * r * r - P[1] * P[1] * a0;
+        *dcdu = P[1] * (P[5] * s + r * P[3]) - 2.0 * P[0] * r * P[5] -
+                P[1] * P[1] * (P[7] + 2.0 * P[8] * u);
+        *scale = fabs(P[1]) * sr * ss + fabs(P[0]) * sr * sr +
+                 P[1] * P[1] * sa0;
+        break;
+    }
+}
+
+/* dc/dp along the dual direction of P, at fixed u. */
+static double cond_dir(const dual P[BIKE_CHARPOLY_NCOEF], int c, double u)
+{
+    dual uu = d_make(u, 0.0);
+    dual r = d_add(P[4], d_mul(P[5], uu));
+    dual s = d_add(P[2], d_mul(P[3], uu));
+    dual a0 = d_add(P[6], d_mul(d_add(P[7], d_mul(P[8], uu)), uu));
+    dual t;
+
+    switch (c) {
+    case BIKE_SENS_A3:
+        return P[1].d;
+    case BIKE_SENS_A2:
+        return s.d;
+    case BIKE_SENS_A1:
+        return r.d;
+    case BIKE_SENS_A0:
+        return a0.d;
+    default:
+        t = d_sub(d_mul(d_mul(P[1], r), s), d_mul(d_mul(P[0], r), r));
+        t = d_sub(t, d_mul(d_mul(P[1], P[1]), a0));
+        return t.d;
+    }
+}
+
+/* ---- names ------------------------------------------------------------- */
+
+const char *bike_sens_cond_name(int cond)
+{
+    static const char *const NAMES[BIKE_SENS_NCOND] = {"a3", "a2", "a1",
+                                                       "a0", "D3"};
+    return ((cond >= 0) && (cond < BIKE_SENS_NCOND)) ? NAMES[cond] : "none";
+}
+
+static const struct {
+    const char *name;
+    const char *reason;
+} STATUS[BIKE_SENS_NSTATUS] = {
+    {"ok", ""},
+    {"range", "the end of the speed range asked for, not a boundary of the "
+              "model: it does not move with the parameters"},
+    {"unbounded", "no upper end: the design is stable at every higher "
+                  "speed"},
+    {"tangent", "the Routh-Hurwitz condition only touches zero at this "
+                "speed (dc/dv = 0, a double root): the end moves like the "
+                "square root of a change, or vanishes, and has no "
+                "derivative"},
+    {"coincident", "two Routh-Hurwitz conditions vanish at this speed: the "
+                   "derivatives from either side differ"},
+    {"noroot", "no Routh-Hurwitz condition of the end's kind vanishes at "
+               "this speed (not an end of this model's exact set)"},
+    {"skate", "the wheel has zero radius (a skate), whose gyrostatic term "
+              "is 0 only without spin inertia: the derivative with respect "
+              "to its spin inertia is not defined"},
+    {"massless", "the front assembly has no mass: where its mass centre is "
+                 "depends on which mass grows, so the derivative is not "
+                 "defined"},
+};
+
+const char *bike_sens_status_name(int status)
+{
+    return ((status >= 0) && (status < BIKE_SENS_NSTATUS))
+               ? STATUS[status].name
+               : "unknown";
+}
+
+const char *bike_sens_reason(int status)
+{
+    return ((status >= 0) && (status < BIKE_SENS_NSTATUS))
+               ? STATUS[status].reason
+               : "unknown status";
+}
+
+/* ---- classification of the ends ---------------------------------------- */
+
+static int kind_has_cond(bike_bound kind, int c)
+{
+    switch (kind) {
+    case BIKE_BOUND_WEAVE:
+        return c == BIKE_SENS_D3;
+    case BIKE_BOUND_CAPSIZE:
+        return c == BIKE_SENS_A0;
+    case BIKE_BOUND_OTHER:
+        return (c == BIKE_SENS_A3) || (c == BIKE_SENS_A2) ||
+               (c == BIKE_SENS_A1);
+    default:
+        return 0;
+    }
+}
+
+/* Which condition ends e (its kind's condition that vanishes, the one
+ * nearest to zero), whether another one vanishes too, and dc/du. */
+static void classify(const double P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
+{
+    double u = e->v * e->v, best = HUGE_VAL, val, dcdu, scale;
+    double rel[BIKE_SENS_NCOND];
+    int c;
+
+    e->cond = -1;
+    e->dcdu = 0.0;
+    if ((e->kind == BIKE_BOUND_RANGE) || (e->kind == BIKE_BOUND_INF)) {
+        e->status = (e->kind == BIKE_BOUND_INF) ? BIKE_SENS_UNBOUNDED
+                                                : BIKE_SENS_RANGE;
+        return;
+    }
+    for (c = 0; c < BIKE_SENS_NCOND; c++) {
+        cond_eval(P, c, u, &val, &dcdu, &scale);
+        rel[c] = (scale > 0.0) ? fabs(val) / scale : HUGE_VAL;
+        if (kind_has_cond(e->kind, c) && (rel[c] < best)) {
+            best = rel[c];
+            e->cond = c;
+        }
+    }
+    if (!(best <= BIKE_SENS_ROOT_RTOL)) {
+        e->cond = -1;
+        e->status = BIKE_SENS_NOROOT;
+        return;
+    }
+    for (c = 0; c < BIKE_SENS_NCOND; c++) {
+        if ((c != e->cond) && (rel[c] <= BIKE_SENS_ROOT_RTOL)) {
+            e->status = BIKE_SENS_COINCIDENT;
+            return;
+        }
+    }
+    cond_eval(P, e->cond, u, &val, &dcdu, &scale);
+    e->dcdu = dcdu;
+    if (!(fabs(u * dcdu) > BIKE_SENS_TANGENT_RTOL * scale)) {
+        e->status = BIKE_SENS_TANGENT;
+        return;
+    }
+    e->status = BIKE_SENS_OK;
+}
+
+/* Parameters whose derivative the model does not define (see the
+ * header), as a status per parameter. */
+static void param_why(const bike_params *p, unsigned char why[BIKE_NPARAMS])
+{
+    memset(why, BIKE_SENS_OK, BIKE_NPARAMS);
+    if (!(p->rR > 0.0)) {
+        why[bike_params_find("IRyy")] = BIKE_SENS_SKATE;
+    }
+    if (!(p->rF > 0.0)) {
+        why[bike_params_find("IFyy")] = BIKE_SENS_SKATE;
+    }
+    if (!(p->mH + p->mF > 0.0)) {
+        why[bike_params_find("mH")] = BIKE_SENS_MASSLESS;
+        why[bike_params_find("mF")] = BIKE_SENS_MASSLESS;
+    }
+}
+
+int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
+                     bike_sens *s, bike_err *err)
+{
+    dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
+    double P0[BIKE_CHARPOLY_NCOEF], dp[BIKE_NPARAMS];
+    unsigned char why[BIKE_NPARAMS];
+    size_t i, k;
+
+    if (set->n > BIKE_MAX_INTERVALS) {
+        return bike_err_set(err, BIKE_EINVAL, "more than %d intervals",
+                            BIKE_MAX_INTERVALS);
+    }
+    memset(dp, 0, sizeof(dp));
+    if (dual_pass(p, dp, M, C1, K0, K2, &g, P) != BIKE_OK) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "\"mB\": the total mass must be > 0");
+    }
+    for (i = 0; i < BIKE_CHARPOLY_NCOEF; i++) {
+        P0[i] = P[i].v;
+    }
+    param_why(p, why);
+    s->set = *set;
+    s->n = 2 * set->n;
+    for (k = 0; k < s->n; k++) {
+        bike_sens_end *e = &s->end[k];
+        const bike_interval *iv = &set->iv[k / 2];
+        e->interval = k / 2;
+        e->upper = (int)(k % 2);
+        e->v = e->upper ? iv->hi : iv->lo;
+        e->kind = e->upper ? iv->hi_kind : iv->lo_kind;
+        classify(P0, e);
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            e->dv[i] = nan("");
+            e->why[i] = (unsigned char)((e->status != BIKE_SENS_OK)
+                                            ? e->status
+                                            : why[i]);
+        }
+    }
+    /* One dual pass per parameter serves every end. */
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        memset(dp, 0, sizeof(dp));
+        dp[i] = 1.0;
+        (void)dual_pass(p, dp, M, C1, K0, K2, &g, P);
+        for (k = 0; k < s->n; k++) {
+            bike_sens_end *e = &s->end[k];
+            if (e->why[i] == BIKE_SENS_OK) {
+                double u = e->v * e->v;
+                e->dv[i] = -cond_dir(P, e->cond, u) / (e->dcdu * 2.0 * e->v);
+            }
+        }
+    }
+    return BIKE_OK;
+}
+
+int bike_sens_design(const bike_params *p, double vmin, double vmax,
+                     bike_sens *s, bike_err *err)
+{
+    bike_model m;
+    bike_stable_set set;
+    int st;
+
+    st = bike_model_from_params(p, &m, err);
+    if (st == BIKE_OK) {
+        st = bike_eig_stable_exact(&m, vmin, vmax, &set, err);
+    }
+    if (st == BIKE_OK) {
+        st = bike_sens_of_set(p, &set, s, err);
+    }
+    return st;
+}
+
+int bike_sens_directional(const bike_params *p, const bike_sens *s,
+                          const double dp[BIKE_NPARAMS], double dv[])
+{
+    dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
+    size_t i, k;
+
+    if (dual_pass(p, dp, M, C1, K0, K2, &g, P) != BIKE_OK) {
+        return BIKE_EINVAL;
+    }
+    for (k = 0; k < s->n; k++) {
+        const bike_sens_end *e = &s->end[k];
+        int defined = (e->status == BIKE_SENS_OK);
+        for (i = 0; defined && (i < BIKE_NPARAMS); i++) {
+            if ((dp[i] != 0.0) && (e->why[i] != BIKE_SENS_OK)) {
+                defined = 0;
+            }
+        }
+        dv[k] = defined ? -cond_dir(P, e->cond, e->v * e->v) /
+                              (e->dcdu * 2.0 * e->v)
+                        : nan("");
+    }
+    return BIKE_OK;
+}
+
+const bike_sens_end *bike_sens_weave(const bike_sens *s)
+{
+    size_t k;
+
+    for (k = 0; k < s->n; k += 2) {
+        if (s->end[k].kind == BIKE_BOUND_WEAVE) {
+            return &s->end[k];
+        }
+    }
+    return NULL;
+}
+
+const bike_sens_end *bike_sens_capsize(const bike_sens *s)
+{
+    size_t k;
+
+    for (k = 1; k < s->n; k += 2) {
+        if (s->end[k].kind == BIKE_BOUND_CAPSIZE) {
+            return &s->end[k];
+        }
+    }
+    return NULL;
+}
+
+double bike_sens_elasticity(const bike_sens_end *e, const bike_params *p,
+                            size_t i)
+{
+    return bike_params_get(p, i) / e->v * e->dv[i];
+}
+
+/* ---- search design variables ------------------------------------------ */
+
+/* The base design's uH and hH, as bike_search_apply computes them. */
+static void base_front(const bike_params *b, double *uH, double *hH)
+{
+    *hH = -b->zH;
+    *uH = (b->xH - b->w - b->c + *hH * tan(b->lambda)) * cos(b->lambda);
+}
+
+static int var_index(const bike_search_config *cfg, bike_svar_kind kind,
+                     int param)
+{
+    size_t j;
+
+    for (j = 0; j < cfg->nvars; j++) {
+        if ((cfg->var[j].kind == kind) &&
+            ((kind != BIKE_SVAR_PARAM) || (cfg->var[j].param == param))) {
+            return (int)j;
+        }
+    }
+    return -1;
+}
+
+/* Rows of J are set from the mapping of bike_search_apply, step by step:
+ * first the parameter variables (identity rows), then the front inertias
+ * that follow mH, then each derived variable's parameters (which replace
+ * whatever the earlier steps set). */
+void bike_sens_apply_jacobian(const bike_search_config *cfg,
+                              const double x[], bike_sens_jac *jac)
+{
+    static const char *const IH[4] = {"IHxx", "IHyy", "IHzz", "IHxz"};
+    const bike_params *b = &cfg->base;
+    bike_params p;
+    double uH, hH, tl, cl;
+    size_t i, j, n = cfg->nvars;
+    int jm, jw, jc, jl, ju, jh, k;
+
+    double(*J)[BIKE_SEARCH_MAX_VARS] = jac->J;
+    int *ok = jac->ok;
+
+    memset(jac, 0, sizeof(*jac));
+    jac->nvars = n;
+    for (j = 0; j < BIKE_SEARCH_MAX_VARS; j++) {
+        ok[j] = 1;
+    }
+    bike_search_apply(cfg, x, &p);
+    for (j = 0; j < n; j++) {
+        if (cfg->var[j].kind == BIKE_SVAR_PARAM) {
+            J[cfg->var[j].param][j] = 1.0;
+        }
+    }
+    /* IH* = IH*(base) mH / mH(base), whenever mH is a variable: smooth
+     * through mH = mH(base), where the scale is 1.  A front inertia that
+     * is a variable itself is used only at mH = mH(base) and replaced
+     * elsewhere: a jump, no derivative there. */
+    jm = var_index(cfg, BIKE_SVAR_PARAM, bike_params_find("mH"));
+    if ((jm >= 0) && (b->mH > 0.0)) {
+        for (k = 0; k < 4; k++) {
+            int r = bike_params_find(IH[k]);
+            int jv = var_index(cfg, BIKE_SVAR_PARAM, r);
+            if (jv >= 0) {
+                if (p.mH == b->mH) {
+                    ok[jm] = 0;
+                    ok[jv] = 0;
+                    continue;
+                }
+                J[r][jv] = 0.0;
+            }
+            J[r][jm] = bike_params_get(b, (size_t)r) / b->mH;
+        }
+    }
+    jw = var_index(cfg, BIKE_SVAR_PARAM, bike_params_find("w"));
+    jc = var_index(cfg, BIKE_SVAR_PARAM, bike_params_find("c"));
+    jl = var_index(cfg, BIKE_SVAR_PARAM, bike_params_find("lambda"));
+    for (j = 0; j < n; j++) {
+        int rm, rr, ryy, rxx;
+        const double *row_src;
+        switch (cfg->var[j].kind) {
+        case BIKE_SVAR_KF:
+        case BIKE_SVAR_KR: {
+            /* Iyy = k m r^2, Ixx = Iyy / 2 (m, r as set by the variables) */
+            int front = (cfg->var[j].kind == BIKE_SVAR_KF);
+            double kk = x[j], mm = front ? p.mF : p.mR;
+            double rad = front ? p.rF : p.rR;
+            int jmm, jrr;
+            rm = bike_params_find(front ? "mF" : "mR");
+            rr = bike_params_find(front ? "rF" : "rR");
+            ryy = bike_params_find(front ? "IFyy" : "IRyy");
+            rxx = bike_params_find(front ? "IFxx" : "IRxx");
+            jmm = var_index(cfg, BIKE_SVAR_PARAM, rm);
+            jrr = var_index(cfg, BIKE_SVAR_PARAM, rr);
+            for (i = 0; i < n; i++) {
+                J[ryy][i] = 0.0;
+            }
+            J[ryy][j] = mm * rad * rad;
+            if (jmm >= 0) {
+                J[ryy][jmm] = kk * rad * rad;
+            }
+            if (jrr >= 0) {
+                J[ryy][jrr] = 2.0 * kk * mm * rad;
+            }
+            row_src = J[ryy];
+            for (i = 0; i < n; i++) {
+                J[rxx][i] = 0.5 * row_src[i];
+            }
+            break;
+        }
+        case BIKE_SVAR_XB_FRAC: {
+            int rxb = bike_params_find("xB");
+            for (i = 0; i < n; i++) {
+                J[rxb][i] = 0.0;
+            }
+            J[rxb][j] = p.w;
+            if (jw >= 0) {
+                J[rxb][jw] = x[j];
+            }
+            break;
+        }
+        default:
+            break;
+        }
+    }
+    /* zH = -hH, xH = w + c - hH tan(lambda) + uH / cos(lambda). */
+    ju = var_index(cfg, BIKE_SVAR_UH, -1);
+    jh = var_index(cfg, BIKE_SVAR_HH, -1);
+    if ((ju >= 0) || (jh >= 0)) {
+        int rxh = bike_params_find("xH"), rzh = bike_params_find("zH");
+        base_front(b, &uH, &hH);
+        if (ju >= 0) {
+            uH = x[ju];
+        }
+        if (jh >= 0) {
+            hH = x[jh];
+        }
+        tl = tan(p.lambda);
+        cl = cos(p.lambda);
+        for (i = 0; i < n; i++) {
+            J[rxh][i] = 0.0;
+            J[rzh][i] = 0.0;
+        }
+        if (jw >= 0) {
+            J[rxh][jw] = 1.0;
+        }
+        if (jc >= 0) {
+            J[rxh][jc] = 1.0;
+        }
+        if (jl >= 0) {
+            /* d/dl (-hH tan l + uH / cos l) */
+            J[rxh][jl] = -hH / (cl * cl) + uH * tl / cl;
+        }
+        if (ju >= 0) {
+            J[rxh][ju] = 1.0 / cl;
+        }
+        if (jh >= 0) {
+            J[rxh][jh] = -tl;
+            J[rzh][jh] = -1.0;
+        }
+    }
+}
+
+void bike_sens_end_vars(const bike_sens_end *e, const bike_sens_jac *jac,
+                        double dvdx[])
+{
+    size_t i, j;
+
+    for (j = 0; j < jac->nvars; j++) {
+        double sum = 0.0;
+        int defined = (e->status == BIKE_SENS_OK) && jac->ok[j];
+        for (i = 0; defined && (i < BIKE_NPARAMS); i++) {
+            if (jac->J[i][j] == 0.0) {
+                continue;
+            }
+            if (e->why[i] != BIKE_SENS_OK) {
+                defined = 0;
+            } else {
+                sum += e->dv[i] * jac->J[i][j];
+            }
+        }
+        dvdx[j] = defined ? sum : nan("");
+    }
+}
+
+int bike_sens_search(const bike_search_config *cfg, const double x[],
+                     double vmin, double vmax, bike_sens *s,
+                     double dvdx[BIKE_SENS_MAX_ENDS][BIKE_SEARCH_MAX_VARS],
+                     bike_err *err)
+{
+    bike_sens_jac jac;
+    bike_params p;
+    size_t k;
+    int st;
+
+    bike_search_apply(cfg, x, &p);
+    st = bike_sens_design(&p, vmin, vmax, s, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    bike_sens_apply_jacobian(cfg, x, &jac);
+    for (k = 0; k < s->n; k++) {
+        bike_sens_end_vars(&s->end[k], &jac, dvdx[k]);
+    }
+    return BIKE_OK;
+}
