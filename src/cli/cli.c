@@ -22,6 +22,8 @@ static const bike_cmd COMMANDS[] = {
     {"search", bike_cmd_search, "search designs self-stable from low speed"},
     {"analyze", bike_cmd_analyze, "the whole report on one design"},
     {"compare", bike_cmd_compare, "compare designs side by side"},
+    {"sensitivity", bike_cmd_sensitivity,
+     "exact derivatives of the weave and capsize speeds"},
     {"import", bike_cmd_import, "read a BicycleParameters text file"},
     {"export", bike_cmd_export, "write a design as BicycleParameters text"},
     {"gallery", bike_cmd_gallery, "list designs/ in designs/README.md"},
@@ -38,7 +40,7 @@ static void usage(FILE *f)
                "Whipple-Carvallo\nbenchmark model (Meijaard et al. 2007).\n\n"
                "Commands:\n");
     for (i = 0; i < NCOMMANDS; i++) {
-        fprintf(f, "  %-9s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
+        fprintf(f, "  %-11s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
     }
     fprintf(f, "\nEvery command takes --help and --json.  Exit status: 0 ok, "
                "1 the work\nfailed (e.g. no stable design), 2 bad usage or "

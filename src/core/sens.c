@@ -447,7 +447,10 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
             bike_sens_end *e = &s->end[k];
             if (e->why[i] == BIKE_SENS_OK) {
                 double u = e->v * e->v;
-                e->dv[i] = -cond_dir(P, e->cond, u) / (e->dcdu * 2.0 * e->v);
+                /* + 0.0: an exact zero is +0, never -0. */
+                e->dv[i] = -cond_dir(P, e->cond, u) /
+                               (e->dcdu * 2.0 * e->v) +
+                           0.0;
             }
         }
     }
@@ -489,7 +492,8 @@ int bike_sens_directional(const bike_params *p, const bike_sens *s,
             }
         }
         dv[k] = defined ? -cond_dir(P, e->cond, e->v * e->v) /
-                              (e->dcdu * 2.0 * e->v)
+                                  (e->dcdu * 2.0 * e->v) +
+                              0.0
                         : nan("");
     }
     return BIKE_OK;
@@ -522,7 +526,7 @@ const bike_sens_end *bike_sens_capsize(const bike_sens *s)
 double bike_sens_elasticity(const bike_sens_end *e, const bike_params *p,
                             size_t i)
 {
-    return bike_params_get(p, i) / e->v * e->dv[i];
+    return bike_params_get(p, i) / e->v * e->dv[i] + 0.0;
 }
 
 /* ---- search design variables ------------------------------------------ */

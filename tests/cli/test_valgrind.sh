@@ -77,6 +77,8 @@ vg eig-bad-json 0 2 eig "$root/tests/bad/design_dup_escaped.json"
 vg sim 0 0 sim "$d1" --speed 5 --json
 vg gains 0 0 gains "$d1" --speed 5 --feedback roll-rate --json
 vg compare 0 0 compare "$d1" "$d2" --json
+vg sensitivity 0 0 sensitivity "$d1" --json
+vg sensitivity-tms 0 0 sensitivity "$d2" --json
 vg export 0 0 export "$d1" -o "$TMP/vg.txt"
 mkdir -p "$TMP/gal" && cp "$d1" "$d2" "$TMP/gal/"
 vg gallery 0 0 gallery --designs "$TMP/gal"
