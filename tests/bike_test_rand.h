@@ -85,4 +85,20 @@ static inline void rand_design(uint64_t *s, bike_params *p)
     }
 }
 
+/* A design with two stable intervals, found by rand_design (the only one
+ * in 20000 with test_eig.c's seed; 17 digits, so it is the same doubles):
+ * stable on [2.68778, 2.70288] (a capsize-kind lower end, a weave-kind
+ * upper end) and from 3.87871 m/s upwards (tests/test_eig.c,
+ * test_two_intervals; tests/test_sens.c). */
+static const double BIKE_TEST_TWO_INTERVALS[BIKE_NPARAMS] = {
+    1.267956830204116,    0.12168065318703865,  -0.19613884059265208,
+    9.8100000000000005,   0.33999916148530385,  0.47797507774773196,
+    0.97502778279513302,  17.795858290015637,   6.8494820259755125,
+    6.0440620511951799,   0.39136815770571798,  -0.59238053766376342,
+    1.4509736201835055,   -0.34257526780016012, 0.069529947729273539,
+    0.03264379979120377,  2.5370593322088348,   3.3704219161940139,
+    2.4653596785033711,   0.042136204433779002, 0.11319215652057601,
+    0.21186587570815363,  0.11355883337610079,  3.1089217854576359e-05,
+    0.55447081622555972,  0.81369970634355615};
+
 #endif

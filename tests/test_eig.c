@@ -611,16 +611,6 @@ static void test_random_designs(void **state)
  * m/s on both. */
 static void test_two_intervals(void **state)
 {
-    static const double X[BIKE_NPARAMS] = {
-        1.267956830204116,    0.12168065318703865,  -0.19613884059265208,
-        9.8100000000000005,   0.33999916148530385,  0.47797507774773196,
-        0.97502778279513302,  17.795858290015637,   6.8494820259755125,
-        6.0440620511951799,   0.39136815770571798,  -0.59238053766376342,
-        1.4509736201835055,   -0.34257526780016012, 0.069529947729273539,
-        0.03264379979120377,  2.5370593322088348,   3.3704219161940139,
-        2.4653596785033711,   0.042136204433779002, 0.11319215652057601,
-        0.21186587570815363,  0.11355883337610079,  3.1089217854576359e-05,
-        0.55447081622555972,  0.81369970634355615};
     bike_params p;
     bike_model m;
     bike_err err;
@@ -632,7 +622,7 @@ static void test_two_intervals(void **state)
 
     (void)state;
     for (i = 0; i < BIKE_NPARAMS; i++) {
-        *bike_params_at(&p, i) = X[i];
+        *bike_params_at(&p, i) = BIKE_TEST_TWO_INTERVALS[i];
     }
     assert_int_equal(bike_params_check(&p, &err), BIKE_OK);
     assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);

@@ -508,20 +508,9 @@ static void test_benchmark(void **state)
 
 /* ---- random designs ---------------------------------------------------- */
 
-/* A design with two stable intervals (tests/test_eig.c,
- * test_two_intervals): a capsize-kind lower end and a weave-kind upper end
- * besides the usual ones. */
-static const double TWO_INTERVALS[BIKE_NPARAMS] = {
-    1.267956830204116,    0.12168065318703865,  -0.19613884059265208,
-    9.8100000000000005,   0.33999916148530385,  0.47797507774773196,
-    0.97502778279513302,  17.795858290015637,   6.8494820259755125,
-    6.0440620511951799,   0.39136815770571798,  -0.59238053766376342,
-    1.4509736201835055,   -0.34257526780016012, 0.069529947729273539,
-    0.03264379979120377,  2.5370593322088348,   3.3704219161940139,
-    2.4653596785033711,   0.042136204433779002, 0.11319215652057601,
-    0.21186587570815363,  0.11355883337610079,  3.1089217854576359e-05,
-    0.55447081622555972,  0.81369970634355615};
-
+/* The design with two stable intervals (tests/bike_test_rand.h): a
+ * capsize-kind lower end and a weave-kind upper end besides the usual
+ * ones. */
 static void test_two_intervals(void **state)
 {
     bike_params p;
@@ -533,7 +522,7 @@ static void test_two_intervals(void **state)
     (void)state;
     memset(&w, 0, sizeof(w));
     for (i = 0; i < BIKE_NPARAMS; i++) {
-        *bike_params_at(&p, i) = TWO_INTERVALS[i];
+        *bike_params_at(&p, i) = BIKE_TEST_TWO_INTERVALS[i];
     }
     assert_int_equal(bike_sens_design(&p, 0.0, VMAX, &s, &err), BIKE_OK);
     assert_int_equal(s.set.n, 2);
@@ -590,6 +579,65 @@ static void test_random_designs(void **state)
            w.nfd, w.cs, w.cs_name ? w.cs_name : "-", w.ncs);
     assert_int_equal(used, NWANT);
     assert_true(skates > 0);
+}
+
+/* Ends of the kind "other": none of 200000 random designs (seed 1) has
+ * a1 or a2 bounding its stable set in 0..50 m/s, so the ends are placed
+ * by hand on the benchmark's roots of a1 = v (P4 + P5 v^2) (2.76 m/s) and
+ * a2 = P2 + P3 v^2 (3.39 m/s), which are closed-form: v = sqrt(-P4/P5),
+ * sqrt(-P2/P3).  Their derivatives against complex step (check_ends) and
+ * against finite differences of the closed forms. */
+static double root_lin(const bike_params *p, int k)
+{
+    bike_model m;
+    bike_err err;
+    double P[BIKE_CHARPOLY_NCOEF];
+
+    assert_int_equal(bike_model_from_params(p, &m, &err), BIKE_OK);
+    bike_model_charpoly_v(&m, P);
+    return sqrt(-P[k] / P[k + 1]);
+}
+
+static void test_other_ends(void **state)
+{
+    static const int K[2] = {4, 2}; /* a1: P4 + P5 u, a2: P2 + P3 u */
+    static const double OFF[4] = {1.0, -1.0, 2.0, -2.0};
+    bike_params p;
+    bike_stable_set set;
+    bike_sens s;
+    bike_err err;
+    worst w;
+    size_t e, i, l;
+
+    (void)state;
+    memset(&w, 0, sizeof(w));
+    bike_params_benchmark(&p);
+    set.n = 1;
+    set.iv[0].lo = root_lin(&p, 4);
+    set.iv[0].lo_kind = BIKE_BOUND_OTHER;
+    set.iv[0].hi = root_lin(&p, 2);
+    set.iv[0].hi_kind = BIKE_BOUND_OTHER;
+    assert_int_equal(bike_sens_of_set(&p, &set, &s, &err), BIKE_OK);
+    assert_int_equal(s.end[0].cond, BIKE_SENS_A1);
+    assert_int_equal(s.end[1].cond, BIKE_SENS_A2);
+    assert_int_equal(s.end[0].status, BIKE_SENS_OK);
+    assert_int_equal(s.end[1].status, BIKE_SENS_OK);
+    assert_int_equal(check_ends(&p, &s, &w, 0), 2);
+    check_identities(&p, &s);
+    for (e = 0; e < 2; e++) {
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            double x = bike_params_get(&p, i), h = FD_REL * param_scale(&p, i);
+            double f[4], fd;
+            for (l = 0; l < 4; l++) {
+                bike_params q = p;
+                *bike_params_at(&q, i) = x + OFF[l] * h;
+                f[l] = root_lin(&q, K[e]);
+            }
+            fd = (8.0 * (f[0] - f[1]) - (f[2] - f[3])) / (12.0 * h);
+            assert_close(fd, s.end[e].dv[i], FD_RTOL,
+                         1.5 * FD_NOISE * s.end[e].v / h);
+        }
+    }
 }
 
 /* ---- directions -------------------------------------------------------- */
@@ -1041,6 +1089,7 @@ int main(void)
         cmocka_unit_test(test_benchmark),
         cmocka_unit_test(test_two_intervals),
         cmocka_unit_test(test_random_designs),
+        cmocka_unit_test(test_other_ends),
         cmocka_unit_test(test_directional),
         cmocka_unit_test(test_statuses),
         cmocka_unit_test(test_errors),

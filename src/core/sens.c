@@ -208,71 +208,60 @@ int bike_sens_model_cstep(const bike_params *p,
 
 /* ---- the conditions at a speed ---------------------------------------- */
 
-/* Condition c of eig.c at u = v^2 from the coefficients P, in double:
- * its value, its derivative in u, and the sum of the magnitudes of its
- * terms (the scale of its rounding error). */
-static void cond_eval(const double P[BIKE_CHARPOLY_NCOEF], int c, double u,
-                      double *val, double *dcdu, double *scale)
+/* Condition c of eig.c at u = v^2 from the coefficients P, as a dual
+ * number: seeded along the parameters (P carries dP, u fixed) it gives
+ * dc/dp; seeded along u (P fixed, u' = 1) it gives dc/du.  The Hurwitz
+ * determinant is written as D3 / v^2 = P1 r s - P0 r^2 - P1^2 a0 with
+ * r = a1 / v and s = a2. */
+static dual cond_at(const dual P[BIKE_CHARPOLY_NCOEF], int c, dual u)
 {
-    double r = P[4] + P[5] * u, s = P[2] + P[3] * u;
-    double a0 = P[6] + (P[7] + P[8] * u) * u;
-    double sr = fabs(P[4]) + fabs(P[5] * u), ss = fabs(P[2]) + fabs(P[3] * u);
-    double sa0 = fabs(P[6]) + fabs(P[7] * u) + fabs(P[8] * u * u);
+    dual r = d_add(P[4], d_mul(P[5], u));
+    dual s = d_add(P[2], d_mul(P[3], u));
+    dual a0 = d_add(P[6], d_mul(d_add(P[7], d_mul(P[8], u)), u));
+    dual t;
 
     switch (c) {
     case BIKE_SENS_A3:
-        *val = P[1];
-        *dcdu = 0.0;
-        *scale = fabs(P[1]);
-        break;
+        return P[1];
     case BIKE_SENS_A2:
-        *val = s;
-        *dcdu = P[3];
-        *scale = ss;
-        break;
+        return s;
     case BIKE_SENS_A1:
-        *val = r;
-        *dcdu = P[5];
-        *scale = sr;
-        break;
+        return r;
     case BIKE_SENS_A0:
-        *val = a0;
-        *dcdu = P[7] + 2.0 * P[8] * u;
-        *scale = sa0;
-        break;
-    default: /* D3 / v^2 = P1 r s - P0 r^2 - P1^2 a0 */
-        *val = P[1] * r * s - P[0] * r * r - P[1] * P[1] * a0;
-        *dcdu = P[1] * (P[5] * s + r * P[3]) - 2.0 * P[0] * r * P[5] -
-                P[1] * P[1] * (P[7] + 2.0 * P[8] * u);
-        *scale = fabs(P[1]) * sr * ss + fabs(P[0]) * sr * sr +
-                 P[1] * P[1] * sa0;
-        break;
+        return a0;
+    default:
+        t = d_sub(d_mul(d_mul(P[1], r), s), d_mul(d_mul(P[0], r), r));
+        return d_sub(t, d_mul(d_mul(P[1], P[1]), a0));
+    }
+}
+
+/* The sum of the magnitudes of the terms of condition c at u: the scale
+ * of its rounding error. */
+static double cond_scale(const dual P[BIKE_CHARPOLY_NCOEF], int c, double u)
+{
+    double sr = fabs(P[4].v) + fabs(P[5].v * u);
+    double ss = fabs(P[2].v) + fabs(P[3].v * u);
+    double sa0 = fabs(P[6].v) + fabs(P[7].v * u) + fabs(P[8].v * u * u);
+
+    switch (c) {
+    case BIKE_SENS_A3:
+        return fabs(P[1].v);
+    case BIKE_SENS_A2:
+        return ss;
+    case BIKE_SENS_A1:
+        return sr;
+    case BIKE_SENS_A0:
+        return sa0;
+    default:
+        return fabs(P[1].v) * sr * ss + fabs(P[0].v) * sr * sr +
+               P[1].v * P[1].v * sa0;
     }
 }
 
 /* dc/dp along the dual direction of P, at fixed u. */
 static double cond_dir(const dual P[BIKE_CHARPOLY_NCOEF], int c, double u)
 {
-    dual uu = d_make(u, 0.0);
-    dual r = d_add(P[4], d_mul(P[5], uu));
-    dual s = d_add(P[2], d_mul(P[3], uu));
-    dual a0 = d_add(P[6], d_mul(d_add(P[7], d_mul(P[8], uu)), uu));
-    dual t;
-
-    switch (c) {
-    case BIKE_SENS_A3:
-        return P[1].d;
-    case BIKE_SENS_A2:
-        return s.d;
-    case BIKE_SENS_A1:
-        return r.d;
-    case BIKE_SENS_A0:
-        return a0.d;
-    default:
-        t = d_sub(d_mul(d_mul(P[1], r), s), d_mul(d_mul(P[0], r), r));
-        t = d_sub(t, d_mul(d_mul(P[1], P[1]), a0));
-        return t.d;
-    }
+    return cond_at(P, c, d_make(u, 0.0)).d;
 }
 
 /* ---- names ------------------------------------------------------------- */
@@ -341,12 +330,14 @@ static int kind_has_cond(bike_bound kind, int c)
 }
 
 /* Which condition ends e (its kind's condition that vanishes, the one
- * nearest to zero), whether another one vanishes too, and dc/du. */
-static void classify(const double P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
+ * nearest to zero), whether another one vanishes too, and dc/du.  P holds
+ * the coefficients (their derivative parts are not used). */
+static void classify(const dual P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
 {
-    double u = e->v * e->v, best = HUGE_VAL, val, dcdu, scale;
+    dual Pu[BIKE_CHARPOLY_NCOEF], val;
+    double u = e->v * e->v, best = HUGE_VAL, scale;
     double rel[BIKE_SENS_NCOND];
-    int c;
+    int c, i;
 
     e->cond = -1;
     e->dcdu = 0.0;
@@ -355,9 +346,13 @@ static void classify(const double P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
                                                 : BIKE_SENS_RANGE;
         return;
     }
+    for (i = 0; i < BIKE_CHARPOLY_NCOEF; i++) {
+        Pu[i] = d_make(P[i].v, 0.0);
+    }
     for (c = 0; c < BIKE_SENS_NCOND; c++) {
-        cond_eval(P, c, u, &val, &dcdu, &scale);
-        rel[c] = (scale > 0.0) ? fabs(val) / scale : HUGE_VAL;
+        val = cond_at(Pu, c, d_make(u, 0.0));
+        scale = cond_scale(Pu, c, u);
+        rel[c] = (scale > 0.0) ? fabs(val.v) / scale : HUGE_VAL;
         if (kind_has_cond(e->kind, c) && (rel[c] < best)) {
             best = rel[c];
             e->cond = c;
@@ -374,9 +369,10 @@ static void classify(const double P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
             return;
         }
     }
-    cond_eval(P, e->cond, u, &val, &dcdu, &scale);
-    e->dcdu = dcdu;
-    if (!(fabs(u * dcdu) > BIKE_SENS_TANGENT_RTOL * scale)) {
+    /* dc/du: the same condition with u seeded. */
+    e->dcdu = cond_at(Pu, e->cond, d_make(u, 1.0)).d;
+    scale = cond_scale(Pu, e->cond, u);
+    if (!(fabs(u * e->dcdu) > BIKE_SENS_TANGENT_RTOL * scale)) {
         e->status = BIKE_SENS_TANGENT;
         return;
     }
@@ -404,7 +400,8 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
                      bike_sens *s, bike_err *err)
 {
     dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
-    double P0[BIKE_CHARPOLY_NCOEF], dp[BIKE_NPARAMS];
+    dual P0[BIKE_CHARPOLY_NCOEF];
+    double dp[BIKE_NPARAMS];
     unsigned char why[BIKE_NPARAMS];
     size_t i, k;
 
@@ -417,9 +414,7 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
         return bike_err_set(err, BIKE_EINVAL,
                             "\"mB\": the total mass must be > 0");
     }
-    for (i = 0; i < BIKE_CHARPOLY_NCOEF; i++) {
-        P0[i] = P[i].v;
-    }
+    memcpy(P0, P, sizeof(P0));
     param_why(p, why);
     s->set = *set;
     s->n = 2 * set->n;
