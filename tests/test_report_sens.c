@@ -8,7 +8,6 @@
 
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "bike_report_sens.h"
@@ -174,19 +173,20 @@ static void test_levers(void **state)
     }
 }
 
-/* sensitivity.csv and the figure files, through a result folder. */
+/* sensitivity.csv through a result folder.  The figure is drawn in
+ * tests/cli/test_sensitivity.sh (PLplot's font caches would count as
+ * leaks in this sanitized unit test); here only its refusal to draw
+ * nothing. */
 static void test_files(void **state)
 {
     char tmpl[] = "/tmp/test_report_sens_XXXXXX", dir[512], path[600];
-    const char *const FIG[3] = {"png", "svg", "pdf"};
     bike_params p;
     bike_sens s;
     bike_out *out;
     bike_err err;
-    struct stat st;
     char line[1024];
     FILE *f;
-    size_t rows = 0, k;
+    size_t rows = 0;
     int found = 0;
 
     (void)state;
@@ -197,16 +197,7 @@ static void test_files(void **state)
     assert_int_equal(bike_report_sens_csv(out, "sensitivity.csv", &p, &s,
                                           &err),
                      BIKE_OK);
-    assert_int_equal(bike_report_sens_plot(out, "sensitivity", "benchmark",
-                                           &p, &s, &err),
-                     BIKE_OK);
     assert_int_equal(bike_out_commit(out, &err), BIKE_OK);
-    for (k = 0; k < 3; k++) {
-        (void)snprintf(path, sizeof(path), "%s/sensitivity.%s", dir, FIG[k]);
-        assert_int_equal(stat(path, &st), 0);
-        assert_true(st.st_size > 1000);
-        assert_int_equal(unlink(path), 0);
-    }
     (void)snprintf(path, sizeof(path), "%s/sensitivity.csv", dir);
     f = fopen(path, "r");
     assert_non_null(f);

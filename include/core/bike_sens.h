@@ -35,7 +35,6 @@
 #ifndef BIKE_SENS_H
 #define BIKE_SENS_H
 
-#include <complex.h>
 #include <stddef.h>
 
 #include "bike_eig.h"
@@ -160,10 +159,12 @@ int bike_sens_dmodel_eval(const bike_params *p,
 
 /* The matrices and polynomial coefficients at the complex parameters
  * p + i h dp (complex step: for h ~ 1e-30 the imaginary part over h is
- * the derivative along dp to rounding).  BIKE_EINVAL as above. */
+ * the derivative along dp to rounding).  BIKE_EINVAL as above.  (C99's
+ * double _Complex: this header does not include <complex.h>, whose
+ * macro I would reach every file that includes it.) */
 typedef struct bike_sens_cmodel {
-    double complex M[4], C1[4], K0[4], K2[4], g;
-    double complex P[BIKE_CHARPOLY_NCOEF];
+    double _Complex M[4], C1[4], K0[4], K2[4], g;
+    double _Complex P[BIKE_CHARPOLY_NCOEF];
 } bike_sens_cmodel;
 
 int bike_sens_model_cstep(const bike_params *p,

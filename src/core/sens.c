@@ -19,6 +19,7 @@
 
 #include "bike_model.h"
 
+#include <complex.h>
 #include <math.h>
 #include <string.h>
 
