@@ -22,8 +22,7 @@
 #define T_MUL(a, b) ((a) * (b))
 #define T_DIV(a, b) ((a) / (b))
 #define T_NEG(a) (-(a))
-#define T_SIN(a) sin(a)
-#define T_COS(a) cos(a)
+#define T_SINCOS(p, s, c) ((s) = sin((p)->lambda), (c) = cos((p)->lambda))
 #define T_K(x) (x)
 #define T_POS(a) ((a) > 0.0)
 #include "model_tmpl.h"

@@ -21,7 +21,9 @@
  *                   bike_params (w, c, lambda, ...)
  *   TFN(name)       the name of an instantiated function
  *   T_ADD(a, b), T_SUB(a, b), T_MUL(a, b), T_DIV(a, b), T_NEG(a)
- *   T_SIN(a), T_COS(a)
+ *   T_SINCOS(p, s, c) sets s and c to the sine and cosine of p->lambda
+ *                   (the dual instance takes them precomputed from p, so
+ *                   that 26 passes call sin and cos once)
  *   T_K(x)          the double constant x as a TS
  *   T_POS(a)        nonzero when the value of a is > 0
  */
@@ -35,8 +37,7 @@ static int TFN(matrices)(const TP *p, TS M[4], TS C1[4], TS K0[4],
     TS mA, xA, zA, IAxx, IAxz, IAzz, uA, IAll, IAlx, IAlz;
     TS mu, SR, SF, ST, SA, sl, cl, t;
 
-    sl = T_SIN(p->lambda);
-    cl = T_COS(p->lambda);
+    T_SINCOS(p, sl, cl);
 
     /* A1-A3: total mass and mass centre. */
     mT = T_ADD(T_ADD(T_ADD(p->mR, p->mB), p->mH), p->mF);
@@ -181,7 +182,6 @@ static void TFN(charpoly_v)(const TS a[4], const TS b[4], const TS K0[4],
 #undef T_MUL
 #undef T_DIV
 #undef T_NEG
-#undef T_SIN
-#undef T_COS
+#undef T_SINCOS
 #undef T_K
 #undef T_POS

@@ -70,25 +70,19 @@ static inline dual d_neg(dual a)
     return d_make(-a.v, -a.d);
 }
 
-static inline dual d_sin(dual a)
-{
-    return d_make(sin(a.v), cos(a.v) * a.d);
-}
-
-static inline dual d_cos(dual a)
-{
-    return d_make(cos(a.v), -sin(a.v) * a.d);
-}
-
 /* The 26 parameters, named as the members of bike_params. */
 #define SENS_FIELDS(X)                                                       \
     X(w) X(c) X(lambda) X(g) X(rR) X(rF) X(mR) X(mB) X(mH) X(mF) X(xB)     \
     X(zB) X(xH) X(zH) X(IRxx) X(IRyy) X(IBxx) X(IByy) X(IBzz) X(IBxz)      \
     X(IHxx) X(IHyy) X(IHzz) X(IHxz) X(IFxx) X(IFyy)
 
+/* The parameters as dual numbers, and sin and cos of lambda with their
+ * derivatives (d sin = cos dlambda, d cos = -sin dlambda), computed once
+ * for all directions. */
 #define SENS_MEMBER(f) dual f;
 typedef struct dual_params {
     SENS_FIELDS(SENS_MEMBER)
+    dual sin_lambda, cos_lambda;
 } dual_params;
 #undef SENS_MEMBER
 
@@ -100,8 +94,7 @@ typedef struct dual_params {
 #define T_MUL(a, b) d_mul((a), (b))
 #define T_DIV(a, b) d_div((a), (b))
 #define T_NEG(a) d_neg(a)
-#define T_SIN(a) d_sin(a)
-#define T_COS(a) d_cos(a)
+#define T_SINCOS(p, s, c) ((s) = (p)->sin_lambda, (c) = (p)->cos_lambda)
 #define T_K(x) d_make((x), 0.0)
 #define T_POS(a) ((a).v > 0.0)
 #include "model_tmpl.h"
@@ -122,8 +115,7 @@ typedef struct cplx_params {
 #define T_MUL(a, b) ((a) * (b))
 #define T_DIV(a, b) ((a) / (b))
 #define T_NEG(a) (-(a))
-#define T_SIN(a) csin(a)
-#define T_COS(a) ccos(a)
+#define T_SINCOS(p, s, c) ((s) = csin((p)->lambda), (c) = ccos((p)->lambda))
 #define T_K(x) CMPLX((x), 0.0)
 #define T_POS(a) (creal(a) > 0.0)
 #include "model_tmpl.h"
@@ -138,8 +130,10 @@ static void dir_params(const double dp[BIKE_NPARAMS], bike_params *q)
     }
 }
 
-static int dual_pass(const bike_params *p, const double dp[BIKE_NPARAMS],
-                     dual M[4], dual C1[4], dual K0[4], dual K2[4], dual *g,
+/* One pass along dp; sl, cl are sin and cos of p->lambda. */
+static int dual_pass(const bike_params *p, double sl, double cl,
+                     const double dp[BIKE_NPARAMS], dual M[4], dual C1[4],
+                     dual K0[4], dual K2[4], dual *g,
                      dual P[BIKE_CHARPOLY_NCOEF])
 {
     bike_params q;
@@ -149,6 +143,8 @@ static int dual_pass(const bike_params *p, const double dp[BIKE_NPARAMS],
 #define SENS_SEED(f) x.f = d_make(p->f, q.f);
     SENS_FIELDS(SENS_SEED)
 #undef SENS_SEED
+    x.sin_lambda = d_make(sl, cl * q.lambda);
+    x.cos_lambda = d_make(cl, -sl * q.lambda);
     if (model_matrices_dual(&x, M, C1, K0, K2) != 0) {
         return BIKE_EINVAL;
     }
@@ -164,7 +160,8 @@ int bike_sens_dmodel_eval(const bike_params *p,
     dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
     size_t i;
 
-    if (dual_pass(p, dp, M, C1, K0, K2, &g, P) != BIKE_OK) {
+    if (dual_pass(p, sin(p->lambda), cos(p->lambda), dp, M, C1, K0, K2, &g,
+                  P) != BIKE_OK) {
         return bike_err_set(err, BIKE_EINVAL,
                             "\"mB\": the total mass must be > 0");
     }
@@ -404,6 +401,7 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
     dual P0[BIKE_CHARPOLY_NCOEF];
     double dp[BIKE_NPARAMS];
     unsigned char why[BIKE_NPARAMS];
+    double sl = sin(p->lambda), cl = cos(p->lambda);
     size_t i, k;
 
     if (set->n > BIKE_MAX_INTERVALS) {
@@ -411,7 +409,7 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
                             BIKE_MAX_INTERVALS);
     }
     memset(dp, 0, sizeof(dp));
-    if (dual_pass(p, dp, M, C1, K0, K2, &g, P) != BIKE_OK) {
+    if (dual_pass(p, sl, cl, dp, M, C1, K0, K2, &g, P) != BIKE_OK) {
         return bike_err_set(err, BIKE_EINVAL,
                             "\"mB\": the total mass must be > 0");
     }
@@ -434,11 +432,19 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
                                             : why[i]);
         }
     }
-    /* One dual pass per parameter serves every end. */
+    /* One dual pass per parameter serves every end (none when no end has
+     * a derivative). */
     for (i = 0; i < BIKE_NPARAMS; i++) {
+        int need = 0;
+        for (k = 0; k < s->n; k++) {
+            need = need || (s->end[k].why[i] == BIKE_SENS_OK);
+        }
+        if (!need) {
+            continue;
+        }
         memset(dp, 0, sizeof(dp));
         dp[i] = 1.0;
-        (void)dual_pass(p, dp, M, C1, K0, K2, &g, P);
+        (void)dual_pass(p, sl, cl, dp, M, C1, K0, K2, &g, P);
         for (k = 0; k < s->n; k++) {
             bike_sens_end *e = &s->end[k];
             if (e->why[i] == BIKE_SENS_OK) {
@@ -476,7 +482,8 @@ int bike_sens_directional(const bike_params *p, const bike_sens *s,
     dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
     size_t i, k;
 
-    if (dual_pass(p, dp, M, C1, K0, K2, &g, P) != BIKE_OK) {
+    if (dual_pass(p, sin(p->lambda), cos(p->lambda), dp, M, C1, K0, K2, &g,
+                  P) != BIKE_OK) {
         return BIKE_EINVAL;
     }
     for (k = 0; k < s->n; k++) {
