@@ -24,7 +24,7 @@ int main(int argc, char **argv)
     const char *path = (argc > 1) ? argv[1] : "designs/searches/lowspeed.json";
     bike_search_file *f = malloc(sizeof(*f));
     bike_search_result *r = NULL;
-    bike_search_run_opts o = {0, NULL, NULL};
+    bike_search_run_opts o = {0, NULL, NULL, NULL, NULL};
     bike_eig_ws *ws = bike_eig_ws_alloc();
     double x[BIKE_SEARCH_MAX_VARS], t0, t1, sink = 0.0;
     bike_err err;

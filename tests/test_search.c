@@ -13,6 +13,8 @@
 #include "bike_search.h"
 
 #include <math.h>
+#include <stdatomic.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -194,7 +196,7 @@ static double scan(const bike_search_config *c, double *xbest)
 static void test_known_optimum(void **state)
 {
     bike_search_config c;
-    bike_search_run_opts o = {2, NULL, NULL};
+    bike_search_run_opts o = {2, NULL, NULL, NULL, NULL};
     bike_search_result *r = NULL;
     double want, xwant;
 
@@ -270,7 +272,8 @@ static int same_result(const bike_search_result *a,
 static void test_deterministic(void **state)
 {
     bike_search_config c;
-    bike_search_run_opts o1 = {1, NULL, NULL}, o2 = {2, NULL, NULL};
+    bike_search_run_opts o1 = {1, NULL, NULL, NULL, NULL};
+    bike_search_run_opts o2 = {2, NULL, NULL, NULL, NULL};
     bike_search_result *a = NULL, *b = NULL, *d = NULL;
 
     (void)state;
@@ -289,13 +292,71 @@ static void test_deterministic(void **state)
     bike_search_result_free(d);
 }
 
+/* The stop hook: a hook that never fires leaves the result bit-identical;
+ * one that fires after STOP_AFTER calls ends the search at once (each
+ * worker returns after its next evaluation, no local stage or further
+ * start runs), also from inside an MLSL local optimizer, with BIKE_EFAIL
+ * and "the search was stopped". */
+#define STOP_AFTER 700
+typedef struct stop_count {
+    atomic_size_t calls;
+    size_t after; /* fire when calls exceed this (0: never) */
+} stop_count;
+
+static int stop_hook(void *ctx)
+{
+    stop_count *s = ctx;
+    size_t n = atomic_fetch_add(&s->calls, 1) + 1;
+    return (s->after > 0) && (n > s->after);
+}
+
+static void test_stop(void **state)
+{
+    static const char *const GLOBALS[] = {"GN_CRS2_LM", "G_MLSL_LDS"};
+    bike_search_config c;
+    bike_search_run_opts o = {2, NULL, NULL, stop_hook, NULL};
+    bike_search_result *a = NULL, *b = NULL;
+    stop_count sc;
+    bike_err err;
+    size_t g;
+
+    (void)state;
+    lowspeed(&c);
+    c.starts = 4;
+    c.max_evals = 3000;
+    o.stop_ctx = &sc;
+    atomic_init(&sc.calls, 0);
+    sc.after = 0;
+    assert_int_equal(bike_search_run(&c, &o, &a, NULL), BIKE_OK);
+    assert_int_equal(atomic_load(&sc.calls), a->evaluations);
+    o.stop = NULL;
+    assert_int_equal(bike_search_run(&c, &o, &b, NULL), BIKE_OK);
+    assert_true(same_result(a, b, c.nvars));
+    bike_search_result_free(a);
+    bike_search_result_free(b);
+
+    o.stop = stop_hook;
+    for (g = 0; g < 2; g++) {
+        (void)snprintf(c.global_alg, sizeof(c.global_alg), "%s", GLOBALS[g]);
+        c.max_evals = 1000000; /* would take minutes */
+        atomic_init(&sc.calls, 0);
+        sc.after = STOP_AFTER;
+        a = NULL;
+        assert_int_equal(bike_search_run(&c, &o, &a, &err), BIKE_EFAIL);
+        assert_null(a);
+        assert_string_equal(err.msg, "the search was stopped");
+        /* One more call per worker thread at most. */
+        assert_true(atomic_load(&sc.calls) <= STOP_AFTER + o.threads);
+    }
+}
+
 /* The exact and the sweep scorer lead to the same winner on the default
  * config's bounds, reduced to three variables (trail, tilt, front mass) so
  * that a small budget reaches the optimum with either scorer. */
 static void test_exact_vs_sweep(void **state)
 {
     bike_search_config c;
-    bike_search_run_opts o = {2, NULL, NULL};
+    bike_search_run_opts o = {2, NULL, NULL, NULL, NULL};
     bike_search_result *a = NULL, *b = NULL;
     size_t j;
 
@@ -330,7 +391,7 @@ static void test_exact_vs_sweep(void **state)
 static void test_exact_vs_sweep_default(void **state)
 {
     bike_search_config c, cs;
-    bike_search_run_opts o = {2, NULL, NULL};
+    bike_search_run_opts o = {2, NULL, NULL, NULL, NULL};
     bike_search_result *a = NULL;
     bike_eig_ws *ws = bike_eig_ws_alloc();
     size_t k;
@@ -489,6 +550,7 @@ int main(void)
         cmocka_unit_test(test_penalty_finite),
         cmocka_unit_test(test_known_optimum),
         cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_stop),
         cmocka_unit_test(test_exact_vs_sweep),
         cmocka_unit_test(test_exact_vs_sweep_default),
         cmocka_unit_test(test_config_errors),

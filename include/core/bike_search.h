@@ -197,10 +197,18 @@ typedef void (*bike_search_progress_fn)(void *ctx, size_t evals,
                                         size_t budget, double best);
 #define BIKE_SEARCH_PROGRESS_EVERY 512
 
+/* Stop hook: called before every evaluation, from worker threads, maybe
+ * concurrently (it must be thread-safe, e.g. read an atomic flag).  When
+ * it returns nonzero the search stops (nlopt_force_stop) and
+ * bike_search_run returns BIKE_EFAIL, "the search was stopped". */
+typedef int (*bike_search_stop_fn)(void *ctx);
+
 typedef struct bike_search_run_opts {
     size_t threads;                   /* >= 1 */
     bike_search_progress_fn progress; /* may be NULL */
     void *progress_ctx;
+    bike_search_stop_fn stop;         /* may be NULL */
+    void *stop_ctx;
 } bike_search_run_opts;
 
 typedef struct bike_search_candidate {

@@ -1149,6 +1149,7 @@ int bike_cmd_search(int argc, char **argv)
     ro.threads = sf->threads;
     ro.progress = (!quiet && isatty(2)) ? progress : NULL;
     ro.progress_ctx = &pc;
+    ro.stop = NULL;
     st = bike_search_run(&sf->cfg, &ro, &res, &err);
     seconds = elapsed(&pc.t0);
     if (ro.progress != NULL) {

@@ -601,6 +601,8 @@ typedef struct start_ctx {
     size_t ntop;
     top_item top[BIKE_SEARCH_MAX_TOP];
     size_t since_progress;
+    nlopt_opt opt;        /* the running optimizer (for the stop hook) */
+    int stopped;          /* the stop hook fired */
 } start_ctx;
 
 static void to_x(const bike_search_config *cfg, const double *u, double *x)
@@ -686,6 +688,12 @@ static double objective(unsigned n, const double *u, double *grad,
     double rank;
 
     (void)grad;
+    if ((c->sh->opts->stop != NULL) &&
+        c->sh->opts->stop(c->sh->opts->stop_ctx)) {
+        c->stopped = 1;
+        nlopt_force_stop(c->opt); /* also stops a running MLSL local */
+        return HUGE_VAL;
+    }
     to_x(cfg, u, x);
     bike_search_score(cfg, c->ws, x, &ev);
     if (c->st->evals < c->cap) {
@@ -764,6 +772,7 @@ static int run_start(start_ctx *c, size_t s)
     nlopt_set_upper_bounds1(opt, 1.0);
     nlopt_set_min_objective(opt, objective, c);
     nlopt_set_maxeval(opt, (int)global);
+    c->opt = opt;
     if (mlsl) {
         lopt = nlopt_create(
             nlopt_algorithm_from_string(cfg->local_alg[0] != '\0'
@@ -787,7 +796,7 @@ static int run_start(start_ctx *c, size_t s)
     /* Local refinement from the best point, restarted from the new best
      * while it still improves (restarts reset the simplex or trust region,
      * which helps on the kinks of this objective) and budget remains. */
-    while (local > 0) {
+    while ((local > 0) && !c->stopped) {
         size_t before = c->st->evals;
         double prev = c->best;
         memcpy(u, c->best_u, n * sizeof(*u));
@@ -801,6 +810,7 @@ static int run_start(start_ctx *c, size_t s)
         nlopt_set_maxeval(opt, (int)local);
         nlopt_set_xtol_rel(opt, cfg->xtol_rel);
         nlopt_set_ftol_abs(opt, cfg->ftol_abs);
+        c->opt = opt;
         c->st->local_status = (int)nlopt_optimize(opt, u, &f);
         nlopt_destroy(opt);
         used = c->st->evals - before;
@@ -811,7 +821,7 @@ static int run_start(start_ctx *c, size_t s)
     }
     c->st->best = c->best;
     report_progress(c, 1);
-    return BIKE_OK;
+    return c->stopped ? BIKE_EFAIL : BIKE_OK;
 }
 
 typedef struct worker_arg {
@@ -912,7 +922,8 @@ int bike_search_run(const bike_search_config *cfg,
     memset(&sh, 0, sizeof(sh));
     sh.cfg = cfg;
     {
-        static const bike_search_run_opts none = {1, NULL, NULL};
+        static const bike_search_run_opts none = {1, NULL, NULL, NULL,
+                                                     NULL};
         sh.opts = (opts != NULL) ? opts : &none;
     }
     sh.budget = cfg->starts * cfg->max_evals;
@@ -947,6 +958,12 @@ int bike_search_run(const bike_search_config *cfg,
         pthread_join(tid[i], NULL);
     }
     pthread_mutex_destroy(&sh.lock);
+    for (i = 0; (i < cfg->starts) && (sh.status == BIKE_EFAIL); i++) {
+        if (ctx[i].stopped) {
+            st = bike_err_set(err, BIKE_EFAIL, "the search was stopped");
+            goto fail;
+        }
+    }
     if (sh.status != BIKE_OK) {
         st = bike_err_set(err, sh.status, "search failed: %s",
                           bike_strerror(sh.status));
