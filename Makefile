@@ -6,6 +6,8 @@
 #                 sanitizers, short fuzzing)
 #   make run      make deps, then the default work into results/
 #   make bench    speed figures into results/bench/bench.txt
+#   make screenshots SHOTS=DIR  the design page (bikedesign serve) in
+#                 headless Chromium, one PNG per stage, into DIR
 #   make install  PREFIX=/usr/local DESTDIR=  (never runs apt)
 #
 # The sources are in layers (ARCHITECTURE.md): core < io < app < report <
@@ -38,10 +40,14 @@ pc_cflags = $(shell pkg-config --cflags $(1) 2>/dev/null)
 PC_CORE   := $(call pc_cflags,nlopt lapacke openblas)
 PC_IO     := $(call pc_cflags,libcjson)
 PC_REPORT := $(call pc_cflags,plplot)
+PC_CLI    := $(call pc_cflags,libmicrohttpd)
 SUN_LIBS  := $(shell pkg-config --libs sundials-arkode sundials-nvecserial \
                2>/dev/null || echo -lsundials_arkode -lsundials_nvecserial)
 LIBS = $(shell pkg-config --libs nlopt lapacke openblas libcjson plplot \
          2>/dev/null) $(SUN_LIBS) -lpthread -lm
+# libmicrohttpd: the HTTP server of `bikedesign serve` (cli layer only).
+LIBS_CLI := $(shell pkg-config --libs libmicrohttpd 2>/dev/null || \
+              echo -lmicrohttpd)
 
 LAYERS = core io app report cli
 INC_core   = -Iinclude/core
@@ -53,7 +59,7 @@ PKG_core   = $(PC_CORE)
 PKG_io     = $(PC_CORE) $(PC_IO)
 PKG_app    = $(PKG_io)
 PKG_report = $(PKG_app) $(PC_REPORT)
-PKG_cli    = $(PKG_report)
+PKG_cli    = $(PKG_report) $(PC_CLI)
 
 CFLAGS_BASE = $(WARN) $(OPT) $(SAN) $(CFLAGS)
 CFLAGS_ALL  = $(CFLAGS_BASE) $(INC_cli) $(PKG_cli)
@@ -61,12 +67,16 @@ CFLAGS_ALL  = $(CFLAGS_BASE) $(INC_cli) $(PKG_cli)
 LIB_LAYERS = core io app report
 LIB_SRC = $(foreach l,$(LIB_LAYERS),$(wildcard src/$(l)/*.c)) \
           $(filter-out src/cli/main.c,$(wildcard src/cli/*.c))
-LIB_OBJ = $(patsubst src/%.c,$(BUILD)/%.o,$(LIB_SRC))
+# The page (web/) is compiled into the binary: tools/embed.c writes it as
+# byte arrays into $(BUILD)/gen/serve_assets.c (part of the cli layer).
+WEB_FILES = $(sort $(wildcard web/*.html web/*.css web/*.js web/*.svg))
+GEN_OBJ = $(BUILD)/gen/serve_assets.o
+LIB_OBJ = $(patsubst src/%.c,$(BUILD)/%.o,$(LIB_SRC)) $(GEN_OBJ)
 TEST_SRC = $(wildcard tests/test_*.c)
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps build test check-layers unit cli-test sanitize fuzz \
-        fuzz-short bench run install clean
+        fuzz-short bench run install clean screenshots
 
 all: build
 
@@ -92,7 +102,19 @@ deps:
 build: $(BIN)
 
 $(BIN): $(BUILD)/libbike.a $(BUILD)/cli/main.o
-	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/libbike.a $(LIBS)
+	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/libbike.a $(LIBS) \
+	  $(LIBS_CLI)
+
+$(BUILD)/tools/embed: tools/embed.c
+	@mkdir -p $(@D)
+	$(CC) $(WARN) -O2 -o $@ $<
+
+$(BUILD)/gen/serve_assets.c: $(BUILD)/tools/embed $(WEB_FILES)
+	@mkdir -p $(@D)
+	$(BUILD)/tools/embed $@ web $(WEB_FILES)
+
+$(GEN_OBJ): $(BUILD)/gen/serve_assets.c
+	$(CC) $(CFLAGS_BASE) $(INC_cli) -c -o $@ $<
 
 $(BUILD)/libbike.a: $(LIB_OBJ)
 	rm -f $@
@@ -152,7 +174,8 @@ fuzz fuzz-short:
 
 bench: build $(BUILD)/bench $(BUILD)/bench_search
 	@mkdir -p results/bench
-	@{ $(BUILD)/bench && $(BUILD)/bench_search; } | \
+	@{ $(BUILD)/bench && $(BUILD)/bench_search && \
+	   python3 bench/bench_serve.py ./$(BIN); } | \
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt
 
@@ -161,6 +184,15 @@ $(BUILD)/bench: bench/bench.c $(BUILD)/libbike.a
 
 $(BUILD)/bench_search: bench/bench_search.c $(BUILD)/libbike.a
 	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+
+# The page's scenario of tests/serve/page_test.py (the browser test of
+# make test) on a scratch copy of designs/, keeping its screenshots.
+SHOTS ?= results/serve
+screenshots: build
+	@rm -rf build/screenshots-designs && cp -r designs build/screenshots-designs
+	@python3 tests/serve/page_test.py ./$(BIN) build/screenshots-designs $(SHOTS)
+	@rm -rf build/screenshots-designs
+	@echo "screenshots in $(SHOTS)/"
 
 run: deps
 	@$(MAKE) --no-print-directory build

@@ -10,7 +10,7 @@
 CLANG        ?= clang
 FUZZ_SECONDS ?= 60
 FB           := build/fuzz
-PKGS         := nlopt lapacke openblas libcjson plplot
+PKGS         := nlopt lapacke openblas libcjson plplot libmicrohttpd
 SAN          := -fsanitize=address,undefined -fno-sanitize-recover=all
 FCFLAGS      := -std=c11 -g -O1 -fno-omit-frame-pointer $(SAN) \
                 $(patsubst %,-I%,$(wildcard include/*)) \
@@ -22,6 +22,11 @@ FLIBS        := $(shell pkg-config --libs $(PKGS) 2>/dev/null) \
 
 LIB_SRC := $(filter-out src/cli/main.c,$(wildcard src/*/*.c))
 LIB_OBJ := $(patsubst src/%.c,$(FB)/%.o,$(LIB_SRC))
+# The page's files, embedded as in the Makefile (serve_api.c serves them).
+WEB_FILES := $(sort $(wildcard web/*.html web/*.css web/*.js web/*.svg))
+ifneq ($(wildcard tools/embed.c),)
+LIB_OBJ += $(FB)/gen/serve_assets.o
+endif
 
 # name: harness, needed loader source, seed files
 HARNESSES := design
@@ -38,6 +43,12 @@ HARNESSES += import
 SEEDS_import := $(wildcard tests/cli/data/*.txt tests/data/*.txt designs/imports/*.txt)
 endif
 endif
+ifneq ($(wildcard src/cli/serve_api.c),)
+ifneq ($(wildcard fuzz/fuzz_serve.c),)
+HARNESSES += serve
+SEEDS_serve := $(wildcard fuzz/serve/*.req)
+endif
+endif
 BINS := $(patsubst %,$(FB)/fuzz_%,$(HARNESSES))
 
 .PHONY: run build
@@ -46,6 +57,17 @@ build: $(BINS)
 
 $(FB)/%.o: src/%.c $(wildcard include/*/*.h)
 	@mkdir -p $(@D)
+	$(CLANG) $(FCFLAGS) -fsanitize=fuzzer-no-link -c -o $@ $<
+
+$(FB)/tools/embed: tools/embed.c
+	@mkdir -p $(@D)
+	$(CLANG) -std=c11 -O1 -o $@ $<
+
+$(FB)/gen/serve_assets.c: $(FB)/tools/embed $(WEB_FILES)
+	@mkdir -p $(@D)
+	$(FB)/tools/embed $@ web $(WEB_FILES)
+
+$(FB)/gen/serve_assets.o: $(FB)/gen/serve_assets.c
 	$(CLANG) $(FCFLAGS) -fsanitize=fuzzer-no-link -c -o $@ $<
 
 $(FB)/fuzz_%: fuzz/fuzz_%.c $(LIB_OBJ)
@@ -61,6 +83,7 @@ run: $(BINS)
 	    design) seeds="$(SEEDS_design)";; \
 	    config) seeds="$(SEEDS_config)";; \
 	    import) seeds="$(SEEDS_import)";; \
+	    serve) seeds="$(SEEDS_serve)";; \
 	  esac; \
 	  for f in $$seeds; do cp $$f $$s/; done; \
 	  dict=; [ -f fuzz/$$h.dict ] && dict=-dict=fuzz/$$h.dict; \

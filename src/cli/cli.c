@@ -2,6 +2,7 @@
 #include "bike_cli.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_serve.h"
 
 #include <cjson/cJSON.h>
 
@@ -25,6 +26,7 @@ static const bike_cmd COMMANDS[] = {
     {"import", bike_cmd_import, "read a BicycleParameters text file"},
     {"export", bike_cmd_export, "write a design as BicycleParameters text"},
     {"gallery", bike_cmd_gallery, "list designs/ in designs/README.md"},
+    {"serve", bike_cmd_serve, "the design page in the browser (and its API)"},
 };
 
 #define NCOMMANDS (sizeof(COMMANDS) / sizeof(COMMANDS[0]))

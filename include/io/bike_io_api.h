@@ -1,0 +1,234 @@
+/* bike_io_api.h: the JSON of `bikedesign serve`'s API: strict parsing of
+ * request bodies into structs and the response texts built from results.
+ *
+ * A request body is one JSON object (at most BIKE_API_MAX_BODY bytes,
+ * nested at most BIKE_API_MAX_DEPTH levels); unknown and duplicate keys,
+ * wrong types, non-finite numbers and values outside the limits below are
+ * errors (BIKE_EINVAL) whose message reads `request: "KEY": rule`.  A
+ * design inside a request ("design": {...}) goes through the design loader
+ * (bike_io_parse_design) under the name "design", so its messages are the
+ * CLI's: `design: "w": must be > 0`.  Angles are radians and every value
+ * SI, as in the files.
+ *
+ * Every response text is allocated (the caller frees it with free()) and
+ * NULL only when memory runs out.  Numbers are printed to full double
+ * precision; non-finite values are null.
+ */
+#ifndef BIKE_IO_API_H
+#define BIKE_IO_API_H
+
+#include <stddef.h>
+
+#include "bike_eig.h"
+#include "bike_err.h"
+#include "bike_io.h"
+#include "bike_io_folder.h"
+#include "bike_io_search.h"
+#include "bike_rlocus.h"
+#include "bike_search.h"
+#include "bike_sim.h"
+
+/* ---- limits of a request ---------------------------------------------- */
+
+#define BIKE_API_MAX_BODY (256u * 1024u) /* bytes */
+#define BIKE_API_MAX_DEPTH 32            /* nesting of arrays and objects */
+#define BIKE_API_MAX_POINTS 10001        /* speeds of an eig request */
+#define BIKE_API_MAX_SPEED 100.0         /* [m/s] */
+#define BIKE_API_MAX_DURATION 60.0       /* [s] of a simulation */
+#define BIKE_API_MIN_STEP 1e-3           /* [s] output interval */
+#define BIKE_API_MAX_ROWS 20001          /* rows of a simulation */
+#define BIKE_API_MAX_FREQ 1000.0         /* [rad/s] bandwidth of gains */
+#define BIKE_API_MAX_APPLY 16            /* design quantities in "apply" */
+#define BIKE_API_MAX_LOCUS 2000          /* root-locus samples returned */
+#define BIKE_API_MAX_SEARCH_THREADS 4
+/* starts x max_evals of a search started from the server. */
+#define BIKE_API_MAX_SEARCH_EVALS 50000000.0
+
+/* Defaults of a request. */
+#define BIKE_API_EIG_FROM 0.0
+#define BIKE_API_EIG_TO 10.0
+
+/* The design quantities the page offers sliders for and every eig
+ * response reports (bike_search.h defines them); "apply" may set any of
+ * them or any parameter of the table. */
+#define BIKE_API_NQUANT 15
+extern const char *const BIKE_API_QUANTITIES[BIKE_API_NQUANT];
+
+/* ---- requests ---------------------------------------------------------- */
+
+typedef struct bike_api_eig_req {
+    bike_design d;
+    double from, to;  /* speed range [m/s] */
+    size_t points;    /* speeds, from..to inclusive */
+    size_t napply;    /* "apply": {"c": 0.09, "kF": 0.75}, in order */
+    char apply_name[BIKE_API_MAX_APPLY][16];
+    double apply_value[BIKE_API_MAX_APPLY];
+} bike_api_eig_req;
+
+/* {"design": {...}, "from": 0, "to": 10, "points": 1001, "apply": {...}} */
+int bike_api_parse_eig(const char *text, size_t len, bike_api_eig_req *r,
+                       bike_err *err);
+
+typedef struct bike_api_sim_req {
+    bike_design d;
+    bike_sim_opts o;  /* bike_sim_defaults, then the request */
+} bike_api_sim_req;
+
+/* {"design": {...}, "speed": V, "model": "linear", "control": "none" |
+ * "roll-rate" | "roll-angle", "gain": K, "torque_limit": N | null,
+ * "duration": 5, "step": 0.01, "x0": [rad, rad, rad/s, rad/s]}.  "model"
+ * other than "linear" is refused: the nonlinear model is not built yet. */
+int bike_api_parse_sim(const char *text, size_t len, bike_api_sim_req *r,
+                       bike_err *err);
+
+typedef struct bike_api_gains_req {
+    bike_design d;
+    double speed;             /* [m/s] */
+    bike_rlocus_feedback fb;
+    double max_freq;          /* [rad/s] */
+} bike_api_gains_req;
+
+/* {"design": {...}, "speed": V, "feedback": "roll-rate" | "roll-angle",
+ * "max_freq": 10} */
+int bike_api_parse_gains(const char *text, size_t len, bike_api_gains_req *r,
+                         bike_err *err);
+
+typedef struct bike_api_save_req {
+    char file[BIKE_FOLDER_MAX_NAME + 1];
+    bike_design d;
+    int overwrite;            /* replace a file this server did not write */
+} bike_api_save_req;
+
+/* {"file": "NAME.json", "design": {...}, "overwrite": false}; the design
+ * is checked under its file name ("NAME.json: ..."). */
+int bike_api_parse_save(const char *text, size_t len, bike_api_save_req *r,
+                        bike_err *err);
+
+typedef struct bike_api_search_req {
+    char file[BIKE_FOLDER_MAX_NAME + 1]; /* config in the folder, or "" */
+    char *config;       /* or the posted config as JSON text (free it) */
+    int have_starts, have_max_evals, have_seed, have_threads;
+    size_t starts, max_evals, threads;
+    unsigned long seed;
+} bike_api_search_req;
+
+/* {"file": "searches/x.json"} or {"config": {...}}, and optionally
+ * "starts", "max_evals", "seed", "threads" (overrides, as the CLI's). */
+int bike_api_parse_search(const char *text, size_t len,
+                          bike_api_search_req *r, bike_err *err);
+
+/* The string value of the top-level key "base" of a config text into base
+ * (1), or 0 when the text has none (the config loader then says why). */
+int bike_api_config_base(const char *text, size_t len, char *base,
+                         size_t cap);
+
+/* The config text with its "base" replaced by `base` (unformatted), or
+ * NULL when the text is not a JSON object or memory runs out. */
+char *bike_api_config_rebase(const char *text, size_t len, const char *base);
+
+/* ---- responses --------------------------------------------------------- */
+
+/* {"params": [{name, unit, kind, description}], "quantities": [{name,
+ * unit}]}: the parameter table (bike_params.h) and the design quantities,
+ * so that the page never keeps its own copy of names and units. */
+char *bike_api_params_json(void);
+
+/* {"error": MSG, "status": HTTP} */
+char *bike_api_error_json(int http_status, const char *msg);
+
+typedef struct bike_api_entry {
+    const char *file;        /* name in the folder */
+    const char *kind;        /* "design", "config" or "invalid" */
+    const char *name;        /* "name" of the file (may be "") */
+    const char *description;
+    const char *error;       /* loader message of an invalid file, or "" */
+} bike_api_entry;
+
+/* {"designs": [{file, name, description}...], "configs": [...],
+ *  "invalid": [{file, error}...]} */
+char *bike_api_list_json(const bike_api_entry *e, size_t n);
+
+/* {"file": F, "design": {name, description, source, w, c, ...}} */
+char *bike_api_design_json(const char *file, const bike_design *d);
+
+/* {"file": F, "saved": true, "replaced": bool} */
+char *bike_api_saved_json(const char *file, int replaced);
+
+/* {"file", "name", "description", "base", "base_design", "variables":
+ *  [{name, lower, upper, unit, base}], "objective", "scorer",
+ *  "optimizer"} */
+char *bike_api_config_json(const char *file, const char *base_file,
+                           const bike_search_file *sf);
+
+typedef struct bike_api_eig_resp {
+    const bike_design *d;       /* the design analysed (after "apply") */
+    const double *quant;        /* [BIKE_API_NQUANT] values of the
+                                   quantities (NAN: undefined) */
+    double from, to;
+    size_t n;                   /* speeds */
+    const double *v;            /* [n] */
+    const double *re, *im;      /* [4 n], bike_eig_sort order */
+    const bike_mode *mode;      /* [4 n] */
+    const bike_stable_set *set; /* exact set, intervals meeting the range */
+    double weave, capsize, lowest, onset; /* [m/s], NAN: none */
+    double mass, xT, zT;        /* total mass [kg], mass centre [m] */
+    double fork_offset;         /* rF sin(lambda) - c cos(lambda) [m] */
+    double compute_ms;          /* time of the computation */
+} bike_api_eig_resp;
+
+/* The CLI's eig keys ("stable_intervals", "stable_interval_kinds",
+ * "weave_speed", "capsize_speed", "lowest_stable_speed",
+ * "weave_onset_speed") and "speeds", "real" and "imag" ([4][n], column j
+ * of the sorted eigenvalues), "modes" ([4][n] indices into "mode_names"),
+ * "design", "quantities", "total". */
+char *bike_api_eig_json(const bike_api_eig_resp *r);
+
+typedef struct bike_api_sim_resp {
+    const char *design;
+    const bike_sim_opts *o;
+    const bike_sim_result *res;
+    double peak[4], peak_torque;
+    int decays;
+    double re[4], im[4];        /* closed-loop eigenvalues */
+} bike_api_sim_resp;
+
+/* The CLI's sim keys ("final_state", "peak_steer_torque", "decays", ...)
+ * and the rows: "t", "phi", "delta", "phi_dot", "delta_dot", "T_delta". */
+char *bike_api_sim_json(const bike_api_sim_resp *r);
+
+/* The CLI's gains keys ("gain", "stabilizing_gains",
+ * "closed_loop_eigenvalues") and the locus, at most BIKE_API_MAX_LOCUS
+ * samples: "locus": {"k": [...], "real": [4][...], "imag": [4][...]}. */
+char *bike_api_gains_json(const bike_rlocus_result *r);
+
+typedef struct bike_api_search_status {
+    const char *state;     /* idle, running, done, cancelled, failed */
+    unsigned long run;     /* 1, 2, ... per search started (0: none) */
+    const char *name;      /* config name */
+    const char *file;      /* config file, or "" when posted */
+    size_t evaluations, budget;
+    double best;           /* lowest score so far (NAN: none) */
+    double seconds;
+    const char *error;     /* why it failed, or "" ("message") */
+} bike_api_search_status;
+
+char *bike_api_search_status_json(const bike_api_search_status *s);
+
+typedef struct bike_api_search_result {
+    const bike_api_search_status *status;
+    const bike_search_file *sf;
+    const bike_search_result *res;
+    const bike_design *best;          /* the winner as a design */
+    const bike_stable_set *best_set;  /* exact sets over [0, inf) */
+    const bike_stable_set *base_set;
+    const double *base_x;             /* base values of the variables */
+} bike_api_search_result;
+
+/* {"status": {...}, "name", "feasible", "score", "lowest_stable_speed",
+ *  "stable_intervals", "base_stable_intervals" (with kinds), "best_design"
+ *  and "base_design" (designs), "variables": [{name, value, base, lower,
+ *  upper, unit, at_bound}], "top": [...], "starts": [...], "config": {...
+ *  objective, scorer, optimizer}} */
+char *bike_api_search_result_json(const bike_api_search_result *r);
+
+#endif

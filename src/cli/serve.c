@@ -1,0 +1,437 @@
+/* serve.c: `bikedesign serve`: options, the listening socket and the glue
+ * between libmicrohttpd and bike_serve_handle (serve_api.c).
+ *
+ * libmicrohttpd (GNU, Debian's libmicrohttpd-dev) parses HTTP/1.1, runs a
+ * small pool of threads and bounds each connection's memory; here each
+ * request's body is gathered (refused beyond BIKE_API_MAX_BODY: a 413 when
+ * Content-Length says so up front, the connection closed when a chunked
+ * body grows past it), handed over with the decoded path, the query
+ * arguments and three headers, and the answer is sent with headers that
+ * keep the page to itself (Content-Security-Policy 'self', no framing,
+ * nosniff).  The main thread waits for SIGINT or SIGTERM, then stops the
+ * daemon and the search. */
+#define _POSIX_C_SOURCE 200809L
+#include "bike_cli.h"
+#include "bike_io_api.h"
+#include "bike_io_folder.h"
+#include "bike_serve.h"
+
+#include <arpa/inet.h>
+#include <errno.h>
+#include <microhttpd.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+static const char USAGE[] =
+    "bikedesign serve [--port 8000] [--host 127.0.0.1] [--designs DIR]\n"
+    "                        [--log]";
+
+/* Worker threads of the daemon, connections, idle timeout [s] and the
+ * memory of one connection's headers [bytes]. */
+#define SERVE_THREADS 4
+#define SERVE_MAX_CONNECTIONS 64
+#define SERVE_TIMEOUT 30
+#define SERVE_CONN_MEMORY (64u * 1024u)
+
+static const char CSP[] =
+    "default-src 'self'; script-src 'self'; style-src 'self'; "
+    "img-src 'self' data:; connect-src 'self'; frame-ancestors 'none'; "
+    "base-uri 'none'; form-action 'none'";
+
+static void help(void)
+{
+    printf("Usage: %s\n\n"
+           "Serves the design page and its JSON API: edit a design in the "
+           "browser and\nsee its eigenvalues over speed, its stable speeds "
+           "and its drawing change\nas you type; simulate it, choose a "
+           "feedback gain, run a design search\nand compare designs.  "
+           "README.md (\"serve\") documents the API.\n\n"
+           "  --port N       TCP port (default %d; 0 picks a free one)\n"
+           "  --host H       address to listen on (default %s, this "
+           "machine only;\n"
+           "                 another address makes the page reachable from "
+           "the\n"
+           "                 network, with no login: take care)\n"
+           "  --designs DIR  the folder the page reads and writes designs "
+           "in (default\n"
+           "                 designs); nothing outside it is read or "
+           "written\n"
+           "  --log          one line per request on stderr\n"
+           "  --help         this text\n\n"
+           "The first line on stdout is the page's address.  Stop with "
+           "Ctrl-C.  Exit:\n0 stopped by a signal, 1 the server could not "
+           "start, 2 bad usage.\n",
+           USAGE, BIKE_SERVE_PORT, BIKE_SERVE_HOST);
+}
+
+/* The signal handler writes the signal number here; the main thread
+ * reads it.  A handler (not sigwait) because threads that libraries start
+ * before main (OpenBLAS) do not block the signals. */
+static int stop_pipe[2] = {-1, -1};
+
+static void on_signal(int sig)
+{
+    unsigned char b = (unsigned char)sig;
+    ssize_t n = write(stop_pipe[1], &b, 1);
+    (void)n;
+}
+
+typedef struct serve_ctx {
+    bike_serve *srv;
+    int log;
+} serve_ctx;
+
+/* One request's body, gathered over the upload calls. */
+typedef struct conn_state {
+    char *body;
+    size_t len, cap;
+    struct timespec t0;
+} conn_state;
+
+static enum MHD_Result on_arg(void *cls, enum MHD_ValueKind kind,
+                              const char *key, const char *value)
+{
+    bike_serve_request *q = cls;
+
+    (void)kind;
+    if (q->nargs == BIKE_SERVE_MAX_ARGS) {
+        q->too_many_args = 1;
+        return MHD_NO;
+    }
+    q->args[q->nargs].key = key;
+    q->args[q->nargs].value = value;
+    q->nargs++;
+    return MHD_YES;
+}
+
+static enum MHD_Result send_response(struct MHD_Connection *c,
+                                     bike_serve_response *r, int api)
+{
+    struct MHD_Response *resp;
+    enum MHD_Result ok;
+
+    if (r->is_static) {
+        resp = MHD_create_response_from_buffer(r->len, r->body,
+                                               MHD_RESPMEM_PERSISTENT);
+    } else {
+        resp = MHD_create_response_from_buffer(r->len, r->body,
+                                               MHD_RESPMEM_MUST_FREE);
+        if (resp != NULL) {
+            r->body = NULL; /* MHD frees it */
+        }
+    }
+    if (resp == NULL) {
+        bike_serve_response_free(r);
+        return MHD_NO;
+    }
+    (void)MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE,
+                                  r->type);
+    (void)MHD_add_response_header(resp, "X-Content-Type-Options", "nosniff");
+    (void)MHD_add_response_header(resp, "X-Frame-Options", "DENY");
+    (void)MHD_add_response_header(resp, "Referrer-Policy", "no-referrer");
+    (void)MHD_add_response_header(resp, "Content-Security-Policy", CSP);
+    (void)MHD_add_response_header(resp, MHD_HTTP_HEADER_CACHE_CONTROL,
+                                  api ? "no-store" : "no-cache");
+    if (r->allow != NULL) {
+        (void)MHD_add_response_header(resp, MHD_HTTP_HEADER_ALLOW, r->allow);
+    }
+    ok = MHD_queue_response(c, (unsigned int)r->status, resp);
+    MHD_destroy_response(resp);
+    return ok;
+}
+
+static enum MHD_Result on_request(void *cls, struct MHD_Connection *c,
+                                  const char *url, const char *method,
+                                  const char *version,
+                                  const char *upload_data,
+                                  size_t *upload_data_size, void **con_cls)
+{
+    serve_ctx *ctx = cls;
+    conn_state *cs = *con_cls;
+    bike_serve_request q;
+    bike_serve_response r;
+    enum MHD_Result ok;
+
+    (void)version;
+    if (cs == NULL) {
+        const char *cl = MHD_lookup_connection_value(
+            c, MHD_HEADER_KIND, MHD_HTTP_HEADER_CONTENT_LENGTH);
+        cs = calloc(1, sizeof(*cs));
+        if (cs == NULL) {
+            return MHD_NO;
+        }
+        clock_gettime(CLOCK_MONOTONIC, &cs->t0);
+        *con_cls = cs;
+        if ((cl != NULL) && (strtod(cl, NULL) > (double)BIKE_API_MAX_BODY)) {
+            char msg[128];
+            (void)snprintf(msg, sizeof(msg),
+                           "request: body too large (the limit is %u bytes)",
+                           BIKE_API_MAX_BODY);
+            memset(&r, 0, sizeof(r));
+            r.status = 413;
+            r.type = "application/json";
+            r.body = bike_api_error_json(413, msg);
+            if (r.body == NULL) {
+                return MHD_NO;
+            }
+            r.len = strlen(r.body);
+            return send_response(c, &r, 1);
+        }
+        return MHD_YES;
+    }
+    if (*upload_data_size > 0) {
+        size_t n = *upload_data_size;
+        if (cs->len + n > BIKE_API_MAX_BODY) {
+            return MHD_NO; /* a chunked body past the limit: close */
+        }
+        if (cs->len + n + 1 > cs->cap) {
+            size_t cap = 2 * (cs->len + n + 1);
+            char *b;
+            if (cap > BIKE_API_MAX_BODY + 1) {
+                cap = BIKE_API_MAX_BODY + 1;
+            }
+            b = realloc(cs->body, cap);
+            if (b == NULL) {
+                return MHD_NO;
+            }
+            cs->body = b;
+            cs->cap = cap;
+        }
+        memcpy(cs->body + cs->len, upload_data, n);
+        cs->len += n;
+        cs->body[cs->len] = '\0';
+        *upload_data_size = 0;
+        return MHD_YES;
+    }
+    memset(&q, 0, sizeof(q));
+    q.method = method;
+    q.path = url;
+    (void)MHD_get_connection_values(c, MHD_GET_ARGUMENT_KIND, on_arg, &q);
+    q.host = MHD_lookup_connection_value(c, MHD_HEADER_KIND,
+                                         MHD_HTTP_HEADER_HOST);
+    q.origin = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Origin");
+    q.content_type = MHD_lookup_connection_value(
+        c, MHD_HEADER_KIND, MHD_HTTP_HEADER_CONTENT_TYPE);
+    q.body = (cs->body != NULL) ? cs->body : "";
+    q.body_len = cs->len;
+    bike_serve_handle(ctx->srv, &q, &r);
+    if (ctx->log) {
+        struct timespec t;
+        clock_gettime(CLOCK_MONOTONIC, &t);
+        fprintf(stderr, "%s %.200s %d %.1f ms\n", method, url, r.status,
+                1e3 * (double)(t.tv_sec - cs->t0.tv_sec) +
+                    1e-6 * (double)(t.tv_nsec - cs->t0.tv_nsec));
+    }
+    ok = send_response(c, &r, strncmp(url, "/api/", 5) == 0);
+    return ok;
+}
+
+static void on_completed(void *cls, struct MHD_Connection *c, void **con_cls,
+                         enum MHD_RequestTerminationCode toe)
+{
+    conn_state *cs = *con_cls;
+
+    (void)cls;
+    (void)c;
+    (void)toe;
+    if (cs != NULL) {
+        free(cs->body);
+        free(cs);
+        *con_cls = NULL;
+    }
+}
+
+static int is_loopback(const struct sockaddr *sa)
+{
+    if (sa->sa_family == AF_INET) {
+        const struct sockaddr_in *in = (const struct sockaddr_in *)sa;
+        return (ntohl(in->sin_addr.s_addr) >> 24) == 127;
+    }
+    if (sa->sa_family == AF_INET6) {
+        const struct sockaddr_in6 *in6 = (const struct sockaddr_in6 *)sa;
+        return IN6_IS_ADDR_LOOPBACK(&in6->sin6_addr);
+    }
+    return 0;
+}
+
+/* Binds and listens on host:port; returns the socket or -1 (message in
+ * err).  *bound gets the port, *loopback whether the address is. */
+static int listen_on(const char *host, unsigned port, unsigned *bound,
+                     int *loopback, int *v6, char *url, size_t cap,
+                     bike_err *err)
+{
+    struct addrinfo hints, *ai = NULL;
+    struct sockaddr_storage ss;
+    socklen_t sl = sizeof(ss);
+    char ports[16], name[INET6_ADDRSTRLEN];
+    int fd, one = 1, rc;
+
+    memset(&hints, 0, sizeof(hints));
+    hints.ai_family = AF_UNSPEC;
+    hints.ai_socktype = SOCK_STREAM;
+    hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
+    (void)snprintf(ports, sizeof(ports), "%u", port);
+    rc = getaddrinfo(host, ports, &hints, &ai);
+    if ((rc != 0) || (ai == NULL)) {
+        bike_err_set(err, BIKE_EINVAL, "--host %s: not an address: %s", host,
+                     gai_strerror(rc));
+        return -1;
+    }
+    fd = socket(ai->ai_family, ai->ai_socktype | SOCK_CLOEXEC,
+                ai->ai_protocol);
+    if (fd < 0) {
+        bike_err_set(err, BIKE_EIO, "socket: %s", strerror(errno));
+        freeaddrinfo(ai);
+        return -1;
+    }
+    (void)setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+    if ((bind(fd, ai->ai_addr, ai->ai_addrlen) != 0) ||
+        (listen(fd, SERVE_MAX_CONNECTIONS) != 0)) {
+        bike_err_set(err, BIKE_EIO, "%s port %u: cannot listen: %s", host,
+                     port, strerror(errno));
+        close(fd);
+        freeaddrinfo(ai);
+        return -1;
+    }
+    *loopback = is_loopback(ai->ai_addr);
+    *v6 = (ai->ai_family == AF_INET6);
+    freeaddrinfo(ai);
+    if (getsockname(fd, (struct sockaddr *)&ss, &sl) != 0) {
+        bike_err_set(err, BIKE_EIO, "getsockname: %s", strerror(errno));
+        close(fd);
+        return -1;
+    }
+    if (ss.ss_family == AF_INET6) {
+        const struct sockaddr_in6 *in6 = (const struct sockaddr_in6 *)&ss;
+        *bound = ntohs(in6->sin6_port);
+        (void)inet_ntop(AF_INET6, &in6->sin6_addr, name, sizeof(name));
+        (void)snprintf(url, cap, "http://[%s]:%u/", name, *bound);
+    } else {
+        const struct sockaddr_in *in = (const struct sockaddr_in *)&ss;
+        *bound = ntohs(in->sin_port);
+        (void)inet_ntop(AF_INET, &in->sin_addr, name, sizeof(name));
+        (void)snprintf(url, cap, "http://%s:%u/", name, *bound);
+    }
+    return fd;
+}
+
+int bike_cmd_serve(int argc, char **argv)
+{
+    const char *host = BIKE_SERVE_HOST, *dir = "designs", *val;
+    unsigned port = BIKE_SERVE_PORT;
+    struct MHD_Daemon *d = NULL;
+    bike_folder *folder = NULL;
+    bike_serve_opts so;
+    serve_ctx ctx;
+    struct sigaction sa;
+    unsigned char sigbyte = 0;
+    bike_err err;
+    char url[128];
+    int i, r, fd, v6 = 0, sig = 0, code = BIKE_EXIT_OK;
+
+    memset(&ctx, 0, sizeof(ctx));
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0) {
+            help();
+            return BIKE_EXIT_OK;
+        } else if (strcmp(argv[i], "--log") == 0) {
+            ctx.log = 1;
+        } else if ((r = bike_cli_opt(argc, argv, &i, "--port", &val)) != 0) {
+            size_t p;
+            if ((r < 0) || (bike_cli_parse_size(val, &p) != 0) ||
+                (p > 65535)) {
+                return bike_cli_usage_error("serve", USAGE,
+                                            "--port: needs a port from 0 "
+                                            "to 65535");
+            }
+            port = (unsigned)p;
+        } else if ((r = bike_cli_opt(argc, argv, &i, "--host", &val)) != 0) {
+            if ((r < 0) || (val[0] == '\0') || (strlen(val) > 255)) {
+                return bike_cli_usage_error("serve", USAGE,
+                                            "--host: needs an address");
+            }
+            host = val;
+        } else if ((r = bike_cli_opt(argc, argv, &i, "--designs", &val)) !=
+                   0) {
+            if ((r < 0) || (val[0] == '\0')) {
+                return bike_cli_usage_error("serve", USAGE,
+                                            "--designs: needs a folder");
+            }
+            dir = val;
+        } else {
+            return bike_cli_usage_error("serve", USAGE,
+                                        "unknown option '%s'", argv[i]);
+        }
+    }
+    if (bike_folder_open(dir, &folder, &err) != BIKE_OK) {
+        bike_cli_error("serve", "%s", err.msg);
+        return BIKE_EXIT_USAGE;
+    }
+    fd = listen_on(host, port, &so.port, &so.loopback, &v6, url, sizeof(url),
+                   &err);
+    if (fd < 0) {
+        bike_cli_error("serve", "%s", err.msg);
+        bike_folder_close(folder);
+        return BIKE_EXIT_FAIL;
+    }
+    if (bike_serve_new(folder, &so, &ctx.srv, &err) != BIKE_OK) {
+        bike_cli_error("serve", "%s", err.msg);
+        close(fd);
+        bike_folder_close(folder);
+        return BIKE_EXIT_FAIL;
+    }
+    if (pipe(stop_pipe) != 0) {
+        bike_cli_error("serve", "pipe: %s", strerror(errno));
+        close(fd);
+        code = BIKE_EXIT_FAIL;
+        goto done;
+    }
+    memset(&sa, 0, sizeof(sa));
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    (void)sigaction(SIGINT, &sa, NULL);
+    (void)sigaction(SIGTERM, &sa, NULL);
+    signal(SIGPIPE, SIG_IGN);
+    d = MHD_start_daemon(
+        MHD_USE_AUTO_INTERNAL_THREAD | MHD_USE_ERROR_LOG |
+            (v6 ? MHD_USE_IPv6 : 0),
+        0, NULL, NULL, on_request, &ctx, MHD_OPTION_LISTEN_SOCKET, fd,
+        MHD_OPTION_THREAD_POOL_SIZE, (unsigned int)SERVE_THREADS,
+        MHD_OPTION_CONNECTION_LIMIT, (unsigned int)SERVE_MAX_CONNECTIONS,
+        MHD_OPTION_CONNECTION_TIMEOUT, (unsigned int)SERVE_TIMEOUT,
+        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)SERVE_CONN_MEMORY,
+        MHD_OPTION_NOTIFY_COMPLETED, on_completed, NULL, MHD_OPTION_END);
+    if (d == NULL) {
+        bike_cli_error("serve", "libmicrohttpd could not start on %s", url);
+        close(fd);
+        code = BIKE_EXIT_FAIL;
+        goto done;
+    }
+    printf("bikedesign serve: %s (designs: %s)%s\n", url, dir,
+           so.loopback ? "" : " -- reachable from the network, no login");
+    fflush(stdout);
+    while (read(stop_pipe[0], &sigbyte, 1) != 1) {
+        if (errno != EINTR) {
+            break;
+        }
+    }
+    sig = sigbyte;
+    fprintf(stderr, "bikedesign: serve: stopping (signal %d)\n", sig);
+    MHD_stop_daemon(d);
+done:
+    bike_serve_free(ctx.srv);
+    bike_folder_close(folder);
+    if (stop_pipe[0] >= 0) {
+        close(stop_pipe[0]);
+        close(stop_pipe[1]);
+        stop_pipe[0] = stop_pipe[1] = -1;
+    }
+    return code;
+}

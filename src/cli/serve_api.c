@@ -1,0 +1,1254 @@
+/* serve_api.c: the requests of `bikedesign serve` (see bike_serve.h):
+ * checks every request shares, the route table, one handler per route,
+ * and the one search that may run in the background.
+ *
+ * Handlers call the core directly (model, eig, sim, rlocus, search) and
+ * the io layer for files (bike_io_folder.h) and JSON (bike_io_api.h); no
+ * handler keeps state between requests except the designs this server
+ * wrote (so that saving again replaces them) and the search. */
+#define _POSIX_C_SOURCE 200809L
+#include "bike_serve.h"
+
+#include "bike_eig.h"
+#include "bike_io.h"
+#include "bike_io_api.h"
+#include "bike_io_folder.h"
+#include "bike_io_search.h"
+#include "bike_model.h"
+#include "bike_report_verify.h"
+#include "bike_rlocus.h"
+#include "bike_search.h"
+#include "bike_sim.h"
+
+#include <limits.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+
+/* Designs this server wrote, remembered so that a second save of the same
+ * name replaces it without "overwrite". */
+#define MAX_WRITTEN 4096
+
+/* Folders of the designs folder that hold configs, not designs. */
+static const char *const CONFIG_DIRS[] = {"searches/", "studies/"};
+#define NCONFIG_DIRS (sizeof(CONFIG_DIRS) / sizeof(CONFIG_DIRS[0]))
+
+static const char JSON_TYPE[] = "application/json";
+
+typedef enum search_state {
+    SEARCH_IDLE,
+    SEARCH_RUNNING,
+    SEARCH_DONE,
+    SEARCH_CANCELLED,
+    SEARCH_FAILED
+} search_state;
+
+static const char *const STATE_NAMES[] = {"idle", "running", "done",
+                                          "cancelled", "failed"};
+
+typedef struct search_slot {
+    search_state state;
+    unsigned long run;           /* searches started so far */
+    int have_thread;
+    pthread_t tid;
+    atomic_int stop;             /* the cancel flag the stop hook reads */
+    bike_search_file *sf;
+    char file[BIKE_FOLDER_MAX_NAME + 1];
+    size_t evals, budget;
+    double best;
+    struct timespec t0;
+    double seconds;
+    char error[BIKE_ERR_MSG];
+    bike_search_result *res;     /* with SEARCH_DONE */
+    bike_design best_design;
+    bike_stable_set best_set, base_set;
+    double base_x[BIKE_SEARCH_MAX_VARS];
+} search_slot;
+
+struct bike_serve {
+    bike_folder *folder;
+    bike_serve_opts opts;
+    char folder_abs[PATH_MAX];   /* realpath of the folder, for configs */
+    pthread_mutex_t lock;        /* written[] and the search slot */
+    size_t nwritten;
+    char *written[MAX_WRITTEN];
+    search_slot search;
+};
+
+/* ---- responses --------------------------------------------------------- */
+
+static void reply(bike_serve_response *r, int status, char *body)
+{
+    r->status = status;
+    r->type = JSON_TYPE;
+    r->is_static = 0;
+    r->allow = NULL;
+    if (body == NULL) {
+        /* Out of memory while building the answer: a constant one. */
+        static const char OOM[] =
+            "{\"error\":\"out of memory\",\"status\":500}";
+        r->status = 500;
+        r->body = (char *)OOM;
+        r->len = sizeof(OOM) - 1;
+        r->is_static = 1;
+        return;
+    }
+    r->body = body;
+    r->len = strlen(body);
+}
+
+static void reply_error(bike_serve_response *r, int status, const char *msg)
+{
+    reply(r, status, bike_api_error_json(status, msg));
+}
+
+/* HTTP status of a failed call: bad input 400, a file that is not there
+ * 404, the numerical work failed 422, the file system or memory 500. */
+static int http_status(int st)
+{
+    switch (st) {
+    case BIKE_ENOTFOUND:
+        return 404;
+    case BIKE_EFAIL:
+        return 422;
+    case BIKE_EIO:
+    case BIKE_ENOMEM:
+        return 500;
+    default:
+        return 400;
+    }
+}
+
+static void reply_status(bike_serve_response *r, int st, const bike_err *e)
+{
+    reply_error(r, http_status(st), e->msg);
+}
+
+void bike_serve_response_free(bike_serve_response *r)
+{
+    if (!r->is_static) {
+        free(r->body);
+    }
+    r->body = NULL;
+    r->len = 0;
+}
+
+static const char *arg(const bike_serve_request *q, const char *key)
+{
+    size_t i;
+
+    for (i = 0; i < q->nargs; i++) {
+        if (strcmp(q->args[i].key, key) == 0) {
+            return (q->args[i].value != NULL) ? q->args[i].value : "";
+        }
+    }
+    return NULL;
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double since(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)(t.tv_sec - t0->tv_sec) +
+           1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+}
+
+/* Replaces every "PREFIX/" in msg by "" (absolute folder paths out of the
+ * config loader's messages). */
+static void strip_prefix(char *msg, const char *prefix)
+{
+    size_t n = strlen(prefix);
+    char *at;
+
+    if (n == 0) {
+        return;
+    }
+    while ((at = strstr(msg, prefix)) != NULL) {
+        if (at[n] != '/') {
+            break;
+        }
+        memmove(at, at + n + 1, strlen(at + n + 1) + 1);
+    }
+}
+
+static int is_config_name(const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < NCONFIG_DIRS; i++) {
+        if (strncmp(name, CONFIG_DIRS[i], strlen(CONFIG_DIRS[i])) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* ---- designs and configs ------------------------------------------------ */
+
+static int load_design(bike_serve *s, const char *file, bike_design *d,
+                       bike_err *err)
+{
+    char *text;
+    size_t len;
+    int st = bike_folder_read(s->folder, file, &text, &len, err);
+
+    if (st == BIKE_OK) {
+        st = bike_io_parse_design(text, len, file, d, err);
+        free(text);
+    }
+    return st;
+}
+
+/* Loads a search config (text, named `label` in messages; file is its
+ * name in the folder, or NULL when posted) whose base design must be a
+ * file of the folder: "base" is resolved lexically against the config's
+ * folder, checked by the folder's rules (no "..", no links), and handed to
+ * the config loader as an absolute path inside the folder.  base_file gets
+ * the base's name in the folder. */
+static int load_config(bike_serve *s, const char *file, const char *label,
+                       const char *text, size_t len, bike_search_file *sf,
+                       char *base_file, size_t cap, bike_err *err)
+{
+    char base[512], abs[PATH_MAX + BIKE_FOLDER_MAX_NAME + 2];
+    char *rebased = NULL, *btext;
+    size_t blen;
+    int st;
+
+    base_file[0] = '\0';
+    if (bike_api_config_base(text, len, base, sizeof(base))) {
+        bike_err e2;
+        st = bike_folder_resolve((file != NULL) ? file : "config.json", base,
+                                 base_file, cap, &e2);
+        if (st == BIKE_OK) {
+            st = bike_folder_read(s->folder, base_file, &btext, &blen, &e2);
+            if (st == BIKE_OK) {
+                free(btext);
+            }
+        }
+        if (st != BIKE_OK) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"base\": %s (the base design must be "
+                                "a file of the designs folder)",
+                                label, e2.msg);
+        }
+        (void)snprintf(abs, sizeof(abs), "%s/%s", s->folder_abs, base_file);
+        rebased = bike_api_config_rebase(text, len, abs);
+        if (rebased == NULL) {
+            return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+        }
+        text = rebased;
+        len = strlen(rebased);
+    }
+    st = bike_io_parse_search(text, len, label, sf, err);
+    free(rebased);
+    if (st != BIKE_OK) {
+        strip_prefix(err->msg, s->folder_abs);
+        st = (st == BIKE_ENOMEM) ? st : BIKE_EINVAL;
+    }
+    return st;
+}
+
+static void h_designs(bike_serve *s, const bike_serve_request *q,
+                      bike_serve_response *r)
+{
+    char **names = NULL;
+    size_t n = 0, i, k = 0;
+    bike_api_entry *e = NULL;
+    bike_design *d = NULL;
+    char (*msg)[BIKE_ERR_MSG] = NULL;
+    bike_search_file *sf = NULL;
+    bike_err err;
+    int st;
+
+    (void)q;
+    st = bike_folder_list(s->folder, &names, &n, &err);
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        return;
+    }
+    e = calloc(n + 1, sizeof(*e));
+    d = calloc(n + 1, sizeof(*d));
+    msg = calloc(n + 1, sizeof(*msg));
+    sf = malloc(sizeof(*sf));
+    if ((e == NULL) || (d == NULL) || (msg == NULL) || (sf == NULL)) {
+        reply_error(r, 500, "out of memory");
+        goto done;
+    }
+    for (i = 0; i < n; i++) {
+        char *text;
+        size_t len;
+        char base_file[BIKE_FOLDER_MAX_NAME + 1];
+        if (strncmp(names[i], "studies/", 8) == 0) {
+            continue; /* study configs: not for the page */
+        }
+        e[k].file = names[i];
+        e[k].error = "";
+        st = bike_folder_read(s->folder, names[i], &text, &len, &err);
+        if ((st == BIKE_OK) && is_config_name(names[i])) {
+            st = load_config(s, names[i], names[i], text, len, sf,
+                             base_file, sizeof(base_file), &err);
+            if (st == BIKE_OK) {
+                (void)snprintf(d[k].name, sizeof(d[k].name), "%s",
+                               sf->name);
+                (void)snprintf(d[k].description, sizeof(d[k].description),
+                               "%s", sf->description);
+            }
+            e[k].kind = "config";
+        } else if (st == BIKE_OK) {
+            st = bike_io_parse_design(text, len, names[i], &d[k], &err);
+            e[k].kind = "design";
+        }
+        free(text);
+        if (st == BIKE_OK) {
+            e[k].name = d[k].name;
+            e[k].description = d[k].description;
+        } else {
+            (void)snprintf(msg[k], sizeof(msg[k]), "%s", err.msg);
+            e[k].kind = "invalid";
+            e[k].error = msg[k];
+        }
+        k++;
+    }
+    reply(r, 200, bike_api_list_json(e, k));
+done:
+    free(e);
+    free(d);
+    free(msg);
+    free(sf);
+    bike_folder_list_free(names, n);
+}
+
+/* The "file" argument, checked; replies 400 and returns NULL when it is
+ * missing or bad. */
+static const char *file_arg(const bike_serve_request *q,
+                            bike_serve_response *r)
+{
+    const char *f = arg(q, "file");
+    bike_err err;
+
+    if (f == NULL) {
+        reply_error(r, 400, "request: \"file\": missing query argument "
+                            "(?file=NAME.json)");
+        return NULL;
+    }
+    if (bike_folder_check_name(f, &err) != BIKE_OK) {
+        reply_error(r, 400, err.msg);
+        return NULL;
+    }
+    return f;
+}
+
+static void h_design_get(bike_serve *s, const bike_serve_request *q,
+                         bike_serve_response *r)
+{
+    const char *f = file_arg(q, r);
+    bike_design d;
+    bike_err err;
+    int st;
+
+    if (f == NULL) {
+        return;
+    }
+    st = load_design(s, f, &d, &err);
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        return;
+    }
+    reply(r, 200, bike_api_design_json(f, &d));
+}
+
+static int was_written(const bike_serve *s, const char *file)
+{
+    size_t i;
+
+    for (i = 0; i < s->nwritten; i++) {
+        if (strcmp(s->written[i], file) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static void h_design_save(bike_serve *s, const bike_serve_request *q,
+                          bike_serve_response *r)
+{
+    bike_api_save_req rq;
+    bike_err err;
+    char *text;
+    int st, exists, ours;
+
+    st = bike_api_parse_save(q->body, q->body_len, &rq, &err);
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        return;
+    }
+    if (is_config_name(rq.file)) {
+        (void)snprintf(err.msg, sizeof(err.msg),
+                       "%s: designs are not saved in searches/ or studies/ "
+                       "(those folders hold configs)",
+                       rq.file);
+        reply_error(r, 400, err.msg);
+        return;
+    }
+    text = bike_io_design_json(&rq.d);
+    if (text == NULL) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    pthread_mutex_lock(&s->lock);
+    exists = bike_folder_exists(s->folder, rq.file, &err);
+    if (exists < 0) {
+        pthread_mutex_unlock(&s->lock);
+        free(text);
+        reply_status(r, exists, &err);
+        return;
+    }
+    ours = was_written(s, rq.file);
+    if ((exists == 1) && !ours && !rq.overwrite) {
+        pthread_mutex_unlock(&s->lock);
+        free(text);
+        (void)snprintf(err.msg, sizeof(err.msg),
+                       "%s: exists already and was not written by this "
+                       "server (send \"overwrite\": true to replace it)",
+                       rq.file);
+        reply_error(r, 409, err.msg);
+        return;
+    }
+    st = bike_folder_write(s->folder, rq.file, text, strlen(text),
+                           exists == 1, &err);
+    if ((st == BIKE_OK) && !ours && (s->nwritten < MAX_WRITTEN)) {
+        s->written[s->nwritten] = malloc(strlen(rq.file) + 1);
+        if (s->written[s->nwritten] != NULL) {
+            strcpy(s->written[s->nwritten++], rq.file);
+        }
+    }
+    pthread_mutex_unlock(&s->lock);
+    free(text);
+    if (st != BIKE_OK) {
+        /* EINVAL here: someone made the file since the check above. */
+        reply_error(r, (st == BIKE_EINVAL) && (strstr(err.msg, "exists "
+                                                      "already") != NULL)
+                           ? 409
+                           : http_status(st),
+                    err.msg);
+        return;
+    }
+    reply(r, 200, bike_api_saved_json(rq.file, exists == 1));
+}
+
+static void h_config_get(bike_serve *s, const bike_serve_request *q,
+                         bike_serve_response *r)
+{
+    const char *f = file_arg(q, r);
+    char base_file[BIKE_FOLDER_MAX_NAME + 1];
+    bike_search_file *sf;
+    bike_err err;
+    char *text;
+    size_t len;
+    int st;
+
+    if (f == NULL) {
+        return;
+    }
+    st = bike_folder_read(s->folder, f, &text, &len, &err);
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        return;
+    }
+    sf = malloc(sizeof(*sf));
+    if (sf == NULL) {
+        free(text);
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    st = load_config(s, f, f, text, len, sf, base_file, sizeof(base_file),
+                     &err);
+    free(text);
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+    } else {
+        reply(r, 200, bike_api_config_json(f, base_file, sf));
+    }
+    free(sf);
+}
+
+static void h_params(bike_serve *s, const bike_serve_request *q,
+                     bike_serve_response *r)
+{
+    (void)s;
+    (void)q;
+    reply(r, 200, bike_api_params_json());
+}
+
+/* ---- eig, sim, gains ------------------------------------------------- */
+
+/* The intervals of full that meet [from, to], with their true ends (what
+ * `bikedesign eig` reports). */
+static void clip_set(const bike_stable_set *full, double from, double to,
+                     bike_stable_set *out)
+{
+    size_t i;
+
+    out->n = 0;
+    for (i = 0; i < full->n; i++) {
+        if ((full->iv[i].hi > from) && (full->iv[i].lo < to)) {
+            out->iv[out->n++] = full->iv[i];
+        }
+    }
+}
+
+/* Sets the quantities of the request on the design, as a search would
+ * (bike_search_apply), and checks the result. */
+static int apply_quantities(bike_api_eig_req *rq, bike_err *err)
+{
+    bike_search_config *cfg;
+    double x[BIKE_API_MAX_APPLY];
+    size_t i;
+    int st = BIKE_OK;
+
+    if (rq->napply == 0) {
+        return BIKE_OK;
+    }
+    cfg = malloc(sizeof(*cfg));
+    if (cfg == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    bike_search_defaults(cfg);
+    cfg->base = rq->d.p;
+    for (i = 0; (i < rq->napply) && (st == BIKE_OK); i++) {
+        st = bike_search_var_resolve(rq->apply_name[i], &cfg->var[i], err);
+        cfg->var[i].lo = cfg->var[i].hi = rq->apply_value[i];
+        x[i] = rq->apply_value[i];
+    }
+    cfg->nvars = rq->napply;
+    if (st == BIKE_OK) {
+        bike_search_apply(cfg, x, &rq->d.p);
+        st = bike_params_check(&rq->d.p, err);
+        if (st != BIKE_OK) {
+            bike_err_prefix(err, "design (after \"apply\")");
+        }
+    }
+    free(cfg);
+    return st;
+}
+
+static void quantities(const bike_params *p, double q[BIKE_API_NQUANT])
+{
+    bike_search_config *cfg = malloc(sizeof(*cfg));
+    size_t i;
+
+    if (cfg == NULL) {
+        for (i = 0; i < BIKE_API_NQUANT; i++) {
+            q[i] = NAN;
+        }
+        return;
+    }
+    bike_search_defaults(cfg);
+    cfg->base = *p;
+    for (i = 0; i < BIKE_API_NQUANT; i++) {
+        (void)bike_search_var_resolve(BIKE_API_QUANTITIES[i], &cfg->var[i],
+                                      NULL);
+    }
+    cfg->nvars = BIKE_API_NQUANT;
+    bike_search_base_values(cfg, q);
+    free(cfg);
+}
+
+static void h_eig(bike_serve *s, const bike_serve_request *q,
+                  bike_serve_response *r)
+{
+    bike_api_eig_req rq;
+    bike_api_eig_resp rs;
+    bike_stable_set full, set;
+    double quant[BIKE_API_NQUANT], t0 = now_s();
+    double *v = NULL, *re = NULL, *im = NULL;
+    bike_mode *mode = NULL;
+    bike_eig_ws *ws = NULL;
+    bike_model m;
+    bike_err err;
+    size_t i;
+    int st;
+
+    (void)s;
+    st = bike_api_parse_eig(q->body, q->body_len, &rq, &err);
+    if (st == BIKE_OK) {
+        st = apply_quantities(&rq, &err);
+    }
+    if (st == BIKE_OK) {
+        st = bike_model_from_params(&rq.d.p, &m, &err);
+        if (st != BIKE_OK) {
+            bike_err_prefix(&err, "design");
+        }
+    }
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        return;
+    }
+    ws = bike_eig_ws_alloc();
+    v = malloc(rq.points * sizeof(*v));
+    re = malloc(4 * rq.points * sizeof(*re));
+    im = malloc(4 * rq.points * sizeof(*im));
+    mode = malloc(4 * rq.points * sizeof(*mode));
+    if ((ws == NULL) || (v == NULL) || (re == NULL) || (im == NULL) ||
+        (mode == NULL)) {
+        reply_error(r, 500, "out of memory");
+        goto done;
+    }
+    for (i = 0; i < rq.points; i++) {
+        v[i] = (i + 1 == rq.points)
+                   ? rq.to
+                   : rq.from + (rq.to - rq.from) * (double)i /
+                                   (double)(rq.points - 1);
+    }
+    st = bike_eig_sweep(ws, &m, v, rq.points, re, im, mode);
+    if (st != BIKE_OK) {
+        bike_err_set(&err, st, "design: the eigenvalues could not be "
+                               "computed (LAPACK dgeev did not converge)");
+    } else {
+        st = bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &full, &err);
+    }
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        goto done;
+    }
+    clip_set(&full, rq.from, rq.to, &set);
+    quantities(&rq.d.p, quant);
+    memset(&rs, 0, sizeof(rs));
+    rs.d = &rq.d;
+    rs.quant = quant;
+    rs.from = rq.from;
+    rs.to = rq.to;
+    rs.n = rq.points;
+    rs.v = v;
+    rs.re = re;
+    rs.im = im;
+    rs.mode = mode;
+    rs.set = &set;
+    rs.weave = bike_eig_weave_speed(&set);
+    rs.capsize = bike_eig_capsize_speed(&set);
+    rs.lowest = bike_eig_lowest_stable(&set);
+    rs.onset = bike_eig_weave_onset(&m, rq.from, rq.to);
+    rs.mass = bike_params_total_mass(&rq.d.p);
+    bike_params_total_com(&rq.d.p, &rs.xT, &rs.zT);
+    rs.fork_offset = rq.d.p.rF * sin(rq.d.p.lambda) -
+                     rq.d.p.c * cos(rq.d.p.lambda);
+    rs.compute_ms = 1e3 * (now_s() - t0);
+    reply(r, 200, bike_api_eig_json(&rs));
+done:
+    free(v);
+    free(re);
+    free(im);
+    free(mode);
+    bike_eig_ws_free(ws);
+}
+
+static void h_sim(bike_serve *s, const bike_serve_request *q,
+                  bike_serve_response *r)
+{
+    bike_api_sim_req *rq = malloc(sizeof(*rq));
+    bike_api_sim_resp rs;
+    bike_sim_result res;
+    bike_eig_ws *ws = NULL;
+    bike_model m;
+    bike_err err;
+    double A[16];
+    int st;
+
+    (void)s;
+    memset(&res, 0, sizeof(res));
+    if (rq == NULL) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    st = bike_api_parse_sim(q->body, q->body_len, rq, &err);
+    if (st == BIKE_OK) {
+        st = bike_model_from_params(&rq->d.p, &m, &err);
+        if (st != BIKE_OK) {
+            bike_err_prefix(&err, "design");
+        }
+    }
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        free(rq);
+        return;
+    }
+    memset(&rs, 0, sizeof(rs));
+    ws = bike_eig_ws_alloc();
+    st = (ws == NULL) ? bike_err_set(&err, BIKE_ENOMEM, "out of memory")
+                      : bike_sim_closed_loop(&m, &rq->o, A, &err);
+    if ((st == BIKE_OK) && (bike_eig_values(ws, A, rs.re, rs.im) != 0)) {
+        st = bike_err_set(&err, BIKE_EFAIL, "design: the closed-loop "
+                                            "eigenvalues could not be "
+                                            "computed");
+    }
+    if (st == BIKE_OK) {
+        st = bike_sim_run(&m, &rq->o, &res, &err);
+        if (st == BIKE_EFAIL) {
+            st = BIKE_OK; /* a blow-up is an outcome: res->failed */
+        }
+    }
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+    } else {
+        double maxre = fmax(fmax(rs.re[0], rs.re[1]), fmax(rs.re[2], rs.re[3]));
+        rs.design = rq->d.name;
+        rs.o = &rq->o;
+        rs.res = &res;
+        bike_report_verify_response(&res, maxre < 0.0, rs.peak,
+                                    &rs.peak_torque, &rs.decays);
+        reply(r, 200, bike_api_sim_json(&rs));
+    }
+    bike_sim_result_free(&res);
+    bike_eig_ws_free(ws);
+    free(rq);
+}
+
+static void h_gains(bike_serve *s, const bike_serve_request *q,
+                    bike_serve_response *r)
+{
+    bike_api_gains_req rq;
+    bike_rlocus_opts ro;
+    bike_rlocus_result *rr = calloc(1, sizeof(*rr));
+    bike_model m;
+    bike_err err;
+    int st;
+
+    (void)s;
+    if (rr == NULL) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    st = bike_api_parse_gains(q->body, q->body_len, &rq, &err);
+    if (st == BIKE_OK) {
+        st = bike_model_from_params(&rq.d.p, &m, &err);
+        if (st != BIKE_OK) {
+            bike_err_prefix(&err, "design");
+        }
+    }
+    if (st == BIKE_OK) {
+        bike_rlocus_defaults(&ro);
+        ro.max_freq = rq.max_freq;
+        st = bike_rlocus_run(&m, rq.speed, rq.fb, &ro, rr, &err);
+    }
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+    } else {
+        reply(r, 200, bike_api_gains_json(rr));
+    }
+    bike_rlocus_result_free(rr);
+    free(rr);
+}
+
+/* ---- the search --------------------------------------------------------- */
+
+static void on_progress(void *ctx, size_t evals, size_t budget, double best)
+{
+    bike_serve *s = ctx;
+
+    pthread_mutex_lock(&s->lock);
+    s->search.evals = evals;
+    s->search.budget = budget;
+    s->search.best = best;
+    pthread_mutex_unlock(&s->lock);
+}
+
+static int on_stop(void *ctx)
+{
+    bike_serve *s = ctx;
+    return atomic_load(&s->search.stop);
+}
+
+static int exact_set(const bike_params *p, bike_stable_set *set,
+                     bike_err *err)
+{
+    bike_model m;
+    int st = bike_model_from_params(p, &m, err);
+
+    if (st == BIKE_OK) {
+        st = bike_eig_stable_exact(&m, 0.0, HUGE_VAL, set, err);
+    }
+    return st;
+}
+
+static void *search_thread(void *arg)
+{
+    bike_serve *s = arg;
+    search_slot *ss = &s->search;
+    bike_search_run_opts ro;
+    bike_search_result *res = NULL;
+    bike_design best;
+    bike_stable_set bs, b0;
+    bike_err err;
+    int st;
+
+    memset(&ro, 0, sizeof(ro));
+    ro.threads = ss->sf->threads;
+    ro.progress = on_progress;
+    ro.progress_ctx = s;
+    ro.stop = on_stop;
+    ro.stop_ctx = s;
+    /* sf is not changed while the search runs (start refuses). */
+    st = bike_search_run(&ss->sf->cfg, &ro, &res, &err);
+    memset(&best, 0, sizeof(best));
+    if (st == BIKE_OK) {
+        best.p = res->top[0].p;
+        (void)snprintf(best.name, sizeof(best.name), "%.100s_best",
+                       ss->sf->name);
+        (void)snprintf(best.description, sizeof(best.description),
+                       "Winner of the design search %.100s (lowest "
+                       "self-stable speed)",
+                       ss->sf->name);
+        (void)snprintf(best.source, sizeof(best.source),
+                       "bikedesign serve, search %.200s, seed %lu, base "
+                       "%.100s",
+                       (ss->file[0] != '\0') ? ss->file : "(posted config)",
+                       ss->sf->cfg.seed, ss->sf->base.name);
+        st = exact_set(&best.p, &bs, &err);
+    }
+    if (st == BIKE_OK) {
+        st = exact_set(&ss->sf->base.p, &b0, &err);
+    }
+    pthread_mutex_lock(&s->lock);
+    ss->seconds = since(&ss->t0);
+    if (st == BIKE_OK) {
+        ss->res = res;
+        res = NULL;
+        ss->best_design = best;
+        ss->best_set = bs;
+        ss->base_set = b0;
+        bike_search_base_values(&ss->sf->cfg, ss->base_x);
+        ss->evals = ss->res->evaluations;
+        ss->state = SEARCH_DONE;
+    } else if (atomic_load(&ss->stop)) {
+        ss->state = SEARCH_CANCELLED;
+    } else {
+        ss->state = SEARCH_FAILED;
+        (void)snprintf(ss->error, sizeof(ss->error), "%s", err.msg);
+    }
+    pthread_mutex_unlock(&s->lock);
+    bike_search_result_free(res);
+    return NULL;
+}
+
+/* Joins a finished search thread and frees its result; with the lock
+ * held and the state not RUNNING. */
+static void search_clear(search_slot *ss)
+{
+    if (ss->have_thread) {
+        pthread_join(ss->tid, NULL);
+        ss->have_thread = 0;
+    }
+    bike_search_result_free(ss->res);
+    ss->res = NULL;
+}
+
+static void status_of(const search_slot *ss, bike_api_search_status *st)
+{
+    st->state = STATE_NAMES[ss->state];
+    st->run = ss->run;
+    st->name = (ss->sf != NULL) ? ss->sf->name : "";
+    st->file = ss->file;
+    st->evaluations = ss->evals;
+    st->budget = ss->budget;
+    st->best = (ss->best < BIKE_SEARCH_PENALTY_UNREAL * 10.0) ? ss->best
+                                                             : (double)NAN;
+    st->seconds = (ss->state == SEARCH_RUNNING) ? since(&ss->t0)
+                                                : ss->seconds;
+    st->error = ss->error;
+}
+
+static void h_search_status(bike_serve *s, const bike_serve_request *q,
+                            bike_serve_response *r)
+{
+    bike_api_search_status st;
+
+    (void)q;
+    pthread_mutex_lock(&s->lock);
+    status_of(&s->search, &st);
+    reply(r, 200, bike_api_search_status_json(&st));
+    pthread_mutex_unlock(&s->lock);
+}
+
+static void h_search_start(bike_serve *s, const bike_serve_request *q,
+                           bike_serve_response *r)
+{
+    search_slot *ss = &s->search;
+    bike_api_search_req rq;
+    bike_api_search_status stat;
+    bike_search_file *sf = NULL;
+    char base_file[BIKE_FOLDER_MAX_NAME + 1];
+    char *text = NULL;
+    size_t len = 0;
+    bike_err err;
+    double budget;
+    int st;
+
+    st = bike_api_parse_search(q->body, q->body_len, &rq, &err);
+    if (st != BIKE_OK) {
+        reply_status(r, st, &err);
+        return;
+    }
+    sf = malloc(sizeof(*sf));
+    if (sf == NULL) {
+        free(rq.config);
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    if (rq.config != NULL) {
+        st = load_config(s, NULL, "config", rq.config, strlen(rq.config), sf,
+                         base_file, sizeof(base_file), &err);
+    } else {
+        st = bike_folder_read(s->folder, rq.file, &text, &len, &err);
+        if (st == BIKE_OK) {
+            st = load_config(s, rq.file, rq.file, text, len, sf, base_file,
+                             sizeof(base_file), &err);
+        }
+    }
+    free(text);
+    free(rq.config);
+    if (st == BIKE_OK) {
+        if (rq.have_starts) {
+            sf->cfg.starts = rq.starts;
+        }
+        if (rq.have_max_evals) {
+            sf->cfg.max_evals = rq.max_evals;
+        }
+        if (rq.have_seed) {
+            sf->cfg.seed = rq.seed;
+        }
+        if (rq.have_threads) {
+            sf->threads = rq.threads;
+        }
+        if (sf->threads > BIKE_API_MAX_SEARCH_THREADS) {
+            sf->threads = BIKE_API_MAX_SEARCH_THREADS;
+        }
+        st = bike_search_check_config(&sf->cfg, &err);
+    }
+    budget = (double)sf->cfg.starts * (double)sf->cfg.max_evals;
+    if ((st == BIKE_OK) && (budget > BIKE_API_MAX_SEARCH_EVALS)) {
+        st = bike_err_set(&err, BIKE_EINVAL,
+                          "request: the search needs %.0f evaluations "
+                          "(starts x max_evals); the server runs at most "
+                          "%.0f (use bikedesign search for more)",
+                          budget, BIKE_API_MAX_SEARCH_EVALS);
+    }
+    if (st != BIKE_OK) {
+        free(sf);
+        reply_status(r, st, &err);
+        return;
+    }
+    pthread_mutex_lock(&s->lock);
+    if (ss->state == SEARCH_RUNNING) {
+        pthread_mutex_unlock(&s->lock);
+        free(sf);
+        reply_error(r, 409, "a search is running (one at a time): cancel "
+                            "it first (POST /api/search/cancel)");
+        return;
+    }
+    search_clear(ss);
+    free(ss->sf);
+    ss->sf = sf;
+    (void)snprintf(ss->file, sizeof(ss->file), "%s",
+                   (rq.config != NULL) ? "" : rq.file);
+    ss->evals = 0;
+    ss->budget = (size_t)budget;
+    ss->best = NAN;
+    ss->error[0] = '\0';
+    ss->seconds = 0.0;
+    atomic_store(&ss->stop, 0);
+    clock_gettime(CLOCK_MONOTONIC, &ss->t0);
+    ss->state = SEARCH_RUNNING;
+    ss->run++;
+    if (pthread_create(&ss->tid, NULL, search_thread, s) != 0) {
+        ss->state = SEARCH_FAILED;
+        (void)snprintf(ss->error, sizeof(ss->error),
+                       "could not start a thread");
+        pthread_mutex_unlock(&s->lock);
+        reply_error(r, 500, "could not start a thread for the search");
+        return;
+    }
+    ss->have_thread = 1;
+    status_of(ss, &stat);
+    reply(r, 202, bike_api_search_status_json(&stat));
+    pthread_mutex_unlock(&s->lock);
+}
+
+static void h_search_cancel(bike_serve *s, const bike_serve_request *q,
+                            bike_serve_response *r)
+{
+    bike_api_search_status st;
+
+    (void)q;
+    pthread_mutex_lock(&s->lock);
+    if (s->search.state != SEARCH_RUNNING) {
+        pthread_mutex_unlock(&s->lock);
+        reply_error(r, 409, "no search is running");
+        return;
+    }
+    atomic_store(&s->search.stop, 1);
+    status_of(&s->search, &st);
+    st.state = "cancelling";
+    reply(r, 202, bike_api_search_status_json(&st));
+    pthread_mutex_unlock(&s->lock);
+}
+
+static void h_search_result(bike_serve *s, const bike_serve_request *q,
+                            bike_serve_response *r)
+{
+    search_slot *ss = &s->search;
+    bike_api_search_status st;
+    bike_api_search_result rs;
+    char msg[BIKE_ERR_MSG + 64];
+
+    (void)q;
+    pthread_mutex_lock(&s->lock);
+    if (ss->state != SEARCH_DONE) {
+        status_of(ss, &st);
+        pthread_mutex_unlock(&s->lock);
+        (void)snprintf(msg, sizeof(msg), "no result: the search is %s%s%s",
+                       (st.run == 0) ? "not started" : st.state,
+                       (st.error[0] != '\0') ? ": " : "", st.error);
+        reply_error(r, 409, msg);
+        return;
+    }
+    status_of(ss, &st);
+    rs.status = &st;
+    rs.sf = ss->sf;
+    rs.res = ss->res;
+    rs.best = &ss->best_design;
+    rs.best_set = &ss->best_set;
+    rs.base_set = &ss->base_set;
+    rs.base_x = ss->base_x;
+    reply(r, 200, bike_api_search_result_json(&rs));
+    pthread_mutex_unlock(&s->lock);
+}
+
+void bike_serve_search_stop(bike_serve *s)
+{
+    int running;
+
+    pthread_mutex_lock(&s->lock);
+    running = (s->search.state == SEARCH_RUNNING);
+    atomic_store(&s->search.stop, running ? 1 : 0);
+    pthread_mutex_unlock(&s->lock);
+    if (s->search.have_thread) {
+        pthread_join(s->search.tid, NULL);
+        pthread_mutex_lock(&s->lock);
+        s->search.have_thread = 0;
+        pthread_mutex_unlock(&s->lock);
+    }
+}
+
+/* ---- routing ------------------------------------------------------------ */
+
+typedef void (*handler_fn)(bike_serve *s, const bike_serve_request *q,
+                           bike_serve_response *r);
+
+typedef struct route {
+    const char *path;
+    const char *method;
+    handler_fn fn;
+} route;
+
+static const route ROUTES[] = {
+    {"/api/params", "GET", h_params},
+    {"/api/designs", "GET", h_designs},
+    {"/api/design", "GET", h_design_get},
+    {"/api/design", "POST", h_design_save},
+    {"/api/config", "GET", h_config_get},
+    {"/api/eig", "POST", h_eig},
+    {"/api/sim", "POST", h_sim},
+    {"/api/gains", "POST", h_gains},
+    {"/api/search", "GET", h_search_status},
+    {"/api/search/start", "POST", h_search_start},
+    {"/api/search/cancel", "POST", h_search_cancel},
+    {"/api/search/result", "GET", h_search_result},
+};
+#define NROUTES (sizeof(ROUTES) / sizeof(ROUTES[0]))
+
+/* Host names a loopback listener answers to. */
+static int host_ok(const bike_serve *s, const char *host)
+{
+    static const char *const NAMES[] = {"127.0.0.1", "localhost", "[::1]"};
+    char want[64];
+    size_t i;
+
+    if (!s->opts.loopback) {
+        return 1;
+    }
+    if (host == NULL) {
+        return 0;
+    }
+    for (i = 0; i < sizeof(NAMES) / sizeof(NAMES[0]); i++) {
+        (void)snprintf(want, sizeof(want), "%s:%u", NAMES[i], s->opts.port);
+        if (strcasecmp(host, want) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static int origin_ok(const char *origin, const char *host)
+{
+    if ((origin == NULL) || (host == NULL)) {
+        return origin == NULL;
+    }
+    return (strncasecmp(origin, "http://", 7) == 0) &&
+           (strcasecmp(origin + 7, host) == 0);
+}
+
+static void serve_asset(const char *path, bike_serve_response *r)
+{
+    size_t i;
+
+    if (strcmp(path, "/") == 0) {
+        path = "/index.html";
+    }
+    for (i = 0; i < bike_serve_nassets; i++) {
+        if (strcmp(bike_serve_assets[i].path, path) == 0) {
+            r->status = 200;
+            r->type = bike_serve_assets[i].type;
+            r->body = (char *)bike_serve_assets[i].data;
+            r->len = bike_serve_assets[i].len;
+            r->is_static = 1;
+            r->allow = NULL;
+            return;
+        }
+    }
+    reply_error(r, 404, "no such page");
+}
+
+void bike_serve_handle(bike_serve *s, const bike_serve_request *q,
+                       bike_serve_response *r)
+{
+    const char *method = q->method, *path = q->path;
+    char msg[256];
+    size_t i;
+    int path_known = 0, is_get;
+
+    memset(r, 0, sizeof(*r));
+    if ((method == NULL) || (path == NULL)) {
+        reply_error(r, 400, "request: no method or path");
+        return;
+    }
+    is_get = (strcmp(method, "GET") == 0) || (strcmp(method, "HEAD") == 0);
+    if (!host_ok(s, q->host)) {
+        reply_error(r, 403, "request: the Host header must name this "
+                            "server (127.0.0.1, localhost or [::1] and "
+                            "its port)");
+        return;
+    }
+    if (!origin_ok(q->origin, q->host)) {
+        reply_error(r, 403, "request: cross-origin requests are refused");
+        return;
+    }
+    if (q->too_many_args) {
+        (void)snprintf(msg, sizeof(msg),
+                       "request: more than %d query arguments",
+                       BIKE_SERVE_MAX_ARGS);
+        reply_error(r, 400, msg);
+        return;
+    }
+    if (strncmp(path, "/api/", 5) != 0) {
+        if (!is_get) {
+            reply_error(r, 405, "request: pages are read with GET");
+            r->allow = "GET, HEAD";
+            return;
+        }
+        serve_asset(path, r);
+        return;
+    }
+    for (i = 0; i < NROUTES; i++) {
+        if (strcmp(ROUTES[i].path, path) != 0) {
+            continue;
+        }
+        path_known = 1;
+        if ((strcmp(ROUTES[i].method, method) == 0) ||
+            (is_get && (strcmp(ROUTES[i].method, "GET") == 0))) {
+            if ((strcmp(ROUTES[i].method, "POST") == 0) &&
+                ((q->content_type == NULL) ||
+                 (strncasecmp(q->content_type, JSON_TYPE,
+                              sizeof(JSON_TYPE) - 1) != 0))) {
+                reply_error(r, 415, "request: the body must be JSON "
+                                    "(Content-Type: application/json)");
+                return;
+            }
+            ROUTES[i].fn(s, q, r);
+            return;
+        }
+    }
+    if (path_known) {
+        int get = 0, post = 0;
+        for (i = 0; i < NROUTES; i++) {
+            if (strcmp(ROUTES[i].path, path) == 0) {
+                get = get || (strcmp(ROUTES[i].method, "GET") == 0);
+                post = post || (strcmp(ROUTES[i].method, "POST") == 0);
+            }
+        }
+        (void)snprintf(msg, sizeof(msg), "request: %.16s is not allowed on "
+                                         "%.64s (allowed: %s)",
+                       method, path,
+                       (get && post) ? "GET, POST" : (get ? "GET" : "POST"));
+        reply_error(r, 405, msg);
+        r->allow = (get && post) ? "GET, HEAD, POST"
+                                 : (get ? "GET, HEAD" : "POST");
+        return;
+    }
+    (void)snprintf(msg, sizeof(msg), "request: no such route: %.16s %.96s",
+                   method, path);
+    reply_error(r, 404, msg);
+}
+
+/* ---- life cycle --------------------------------------------------------- */
+
+int bike_serve_new(bike_folder *folder, const bike_serve_opts *o,
+                   bike_serve **out, bike_err *err)
+{
+    bike_serve *s = calloc(1, sizeof(*s));
+
+    *out = NULL;
+    if (s == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    s->folder = folder;
+    s->opts = *o;
+    if (bike_folder_abspath(folder, s->folder_abs, sizeof(s->folder_abs),
+                            err) != BIKE_OK) {
+        free(s);
+        return BIKE_EIO;
+    }
+    pthread_mutex_init(&s->lock, NULL);
+    atomic_init(&s->search.stop, 0);
+    s->search.best = NAN;
+    *out = s;
+    return BIKE_OK;
+}
+
+void bike_serve_free(bike_serve *s)
+{
+    size_t i;
+
+    if (s == NULL) {
+        return;
+    }
+    bike_serve_search_stop(s);
+    bike_search_result_free(s->search.res);
+    free(s->search.sf);
+    for (i = 0; i < s->nwritten; i++) {
+        free(s->written[i]);
+    }
+    pthread_mutex_destroy(&s->lock);
+    free(s);
+}

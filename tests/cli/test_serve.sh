@@ -1,0 +1,467 @@
+#!/bin/sh
+# test_serve.sh: `bikedesign serve`, its API with curl (answers checked
+# against the CLI's and against Meijaard et al. 2007, Table 2: weave
+# 4.292382 m/s, capsize 6.024262 m/s), hostile requests (path traversal as
+# ../, %2e%2e, absolute paths, links out of the folder, huge bodies, bad
+# JSON, deep nesting, unknown routes, wrong methods, foreign Host and
+# Origin), one search at a time and its cancel, a short session under
+# valgrind, then the page in headless Chromium (tests/serve/page_test.py).
+# Screenshots go to $SERVE_SHOTS (default: a scratch folder).
+. "$(dirname "$0")/lib.sh"
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+
+# A scratch designs folder: the repository's designs, bad designs of the
+# corpus, links that point out of it, configs whose base escapes it.
+D=$TMP/designs
+cp -r "$root/designs" "$D"
+mkdir -p "$TMP/outside"
+echo '{"secret": true}' > "$TMP/outside/secret.json"
+cp "$D/benchmark.json" "$TMP/outside/x.json"
+ln -s "$TMP/outside/secret.json" "$D/evil.json"
+ln -s "$TMP/outside" "$D/out"
+ln -s benchmark.json "$D/inner_link.json"
+for f in "$root"/tests/bad/design_*.json; do
+    cp "$f" "$D/bad_$(basename "$f")"
+done
+cat > "$D/searches/escape.json" << 'EOF'
+{"name": "escape", "base": "../../outside/x.json", "variables": {"c": [0.03, 0.1]}}
+EOF
+cat > "$D/searches/absolute.json" << EOF
+{"name": "absolute", "base": "$TMP/outside/x.json", "variables": {"c": [0.03, 0.1]}}
+EOF
+cat > "$D/searches/linked.json" << 'EOF'
+{"name": "linked", "base": "../inner_link.json", "variables": {"c": [0.03, 0.1]}}
+EOF
+cat > "$D/searches/tiny.json" << 'EOF'
+{"name": "tiny", "base": "../benchmark.json",
+ "variables": {"c": [0.03, 0.10], "lambda": [0.26, 0.43], "mH": [2, 15]},
+ "optimizer": {"starts": 2, "max_evals": 600, "seed": 7, "threads": 2}}
+EOF
+
+# start_server [WRAPPER...]: runs the server on a free port; sets URL, PID.
+start_server() {
+    "$@" "$BIKE" serve --port 0 --designs "$D" > "$TMP/serve.out" \
+        2> "$TMP/serve.err" &
+    PID=$!
+    i=0
+    URL=
+    while [ $i -lt 200 ] && [ -z "$URL" ]; do
+        URL=$(sed -n 's/^bikedesign serve: \(http[^ ]*\).*/\1/p' \
+            "$TMP/serve.out" 2>/dev/null)
+        [ -n "$URL" ] || sleep 0.05
+        i=$((i + 1))
+    done
+    URL=${URL%/}
+    HOSTPORT=${URL#http://}
+}
+
+# req NAME CODE METHOD PATH [BODY-FILE|- [CURL-ARGS...]]: one request
+# (BODY-FILE - for none; the body's type is $CT, JSON unless set); the
+# answer's body lands in $TMP/body, its headers in $TMP/hdr.
+req() {
+    name=$1; want=$2; method=$3; path=$4; shift 4
+    data=
+    if [ $# -gt 0 ]; then data=$1; shift; fi
+    if [ -n "$data" ] && [ "$data" != - ]; then
+        code=$(curl -s -o "$TMP/body" -D "$TMP/hdr" -w '%{http_code}' \
+            -X "$method" -H "Content-Type: ${CT:-application/json}" \
+            --data-binary "@$data" "$@" "$URL$path")
+    else
+        code=$(curl -s -o "$TMP/body" -D "$TMP/hdr" -w '%{http_code}' \
+            -X "$method" "$@" "$URL$path")
+    fi
+    if [ "$code" = "$want" ]; then ok "$name"; else
+        not_ok "$name" "HTTP $code, want $want: $(head -c 300 "$TMP/body")"
+    fi
+}
+
+# has NAME TEXT: the last body contains TEXT.
+has() {
+    if grep -qF -- "$2" "$TMP/body"; then ok "$1"; else
+        not_ok "$1" "body lacks '$2': $(head -c 300 "$TMP/body")"
+    fi
+}
+
+# lacks NAME TEXT
+lacks() {
+    if grep -qF -- "$2" "$TMP/body"; then
+        not_ok "$1" "body has '$2': $(head -c 300 "$TMP/body")"
+    else ok "$1"; fi
+}
+
+# py NAME EXPR: a Python expression over b (the last body as JSON) must
+# be true.  The checks are collected and run by one python3 at the end (a
+# python3 start costs seconds on a loaded machine); in EXPR, j(PATH) reads
+# another JSON file and T is the scratch folder.
+nchk=0
+mkdir -p "$TMP/chk"
+py() {
+    nchk=$((nchk + 1))
+    cp "$TMP/body" "$TMP/chk/$nchk.json" 2> /dev/null || : > "$TMP/chk/$nchk.json"
+    printf '%s\t%s\t%s\n' "$nchk" "$1" "$2" >> "$TMP/chk/list"
+}
+
+run_checks() {
+    [ -f "$TMP/chk/list" ] || return 0
+    python3 - "$TMP" << 'PYEOF' > "$TMP/chk/out"
+import json, sys
+T = sys.argv[1]
+def j(path):
+    with open(path) as f:
+        return json.load(f)
+for line in open(T + "/chk/list"):
+    n, name, expr = line.rstrip("\n").split("\t", 2)
+    try:
+        b = j("%s/chk/%s.json" % (T, n))
+        good, why = eval(expr), "false: " + expr
+    except Exception as e:
+        good, why = False, "%s: %s (%s)" % (type(e).__name__, e, expr)
+    if good:
+        print("ok " + name)
+    else:
+        body = open("%s/chk/%s.json" % (T, n)).read()[:300]
+        print("not ok %s: %s; body: %s" % (name, why, body))
+PYEOF
+    cat "$TMP/chk/out"
+    failures=$((failures + $(grep -c '^not ok' "$TMP/chk/out")))
+}
+
+# wrap FILE '{"speed": 2}': {"design": <FILE>, "speed": 2}.
+wrap() {
+    inner=${2#\{}
+    inner=${inner%\}}
+    if [ -n "$inner" ]; then
+        printf '{"design": %s, %s}\n' "$(cat "$1")" "$inner"
+    else
+        printf '{"design": %s}\n' "$(cat "$1")"
+    fi
+}
+
+# edited KEY VALUE: the benchmark with "KEY": VALUE.
+edited() {
+    sed "s/\"$1\": [^,}]*/\"$1\": $2/" "$D/benchmark.json"
+}
+
+alive() {
+    req "server still answers ($1)" 200 GET /api/params
+}
+
+T0=$(date +%s)
+start_server
+[ -n "$URL" ] || { not_ok start "no address: $(cat "$TMP/serve.err")"; finish; exit; }
+ok "serve prints its address ($URL)"
+
+# ---- the page and the plain routes -------------------------------------
+req "GET / serves the page" 200 GET /
+has "the page is the app" 'src="/app.js"'
+if grep -qi '^Content-Security-Policy: default-src .self.' "$TMP/hdr"; then
+    ok "CSP keeps the page to itself"; else not_ok "CSP" "$(cat "$TMP/hdr")"; fi
+if grep -qi '^Content-Type: text/html' "$TMP/hdr"; then ok "HTML type"; else
+    not_ok "HTML type" "$(cat "$TMP/hdr")"; fi
+req "GET /app.js" 200 GET /app.js
+req "GET /api/params" 200 GET /api/params
+py "26 parameters with units" "len(b['params']) == 26 and b['params'][2]['name'] == 'lambda' and b['params'][2]['unit'] == 'rad'"
+req "GET /api/designs" 200 GET /api/designs
+py "lists benchmark.json" "any(d['file'] == 'benchmark.json' for d in b['designs'])"
+py "lists the search configs" "any(c['file'] == 'searches/lowspeed.json' for c in b['configs'])"
+py "links are not listed" "not any(d['file'] in ('evil.json', 'inner_link.json', 'out/x.json') for d in b['designs'] + b['invalid'])"
+py "bad designs are listed as invalid, with the message" "any(e['file'] == 'bad_design_IBxx_negative.json' and '\"IBxx\"' in e['error'] for e in b['invalid'])"
+py "escaping configs are invalid" "all(any(e['file'] == f and 'designs folder' in e['error'] for e in b['invalid']) for f in ('searches/escape.json', 'searches/absolute.json', 'searches/linked.json'))"
+
+# ---- one design ----------------------------------------------------------
+req "GET a design" 200 GET "/api/design?file=benchmark.json"
+py "the design's values" "b['design']['w'] == 1.02 and b['design']['name'] == 'benchmark'"
+req "subfolder design" 404 GET "/api/design?file=measured/none.json"
+req "missing file: 404" 404 GET "/api/design?file=nope.json"
+has "... says so" "nope.json: no such file"
+req "no file argument" 400 GET "/api/design"
+has "... names the argument" '\"file\": missing query argument'
+
+# ---- hostile names ---------------------------------------------------------
+for n in "../outside/x.json" "%2e%2e%2foutside%2fx.json" "..%2F..%2Fetc%2Fpasswd" \
+         "%2Fetc%2Fpasswd" "$TMP/outside/x.json" ".hidden.json" "a/b/c.json" \
+         "searches/../../outside/x.json" "x.txt" "%00.json" "bench%5cmark.json"; do
+    req "refused name $n" 400 GET "/api/design?file=$n"
+    has "... with the rule ($n)" "not a"
+done
+req "a link to a file outside is refused" 400 GET "/api/design?file=evil.json"
+has "... as a link" "links are not followed"
+lacks "... without its content" "secret"
+req "a link inside is refused too" 400 GET "/api/design?file=inner_link.json"
+req "a linked folder is refused" 400 GET "/api/design?file=out/x.json"
+has "... as a link" "its folder is a link"
+req "path traversal in the URL" 404 GET "/../../../etc/passwd" - --path-as-is
+lacks "... reads nothing" "root:"
+req "encoded traversal in the URL" 404 GET "/%2e%2e/%2e%2e/etc/passwd" - --path-as-is
+lacks "... reads nothing" "root:"
+req "too many query arguments" 400 GET "/api/design?file=a.json&a=1&b=2&c=3&d=4&e=5&f=6&g=7&h=8"
+
+# Every bad design of the corpus: the listing's message is the CLI's
+# (less the folder), and loading it gives that message with HTTP 400.
+t0=$(date +%s)
+curl -s -o "$TMP/body" "$URL/api/designs"
+: > "$TMP/cli_msgs"
+nbad=0
+for f in "$D"/bad_design_*.json; do
+    b=$(basename "$f")
+    case $b in *_ok_*) continue;; esac
+    "$BIKE" eig "$f" > /dev/null 2> "$TMP/cli.err"
+    printf '%s\t%s\n' "$b" "$(sed -n "s|^bikedesign: eig: $D/||p" "$TMP/cli.err" | head -n 1)" >> "$TMP/cli_msgs"
+    nbad=$((nbad + 1))
+done
+py "$nbad bad designs of tests/bad: the API's message is the CLI's" "all(l.split('\t')[1].rstrip('\n') != '' and [e['error'] for e in b['invalid'] if e['file'] == l.split('\t')[0]] == [l.split('\t')[1].rstrip('\n')] for l in open(T + '/cli_msgs'))"
+req "loading one gives it with HTTP 400" 400 GET "/api/design?file=bad_design_w_negative.json"
+has "... the message" 'bad_design_w_negative.json: \"w\": wheelbase must be > 0'
+echo "summary: bad corpus $(($(date +%s) - t0)) s"
+
+# ---- eig -----------------------------------------------------------------
+wrap "$D/benchmark.json" '{}' > "$TMP/eig.json"
+req "eig of the benchmark" 200 POST /api/eig "$TMP/eig.json"
+cp "$TMP/body" "$TMP/eig_resp.json"
+py "weave speed 4.292382 m/s (Meijaard 2007)" "abs(b['weave_speed'] - 4.292382) < 1e-6"
+py "capsize speed 6.024262 m/s (Meijaard 2007)" "abs(b['capsize_speed'] - 6.024262) < 1e-6"
+py "1001 speeds, 4 modes" "len(b['speeds']) == 1001 and len(b['real']) == 4 and all(len(r) == 1001 for r in b['real'])"
+py "modes named" "b['mode_names'] == ['weave', 'capsize', 'caster', 'other'] and b['modes'][0][500] == 0"
+"$BIKE" eig "$D/benchmark.json" --json > "$TMP/cli_eig.json" 2> /dev/null
+py "eig keys equal the CLI's (bikedesign eig --json)" "all(b[k] == j(T + '/cli_eig.json')[k] for k in ('stable_intervals', 'stable_interval_kinds', 'weave_speed', 'capsize_speed', 'lowest_stable_speed', 'weave_onset_speed'))"
+py "quantities of the benchmark" "abs(b['quantities']['kF'] - 0.28 / (3 * 0.35 ** 2)) < 1e-15"
+wrap "$D/benchmark.json" '{"apply": {"kF": 0.5, "c": 0.06}}' > "$TMP/apply.json"
+req "eig with apply" 200 POST /api/eig "$TMP/apply.json"
+py "apply kF sets IFyy = kF mF rF^2" "abs(b['design']['IFyy'] - 0.5 * 3 * 0.35 ** 2) < 1e-15 and b['design']['IFxx'] == b['design']['IFyy'] / 2 and b['design']['c'] == 0.06"
+wrap "$D/benchmark.json" '{"apply": {"nope": 1}}' > "$TMP/x.json"
+req "apply of an unknown quantity" 400 POST /api/eig "$TMP/x.json"
+wrap "$D/benchmark.json" '{"apply": {"mF": -1}}' > "$TMP/x.json"
+req "apply to an unrealizable design" 400 POST /api/eig "$TMP/x.json"
+has "... names it" 'design (after \"apply\")'
+wrap "$D/benchmark.json" '{"points": 1}' > "$TMP/x.json"
+req "points 1" 400 POST /api/eig "$TMP/x.json"
+has "... with the rule" '\"points\": must be a whole number from 2 to 10001'
+wrap "$D/benchmark.json" '{"points": 20000}' > "$TMP/x.json"
+req "points 20000" 400 POST /api/eig "$TMP/x.json"
+wrap "$D/benchmark.json" '{"from": 5, "to": 2}' > "$TMP/x.json"
+req "to below from" 400 POST /api/eig "$TMP/x.json"
+wrap "$D/benchmark.json" '{"to": 1e300}' > "$TMP/x.json"
+req "to 1e300" 400 POST /api/eig "$TMP/x.json"
+wrap "$D/benchmark.json" '{"extra": 1}' > "$TMP/x.json"
+req "unknown key" 400 POST /api/eig "$TMP/x.json"
+has "... named" 'request: \"extra\": unknown key'
+edited w -1 > "$TMP/neg.json"
+wrap "$TMP/neg.json" '{}' > "$TMP/x.json"
+req "negative wheelbase" 400 POST /api/eig "$TMP/x.json"
+has "... the loader's message" 'design: \"w\": wheelbase must be > 0'
+printf '{"design": {"w": 1}, "design": {"w": 2}}' > "$TMP/x.json"
+req "duplicate key" 400 POST /api/eig "$TMP/x.json"
+has "... named" 'duplicate key'
+printf '{"design": ' > "$TMP/x.json"
+req "truncated JSON" 400 POST /api/eig "$TMP/x.json"
+has "... says so" 'request: not valid JSON'
+printf '' > "$TMP/x.json"
+req "empty body" 400 POST /api/eig "$TMP/x.json"
+printf '[1, 2]' > "$TMP/x.json"
+req "an array" 400 POST /api/eig "$TMP/x.json"
+printf '{"a": "\000"}' > "$TMP/x.json"
+req "a NUL byte" 400 POST /api/eig "$TMP/x.json"
+{ printf '{"design": '; printf '%.0s[' $(seq 100); printf '%.0s]' $(seq 100); printf '}'; } > "$TMP/x.json"
+req "nesting 100 deep" 400 POST /api/eig "$TMP/x.json"
+has "... refused" 'nested deeper than 32 levels'
+head -c 200000 /dev/zero | tr '\000' '[' > "$TMP/x.json"
+req "200000 open brackets" 400 POST /api/eig "$TMP/x.json"
+{ printf '{"design": "'; head -c 300000 /dev/zero | tr '\000' x; printf '"}'; } > "$TMP/big.json"
+req "a 300 kB body (Content-Length)" 413 POST /api/eig "$TMP/big.json"
+has "... says why" 'body too large'
+code=$(curl -s -o /dev/null -w '%{http_code}' -H 'Content-Type: application/json' \
+    -H 'Transfer-Encoding: chunked' --data-binary "@$TMP/big.json" "$URL/api/eig")
+if [ "$code" = 000 ] || [ "$code" = 413 ]; then ok "a 300 kB chunked body: connection closed"; else
+    not_ok "chunked body" "HTTP $code"; fi
+alive "after the huge bodies"
+CT=text/plain req "text/plain body" 415 POST /api/eig "$TMP/eig.json"
+CT=application/x-www-form-urlencoded req "form body" 415 POST /api/eig "$TMP/eig.json"
+
+# ---- routes, methods, hosts ---------------------------------------------
+req "unknown API route" 404 GET /api/nope
+has "... JSON error" '"error":"request: no such route: GET /api/nope"'
+req "unknown page" 404 GET /nope.html
+req "GET on a POST route" 405 GET /api/eig
+if grep -qi '^Allow: POST' "$TMP/hdr"; then ok "Allow: POST"; else not_ok "Allow" "$(cat "$TMP/hdr")"; fi
+req "DELETE a design" 405 DELETE "/api/design?file=benchmark.json"
+req "PUT the page" 405 PUT / "$TMP/eig.json"
+req "a foreign Host (DNS rebinding)" 403 GET /api/designs - -H 'Host: evil.example:80'
+req "a foreign Origin" 403 POST /api/eig "$TMP/eig.json" -H 'Origin: http://evil.example'
+req "the page's own Origin" 200 POST /api/eig "$TMP/eig.json" -H "Origin: http://$HOSTPORT"
+req "HTTP/1.0 without Host" 403 GET /api/designs - --http1.0 -H 'Host:'
+
+# ---- sim and gains --------------------------------------------------------
+wrap "$D/benchmark.json" '{"speed": 2, "control": "roll-rate", "gain": -25}' > "$TMP/sim.json"
+req "sim with roll-rate feedback" 200 POST /api/sim "$TMP/sim.json"
+"$BIKE" sim "$D/benchmark.json" --speed 2 --control roll-rate:-25 --json > "$TMP/cli_sim.json" 2> /dev/null
+py "sim equals the CLI's (final state, peaks, eigenvalues)" "all(b[k] == j(T + '/cli_sim.json')[k] for k in ('final_state', 'peak_steer_torque', 'decays', 'rows', 'eigenvalues')) and len(b['t']) == 501 and b['t'][-1] == 5"
+wrap "$D/benchmark.json" '{"speed": 2, "model": "nonlinear"}' > "$TMP/x.json"
+req "the nonlinear model is refused for now" 400 POST /api/sim "$TMP/x.json"
+has "... clearly" 'only \"linear\"'
+wrap "$D/benchmark.json" '{"speed": 2, "duration": 1000}' > "$TMP/x.json"
+req "duration 1000 s" 400 POST /api/sim "$TMP/x.json"
+wrap "$D/benchmark.json" '{"speed": 2, "step": 0.001, "duration": 60}' > "$TMP/x.json"
+req "60001 rows" 400 POST /api/sim "$TMP/x.json"
+has "... the row limit" 'more than 20001 rows'
+wrap "$D/benchmark.json" '{"speed": -1}' > "$TMP/x.json"
+req "negative speed" 400 POST /api/sim "$TMP/x.json"
+wrap "$D/benchmark.json" '{}' > "$TMP/x.json"
+req "no speed" 400 POST /api/sim "$TMP/x.json"
+wrap "$D/benchmark.json" '{"speed": 2, "x0": [1, 2]}' > "$TMP/x.json"
+req "x0 of 2 numbers" 400 POST /api/sim "$TMP/x.json"
+wrap "$D/benchmark.json" '{"speed": 0.5, "control": "none", "duration": 60, "step": 0.01}' > "$TMP/x.json"
+req "an exploding response is an outcome" 200 POST /api/sim "$TMP/x.json"
+py "... with failed and the rows before" "b['failed'] is True and b['rows'] > 0 and b['decays'] is False"
+wrap "$D/benchmark.json" '{"speed": 2, "feedback": "roll-rate"}' > "$TMP/g.json"
+req "gains at 2 m/s" 200 POST /api/gains "$TMP/g.json"
+"$BIKE" gains "$D/benchmark.json" --speed 2 --feedback roll-rate --json > "$TMP/cli_g.json" 2> /dev/null
+py "the chosen gain equals the CLI's (bikedesign gains)" "b['gain'] == j(T + '/cli_g.json')['gain'] and b['closed_loop_eigenvalues'] == j(T + '/cli_g.json')['closed_loop_eigenvalues'] and len(b['locus']['k']) <= 2000"
+wrap "$D/benchmark.json" '{"speed": 2, "feedback": "yaw"}' > "$TMP/x.json"
+req "unknown feedback" 400 POST /api/gains "$TMP/x.json"
+
+# ---- saving ---------------------------------------------------------------
+# save FILE [overwrite]: the body saving the benchmark with c = 0.07.
+save() {
+    ow=
+    [ $# -gt 1 ] && ow=', "overwrite": true'
+    printf '{"file": "%s", "design": %s%s}\n' "$1" "$(edited c 0.07)" "$ow" > "$TMP/save.json"
+}
+save new_design.json
+req "save a new design" 200 POST /api/design "$TMP/save.json"
+py "... not replacing" "b['saved'] and not b['replaced']"
+if "$BIKE" eig "$D/new_design.json" --json > "$TMP/new_eig.json" 2> /dev/null; then
+    ok "the saved file loads with the CLI"; else not_ok "saved" "$(cat "$D/new_design.json")"; fi
+cp "$D/new_design.json" "$TMP/body"
+py "... and holds the design" "b['c'] == 0.07 and b['w'] == 1.02"
+req "save it again (the server wrote it)" 200 POST /api/design "$TMP/save.json"
+py "... replaces it" "b['replaced']"
+cp "$D/tms.json" "$TMP/tms.before"
+save tms.json
+req "save over a file the server did not write" 409 POST /api/design "$TMP/save.json"
+has "... asks for overwrite" 'overwrite'
+if cmp -s "$D/tms.json" "$TMP/tms.before"; then ok "... and leaves it alone"; else not_ok "tms" "changed"; fi
+save tms.json overwrite
+req "with overwrite it replaces it" 200 POST /api/design "$TMP/save.json"
+save evil.json overwrite
+req "overwrite a link: replaces the link" 200 POST /api/design "$TMP/save.json"
+if [ ! -L "$D/evil.json" ] && grep -q secret "$TMP/outside/secret.json"; then
+    ok "... never its target outside"; else not_ok "link" "target written or link kept"; fi
+for n in ../x.json "$TMP/outside/y.json" out/y.json searches/x.json nosuch/x.json .x.json; do
+    save "$n"
+    case $n in out/*) want=400;; nosuch/*) want=404;; *) want=400;; esac
+    req "refused save to $n" $want POST /api/design "$TMP/save.json"
+done
+if [ ! -e "$TMP/outside/y.json" ] && [ ! -e "$TMP/x.json.saved" ]; then ok "nothing written outside"; else
+    not_ok "outside" "written"; fi
+if ls -A "$D" | grep -q '^\.'; then not_ok "no temporary files left" "$(ls -A "$D")"; else ok "no temporary files left"; fi
+
+# ---- configs and the search -------------------------------------------------
+req "GET a config" 200 GET "/api/config?file=searches/lowspeed.json"
+py "14 variables with bounds" "len(b['variables']) == 14 and b['variables'][0]['name'] == 'w' and b['variables'][0]['lower'] == 0.95"
+for c in escape absolute linked; do
+    req "config $c: base outside the folder refused" 400 GET "/api/config?file=searches/$c.json"
+    lacks "... no absolute path in the message ($c)" "$D"
+done
+req "status before any search" 200 GET /api/search
+py "... idle" "b['state'] == 'idle' and b['run'] == 0"
+req "no result yet" 409 GET /api/search/result
+printf '{"file": "searches/tiny.json"}' > "$TMP/s.json"
+req "start the tiny search" 202 POST /api/search/start "$TMP/s.json"
+i=0
+while [ $i -lt 300 ]; do
+    curl -s -o "$TMP/body" "$URL/api/search"
+    grep -q '"state":"running"' "$TMP/body" || break
+    sleep 0.05
+    i=$((i + 1))
+done
+py "the search ends: done" "b['state'] == 'done' and b['evaluations'] > 0"
+req "its result" 200 GET /api/search/result
+cp "$TMP/body" "$TMP/res.json"
+py "winner beside base" "b['best_design']['name'] == 'tiny_best' and b['base_design']['name'] == 'benchmark' and len(b['variables']) == 3"
+cp "$D/searches/tiny.json" "$TMP/tiny_cli.json"
+sed -i "s|\"../benchmark.json\"|\"$D/benchmark.json\"|" "$TMP/tiny_cli.json"
+"$BIKE" search "$TMP/tiny_cli.json" --out "$TMP/cli_search" --json > "$TMP/cli_s.json" 2> /dev/null
+py "the same winner as bikedesign search (same seed)" "b['lowest_stable_speed'] == j(T + '/cli_s.json')['lowest_stable_speed'] and b['evaluations'] == j(T + '/cli_s.json')['evaluations'] and [v['value'] for v in b['variables']] == [j(T + '/cli_s.json')['variables'][k]['value'] for k in ('c', 'lambda', 'mH')]"
+cat > "$TMP/long.json" << 'EOF'
+{"config": {"name": "long", "base": "benchmark.json",
+ "variables": {"c": [0.03, 0.1], "lambda": [0.26, 0.43], "mH": [2, 15]},
+ "optimizer": {"starts": 4, "max_evals": 10000000, "threads": 2}}}
+EOF
+req "start a long posted search" 202 POST /api/search/start "$TMP/long.json"
+req "a second search is refused" 409 POST /api/search/start "$TMP/s.json"
+has "... one at a time" 'one at a time'
+sleep 0.3
+req "progress while running" 200 GET /api/search
+py "... counts evaluations" "b['state'] == 'running' and b['budget'] == 40000000"
+req "cancel it" 202 POST /api/search/cancel "$TMP/s.json"
+i=0
+while [ $i -lt 100 ]; do
+    curl -s -o "$TMP/body" "$URL/api/search"
+    grep -q '"state":"running"' "$TMP/body" || break
+    sleep 0.05
+    i=$((i + 1))
+done
+py "it stops: cancelled" "b['state'] == 'cancelled'"
+req "no result after a cancel" 409 GET /api/search/result
+has "... says why" 'cancelled'
+req "cancel with nothing running" 409 POST /api/search/cancel "$TMP/s.json"
+printf '{"file": "searches/tiny.json", "starts": 1024, "max_evals": 100000000}' > "$TMP/x.json"
+req "a search over the server's budget" 400 POST /api/search/start "$TMP/x.json"
+printf '{"file": "searches/escape.json"}' > "$TMP/x.json"
+req "a search whose base escapes" 400 POST /api/search/start "$TMP/x.json"
+printf '{"config": {"name": "x", "base": "/etc/passwd", "variables": {"c": [0, 1]}}}' > "$TMP/x.json"
+req "a posted config with an absolute base" 400 POST /api/search/start "$TMP/x.json"
+lacks "... nothing of the file" "root:"
+printf '{"file": "searches/tiny.json", "config": {}}' > "$TMP/x.json"
+req "file and config both" 400 POST /api/search/start "$TMP/x.json"
+alive "after every bad request"
+kill "$PID"
+wait "$PID"; rc=$?
+if [ "$rc" -eq 0 ]; then ok "SIGTERM stops it (exit 0)"; else not_ok "stop" "exit $rc"; fi
+
+echo "summary: API checks $(($(date +%s) - T0)) s"
+T0=$(date +%s)
+# ---- a short session under valgrind: no leak, no memory error -------------
+if command -v valgrind > /dev/null 2>&1 && ! grep -aq __asan_init "$BIKE"; then
+    OPENBLAS_NUM_THREADS=1 start_server valgrind -q --leak-check=full \
+        --errors-for-leak-kinds=definite,indirect --error-exitcode=99 \
+        --log-file="$TMP/vg.log"
+    if [ -n "$URL" ]; then
+        req "valgrind: designs" 200 GET /api/designs
+        req "valgrind: eig" 200 POST /api/eig "$TMP/eig.json"
+        req "valgrind: sim" 200 POST /api/sim "$TMP/sim.json"
+        req "valgrind: huge body" 413 POST /api/eig "$TMP/big.json"
+        printf '{"design": ' > "$TMP/x.json"
+        req "valgrind: truncated" 400 POST /api/eig "$TMP/x.json"
+        req "valgrind: search" 202 POST /api/search/start "$TMP/s.json"
+        sleep 1
+        save valgrind_design.json
+        req "valgrind: save" 200 POST /api/design "$TMP/save.json"
+        kill "$PID"
+        wait "$PID"; rc=$?
+        if [ "$rc" -eq 0 ]; then ok "valgrind: no leak or memory error"; else
+            not_ok "valgrind" "exit $rc: $(grep -m 20 '==' "$TMP/vg.log")"; fi
+    else
+        not_ok "valgrind" "server did not start: $(cat "$TMP/serve.err")"
+    fi
+fi
+
+echo "summary: valgrind session $(($(date +%s) - T0)) s"
+T0=$(date +%s)
+# ---- the page in headless Chromium ----------------------------------------
+if [ ! -x /usr/bin/chromium ]; then
+    not_ok "chromium" "not installed (make deps installs it)"
+else
+    rm -rf "$D" && cp -r "$root/designs" "$D"
+    shots=${SERVE_SHOTS:-$TMP/shots}
+    if python3 "$root/tests/serve/page_test.py" "$BIKE" "$D" "$shots" > "$TMP/page.log" 2>&1; then
+        cat "$TMP/page.log"
+    else
+        cat "$TMP/page.log"
+        not_ok "page scenario" "see above"
+    fi
+fi
+echo "summary: page scenario $(($(date +%s) - T0)) s"
+run_checks
+finish

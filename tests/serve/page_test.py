@@ -1,0 +1,290 @@
+"""page_test.py: the design page in a real browser (headless Chromium via
+tests/serve/cdp.py), against a running `bikedesign serve`.
+
+    python3 tests/serve/page_test.py BIKE DESIGNS_DIR SHOTS_DIR
+
+DESIGNS_DIR is a scratch copy of designs/ (the test saves and overwrites
+files in it).  The scenario: the page loads the benchmark bicycle and shows
+its weave and capsize speeds (Meijaard et al. 2007, Table 2: 4.292382 and
+6.024262 m/s); the trail is edited in the table and the weave speed, the
+figure and the drawing change to what `bikedesign eig` computes for that
+design; a slider moves the tilt; a bad value shows the loader's message
+and a good one clears it; the time responses and the root locus are
+drawn; a tiny search runs to its end and its winner is shown beside its
+base design; two designs are compared; a design is saved (and saving over a
+file the server did not write asks first).  No console error, exception or
+failed request other than the two provoked ones (the bad value: 400; the
+save over a foreign file: 409).  Screenshots of each stage go to SHOTS_DIR.
+Prints "ok NAME" / "not ok NAME: why" lines (tests/cli/lib.sh style) and
+exits 1 on any failure.
+"""
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cdp  # noqa: E402
+
+failures = 0
+
+
+def ok(name):
+    print("ok " + name, flush=True)
+
+
+def not_ok(name, why):
+    global failures
+    failures += 1
+    print("not ok %s: %s" % (name, why), flush=True)
+
+
+def check(name, cond, why=""):
+    if cond:
+        ok(name)
+    else:
+        not_ok(name, why)
+    return cond
+
+
+def cli_eig(bike, design):
+    """The weave and capsize speeds of a design by the CLI (bikedesign eig
+    --json), an independent path from the page's."""
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(design, f)
+        path = f.name
+    try:
+        out = subprocess.run([bike, "eig", path, "--json"], check=True,
+                             capture_output=True, text=True).stdout
+    finally:
+        os.unlink(path)
+    j = json.loads(out)
+    return j["weave_speed"], j["capsize_speed"]
+
+
+def canvas_hash(b, cid):
+    return hashlib.sha1(b.eval(
+        "document.getElementById('%s').toDataURL()" % cid).encode()
+    ).hexdigest()
+
+
+def set_input(b, sel, value, event="input"):
+    b.eval("(() => { const e = document.querySelector(%s); e.value = %s; "
+           "e.dispatchEvent(new Event(%s, {bubbles: true})); })()" % (
+               json.dumps(sel), json.dumps(str(value)), json.dumps(event)))
+
+
+def draws(b):
+    return b.eval("window.bikeStats.draws")
+
+
+def text(b, sel):
+    return b.eval("document.querySelector(%s).textContent" % json.dumps(sel))
+
+
+def settle(b):
+    """Waits until the time responses follow the last redraw."""
+    n = b.eval("window.bikeStats.sims")
+    try:
+        b.wait_for("window.bikeStats.sims > %d" % n, timeout=10)
+    except cdp.CdpError:
+        pass  # no edit since the last time responses: nothing pending
+    time.sleep(0.2)
+
+
+def main():
+    bike, designs, shots = sys.argv[1:4]
+    os.makedirs(shots, exist_ok=True)
+    srv = cdp.Server(bike, designs)
+    b = cdp.Browser(width=1440, height=1000)
+    try:
+        scenario(b, srv, bike, designs, shots)
+    except Exception as e:  # a step that could not run is a failure
+        not_ok("scenario", "%s: %s" % (type(e).__name__, e))
+    finally:
+        b.close()
+        rc = srv.stop()
+        check("server stops cleanly on SIGTERM", rc == 0, "exit %s" % rc)
+    print("summary: page scenario, %d failure(s)" % failures)
+    return 1 if failures else 0
+
+
+def scenario(b, srv, bike, designs, shots):
+    b.open(srv.url)
+    b.wait_for("document.body.dataset.ready === '1' && "
+               "window.bikeStats.draws > 0 && "
+               "document.querySelector('#sim-summary').textContent !== ''",
+               timeout=30)
+    check("page loads the benchmark",
+          text(b, "#design-name") == "benchmark", text(b, "#design-name"))
+    # Meijaard et al. 2007, Table 2: 4.292382 and 6.024262 m/s.
+    w0 = text(b, "#weave-speed")
+    check("weave speed of the benchmark (4.2924 m/s)",
+          w0.startswith("4.2924"), w0)
+    check("capsize speed of the benchmark (6.0243 m/s)",
+          text(b, "#capsize-speed").startswith("6.0243"),
+          text(b, "#capsize-speed"))
+    check("the parameter table shows lambda in degrees (18)",
+          b.eval("document.querySelector('#p-lambda').value") == "18",
+          b.eval("document.querySelector('#p-lambda').value"))
+    h_eig0, h_geo0 = canvas_hash(b, "eig-plot"), canvas_hash(b, "geom-plot")
+    b.screenshot(os.path.join(shots, "01_benchmark.png"))
+
+    # Edit the trail in the table: 0.08 -> 0.06 m.
+    n = draws(b)
+    set_input(b, "#p-c", "0.06")
+    b.wait_for("window.bikeStats.draws > %d" % n)
+    b.wait_for("document.querySelector('#weave-speed').textContent !== %s"
+               % json.dumps(w0))
+    w1 = text(b, "#weave-speed")
+    design = b.eval("(async () => { const r = await fetch('/api/design?"
+                    "file=benchmark.json'); return (await r.json()).design; "
+                    "})()")
+    design["c"] = 0.06
+    cw, cc = cli_eig(bike, design)
+    check("the weave speed changes with the trail", w1 != w0, w1)
+    check("the new weave speed is the CLI's (bikedesign eig)",
+          abs(float(w1.split()[0]) - cw) < 1e-3 * cw, "%s vs %r" % (w1, cw))
+    check("the eigenvalue figure is redrawn",
+          canvas_hash(b, "eig-plot") != h_eig0)
+    check("the drawing is redrawn", canvas_hash(b, "geom-plot") != h_geo0)
+    check("the trail slider follows the table",
+          b.eval("Number(document.querySelector('#qn-c').value)") == 0.06)
+    check("the design is marked as edited",
+          not b.eval("document.querySelector('#edited').classList"
+                     ".contains('hidden')"))
+    stats = b.eval("window.bikeStats.last")
+    print("summary: edit to redraw %.1f ms (server %.2f ms, transfer %.1f ms,"
+          " drawing %.1f ms), 1001 speeds" % (
+              stats["edit_to_redraw_ms"], stats["server_ms"],
+              stats["fetch_ms"], stats["draw_ms"]))
+    settle(b)
+    b.screenshot(os.path.join(shots, "02_trail_60mm.png"))
+
+    # A slider: the steer-axis tilt to 24 degrees.
+    n = draws(b)
+    set_input(b, "#qs-lambda", "24")
+    b.wait_for("window.bikeStats.draws > %d" % n)
+    lam = b.eval("document.querySelector('#p-lambda').value")
+    check("the tilt slider sets lambda (24 deg)", abs(float(lam) - 24) < 1e-9,
+          lam)
+
+    # A bad value: the loader's message, then a good one clears it.
+    set_input(b, "#p-mB", "-5")
+    b.wait_for("!document.querySelector('#banner').classList.contains("
+               "'hidden')")
+    msg = text(b, "#banner-text")
+    check("a negative mass shows the loader's message",
+          msg.startswith("design: ") and "mB" in msg, msg)
+    check("the bad field is marked",
+          b.eval("document.querySelector('#p-mB').classList.contains('bad')"))
+    n = draws(b)
+    set_input(b, "#p-mB", "85")
+    b.wait_for("window.bikeStats.draws > %d" % n)
+    check("a good value clears the message",
+          b.eval("document.querySelector('#banner').classList.contains("
+                 "'hidden')"))
+
+    # Time responses and the root locus at 3 m/s (below the weave speed).
+    n_sim = text(b, "#sim-summary")
+    set_input(b, "#sim-speed", "2.5")
+    b.wait_for("document.querySelector('#sim-summary').textContent !== %s "
+               "&& document.querySelector('#sim-summary').textContent"
+               ".startsWith('v = 2.5')" % json.dumps(n_sim))
+    s = text(b, "#sim-summary")
+    check("without feedback the design is unstable at 2.5 m/s",
+          "No feedback: max Re" in s and "(unstable)" in s.split("With")[0],
+          s)
+    check("the root-locus gain stabilizes it", "(stable), response decays"
+          in s.split("With")[1], s)
+
+    # Search: a tiny one on the lowspeed config, to its end.
+    b.eval("document.querySelector('[data-tab=search]').click()")
+    b.eval("document.querySelector('#search-config').value = "
+           "'searches/lowspeed.json'")
+    b.eval("document.querySelector('#config-open').click()")
+    b.wait_for("document.querySelector('#config-desc').textContent !== ''")
+    check("opening a config gives the sliders its bounds",
+          "lowspeed" in text(b, "#slider-source"), text(b, "#slider-source"))
+    set_input(b, "#search-starts", "2", "change")
+    set_input(b, "#search-evals", "1500", "change")
+    b.eval("document.querySelector('#search-run').click()")
+    b.wait_for("!document.querySelector('#search-result').classList"
+               ".contains('hidden') && document.querySelector('#result-vars')"
+               ".rows.length > 1 && document.querySelector('#result-report')"
+               ".textContent !== ''", timeout=60)
+    st = text(b, "#search-status")
+    check("the search runs to its end", ": done, " in st, st)
+    rows = b.eval("document.querySelector('#result-vars').rows.length")
+    check("the winner's 14 variables beside the base", rows == 15,
+          "%s rows" % rows)
+    rep = text(b, "#result-report")
+    check("the report gives the winner's stable speeds",
+          "self-stable from" in rep, rep[:200])
+    check("the progress bar is full",
+          b.eval("parseFloat(document.querySelector('#search-bar')"
+                 ".style.width)") == 100)
+    time.sleep(0.3)
+    b.screenshot(os.path.join(shots, "03_search.png"))
+
+    # Compare the edited design with the two-mass-skate bicycle.
+    b.eval("document.querySelector('[data-tab=compare]').click()")
+    b.eval("document.querySelector('#compare-file').value = 'tms.json'")
+    b.eval("document.querySelector('#compare-btn').click()")
+    b.wait_for("!document.querySelector('#compare-result').classList"
+               ".contains('hidden')")
+    ct = text(b, "#compare-table")
+    check("the comparison table holds both designs", "tms" in ct and
+          "weave speed" in ct, ct[:200])
+    time.sleep(0.3)
+    b.screenshot(os.path.join(shots, "04_compare.png"))
+
+    # Save: a new file, again (replaced without asking: this server wrote
+    # it), then over a file it did not write (asks; Overwrite replaces).
+    set_input(b, "#save-name", "web_test.json")
+    b.eval("document.querySelector('#save-btn').click()")
+    b.wait_for("document.querySelector('#banner-text').textContent"
+               ".startsWith('saved web_test.json')")
+    saved = json.load(open(os.path.join(designs, "web_test.json")))
+    check("the saved file holds the edited design",
+          saved["c"] == 0.06 and abs(saved["lambda"] - 24 * 3.14159265358979
+                                     / 180) < 1e-12, str(saved)[:200])
+    b.eval("document.querySelector('#save-btn').click()")
+    b.wait_for("document.querySelector('#banner-text').textContent"
+               ".includes('(replaced)')")
+    ok("saving again replaces the server's own file")
+    set_input(b, "#save-name", "child.json")
+    b.eval("document.querySelector('#save-btn').click()")
+    b.wait_for("!document.querySelector('#banner-action').classList"
+               ".contains('hidden')")
+    msg = text(b, "#banner-text")
+    check("saving over a file the server did not write asks first",
+          "not written by this server" in msg, msg)
+    before = open(os.path.join(designs, "child.json")).read()
+    check("... and leaves it alone", json.loads(before)["name"] == "child")
+    b.eval("document.querySelector('#banner-action').click()")
+    b.wait_for("document.querySelector('#banner-text').textContent"
+               ".startsWith('saved child.json (replaced)')")
+    check("Overwrite replaces it",
+          json.load(open(os.path.join(designs, "child.json")))["c"] == 0.06)
+    b.eval("document.querySelector('[data-tab=sim]').click()")
+    settle(b)
+    b.screenshot(os.path.join(shots, "05_saved.png"))
+
+    # No console errors; the only failed requests are the provoked ones.
+    probs = b.problems()
+    expected = [p for p in probs if p.startswith("log.error (network)") and
+                ("status of 400" in p or "status of 409" in p)]
+    others = [p for p in probs if p not in expected]
+    check("no console error, exception or unexpected failed request",
+          not others, "; ".join(others)[:600])
+    check("exactly the two provoked failed requests (400, 409)",
+          len(expected) == 2, "; ".join(expected)[:600])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
