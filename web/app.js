@@ -60,7 +60,7 @@
   const isAngle = (name) => name === 'lambda';
   const toShown = (name, v) => (isAngle(name) ? v / DEG : v);
   const fromShown = (name, v) => (isAngle(name) ? v * DEG : v);
-  const shownUnit = (name, unit) => (isAngle(name) ? 'deg' : unit.replace('^2', '\u00b2').replace('s^2', 's\u00b2'));
+  const shownUnit = (name, unit) => (isAngle(name) ? 'deg' : unit === '1' ? '\u2013' : unit.replace('^2', '\u00b2'));
 
   function fmt(v, digits) {
     if (v === null || v === undefined || !isFinite(v)) { return '\u2013'; }
@@ -106,6 +106,13 @@
   function buildTable() {
     const t = $('#params');
     t.textContent = '';
+    const cg = document.createElement('colgroup');
+    for (const w of ['52px', '116px', '56px', 'auto']) {
+      const c = document.createElement('col');
+      c.style.width = w;
+      cg.appendChild(c);
+    }
+    t.appendChild(cg);
     const byName = {};
     S.params.forEach((p) => { byName[p.name] = p; });
     for (const [title, keys] of GROUPS) {
@@ -134,6 +141,7 @@
         r.cells[2].className = 'unit';
         r.insertCell().textContent = p.description;
         r.cells[3].className = 'desc';
+        r.cells[3].title = p.description;
       }
     }
   }
@@ -495,7 +503,7 @@
     if (!d) { return; }
     const p = plot('geom-plot', { equal: true, xlabel: 'x [m]', ylabel: 'height [m]', margin: [28, 12, 40, 48] });
     p.o.title = 'w ' + fmt(d.w, 4) + ' m,  \u03bb ' + fmt(d.lambda / DEG, 4) + '\u00b0,  rR ' +
-      fmt(d.rR, 3) + ' m,  rF ' + fmt(d.rF, 3) + ' m,  c ' + fmt(d.c * 1000, 3) + ' mm';
+      fmt(d.rR, 3) + ' m,  rF ' + fmt(d.rF, 3) + ' m';
     const [x0, x1, y0, y1] = geomLimits([d]);
     if (!p.begin(x0, x1, y0, y1)) { return; }
     p.grid({ nx: 8, ny: 5 });
@@ -623,7 +631,7 @@
     p.axes();
     p.legend([{ label: 'locus over k', color: '#0072B2', kind: 'dot' }, { label: 'open loop (k = 0)', color: '#1b2430', kind: 'dot' },
       { label: g.gain === null ? 'no gain chosen' : 'chosen k = ' + fmt(g.gain, 4), color: PlotColors.b, kind: 'dot' },
-      { label: '\u00b1 ' + fmt(g.max_freq, 3) + ' rad/s bandwidth', color: '#a0aec0', dash: [4, 4] }], 'bottom-left');
+      { label: '\u00b1 ' + fmt(g.max_freq, 3) + ' rad/s bandwidth', color: '#a0aec0', dash: [4, 4] }], 'left');
   }
 
   /* ---- designs: list, load, save ---------------------------------------- */
@@ -955,6 +963,8 @@
     }
     const search = await get('/api/search');
     if (search.ok && search.data.state === 'running') { poll(); }
+    /* For the browser test: redraws from the state as it is. */
+    window.bikePage = { redraw: () => { drawEig(); drawGeom(); } };
     document.body.dataset.ready = '1';
   }
 

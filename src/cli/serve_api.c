@@ -936,7 +936,9 @@ static void h_search_start(bike_serve *s, const bike_serve_request *q,
         }
         st = bike_search_check_config(&sf->cfg, &err);
     }
-    budget = (double)sf->cfg.starts * (double)sf->cfg.max_evals;
+    budget = (st == BIKE_OK)
+                 ? (double)sf->cfg.starts * (double)sf->cfg.max_evals
+                 : 0.0;
     if ((st == BIKE_OK) && (budget > BIKE_API_MAX_SEARCH_EVALS)) {
         st = bike_err_set(&err, BIKE_EINVAL,
                           "request: the search needs %.0f evaluations "

@@ -131,8 +131,8 @@ def scenario(b, srv, bike, designs, shots):
     check("the parameter table shows lambda in degrees (18)",
           b.eval("document.querySelector('#p-lambda').value") == "18",
           b.eval("document.querySelector('#p-lambda').value"))
-    h_eig0, h_geo0 = canvas_hash(b, "eig-plot"), canvas_hash(b, "geom-plot")
     b.screenshot(os.path.join(shots, "01_benchmark.png"))
+    h_eig0, h_geo0 = canvas_hash(b, "eig-plot"), canvas_hash(b, "geom-plot")
 
     # Edit the trail in the table: 0.08 -> 0.06 m.
     n = draws(b)
@@ -149,9 +149,13 @@ def scenario(b, srv, bike, designs, shots):
     check("the weave speed changes with the trail", w1 != w0, w1)
     check("the new weave speed is the CLI's (bikedesign eig)",
           abs(float(w1.split()[0]) - cw) < 1e-3 * cw, "%s vs %r" % (w1, cw))
-    check("the eigenvalue figure is redrawn",
-          canvas_hash(b, "eig-plot") != h_eig0)
-    check("the drawing is redrawn", canvas_hash(b, "geom-plot") != h_geo0)
+    h_eig1, h_geo1 = canvas_hash(b, "eig-plot"), canvas_hash(b, "geom-plot")
+    b.eval("window.bikePage.redraw()")
+    # Changed by the edit, and what a fresh redraw of the new state gives.
+    check("the eigenvalue figure is redrawn for the new design",
+          h_eig1 != h_eig0 and canvas_hash(b, "eig-plot") == h_eig1)
+    check("the drawing is redrawn for the new design",
+          h_geo1 != h_geo0 and canvas_hash(b, "geom-plot") == h_geo1)
     check("the trail slider follows the table",
           b.eval("Number(document.querySelector('#qn-c').value)") == 0.06)
     check("the design is marked as edited",

@@ -1,0 +1,345 @@
+/* test_io_api.c: the JSON of the server's API (bike_io_api.h): each
+ * request parser's defaults, limits and messages (a known-answer table of
+ * bad bodies), the nesting limit at its edge, a design inside a request
+ * giving the design loader's own message, and the answers' number arrays
+ * reading back exactly (17 significant digits; non-finite as null). */
+#include "bike_test.h"
+
+#include "bike_io_api.h"
+
+#include <cjson/cJSON.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The benchmark as a design object (Meijaard et al. 2007, Table 1). */
+static const char BENCH[] =
+    "{\"w\": 1.02, \"c\": 0.08, \"lambda\": 0.31415926535897931, "
+    "\"g\": 9.81, \"rR\": 0.3, \"rF\": 0.35, \"mR\": 2, \"mB\": 85, "
+    "\"mH\": 4, \"mF\": 3, \"xB\": 0.3, \"zB\": -0.9, \"xH\": 0.9, "
+    "\"zH\": -0.7, \"IRxx\": 0.0603, \"IRyy\": 0.12, \"IBxx\": 9.2, "
+    "\"IByy\": 11, \"IBzz\": 2.8, \"IBxz\": 2.4, \"IHxx\": 0.05892, "
+    "\"IHyy\": 0.06, \"IHzz\": 0.00708, \"IHxz\": -0.00756, "
+    "\"IFxx\": 0.1405, \"IFyy\": 0.28}";
+
+/* {"design": BENCH<extra>}, allocated. */
+static char *with(const char *extra)
+{
+    size_t n = strlen(BENCH) + strlen(extra) + 16;
+    char *s = malloc(n);
+    assert_non_null(s);
+    (void)snprintf(s, n, "{\"design\": %s%s}", BENCH, extra);
+    return s;
+}
+
+static void test_eig_defaults(void **state)
+{
+    bike_api_eig_req r;
+    bike_err err;
+    char *b = with(", \"apply\": {\"kF\": 0.7, \"c\": 0.06}");
+
+    (void)state;
+    assert_int_equal(bike_api_parse_eig(b, strlen(b), &r, &err), BIKE_OK);
+    assert_close(r.from, 0.0, 0, 0);
+    assert_close(r.to, 10.0, 0, 0);
+    assert_int_equal(r.points, 1001);
+    assert_close(r.d.p.lambda, 0.31415926535897931, 0, 0);
+    assert_int_equal(r.napply, 2);
+    assert_string_equal(r.apply_name[0], "kF");
+    assert_close(r.apply_value[1], 0.06, 0, 0);
+    free(b);
+}
+
+typedef int (*parse_fn)(const char *text, size_t len, void *req,
+                        bike_err *err);
+
+static int p_eig(const char *t, size_t n, void *r, bike_err *e)
+{
+    return bike_api_parse_eig(t, n, r, e);
+}
+static int p_sim(const char *t, size_t n, void *r, bike_err *e)
+{
+    return bike_api_parse_sim(t, n, r, e);
+}
+static int p_gains(const char *t, size_t n, void *r, bike_err *e)
+{
+    return bike_api_parse_gains(t, n, r, e);
+}
+static int p_save(const char *t, size_t n, void *r, bike_err *e)
+{
+    return bike_api_parse_save(t, n, r, e);
+}
+static int p_search(const char *t, size_t n, void *r, bike_err *e)
+{
+    int st = bike_api_parse_search(t, n, r, e);
+    if (st == BIKE_OK) {
+        free(((bike_api_search_req *)r)->config);
+    }
+    return st;
+}
+
+/* Bad bodies: parser, body (a "%s" is replaced by BENCH), the message. */
+static const struct {
+    parse_fn fn;
+    const char *body, *want;
+} BAD[] = {
+    {p_eig, "", "request: empty body"},
+    {p_eig, "[1]", "request: must be a JSON object"},
+    {p_eig, "{\"design\": ", "request: not valid JSON (error near byte"},
+    {p_eig, "{}", "request: \"design\": missing key"},
+    {p_eig, "{\"design\": 1}", "request: \"design\": must be a JSON object"},
+    {p_eig, "{\"design\": {\"w\": 1}}", "design: \"c\": missing key"},
+    {p_eig, "{\"design\": %s, \"x\": 1}", "request: \"x\": unknown key "
+                                          "(known: design, from,"},
+    {p_eig, "{\"design\": %s, \"to\": 1, \"to\": 2}",
+     "request: \"to\": duplicate key"},
+    {p_eig, "{\"design\": %s, \"points\": 1}",
+     "request: \"points\": must be a whole number from 2 to 10001"},
+    {p_eig, "{\"design\": %s, \"points\": 2.5}", "\"points\": must be a "
+                                                 "whole number"},
+    {p_eig, "{\"design\": %s, \"to\": 101}",
+     "request: \"to\": must be a number from 0 to 100 [m/s]"},
+    {p_eig, "{\"design\": %s, \"from\": 4, \"to\": 3}",
+     "request: \"to\": must be greater than \"from\""},
+    {p_eig, "{\"design\": %s, \"apply\": {\"zz\": 1}}",
+     "request: \"apply.zz\": not a parameter or a design quantity"},
+    {p_eig, "{\"design\": %s, \"apply\": [1]}",
+     "request: \"apply\": must be an object"},
+    {p_eig, "{\"design\": %s, \"apply\": {\"c\": \"x\"}}",
+     "request: \"apply.c\": must be a finite number"},
+    {p_sim, "{\"design\": %s}", "request: \"speed\": missing key"},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"model\": \"nonlinear\"}",
+     "request: \"model\": 'nonlinear' is not available: only \"linear\""},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"control\": \"yaw\"}",
+     "request: \"control\": must be \"none\", \"roll-rate\" or "
+     "\"roll-angle\""},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"duration\": 61}",
+     "request: \"duration\": must be a number from 0.001 to 60 [s]"},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"duration\": 1, \"step\": 2}",
+     "request: \"step\": must not exceed \"duration\""},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"duration\": 60, "
+            "\"step\": 0.002}",
+     "request: \"step\": duration / step gives more than 20001 rows"},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [1, 2, 3]}",
+     "request: \"x0\": must be 4 numbers"},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [1, 2, 3, 11]}",
+     "request: \"x0\": must be 4 finite numbers within [-10, 10]"},
+    {p_gains, "{\"design\": %s, \"speed\": 2, \"feedback\": \"yaw\"}",
+     "request: \"feedback\": must be \"roll-rate\" or \"roll-angle\""},
+    {p_gains, "{\"design\": %s, \"speed\": 2, \"max_freq\": 0}",
+     "request: \"max_freq\": must be a number from 0.001 to 1000"},
+    {p_save, "{\"design\": %s}", "request: \"file\": missing key"},
+    {p_save, "{\"file\": \"../x.json\", \"design\": %s}",
+     "'../x.json': not a valid name"},
+    {p_save, "{\"file\": \"x.json\", \"design\": {\"w\": -1}}",
+     "x.json: \"c\": missing key"},
+    {p_save, "{\"file\": \"x.json\", \"design\": %s, \"overwrite\": 1}",
+     "request: \"overwrite\": must be true or false"},
+    {p_search, "{}", "request: \"file\": give either \"file\""},
+    {p_search, "{\"file\": \"a.json\", \"config\": {}}",
+     "request: \"file\": give either"},
+    {p_search, "{\"config\": 1}", "request: \"config\": must be a JSON "
+                                  "object"},
+    {p_search, "{\"file\": \"a.json\", \"starts\": 0}",
+     "request: \"starts\": must be a whole number from 1 to 1024"},
+    {p_search, "{\"file\": \"a.json\", \"threads\": 5}",
+     "request: \"threads\": must be a whole number from 1 to 4"},
+    {p_search, "{\"file\": \"a.json\", \"seed\": -1}",
+     "request: \"seed\": must be a whole number from 0 to 4294967295"},
+};
+
+static void test_bad_bodies(void **state)
+{
+    static union {
+        bike_api_eig_req e;
+        bike_api_sim_req s;
+        bike_api_gains_req g;
+        bike_api_save_req v;
+        bike_api_search_req q;
+    } req;
+    char body[4096];
+    bike_err err;
+    size_t i;
+
+    (void)state;
+    for (i = 0; i < sizeof(BAD) / sizeof(BAD[0]); i++) {
+        const char *pct = strstr(BAD[i].body, "%s");
+        if (pct != NULL) {
+            (void)snprintf(body, sizeof(body), "%.*s%s%s",
+                           (int)(pct - BAD[i].body), BAD[i].body, BENCH,
+                           pct + 2);
+        } else {
+            (void)snprintf(body, sizeof(body), "%s", BAD[i].body);
+        }
+        err.msg[0] = '\0';
+        if ((BAD[i].fn(body, strlen(body), &req, &err) != BIKE_EINVAL) ||
+            (strstr(err.msg, BAD[i].want) == NULL)) {
+            print_error("case %zu: %s\n  got: %s\n  want: %s\n", i, body,
+                        err.msg, BAD[i].want);
+            fail();
+        }
+    }
+}
+
+/* The nesting limit at its edge: BIKE_API_MAX_DEPTH levels pass the
+ * depth check (and fail later as a bad design), one more is refused. */
+static void test_depth(void **state)
+{
+    bike_api_eig_req r;
+    bike_err err;
+    char body[256];
+    size_t d, i;
+
+    (void)state;
+    for (d = BIKE_API_MAX_DEPTH - 1; d <= BIKE_API_MAX_DEPTH; d++) {
+        size_t n = (size_t)snprintf(body, sizeof(body), "{\"design\": ");
+        for (i = 0; i < d; i++) {
+            body[n++] = '[';
+        }
+        for (i = 0; i < d; i++) {
+            body[n++] = ']';
+        }
+        body[n++] = '}';
+        body[n] = '\0';
+        assert_int_equal(bike_api_parse_eig(body, n, &r, &err), BIKE_EINVAL);
+        if (d + 1 <= BIKE_API_MAX_DEPTH) {
+            assert_non_null(strstr(err.msg, "must be a JSON object"));
+        } else {
+            assert_non_null(strstr(err.msg, "nested deeper than 32"));
+        }
+    }
+    /* Brackets inside strings do not count. */
+    (void)snprintf(body, sizeof(body), "{\"design\": {\"name\": \"%s\"}}",
+                   "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[");
+    assert_int_equal(bike_api_parse_eig(body, strlen(body), &r, &err),
+                     BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "missing key"));
+}
+
+/* 1,001 speeds of awkward doubles print and read back exactly. */
+static void test_numbers_exact(void **state)
+{
+    enum { N = 1001 };
+    static double v[N], re[4 * N], im[4 * N];
+    static bike_mode mode[4 * N];
+    double quant[BIKE_API_NQUANT];
+    bike_api_eig_resp r;
+    bike_stable_set set;
+    bike_design d;
+    cJSON *o, *a;
+    char *text;
+    size_t i, j;
+
+    (void)state;
+    memset(&d, 0, sizeof(d));
+    bike_params_benchmark(&d.p);
+    for (i = 0; i < BIKE_API_NQUANT; i++) {
+        quant[i] = (double)i / 3.0;
+    }
+    for (i = 0; i < N; i++) {
+        v[i] = 0.1 * (double)i;
+        for (j = 0; j < 4; j++) {
+            re[4 * i + j] = sin(2.385 * (double)(i + 7 * j)) *
+                            pow(10.0, (double)((int)(i % 41) - 20));
+            im[4 * i + j] = (j < 2) ? 1.0 / 3.0 + (double)i : 0.0;
+            mode[4 * i + j] = (bike_mode)j;
+        }
+    }
+    re[5] = NAN;
+    re[6] = HUGE_VAL;
+    re[7] = -0.0;
+    set.n = 0;
+    memset(&r, 0, sizeof(r));
+    r.d = &d;
+    r.quant = quant;
+    r.to = 100.0;
+    r.n = N;
+    r.v = v;
+    r.re = re;
+    r.im = im;
+    r.mode = mode;
+    r.set = &set;
+    r.weave = r.capsize = r.lowest = r.onset = NAN;
+    text = bike_api_eig_json(&r);
+    assert_non_null(text);
+    o = cJSON_Parse(text);
+    assert_non_null(o);
+    a = cJSON_GetObjectItemCaseSensitive(o, "real");
+    for (j = 0; j < 4; j++) {
+        cJSON *col = cJSON_GetArrayItem(a, (int)j);
+        cJSON *icol = cJSON_GetArrayItem(
+            cJSON_GetObjectItemCaseSensitive(o, "imag"), (int)j);
+        cJSON *mcol = cJSON_GetArrayItem(
+            cJSON_GetObjectItemCaseSensitive(o, "modes"), (int)j);
+        assert_int_equal(cJSON_GetArraySize(col), N);
+        for (i = 0; i < N; i++) {
+            double want = re[4 * i + j];
+            cJSON *it = cJSON_GetArrayItem(col, (int)i);
+            if (!isfinite(want)) {
+                assert_true(cJSON_IsNull(it));
+            } else {
+                assert_true(cJSON_IsNumber(it));
+                assert_true(it->valuedouble == want);
+            }
+            assert_true(cJSON_GetArrayItem(icol, (int)i)->valuedouble ==
+                        im[4 * i + j]);
+            assert_int_equal(cJSON_GetArrayItem(mcol, (int)i)->valueint,
+                             (int)j);
+        }
+    }
+    for (i = 0; i < N; i++) {
+        assert_true(cJSON_GetArrayItem(
+                        cJSON_GetObjectItemCaseSensitive(o, "speeds"),
+                        (int)i)
+                        ->valuedouble == v[i]);
+    }
+    assert_true(cJSON_IsNull(
+        cJSON_GetObjectItemCaseSensitive(o, "weave_speed")));
+    cJSON_Delete(o);
+    free(text);
+}
+
+static void test_config_base(void **state)
+{
+    static const char CFG[] = "{\"name\": \"x\", \"base\": \"../b.json\", "
+                              "\"variables\": {}}";
+    char base[64], *t;
+
+    (void)state;
+    assert_int_equal(bike_api_config_base(CFG, strlen(CFG), base,
+                                          sizeof(base)),
+                     1);
+    assert_string_equal(base, "../b.json");
+    assert_int_equal(bike_api_config_base("{\"base\": 1}", 11, base,
+                                          sizeof(base)),
+                     0);
+    assert_int_equal(bike_api_config_base("{", 1, base, sizeof(base)), 0);
+    t = bike_api_config_rebase(CFG, strlen(CFG), "/abs/b.json");
+    assert_non_null(t);
+    assert_non_null(strstr(t, "\"base\":\"/abs/b.json\""));
+    assert_null(strstr(t, "../b.json"));
+    free(t);
+    assert_null(bike_api_config_rebase("[1]", 3, "x"));
+}
+
+static void test_error_json(void **state)
+{
+    char *t = bike_api_error_json(400, "design: \"w\": must be > 0");
+
+    (void)state;
+    assert_string_equal(t, "{\"error\":\"design: \\\"w\\\": must be > 0\","
+                           "\"status\":400}");
+    free(t);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_eig_defaults),
+        cmocka_unit_test(test_bad_bodies),
+        cmocka_unit_test(test_depth),
+        cmocka_unit_test(test_numbers_exact),
+        cmocka_unit_test(test_config_base),
+        cmocka_unit_test(test_error_json),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
