@@ -244,7 +244,7 @@ static void test_numbers_exact(void **state)
             mode[4 * i + j] = (bike_mode)j;
         }
     }
-    re[5] = NAN;
+    re[5] = (double)NAN;
     re[6] = HUGE_VAL;
     re[7] = -0.0;
     set.n = 0;
@@ -258,7 +258,7 @@ static void test_numbers_exact(void **state)
     r.im = im;
     r.mode = mode;
     r.set = &set;
-    r.weave = r.capsize = r.lowest = r.onset = NAN;
+    r.weave = r.capsize = r.lowest = r.onset = (double)NAN;
     text = bike_api_eig_json(&r);
     assert_non_null(text);
     o = cJSON_Parse(text);

@@ -551,7 +551,7 @@ static void quantities(const bike_params *p, double q[BIKE_API_NQUANT])
 
     if (cfg == NULL) {
         for (i = 0; i < BIKE_API_NQUANT; i++) {
-            q[i] = NAN;
+            q[i] = (double)NAN;
         }
         return;
     }
@@ -966,7 +966,7 @@ static void h_search_start(bike_serve *s, const bike_serve_request *q,
                    (rq.config != NULL) ? "" : rq.file);
     ss->evals = 0;
     ss->budget = (size_t)budget;
-    ss->best = NAN;
+    ss->best = (double)NAN;
     ss->error[0] = '\0';
     ss->seconds = 0.0;
     atomic_store(&ss->stop, 0);
@@ -1233,7 +1233,7 @@ int bike_serve_new(bike_folder *folder, const bike_serve_opts *o,
     }
     pthread_mutex_init(&s->lock, NULL);
     atomic_init(&s->search.stop, 0);
-    s->search.best = NAN;
+    s->search.best = (double)NAN;
     *out = s;
     return BIKE_OK;
 }
