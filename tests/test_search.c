@@ -293,13 +293,15 @@ static void test_deterministic(void **state)
 }
 
 /* The stop hook: a hook that never fires leaves the result bit-identical;
- * one that fires after STOP_AFTER calls ends the search at once (each
- * worker returns after its next evaluation, no local stage or further
- * start runs), also from inside an MLSL local optimizer, with BIKE_EFAIL
- * and "the search was stopped". */
+ * one that fires after STOP_AFTER calls ends the search (no evaluation is
+ * scored after it, no local stage or further start runs; NLopt returns at
+ * its next check, for CRS2 at worst after its initial population), also
+ * from inside an MLSL local optimizer, with BIKE_EFAIL and "the search was
+ * stopped". */
 #define STOP_AFTER 700
 typedef struct stop_count {
     atomic_size_t calls;
+    atomic_size_t fired;  /* calls that asked to stop */
     size_t after; /* fire when calls exceed this (0: never) */
 } stop_count;
 
@@ -307,7 +309,12 @@ static int stop_hook(void *ctx)
 {
     stop_count *s = ctx;
     size_t n = atomic_fetch_add(&s->calls, 1) + 1;
-    return (s->after > 0) && (n > s->after);
+    int stop = (s->after > 0) && (n > s->after);
+
+    if (stop) {
+        atomic_fetch_add(&s->fired, 1);
+    }
+    return stop;
 }
 
 static void test_stop(void **state)
@@ -340,13 +347,19 @@ static void test_stop(void **state)
         (void)snprintf(c.global_alg, sizeof(c.global_alg), "%s", GLOBALS[g]);
         c.max_evals = 1000000; /* would take minutes */
         atomic_init(&sc.calls, 0);
+        atomic_init(&sc.fired, 0);
         sc.after = STOP_AFTER;
         a = NULL;
         assert_int_equal(bike_search_run(&c, &o, &a, &err), BIKE_EFAIL);
         assert_null(a);
         assert_string_equal(err.msg, "the search was stopped");
-        /* One more call per worker thread at most. */
-        assert_true(atomic_load(&sc.calls) <= STOP_AFTER + o.threads);
+        /* NLopt looks at the stop between its own steps: CRS2 fills its
+         * initial population of 10 (n + 1) points (NLopt's default)
+         * without looking, so a worker may call up to that many more
+         * times (each returning at once); then the start ends. */
+        assert_true(atomic_load(&sc.fired) >= 1);
+        assert_true(atomic_load(&sc.fired) <=
+                    o.threads * (10 * (c.nvars + 1) + 1));
     }
 }
 

@@ -199,8 +199,10 @@ typedef void (*bike_search_progress_fn)(void *ctx, size_t evals,
 
 /* Stop hook: called before every evaluation, from worker threads, maybe
  * concurrently (it must be thread-safe, e.g. read an atomic flag).  When
- * it returns nonzero the search stops (nlopt_force_stop) and
- * bike_search_run returns BIKE_EFAIL, "the search was stopped". */
+ * it returns nonzero the search stops (nlopt_force_stop; the calls NLopt
+ * still makes before it looks, e.g. the rest of CRS2's initial
+ * population, return at once) and bike_search_run returns BIKE_EFAIL,
+ * "the search was stopped". */
 typedef int (*bike_search_stop_fn)(void *ctx);
 
 typedef struct bike_search_run_opts {
