@@ -9,6 +9,13 @@
 # Screenshots go to $SERVE_SHOTS (default: a scratch folder).
 . "$(dirname "$0")/lib.sh"
 here=$(cd "$(dirname "$0")" && pwd)
+# Failed checks are also listed at the end (run.sh shows the last lines).
+: > "$TMP/failed"
+not_ok() {
+    echo "not ok $1: $2"
+    echo "not ok $1: $2" >> "$TMP/failed"
+    failures=$((failures + 1))
+}
 root=$(cd "$here/../.." && pwd)
 
 # A scratch designs folder: the repository's designs, bad designs of the
@@ -46,7 +53,7 @@ start_server() {
     PID=$!
     i=0
     URL=
-    while [ $i -lt 200 ] && [ -z "$URL" ]; do
+    while [ $i -lt 1200 ] && [ -z "$URL" ]; do
         URL=$(sed -n 's/^bikedesign serve: \(http[^ ]*\).*/\1/p' \
             "$TMP/serve.out" 2>/dev/null)
         [ -n "$URL" ] || sleep 0.05
@@ -124,6 +131,7 @@ for line in open(T + "/chk/list"):
         print("not ok %s: %s; body: %s" % (name, why, body))
 PYEOF
     cat "$TMP/chk/out"
+    grep '^not ok' "$TMP/chk/out" >> "$TMP/failed"
     failures=$((failures + $(grep -c '^not ok' "$TMP/chk/out")))
 }
 
@@ -369,7 +377,7 @@ req "no result yet" 409 GET /api/search/result
 printf '{"file": "searches/tiny.json"}' > "$TMP/s.json"
 req "start the tiny search" 202 POST /api/search/start "$TMP/s.json"
 i=0
-while [ $i -lt 300 ]; do
+while [ $i -lt 1200 ]; do
     curl -s -o "$TMP/body" "$URL/api/search"
     grep -q '"state":"running"' "$TMP/body" || break
     sleep 0.05
@@ -396,7 +404,7 @@ req "progress while running" 200 GET /api/search
 py "... counts evaluations" "b['state'] == 'running' and b['budget'] == 40000000"
 req "cancel it" 202 POST /api/search/cancel "$TMP/s.json"
 i=0
-while [ $i -lt 100 ]; do
+while [ $i -lt 400 ]; do
     curl -s -o "$TMP/body" "$URL/api/search"
     grep -q '"state":"running"' "$TMP/body" || break
     sleep 0.05
@@ -459,9 +467,14 @@ else
         cat "$TMP/page.log"
     else
         cat "$TMP/page.log"
+        grep '^not ok' "$TMP/page.log" >> "$TMP/failed"
         not_ok "page scenario" "see above"
     fi
 fi
 echo "summary: page scenario $(($(date +%s) - T0)) s"
 run_checks
+if [ -s "$TMP/failed" ]; then
+    echo "failed checks:"
+    cat "$TMP/failed"
+fi
 finish

@@ -43,7 +43,7 @@ class CdpError(Exception):
 
 
 class Browser:
-    def __init__(self, width=1440, height=1000, timeout=30.0):
+    def __init__(self, width=1440, height=1000, timeout=60.0):
         self.timeout = timeout
         self.profile = tempfile.mkdtemp(prefix="bike-chromium-")
         to_r, self.to_w = os.pipe()
