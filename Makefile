@@ -7,6 +7,8 @@
 #   make run      make deps, then the default work into results/
 #   make bench    speed figures into results/bench/bench.txt
 #   make golden   regenerates tests/golden/ on purpose (prints the diff)
+#   make screenshots SHOTS=DIR  the design page (bikedesign serve) in
+#                 headless Chromium, one PNG per stage, into DIR
 #   make install  PREFIX=/usr/local DESTDIR=  (never runs apt)
 #
 # The sources are in layers (ARCHITECTURE.md): core < io < app < report <
@@ -39,10 +41,14 @@ pc_cflags = $(shell pkg-config --cflags $(1) 2>/dev/null)
 PC_CORE   := $(call pc_cflags,nlopt lapacke openblas)
 PC_IO     := $(call pc_cflags,libcjson)
 PC_REPORT := $(call pc_cflags,plplot)
+PC_CLI    := $(call pc_cflags,libmicrohttpd)
 SUN_LIBS  := $(shell pkg-config --libs sundials-arkode sundials-nvecserial \
                2>/dev/null || echo -lsundials_arkode -lsundials_nvecserial)
 LIBS = $(shell pkg-config --libs nlopt lapacke openblas libcjson plplot \
          2>/dev/null) $(SUN_LIBS) -lpthread -lm
+# libmicrohttpd: the HTTP server of `bikedesign serve` (cli layer only).
+LIBS_CLI := $(shell pkg-config --libs libmicrohttpd 2>/dev/null || \
+              echo -lmicrohttpd)
 
 LAYERS = core io app report cli
 INC_core   = -Iinclude/core
@@ -54,7 +60,7 @@ PKG_core   = $(PC_CORE)
 PKG_io     = $(PC_CORE) $(PC_IO)
 PKG_app    = $(PKG_io)
 PKG_report = $(PKG_app) $(PC_REPORT)
-PKG_cli    = $(PKG_report)
+PKG_cli    = $(PKG_report) $(PC_CLI)
 
 CFLAGS_BASE = $(WARN) $(OPT) $(SAN) $(CFLAGS)
 CFLAGS_ALL  = $(CFLAGS_BASE) $(INC_cli) $(PKG_cli)
@@ -62,12 +68,16 @@ CFLAGS_ALL  = $(CFLAGS_BASE) $(INC_cli) $(PKG_cli)
 LIB_LAYERS = core io app report
 LIB_SRC = $(foreach l,$(LIB_LAYERS),$(wildcard src/$(l)/*.c)) \
           $(filter-out src/cli/main.c,$(wildcard src/cli/*.c))
-LIB_OBJ = $(patsubst src/%.c,$(BUILD)/%.o,$(LIB_SRC))
+# The page (web/) is compiled into the binary: tools/embed.c writes it as
+# byte arrays into $(BUILD)/gen/serve_assets.c (part of the cli layer).
+WEB_FILES = $(sort $(wildcard web/*.html web/*.css web/*.js web/*.svg))
+GEN_OBJ = $(BUILD)/gen/serve_assets.o
+LIB_OBJ = $(patsubst src/%.c,$(BUILD)/%.o,$(LIB_SRC)) $(GEN_OBJ)
 TEST_SRC = $(wildcard tests/test_*.c)
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
 .PHONY: all deps build test check-layers unit cli-test sanitize fuzz \
-        fuzz-short bench run install clean golden
+        fuzz-short bench run install clean golden screenshots
 
 all: build
 
@@ -93,7 +103,19 @@ deps:
 build: $(BIN)
 
 $(BIN): $(BUILD)/libbike.a $(BUILD)/cli/main.o
-	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/libbike.a $(LIBS)
+	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/libbike.a $(LIBS) \
+	  $(LIBS_CLI)
+
+$(BUILD)/tools/embed: tools/embed.c
+	@mkdir -p $(@D)
+	$(CC) $(WARN) -O2 -o $@ $<
+
+$(BUILD)/gen/serve_assets.c: $(BUILD)/tools/embed $(WEB_FILES)
+	@mkdir -p $(@D)
+	$(BUILD)/tools/embed $@ web $(WEB_FILES)
+
+$(GEN_OBJ): $(BUILD)/gen/serve_assets.c
+	$(CC) $(CFLAGS_BASE) $(INC_cli) -c -o $@ $<
 
 $(BUILD)/libbike.a: $(LIB_OBJ)
 	rm -f $@
@@ -111,7 +133,7 @@ $(foreach l,$(LAYERS),$(eval $(call layer_rule,$(l))))
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libbike.a
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(BUILD)/libbike.a \
-	  $(LIBS) -lcmocka
+	  $(LIBS) $(LIBS_CLI) -lcmocka
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/cli/main.d $(TEST_BIN:=.d) \
          $(BUILD)/bench.d $(BUILD)/bench_search.d $(BUILD)/bench_sens.d
@@ -158,18 +180,28 @@ fuzz fuzz-short:
 
 bench: build $(BUILD)/bench $(BUILD)/bench_search $(BUILD)/bench_sens
 	@mkdir -p results/bench
-	@{ $(BUILD)/bench && $(BUILD)/bench_search && $(BUILD)/bench_sens; } | \
+	@{ $(BUILD)/bench && $(BUILD)/bench_search && $(BUILD)/bench_sens && \
+	   python3 bench/bench_serve.py ./$(BIN); } | \
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt
 
 $(BUILD)/bench: bench/bench.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS) $(LIBS_CLI)
 
 $(BUILD)/bench_search: bench/bench_search.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS) $(LIBS_CLI)
 
 $(BUILD)/bench_sens: bench/bench_sens.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS) $(LIBS_CLI)
+
+# The page's scenario of tests/serve/page_test.py (the browser test of
+# make test) on a scratch copy of designs/, keeping its screenshots.
+SHOTS ?= results/serve
+screenshots: build
+	@rm -rf build/screenshots-designs && cp -r designs build/screenshots-designs
+	@python3 tests/serve/page_test.py ./$(BIN) build/screenshots-designs $(SHOTS)
+	@rm -rf build/screenshots-designs
+	@echo "screenshots in $(SHOTS)/"
 
 run: deps
 	@$(MAKE) --no-print-directory build

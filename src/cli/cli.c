@@ -4,6 +4,7 @@
 #include "bike_io_json.h"
 #include "bike_model.h"
 #include "bike_report.h"
+#include "bike_serve.h"
 
 #include <errno.h>
 #include <math.h>
@@ -27,6 +28,7 @@ static const bike_cmd COMMANDS[] = {
     {"import", bike_cmd_import, "read a BicycleParameters text file"},
     {"export", bike_cmd_export, "write a design as BicycleParameters text"},
     {"gallery", bike_cmd_gallery, "list designs/ in designs/README.md"},
+    {"serve", bike_cmd_serve, "the design page in the browser (and its API)"},
 };
 
 #define NCOMMANDS (sizeof(COMMANDS) / sizeof(COMMANDS[0]))

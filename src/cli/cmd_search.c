@@ -137,6 +137,7 @@ static int run_search(const search_args *a, const bike_search_file *sf,
     int st;
 
     bike_cli_progress_start(&pc);
+    memset(&ro, 0, sizeof(ro)); /* no stop hook */
     ro.threads = sf->threads;
     ro.progress = (!a->quiet && isatty(2)) ? bike_cli_progress_search : NULL;
     ro.progress_ctx = &pc;
