@@ -1,0 +1,1080 @@
+/* test_whipple.c: the nonlinear Whipple-Carvallo bicycle
+ * (src/core/whipple.c): published accelerations at one state, the
+ * linearization against the benchmark matrices, conservation of energy and
+ * of the contact constraint, the second-order agreement with the linear
+ * model, inputs, skates, and every error path.  Time histories use
+ * tests/whipple_ode.h (ARKODE ERKStep, Dormand-Prince 5(4)). */
+#include "bike_test.h"
+
+#include <string.h>
+
+#include "bike_model.h"
+#include "bike_params.h"
+#include "bike_whipple.h"
+#include "whipple_ode.h"
+
+static const double PI = 3.14159265358979323846;
+
+/* ---- Basu-Mandal, Chatterjee & Papadopoulos 2007 --------------------- */
+
+/* Basu-Mandal, Chatterjee & Papadopoulos (2007), "Hands-free circular
+ * motions of a benchmark bicycle", Proc. R. Soc. A 463:1983-2003,
+ * Table 1: the benchmark bicycle (Meijaard et al. 2007, Table 1, g =
+ * 9.81), no torques.  Their coordinates: x, y, z of the rear wheel centre
+ * in a ground frame with z up (their x points backwards: it is minus ours,
+ * their y is ours); yaw theta (minus ours); psi = pi/2 - roll; phi = pi -
+ * pitch (pi when upright); steer psi_f, rear and front wheel angles
+ * beta_r, beta_f (each minus ours).  These relations were derived here
+ * from the two frames and are checked below by the state itself: the
+ * pitch solved from their roll and steer, and the yaw rate, pitch rate,
+ * wheel rates and rear wheel centre velocity derived from three speeds,
+ * must reproduce their other printed rates. */
+enum { BM_X, BM_Y, BM_Z, BM_THETA, BM_PSI, BM_PHI, BM_PSIF, BM_BR, BM_BF };
+static const double BM_Q[9] = {0.0, 0.0, 0.2440472102925, 0.0,
+                               0.9501292851472, 3.1257073014894,
+                               0.2311385135743, 0.0, 0.0};
+static const double BM_QD[9] = {-2.8069345714545, -0.1480982396001,
+                                0.1058778746261, 0.7830033527065,
+                                0.6068425835418, -0.0119185528069,
+                                0.4859824687093, 8.9129896614890,
+                                8.0133620584155};
+static const double BM_QDD[9] = {-0.5041626315047, -0.3449706619454,
+                                 -1.4604528332980, 0.8353281706379,
+                                 -7.8555281128244, 0.1205543897884,
+                                 -4.6198904039403, 1.8472554144217,
+                                 2.4548072904550};
+static const char *const BM_NAME[9] = {"x", "y", "z", "theta", "psi",
+                                       "phi", "psi_f", "beta_r", "beta_f"};
+
+static void benchmark_whipple(bike_whipple *w)
+{
+    bike_params p;
+    bike_err err;
+
+    bike_params_benchmark(&p);
+    if (bike_whipple_init(w, &p, &err) != BIKE_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+}
+
+/* Our state from BM07's: roll, steer and their rates directly; the
+ * forward speed from their rear wheel centre velocity c' (ours: minus
+ * their x and z components): the rear contact moves at c' + rR l3', l3'
+ * = wL x l3, wL = yaw rate z + roll rate l1. */
+static void bm07_state(const bike_whipple *w, double x[BIKE_WHIPPLE_NX])
+{
+    double rR = w->p.rR, yaw, roll, yawd, rolld, l1[3], l3[3], wl[3];
+    double vp[3];
+    bike_err err;
+
+    memset(x, 0, BIKE_WHIPPLE_NX * sizeof(double));
+    yaw = -BM_Q[BM_THETA];
+    roll = PI / 2.0 - BM_Q[BM_PSI];
+    yawd = -BM_QD[BM_THETA];
+    rolld = -BM_QD[BM_PSI];
+    x[BIKE_WHIPPLE_YAW] = yaw;
+    x[BIKE_WHIPPLE_ROLL] = roll;
+    x[BIKE_WHIPPLE_STEER] = -BM_Q[BM_PSIF];
+    x[BIKE_WHIPPLE_ROLL_RATE] = rolld;
+    x[BIKE_WHIPPLE_STEER_RATE] = -BM_QD[BM_PSIF];
+    l1[0] = cos(yaw);
+    l1[1] = sin(yaw);
+    l1[2] = 0.0;
+    l3[0] = sin(yaw) * sin(roll);
+    l3[1] = -cos(yaw) * sin(roll);
+    l3[2] = cos(roll);
+    wl[0] = rolld * l1[0];
+    wl[1] = rolld * l1[1];
+    wl[2] = yawd;
+    vp[0] = -BM_QD[BM_X] + rR * (wl[1] * l3[2] - wl[2] * l3[1]);
+    vp[1] = BM_QD[BM_Y] + rR * (wl[2] * l3[0] - wl[0] * l3[2]);
+    vp[2] = -BM_QD[BM_Z] + rR * (wl[0] * l3[1] - wl[1] * l3[0]);
+    /* Rolling without slip: the rear contact has no sideways or vertical
+     * velocity (BM07's rounded rates give 2e-14 and 5e-14 m/s). */
+    assert_close(vp[0] * l1[1] - vp[1] * l1[0], 0.0, 0.0, 1e-13);
+    assert_close(vp[2], 0.0, 0.0, 1e-13);
+    x[BIKE_WHIPPLE_SPEED] = vp[0] * l1[0] + vp[1] * l1[1];
+    assert_int_equal(bike_whipple_consistent(w, x, &err), BIKE_OK);
+}
+
+/* BM07 Table 1: the configuration and rates.  Our pitch solved from their
+ * roll and steer is pi - phi (printed to 14 digits, so 5e-14); the yaw
+ * rate, pitch rate and wheel rates that rolling implies, and the rear
+ * wheel centre's height and vertical velocity, are their printed values
+ * to the last digit (13 significant digits: 1e-12 relative). */
+static void test_bm07_state(void **state)
+{
+    bike_whipple w;
+    bike_whipple_eval ev;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX];
+
+    (void)state;
+    benchmark_whipple(&w);
+    bm07_state(&w, x);
+    assert_close(x[BIKE_WHIPPLE_PITCH], PI - BM_Q[BM_PHI], 0.0, 1e-13);
+    assert_int_equal(bike_whipple_evaluate(&w, x, NULL, &ev, &err),
+                     BIKE_OK);
+    assert_close(ev.pitch, x[BIKE_WHIPPLE_PITCH], 0.0, 1e-16);
+    assert_close(ev.qd[2], -BM_QD[BM_THETA], 1e-12, 0.0);
+    assert_close(ev.qd[4], -BM_QD[BM_PHI], 1e-11, 0.0);
+    assert_close(ev.qd[6], -BM_QD[BM_BR], 1e-12, 0.0);
+    assert_close(ev.qd[7], -BM_QD[BM_BF], 1e-12, 0.0);
+    assert_close(-ev.rear_centre[2], BM_Q[BM_Z], 1e-12, 0.0);
+    assert_close(-ev.rear_centre_vel[0], BM_QD[BM_X], 1e-12, 0.0);
+    assert_close(ev.rear_centre_vel[1], BM_QD[BM_Y], 1e-12, 0.0);
+    assert_close(-ev.rear_centre_vel[2], BM_QD[BM_Z], 1e-12, 0.0);
+    /* Both contact points on the ground. */
+    assert_close(ev.front_contact[2], 0.0, 0.0, 1e-15);
+    assert_close(bike_whipple_contact_residual(&w, x), 0.0, 0.0, 1e-15);
+}
+
+/* BM07 Table 1: all nine accelerations, to 1e-12 relative (each is
+ * printed to 13-14 significant digits, and the printed state's own
+ * rounding moves them by up to about 1e-13). */
+static void test_bm07_accelerations(void **state)
+{
+    bike_whipple w;
+    bike_whipple_eval ev;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX], got[9], worst = 0.0;
+    size_t i;
+
+    (void)state;
+    benchmark_whipple(&w);
+    bm07_state(&w, x);
+    assert_int_equal(bike_whipple_evaluate(&w, x, NULL, &ev, &err),
+                     BIKE_OK);
+    got[BM_X] = -ev.rear_centre_acc[0];
+    got[BM_Y] = ev.rear_centre_acc[1];
+    got[BM_Z] = -ev.rear_centre_acc[2];
+    got[BM_THETA] = -ev.qdd[2];
+    got[BM_PSI] = -ev.qdd[3];
+    got[BM_PHI] = -ev.qdd[4];
+    got[BM_PSIF] = -ev.qdd[5];
+    got[BM_BR] = -ev.qdd[6];
+    got[BM_BF] = -ev.qdd[7];
+    for (i = 0; i < 9; i++) {
+        double rel = fabs(got[i] - BM_QDD[i]) / fabs(BM_QDD[i]);
+        print_message("BM07 %-6s %.16g (published %.13g, rel. error "
+                      "%.2g)\n",
+                      BM_NAME[i], got[i], BM_QDD[i], rel);
+        worst = fmax(worst, rel);
+        assert_close(got[i], BM_QDD[i], 1e-12, 0.0);
+    }
+    print_message("BM07 Table 1: worst relative error %.2g\n", worst);
+    /* The roll and steer accelerations are the model's speed derivatives. */
+    assert_close(ev.ud[0], ev.qdd[3], 0.0, 0.0);
+    assert_close(ev.ud[1], ev.qdd[5], 0.0, 0.0);
+}
+
+/* ---- the linearization --------------------------------------------- */
+
+/* Meijaard et al. 2007, Section 5, eq. 5.3: the benchmark's M, C1, K0,
+ * K2 as printed (14 decimals, row-major). */
+static const double PUB_M[4] = {80.81722, 2.31941332208709,
+                                2.31941332208709, 0.29784188199686};
+static const double PUB_C1[4] = {0.0, 33.86641391492494, -0.85035641456978,
+                                 1.68540397397560};
+static const double PUB_K0[4] = {-80.95, -2.59951685249872,
+                                 -2.59951685249872, -0.80329488458618};
+static const double PUB_K2[4] = {0.0, 76.59734589573222, 0.0,
+                                 2.65431523794604};
+
+/* max |a - b| / max |b| over a 2x2 matrix. */
+static double mat_relerr(const double a[4], const double b[4])
+{
+    double d = 0.0, s = 0.0;
+    size_t i;
+
+    for (i = 0; i < 4; i++) {
+        d = fmax(d, fabs(a[i] - b[i]));
+        s = fmax(s, fabs(b[i]));
+    }
+    return d / s;
+}
+
+/* The worst of the four matrices' relative errors against model.c. */
+static double linearization_error(const bike_whipple *w, const bike_model *m,
+                                  double v)
+{
+    double M[4], C1[4], K0[4], K2[4], e;
+    bike_err err;
+
+    if (bike_whipple_linearize(w, v, M, C1, K0, K2, &err) != BIKE_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    e = mat_relerr(M, m->M);
+    e = fmax(e, mat_relerr(C1, m->C1));
+    e = fmax(e, mat_relerr(K0, m->K0));
+    return fmax(e, mat_relerr(K2, m->K2));
+}
+
+/* Meijaard et al. 2007, eq. 5.3 and Section 5: the nonlinear model,
+ * linearized about upright straight running by complex steps, gives the
+ * published M, C1, K0 and K2 to 1e-10 relative entry by entry (the
+ * printed zeros to 1e-13), whatever the speed it is linearized at. */
+static void test_linearize_published(void **state)
+{
+    static const double SPEEDS[] = {0.5, 4.6, 10.0};
+    bike_whipple w;
+    bike_err err;
+    size_t k, i;
+
+    (void)state;
+    benchmark_whipple(&w);
+    for (k = 0; k < sizeof(SPEEDS) / sizeof(SPEEDS[0]); k++) {
+        double M[4], C1[4], K0[4], K2[4];
+        assert_int_equal(bike_whipple_linearize(&w, SPEEDS[k], M, C1, K0,
+                                                K2, &err),
+                         BIKE_OK);
+        for (i = 0; i < 4; i++) {
+            assert_close(M[i], PUB_M[i], 1e-10, 1e-13);
+            assert_close(C1[i], PUB_C1[i], 1e-10, 1e-13);
+            assert_close(K0[i], PUB_K0[i], 1e-10, 1e-13);
+            assert_close(K2[i], PUB_K2[i], 1e-10, 1e-13);
+        }
+    }
+}
+
+/* The same against src/core/model.c (Meijaard et al. 2007, Appendix A) to
+ * 1e-10 relative, and the structure of the full linearization at 4.6 m/s
+ * (rows roll, steer, speed): the forward speed decouples at first order
+ * (left-right symmetry), the 2x2 blocks are M, v C1 and g K0 + v^2 K2. */
+static void test_linearize_model(void **state)
+{
+    bike_whipple w;
+    bike_model m;
+    bike_params p;
+    bike_err err;
+    double M[9], C[9], K[6], v = 4.6, e;
+    size_t i, j;
+
+    (void)state;
+    benchmark_whipple(&w);
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    e = linearization_error(&w, &m, 4.6);
+    print_message("benchmark: linearization vs model.c, rel. error %.2g\n",
+                  e);
+    assert_true(e < 1e-10);
+    assert_int_equal(bike_whipple_linearize_at(&w, v, M, C, K, &err),
+                     BIKE_OK);
+    for (i = 0; i < 2; i++) {
+        for (j = 0; j < 2; j++) {
+            assert_close(M[3 * i + j], m.M[2 * i + j], 1e-12, 0.0);
+            assert_close(C[3 * i + j], v * m.C1[2 * i + j], 1e-12, 1e-12);
+            assert_close(K[2 * i + j],
+                         m.g * m.K0[2 * i + j] + v * v * m.K2[2 * i + j],
+                         1e-12, 0.0);
+        }
+        assert_close(M[3 * i + 2], 0.0, 0.0, 1e-12);
+        assert_close(M[3 * 2 + i], 0.0, 0.0, 1e-12);
+        assert_close(C[3 * 2 + i], 0.0, 0.0, 1e-12);
+        assert_close(K[2 * 2 + i], 0.0, 0.0, 1e-12);
+    }
+    for (i = 0; i < 3; i++) {
+        assert_close(C[3 * i + 2], 0.0, 0.0, 1e-12);
+    }
+    /* The speed row's mass: total mass plus the wheels' spin inertias
+     * over their radii squared (kinetic energy of straight running). */
+    assert_close(M[8],
+                 bike_params_total_mass(&p) + p.IRyy / (p.rR * p.rR) +
+                     p.IFyy / (p.rF * p.rF),
+                 1e-14, 0.0);
+}
+
+/* splitmix64 (Steele, Lea & Flood 2014, OOPSLA): a deterministic RNG. */
+static uint64_t rng_next(uint64_t *s)
+{
+    uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+static double rng_in(uint64_t *s, double lo, double hi)
+{
+    return lo + (hi - lo) * ((double)(rng_next(s) >> 11) *
+                             (1.0 / 9007199254740992.0));
+}
+
+/* Inertia of a body symmetric about x-z: random second moments of its
+ * mass about its principal axes (so the moments obey the triangle
+ * inequality), principal axes turned by a random angle about y. */
+static void random_inertia(uint64_t *s, double scale, double *xx,
+                           double *yy, double *zz, double *xz)
+{
+    double a = scale * rng_in(s, 0.0, 1.0), b = scale * rng_in(s, 0.0, 1.0);
+    double c = scale * rng_in(s, 0.0, 1.0), t = rng_in(s, -1.5, 1.5);
+    double i1 = b + c, i3 = a + b;
+
+    *yy = a + c;
+    *xx = i1 * cos(t) * cos(t) + i3 * sin(t) * sin(t);
+    *zz = i1 * sin(t) * sin(t) + i3 * cos(t) * cos(t);
+    *xz = (i1 - i3) * cos(t) * sin(t);
+}
+
+/* A design around the benchmark: geometry, masses and inertias varied
+ * widely, one in eight with a rear skate, one in eight with a front skate
+ * and one in eight with massless wheels. */
+static void random_design(uint64_t *s, bike_params *p)
+{
+    bike_params_benchmark(p);
+    p->w = rng_in(s, 0.4, 1.8);
+    p->c = rng_in(s, -0.1, 0.35);
+    p->lambda = rng_in(s, -0.3, 0.8);
+    p->rR = rng_in(s, 0.05, 0.6);
+    p->rF = rng_in(s, 0.05, 0.6);
+    p->mR = 2.0 * exp(rng_in(s, -2.0, 2.0));
+    p->mF = 3.0 * exp(rng_in(s, -2.0, 2.0));
+    p->mB = 85.0 * exp(rng_in(s, -3.0, 0.5));
+    p->mH = 4.0 * exp(rng_in(s, -2.0, 2.0));
+    p->xB = p->w * rng_in(s, -0.3, 1.3);
+    p->zB = -rng_in(s, 0.1, 1.6);
+    p->xH = p->w * rng_in(s, 0.5, 1.4);
+    p->zH = -rng_in(s, 0.1, 1.4);
+    p->IRxx = 0.5 * p->mR * p->rR * p->rR * rng_in(s, 0.2, 1.6);
+    p->IRyy = 2.0 * p->IRxx * rng_in(s, 0.0, 1.0);
+    p->IFxx = 0.5 * p->mF * p->rF * p->rF * rng_in(s, 0.2, 1.6);
+    p->IFyy = 2.0 * p->IFxx * rng_in(s, 0.0, 1.0);
+    random_inertia(s, 0.1 * p->mB, &p->IBxx, &p->IByy, &p->IBzz, &p->IBxz);
+    random_inertia(s, 0.03 * p->mH, &p->IHxx, &p->IHyy, &p->IHzz,
+                   &p->IHxz);
+    switch (rng_next(s) % 8) {
+    case 0:
+        p->rR = 0.0;
+        p->IRyy = 0.0;
+        break;
+    case 1:
+        p->rF = 0.0;
+        p->IFyy = 0.0;
+        break;
+    case 2:
+        p->mR = p->mF = 0.0;
+        p->IRxx = p->IRyy = p->IFxx = p->IFyy = 0.0;
+        break;
+    default:
+        break;
+    }
+}
+
+/* Issue 11: 200 random realizable designs (bike_params_check passes and
+ * model.c builds them), each linearized at a random speed, reproduce
+ * model.c's M, C1, K0, K2 to 1e-9 relative (per matrix). */
+static void test_linearize_random_designs(void **state)
+{
+    uint64_t seed = 19830409u; /* fixed */
+    size_t used = 0, tried = 0, skates = 0;
+    double worst = 0.0;
+
+    (void)state;
+    while (used < 200) {
+        bike_params p;
+        bike_model m;
+        bike_whipple w;
+        bike_err err;
+        double e, v;
+        tried++;
+        assert_true(tried < 2000);
+        random_design(&seed, &p);
+        v = rng_in(&seed, 0.3, 12.0);
+        if ((bike_params_check(&p, &err) != BIKE_OK) ||
+            (bike_model_from_params(&p, &m, &err) != BIKE_OK)) {
+            continue;
+        }
+        if (bike_whipple_init(&w, &p, &err) != BIKE_OK) {
+            print_error("design %zu: %s\n", tried, err.msg);
+            fail();
+        }
+        e = linearization_error(&w, &m, v);
+        if (!(e < 1e-9)) {
+            print_error("design %zu (v = %g): rel. error %.3g\n", tried, v,
+                        e);
+            fail();
+        }
+        worst = fmax(worst, e);
+        skates += ((p.rR == 0.0) || (p.rF == 0.0));
+        used++;
+    }
+    print_message("random designs: %zu linearized (%zu with a skate) of %zu "
+                  "drawn; worst rel. error %.2g\n",
+                  used, skates, tried, worst);
+    assert_true(skates >= 20);
+}
+
+/* ---- time histories ------------------------------------------------- */
+
+/* Tight tolerances for the conservation tests (Dormand-Prince 5(4)). */
+static const double TIGHT_RTOL = 1e-12, TIGHT_ATOL = 1e-14;
+
+typedef struct track {
+    const bike_whipple *w;
+    double E0;        /* total energy at t = 0 [J] */
+    double drift;     /* max |E - E0| / |E0| */
+    double residual;  /* max |contact residual of the integrated pitch| */
+    double roll_max;  /* max |roll| [rad] */
+    double roll_late; /* max |roll| over the last fifth of the run */
+    double v_min, v_max;
+    double duration;
+    int bad;          /* an evaluation failed */
+} track;
+
+static int nl_rhs(double t, const double *x, double *dx, void *ctx)
+{
+    return bike_whipple_rhs(ctx, t, x, NULL, dx, NULL);
+}
+
+static int track_out(double t, const double *x, void *ctx)
+{
+    track *tr = ctx;
+    double T, V, r;
+
+    if (bike_whipple_energy(tr->w, x, &T, &V, NULL) != BIKE_OK) {
+        tr->bad = 1;
+        return 1;
+    }
+    if (t == 0.0) {
+        tr->E0 = T + V;
+    }
+    tr->drift = fmax(tr->drift, fabs(T + V - tr->E0) / fabs(tr->E0));
+    r = bike_whipple_contact_residual(tr->w, x);
+    tr->residual = fmax(tr->residual, fabs(r));
+    tr->roll_max = fmax(tr->roll_max, fabs(x[BIKE_WHIPPLE_ROLL]));
+    if (t >= 0.8 * tr->duration) {
+        tr->roll_late = fmax(tr->roll_late, fabs(x[BIKE_WHIPPLE_ROLL]));
+    }
+    tr->v_min = fmin(tr->v_min, x[BIKE_WHIPPLE_SPEED]);
+    tr->v_max = fmax(tr->v_max, x[BIKE_WHIPPLE_SPEED]);
+    return 0;
+}
+
+/* Runs w from x0 for duration s at tight tolerances, tracking. */
+static void run_tracked(const bike_whipple *w, double x[BIKE_WHIPPLE_NX],
+                        double duration, track *tr)
+{
+    wode_opts o;
+    wode_stats st;
+
+    memset(tr, 0, sizeof(*tr));
+    tr->w = w;
+    tr->v_min = HUGE_VAL;
+    tr->v_max = -HUGE_VAL;
+    tr->duration = duration;
+    o.duration = duration;
+    o.step = 0.01;
+    o.rtol = TIGHT_RTOL;
+    o.atol = TIGHT_ATOL;
+    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
+    o.max_steps = 100000;
+    assert_int_equal(wode_run(BIKE_WHIPPLE_NX, nl_rhs, (void *)w, x, &o,
+                              track_out, tr, &st),
+                     0);
+    assert_false(tr->bad);
+    assert_close(st.t_end, duration, 0.0, 1e-12);
+}
+
+/* The IFToMM multibody benchmark "uncontrolled bicycle" (the Meijaard et
+ * al. 2007 benchmark bicycle), upright start at speed v with roll rate
+ * phid, 20 s, no torques: total energy conserved to 1e-8 relative (the
+ * benchmark's criterion is 1e-3) and the integrated pitch on the contact
+ * constraint to 1e-10 m. */
+static void iftomm(double v, double phid, track *tr)
+{
+    bike_whipple w;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX];
+
+    benchmark_whipple(&w);
+    assert_int_equal(bike_whipple_upright(&w, v, x, &err), BIKE_OK);
+    x[BIKE_WHIPPLE_ROLL_RATE] = phid;
+    run_tracked(&w, x, 20.0, tr);
+    print_message("IFToMM %.2g m/s, %.2g rad/s: energy drift %.2g, contact "
+                  "residual %.2g m, max roll %.3g deg (last 4 s %.3g), "
+                  "speed %.6g..%.6g m/s\n",
+                  v, phid, tr->drift, tr->residual,
+                  tr->roll_max * 180.0 / PI, tr->roll_late * 180.0 / PI,
+                  tr->v_min, tr->v_max);
+    assert_true(tr->drift < 1e-8);
+    assert_true(tr->residual < 1e-10);
+}
+
+/* (a) 4 m/s, 0.05 rad/s: below the weave speed 4.29 m/s (Meijaard et al.
+ * 2007, Table 2), so the weave grows: the roll is larger at the end. */
+static void test_iftomm_weave(void **state)
+{
+    track tr;
+
+    (void)state;
+    iftomm(4.0, 0.05, &tr);
+    assert_true(tr.roll_late >= 0.9 * tr.roll_max);
+    assert_true(tr.roll_max > 0.1);
+}
+
+/* (b) 4.6 m/s, 0.5 rad/s: inside the stable range 4.29-6.02 m/s; the
+ * lean oscillation dies out, and the speed changes only a little (Meijaard
+ * et al. 2007, Section 6 and Fig. 5: between about 4.55 and 4.7 m/s). */
+static void test_iftomm_stable(void **state)
+{
+    track tr;
+
+    (void)state;
+    iftomm(4.6, 0.5, &tr);
+    assert_true(tr.roll_late < 0.2 * tr.roll_max);
+    assert_true((tr.v_min > 4.55) && (tr.v_max < 4.7));
+}
+
+/* (c) 8 m/s, 0.05 rad/s: above the capsize speed 6.02 m/s, the capsize
+ * mode grows slowly (eigenvalue 0.143/s at 8 m/s, Table 2(b)): the roll
+ * is still growing at the end but stays small over 20 s. */
+static void test_iftomm_capsize(void **state)
+{
+    track tr;
+
+    (void)state;
+    iftomm(8.0, 0.05, &tr);
+    assert_true(tr.roll_late >= 0.99 * tr.roll_max);
+    assert_true(tr.roll_max < 0.2);
+}
+
+/* ---- the second-order agreement with the linear model --------------- */
+
+#define NROWS 501 /* 5 s every 0.01 s */
+
+typedef struct rows {
+    size_t n;
+    double phi[NROWS], delta[NROWS], v[NROWS], pitch[NROWS];
+} rows;
+
+static int rows_nl(double t, const double *x, void *ctx)
+{
+    rows *r = ctx;
+
+    (void)t;
+    assert_true(r->n < NROWS);
+    r->phi[r->n] = x[BIKE_WHIPPLE_ROLL];
+    r->delta[r->n] = x[BIKE_WHIPPLE_STEER];
+    r->v[r->n] = x[BIKE_WHIPPLE_SPEED];
+    r->pitch[r->n] = x[BIKE_WHIPPLE_PITCH];
+    r->n++;
+    return 0;
+}
+
+static int rows_lin(double t, const double *x, void *ctx)
+{
+    rows *r = ctx;
+
+    (void)t;
+    assert_true(r->n < NROWS);
+    r->phi[r->n] = x[0];
+    r->delta[r->n] = x[1];
+    r->n++;
+    return 0;
+}
+
+static int lin_rhs(double t, const double *x, double *dx, void *ctx)
+{
+    const double *A = ctx;
+    size_t i, j;
+
+    (void)t;
+    for (i = 0; i < 4; i++) {
+        dx[i] = 0.0;
+        for (j = 0; j < 4; j++) {
+            dx[i] += A[4 * i + j] * x[j];
+        }
+    }
+    return 0;
+}
+
+/* Largest deviations of the nonlinear response from the linear one over 5
+ * s at speed v after an initial roll eps [rad]. */
+static void deviation(double v, double eps, double dev[3])
+{
+    bike_whipple w;
+    bike_model m;
+    bike_params p;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX], xl[4] = {0.0, 0.0, 0.0, 0.0}, A[16];
+    static rows rn, rl;
+    wode_opts o;
+    wode_stats st;
+    size_t i;
+
+    benchmark_whipple(&w);
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    bike_model_A(&m, v, A);
+    assert_int_equal(bike_whipple_upright(&w, v, x, &err), BIKE_OK);
+    x[BIKE_WHIPPLE_ROLL] = eps;
+    assert_int_equal(bike_whipple_consistent(&w, x, &err), BIKE_OK);
+    xl[0] = eps;
+    /* Relative tolerance only: the deviations are 1e-7 of the response. */
+    o.duration = 5.0;
+    o.step = 0.01;
+    o.rtol = 1e-13;
+    o.atol = 1e-22;
+    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
+    o.max_steps = 100000;
+    rn.n = rl.n = 0;
+    assert_int_equal(wode_run(BIKE_WHIPPLE_NX, nl_rhs, &w, x, &o, rows_nl,
+                              &rn, &st),
+                     0);
+    assert_int_equal(wode_run(4, lin_rhs, A, xl, &o, rows_lin, &rl, &st), 0);
+    assert_int_equal(rn.n, NROWS);
+    assert_int_equal(rl.n, NROWS);
+    dev[0] = dev[1] = dev[2] = 0.0;
+    for (i = 0; i < NROWS; i++) {
+        dev[0] = fmax(dev[0], fmax(fabs(rn.phi[i] - rl.phi[i]),
+                                   fabs(rn.delta[i] - rl.delta[i])));
+        dev[1] = fmax(dev[1], fabs(rn.v[i] - v));
+        dev[2] = fmax(dev[2], fabs(rn.pitch[i]));
+    }
+}
+
+/* Issue 11: a small perturbation follows the linear model (Meijaard et
+ * al. 2007, eq. 5.3) to second order.  At 5 m/s from an initial roll of
+ * 1e-4 and 2e-4 rad: what the linear model holds fixed (forward speed,
+ * pitch) moves as the square of the perturbation (ratio 4), and roll and
+ * steer deviate from the linear response only at third order (ratio 8),
+ * because the bicycle's left-right symmetry leaves no quadratic terms in
+ * the roll and steer equations. */
+static void test_second_order(void **state)
+{
+    double d1[3], d2[3], r[3];
+    size_t i;
+
+    (void)state;
+    deviation(5.0, 1e-4, d1);
+    deviation(5.0, 2e-4, d2);
+    for (i = 0; i < 3; i++) {
+        r[i] = d2[i] / d1[i];
+    }
+    print_message("eps 1e-4: roll/steer %.3g rad, speed %.3g m/s, pitch "
+                  "%.3g rad; eps 2e-4: %.3g, %.3g, %.3g; ratios %.4f, "
+                  "%.4f, %.4f\n",
+                  d1[0], d1[1], d1[2], d2[0], d2[1], d2[2], r[0], r[1],
+                  r[2]);
+    assert_true(d1[0] < 1e-6 * 1e-4); /* tiny against the response */
+    assert_true(d1[1] > 0.0);
+    assert_close(r[0], 8.0, 0.02, 0.0);
+    assert_close(r[1], 4.0, 0.01, 0.0);
+    assert_close(r[2], 4.0, 0.01, 0.0);
+}
+
+/* ---- upright running, inputs, skates -------------------------------- */
+
+/* Meijaard et al. 2007, Section 3 (the reference configuration): upright,
+ * straight running at v is a steady motion (no accelerations), the wheels
+ * turn at -v/r, the front contact is at (w, 0, 0), and the energy is that
+ * of the translating bicycle with spinning wheels. */
+static void test_upright(void **state)
+{
+    bike_whipple w;
+    bike_whipple_eval ev;
+    bike_err err;
+    const bike_params *p;
+    double x[BIKE_WHIPPLE_NX], v = 4.6, pot;
+    size_t i;
+
+    (void)state;
+    benchmark_whipple(&w);
+    p = &w.p;
+    assert_int_equal(bike_whipple_upright(&w, v, x, &err), BIKE_OK);
+    assert_close(x[BIKE_WHIPPLE_PITCH], 0.0, 0.0, 1e-16);
+    assert_int_equal(bike_whipple_evaluate(&w, x, NULL, &ev, &err),
+                     BIKE_OK);
+    for (i = 0; i < 3; i++) {
+        assert_close(ev.ud[i], 0.0, 0.0, 1e-13);
+    }
+    assert_close(ev.qd[0], v, 1e-15, 0.0);
+    assert_close(ev.qd[1], 0.0, 0.0, 1e-15);
+    assert_close(ev.qd[2], 0.0, 0.0, 1e-15);
+    assert_close(ev.qd[4], 0.0, 0.0, 1e-15);
+    assert_close(ev.qd[6], -v / p->rR, 1e-15, 0.0);
+    assert_close(ev.qd[7], -v / p->rF, 1e-15, 0.0);
+    assert_close(ev.front_contact[0], p->w, 1e-15, 0.0);
+    assert_close(ev.front_contact[1], 0.0, 0.0, 1e-15);
+    assert_close(ev.front_contact[2], 0.0, 0.0, 1e-15);
+    assert_close(ev.kinetic,
+                 0.5 * (bike_params_total_mass(p) * v * v +
+                        p->IRyy * (v / p->rR) * (v / p->rR) +
+                        p->IFyy * (v / p->rF) * (v / p->rF)),
+                 1e-14, 0.0);
+    pot = p->g * (p->mR * p->rR - p->mB * p->zB - p->mH * p->zH +
+                  p->mF * p->rF);
+    assert_close(ev.potential, pot, 1e-14, 0.0);
+    /* The same through bike_whipple_energy and front_contact. */
+    {
+        double T, V, fc[3];
+        assert_int_equal(bike_whipple_energy(&w, x, &T, &V, &err), BIKE_OK);
+        assert_close(T, ev.kinetic, 0.0, 0.0);
+        assert_close(V, ev.potential, 0.0, 0.0);
+        assert_int_equal(bike_whipple_front_contact(&w, x, fc, &err),
+                         BIKE_OK);
+        assert_close(fc[0], p->w, 1e-15, 0.0);
+    }
+}
+
+/* Properties: the bicycle is symmetric left-right, so the pitch for (roll,
+ * steer) equals that for (-roll, -steer) and the accelerations of the
+ * mirrored state are mirrored; the equations do not depend on where the
+ * bicycle is or which way it heads (x, y, yaw). */
+static void test_symmetry_invariance(void **state)
+{
+    bike_whipple w;
+    bike_whipple_eval a, b;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX], y[BIKE_WHIPPLE_NX], d1[11], d2[11];
+    double pa, pb;
+    size_t i;
+
+    (void)state;
+    benchmark_whipple(&w);
+    assert_int_equal(bike_whipple_pitch(&w, 0.4, -0.7, 0.0, &pa, &err),
+                     BIKE_OK);
+    assert_int_equal(bike_whipple_pitch(&w, -0.4, 0.7, 0.0, &pb, &err),
+                     BIKE_OK);
+    assert_close(pa, pb, 0.0, 1e-16);
+    assert_true(fabs(pa) > 1e-3);
+    memset(x, 0, sizeof(x));
+    x[BIKE_WHIPPLE_ROLL] = 0.31;
+    x[BIKE_WHIPPLE_STEER] = -0.23;
+    x[BIKE_WHIPPLE_ROLL_RATE] = 0.7;
+    x[BIKE_WHIPPLE_STEER_RATE] = -1.3;
+    x[BIKE_WHIPPLE_SPEED] = 3.9;
+    memcpy(y, x, sizeof(x));
+    y[BIKE_WHIPPLE_ROLL] = -y[BIKE_WHIPPLE_ROLL];
+    y[BIKE_WHIPPLE_STEER] = -y[BIKE_WHIPPLE_STEER];
+    y[BIKE_WHIPPLE_ROLL_RATE] = -y[BIKE_WHIPPLE_ROLL_RATE];
+    y[BIKE_WHIPPLE_STEER_RATE] = -y[BIKE_WHIPPLE_STEER_RATE];
+    assert_int_equal(bike_whipple_evaluate(&w, x, NULL, &a, &err), BIKE_OK);
+    assert_int_equal(bike_whipple_evaluate(&w, y, NULL, &b, &err), BIKE_OK);
+    assert_close(b.ud[0], -a.ud[0], 1e-13, 1e-14);
+    assert_close(b.ud[1], -a.ud[1], 1e-13, 1e-14);
+    assert_close(b.ud[2], a.ud[2], 1e-13, 1e-14);
+    assert_close(b.qd[2], -a.qd[2], 1e-13, 1e-14);
+    /* Moved and turned. */
+    assert_int_equal(bike_whipple_rhs(&w, 0.0, x, NULL, d1, &err), BIKE_OK);
+    memcpy(y, x, sizeof(x));
+    y[BIKE_WHIPPLE_X] = 12.5;
+    y[BIKE_WHIPPLE_Y] = -3.25;
+    y[BIKE_WHIPPLE_YAW] = 2.1;
+    y[BIKE_WHIPPLE_REAR_ANGLE] = 7.0;
+    assert_int_equal(bike_whipple_rhs(&w, 3.0, y, NULL, d2, &err), BIKE_OK);
+    for (i = 2; i < BIKE_WHIPPLE_NX; i++) {
+        assert_close(d2[i], d1[i], 1e-12, 1e-14);
+    }
+    assert_close(d2[0], d1[0] * cos(2.1), 1e-12, 1e-14);
+    assert_close(d2[1], d1[0] * sin(2.1), 1e-12, 1e-14);
+}
+
+/* Inputs: a roll torque, a steer torque and the drive change the energy by
+ * their work, dE/dt = T_phi phi' + T_delta delta' - T_R thR' (the drive
+ * turns the rear wheel against the frame, forward rolling being thR' < 0).
+ * Integrated with the work as an extra state, E - E0 - W stays at the
+ * integration error (a wrong sign or factor in any generalized force
+ * breaks it by the size of the work). */
+typedef struct work_ctx {
+    bike_whipple w;
+    double scale; /* of the inputs, for the bicycle's size */
+} work_ctx;
+
+static void inputs_at(double t, double scale, double u[3])
+{
+    u[0] = scale * 1.5 * cos(2.0 * t);
+    u[1] = scale * 0.4 * sin(3.0 * t);
+    u[2] = scale * (2.0 + sin(t));
+}
+
+static int work_rhs(double t, const double *x, double *dx, void *ctx)
+{
+    work_ctx *c = ctx;
+    bike_whipple_eval ev;
+    double u[3];
+    int st, i;
+
+    inputs_at(t, c->scale, u);
+    st = bike_whipple_evaluate(&c->w, x, u, &ev, NULL);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    for (i = 0; i < 8; i++) {
+        dx[i] = ev.qd[i];
+    }
+    for (i = 0; i < 3; i++) {
+        dx[8 + i] = ev.ud[i];
+    }
+    dx[11] = u[0] * ev.qd[3] + u[1] * ev.qd[5] +
+             ((c->w.p.rR > 0.0) ? (-ev.drive * ev.qd[6])
+                                : (ev.drive * x[BIKE_WHIPPLE_SPEED]));
+    return 0;
+}
+
+static int work_out(double t, const double *x, void *ctx)
+{
+    track *tr = ctx;
+    double T, V;
+
+    (void)t;
+    if (bike_whipple_energy(tr->w, x, &T, &V, NULL) != BIKE_OK) {
+        tr->bad = 1;
+        return 1;
+    }
+    if (t == 0.0) {
+        tr->E0 = T + V;
+    }
+    tr->drift = fmax(tr->drift, fabs(T + V - tr->E0 - x[11]) / tr->E0);
+    tr->v_max = fmax(tr->v_max, fabs(x[11]));
+    return 0;
+}
+
+static void check_work(const bike_params *p, double v, double scale)
+{
+    work_ctx c;
+    bike_err err;
+    double x[12];
+    wode_opts o;
+    wode_stats st;
+    track tr;
+
+    assert_int_equal(bike_whipple_init(&c.w, p, &err), BIKE_OK);
+    c.scale = scale;
+    assert_int_equal(bike_whipple_upright(&c.w, v, x, &err), BIKE_OK);
+    x[BIKE_WHIPPLE_ROLL_RATE] = 0.2;
+    x[11] = 0.0;
+    memset(&tr, 0, sizeof(tr));
+    tr.w = &c.w;
+    o.duration = 2.0;
+    o.step = 0.01;
+    o.rtol = TIGHT_RTOL;
+    o.atol = TIGHT_ATOL;
+    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
+    o.max_steps = 100000;
+    assert_int_equal(wode_run(12, work_rhs, &c, x, &o, work_out, &tr, &st),
+                     0);
+    print_message("work of the inputs: max |W| %.3g J of E0 %.4g J, "
+                  "energy balance error %.2g (relative)\n",
+                  tr.v_max, tr.E0, tr.drift);
+    assert_true(tr.v_max > 1e-3 * tr.E0); /* the inputs did work */
+    assert_true(tr.drift < 1e-9);
+}
+
+static void test_input_work(void **state)
+{
+    bike_params p;
+
+    (void)state;
+    bike_params_benchmark(&p);
+    check_work(&p, 4.6, 1.0);
+    bike_params_tms(&p); /* the drive is a force at the rear skate */
+    check_work(&p, 3.0, 0.01);
+}
+
+/* Holding the speed: the drive that keeps dv/dt = 0 (here against a
+ * steering oscillation at 4.6 m/s); the speed stays at 4.6 m/s exactly
+ * and the drive is what bike_whipple_evaluate reports. */
+static void test_hold_speed(void **state)
+{
+    bike_whipple w;
+    bike_whipple_eval ev, ev2;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX], u[3] = {0.0, 0.0, 0.0};
+
+    (void)state;
+    benchmark_whipple(&w);
+    assert_int_equal(bike_whipple_upright(&w, 4.6, x, &err), BIKE_OK);
+    x[BIKE_WHIPPLE_ROLL] = 0.2;
+    x[BIKE_WHIPPLE_STEER] = 0.3;
+    x[BIKE_WHIPPLE_ROLL_RATE] = 0.5;
+    x[BIKE_WHIPPLE_STEER_RATE] = -0.8;
+    assert_int_equal(bike_whipple_consistent(&w, x, &err), BIKE_OK);
+    assert_int_equal(bike_whipple_evaluate(&w, x, u, &ev, &err), BIKE_OK);
+    assert_true(fabs(ev.ud[2]) > 1e-3); /* free: the speed changes */
+    w.hold_speed = 1;
+    u[2] = 123.0; /* ignored */
+    assert_int_equal(bike_whipple_evaluate(&w, x, u, &ev, &err), BIKE_OK);
+    assert_close(ev.ud[2], 0.0, 0.0, 0.0);
+    assert_true(ev.drive != 123.0);
+    /* The same drive given as input, without holding: dv/dt = 0 again. */
+    w.hold_speed = 0;
+    u[2] = ev.drive;
+    assert_int_equal(bike_whipple_evaluate(&w, x, u, &ev2, &err), BIKE_OK);
+    assert_close(ev2.ud[2], 0.0, 0.0, 1e-12);
+    assert_close(ev2.ud[0], ev.ud[0], 1e-12, 1e-13);
+    assert_close(ev2.ud[1], ev.ud[1], 1e-12, 1e-13);
+}
+
+/* The two-mass-skate (Kooijman et al. 2011, Science 332:339-342, Table
+ * S1): skates for wheels (rR = rF = 0).  It linearizes to model.c's
+ * matrices, and simulates: 10 s at 3 m/s from a roll rate of 0.3 rad/s
+ * with energy conserved and both skates on the ground. */
+static void test_two_mass_skate(void **state)
+{
+    bike_params p;
+    bike_model m;
+    bike_whipple w;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX], e;
+    track tr;
+
+    (void)state;
+    bike_params_tms(&p);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    assert_int_equal(bike_whipple_init(&w, &p, &err), BIKE_OK);
+    e = fmax(linearization_error(&w, &m, 3.0),
+             linearization_error(&w, &m, 0.7));
+    print_message("two-mass-skate: linearization rel. error %.2g\n", e);
+    assert_true(e < 1e-9);
+    assert_int_equal(bike_whipple_upright(&w, 3.0, x, &err), BIKE_OK);
+    x[BIKE_WHIPPLE_ROLL_RATE] = 0.3;
+    run_tracked(&w, x, 10.0, &tr);
+    print_message("two-mass-skate 10 s: energy drift %.2g, contact "
+                  "residual %.2g m, max roll %.3g deg\n",
+                  tr.drift, tr.residual, tr.roll_max * 180.0 / PI);
+    assert_true(tr.drift < 1e-8);
+    assert_true(tr.residual < 1e-10);
+    assert_true(tr.roll_max > 0.01);
+    /* A skate does not turn: its wheel angle stays put. */
+    assert_close(x[BIKE_WHIPPLE_REAR_ANGLE], 0.0, 0.0, 0.0);
+    assert_close(x[BIKE_WHIPPLE_FRONT_ANGLE], 0.0, 0.0, 0.0);
+}
+
+/* ---- errors --------------------------------------------------------- */
+
+static void expect(int st, int want, const bike_err *err, const char *part)
+{
+    assert_int_equal(st, want);
+    if (strstr(err->msg, part) == NULL) {
+        print_error("message \"%s\" lacks \"%s\"\n", err->msg, part);
+        fail();
+    }
+}
+
+/* Every refusal, with its message. */
+static void test_errors(void **state)
+{
+    const double D = PI / 180.0;
+    bike_params p;
+    bike_whipple w;
+    bike_whipple_eval ev;
+    bike_err err;
+    double x[BIKE_WHIPPLE_NX], dx[BIKE_WHIPPLE_NX], th, u[3] = {0, 0, 0};
+    double M[4], C1[4], K0[4], K2[4], T, V, fc[3];
+
+    (void)state;
+    /* Parameters: bike_params_check, and a front assembly without mass on
+     * a skate and without trail (the steer has no inertia). */
+    bike_params_benchmark(&p);
+    p.w = -1.0;
+    expect(bike_whipple_init(&w, &p, &err), BIKE_EINVAL, &err, "\"w\"");
+    bike_params_benchmark(&p);
+    p.mH = p.IHxx = p.IHyy = p.IHzz = p.IHxz = 0.0;
+    p.mF = p.IFxx = p.IFyy = 0.0;
+    p.rF = 0.0;
+    p.c = 0.0;
+    expect(bike_whipple_init(&w, &p, &err), BIKE_EINVAL, &err,
+           "\"IHxx\": the nonlinear model's mass matrix is singular");
+
+    benchmark_whipple(&w);
+    /* No contact: roll at 90 deg, the front wheel below the ground at
+     * every pitch (roll 80 deg, steer 90 deg), the wheel plane flat. */
+    expect(bike_whipple_pitch(&w, 90.0 * D, 0.0, 0.0, &th, &err),
+           BIKE_EINVAL, &err, "between -90 and 90");
+    expect(bike_whipple_pitch(&w, -1.7, 0.0, 0.0, &th, &err), BIKE_EINVAL,
+           &err, "between -90 and 90");
+    expect(bike_whipple_pitch(&w, 80.0 * D, 90.0 * D, 0.0, &th, &err),
+           BIKE_EINVAL, &err, "cannot touch the ground");
+    expect(bike_whipple_pitch(&w, 0.3, PI / 2.0 - 0.3, PI / 2.0 - PI / 10.0,
+                              &th, &err),
+           BIKE_EINVAL, &err, "parallel to the ground");
+    expect(bike_whipple_pitch(&w, nan(""), 0.0, 0.0, &th, &err), BIKE_EINVAL,
+           &err, "finite");
+    memset(x, 0, sizeof(x));
+    x[BIKE_WHIPPLE_PITCH] = PI / 2.0 - PI / 10.0;
+    x[BIKE_WHIPPLE_ROLL] = 0.3;
+    x[BIKE_WHIPPLE_STEER] = PI / 2.0 - 0.3;
+    assert_true(isnan(bike_whipple_contact_residual(&w, x)));
+    /* The same through every state function. */
+    memset(x, 0, sizeof(x));
+    x[BIKE_WHIPPLE_ROLL] = 80.0 * D;
+    x[BIKE_WHIPPLE_STEER] = 90.0 * D;
+    expect(bike_whipple_consistent(&w, x, &err), BIKE_EINVAL, &err,
+           "no contact");
+    expect(bike_whipple_rhs(&w, 0.0, x, NULL, dx, &err), BIKE_EINVAL, &err,
+           "no contact");
+    assert_int_equal(bike_whipple_system_rhs(0.0, x, NULL, dx, &w),
+                     BIKE_EINVAL);
+    expect(bike_whipple_evaluate(&w, x, NULL, &ev, &err), BIKE_EINVAL, &err,
+           "no contact");
+    expect(bike_whipple_energy(&w, x, &T, &V, &err), BIKE_EINVAL, &err,
+           "no contact");
+    expect(bike_whipple_front_contact(&w, x, fc, &err), BIKE_EINVAL, &err,
+           "no contact");
+    /* Non-finite state, inputs and speed. */
+    memset(x, 0, sizeof(x));
+    x[BIKE_WHIPPLE_STEER_RATE] = HUGE_VAL;
+    expect(bike_whipple_rhs(&w, 0.0, x, NULL, dx, &err), BIKE_EINVAL, &err,
+           "x[9] (steer rate)");
+    expect(bike_whipple_consistent(&w, x, &err), BIKE_EINVAL, &err,
+           "x[9]");
+    expect(bike_whipple_front_contact(&w, x, fc, &err), BIKE_EINVAL, &err,
+           "x[9]");
+    x[BIKE_WHIPPLE_STEER_RATE] = 0.0;
+    u[1] = nan("");
+    expect(bike_whipple_rhs(&w, 0.0, x, u, dx, &err), BIKE_EINVAL, &err,
+           "inputs");
+    expect(bike_whipple_upright(&w, nan(""), x, &err), BIKE_EINVAL, &err,
+           "speed");
+    /* Values too large for double: the equations are not finite. */
+    assert_int_equal(bike_whipple_upright(&w, 1e300, x, &err), BIKE_OK);
+    x[BIKE_WHIPPLE_ROLL_RATE] = 1e300;
+    expect(bike_whipple_rhs(&w, 0.0, x, NULL, dx, &err), BIKE_EFAIL, &err,
+           "not finite");
+    /* Linearization: the speed. */
+    expect(bike_whipple_linearize(&w, 0.0, M, C1, K0, K2, &err),
+           BIKE_EINVAL, &err, "nonzero");
+    expect(bike_whipple_linearize(&w, HUGE_VAL, M, C1, K0, K2, &err),
+           BIKE_EINVAL, &err, "nonzero");
+    {
+        double M3[9], C3[9], K3[6];
+        expect(bike_whipple_linearize_at(&w, nan(""), M3, C3, K3, &err),
+               BIKE_EINVAL, &err, "speed");
+    }
+    /* Singular rolling constraints: a vertical steer axis without trail,
+     * steered 90 deg, heads the front wheel sideways, along the motion
+     * that yaw gives it. */
+    bike_params_benchmark(&p);
+    p.lambda = 0.0;
+    p.c = 0.0;
+    assert_int_equal(bike_whipple_init(&w, &p, &err), BIKE_OK);
+    memset(x, 0, sizeof(x));
+    x[BIKE_WHIPPLE_STEER] = PI / 2.0;
+    x[BIKE_WHIPPLE_SPEED] = 1.0;
+    expect(bike_whipple_rhs(&w, 0.0, x, NULL, dx, &err), BIKE_EFAIL, &err,
+           "constraints are singular");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bm07_state),
+        cmocka_unit_test(test_bm07_accelerations),
+        cmocka_unit_test(test_linearize_published),
+        cmocka_unit_test(test_linearize_model),
+        cmocka_unit_test(test_linearize_random_designs),
+        cmocka_unit_test(test_iftomm_weave),
+        cmocka_unit_test(test_iftomm_stable),
+        cmocka_unit_test(test_iftomm_capsize),
+        cmocka_unit_test(test_second_order),
+        cmocka_unit_test(test_upright),
+        cmocka_unit_test(test_symmetry_invariance),
+        cmocka_unit_test(test_input_work),
+        cmocka_unit_test(test_hold_speed),
+        cmocka_unit_test(test_two_mass_skate),
+        cmocka_unit_test(test_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
