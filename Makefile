@@ -113,7 +113,7 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libbike.a
 	  $(LIBS) -lcmocka
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/cli/main.d $(TEST_BIN:=.d) \
-         $(BUILD)/bench.d $(BUILD)/bench_search.d
+         $(BUILD)/bench.d $(BUILD)/bench_search.d $(BUILD)/bench_whipple.d
 
 # No file includes a header of a higher layer; the core uses no cJSON or
 # PLplot.
@@ -150,9 +150,9 @@ fuzz fuzz-short:
 	@$(MAKE) --no-print-directory -f fuzz/fuzz.mk \
 	  FUZZ_SECONDS=$(if $(filter fuzz-short,$@),20,$(FUZZ_SECONDS)) run
 
-bench: build $(BUILD)/bench $(BUILD)/bench_search
+bench: build $(BUILD)/bench $(BUILD)/bench_search $(BUILD)/bench_whipple
 	@mkdir -p results/bench
-	@{ $(BUILD)/bench && $(BUILD)/bench_search; } | \
+	@{ $(BUILD)/bench && $(BUILD)/bench_search && $(BUILD)/bench_whipple; } | \
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt
 
@@ -161,6 +161,12 @@ $(BUILD)/bench: bench/bench.c $(BUILD)/libbike.a
 
 $(BUILD)/bench_search: bench/bench_search.c $(BUILD)/libbike.a
 	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS)
+
+# The nonlinear run uses the tests' ARKODE loop (tests/whipple_ode.h)
+# until the generic system driver exists.
+$(BUILD)/bench_whipple: bench/bench_whipple.c $(BUILD)/libbike.a
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(BUILD)/libbike.a \
+	  $(LIBS)
 
 run: deps
 	@$(MAKE) --no-print-directory build
