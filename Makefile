@@ -75,6 +75,7 @@ GEN_OBJ = $(BUILD)/gen/serve_assets.o
 LIB_OBJ = $(patsubst src/%.c,$(BUILD)/%.o,$(LIB_SRC)) $(GEN_OBJ)
 TEST_SRC = $(wildcard tests/test_*.c)
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
+BENCH_BIN = $(patsubst bench/%.c,$(BUILD)/bench/%,$(wildcard bench/*.c))
 
 .PHONY: all deps build test check-layers unit cli-test sanitize fuzz \
         fuzz-short bench run install clean golden screenshots
@@ -136,7 +137,7 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libbike.a
 	  $(LIBS) $(LIBS_CLI) -lcmocka
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/cli/main.d $(TEST_BIN:=.d) \
-         $(BUILD)/bench.d $(BUILD)/bench_search.d $(BUILD)/bench_sens.d
+         $(BENCH_BIN:=.d)
 
 # No file includes a header of a higher layer; the core uses no cJSON or
 # PLplot.
@@ -178,21 +179,19 @@ fuzz fuzz-short:
 	@$(MAKE) --no-print-directory -f fuzz/fuzz.mk \
 	  FUZZ_SECONDS=$(if $(filter fuzz-short,$@),20,$(FUZZ_SECONDS)) run
 
-bench: build $(BUILD)/bench $(BUILD)/bench_search $(BUILD)/bench_sens
+bench: build $(BENCH_BIN)
 	@mkdir -p results/bench
-	@{ $(BUILD)/bench && $(BUILD)/bench_search && $(BUILD)/bench_sens && \
+	@{ for b in $(BENCH_BIN); do $$b || exit 1; done && \
 	   python3 bench/bench_serve.py ./$(BIN); } | \
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt
 
-$(BUILD)/bench: bench/bench.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS) $(LIBS_CLI)
-
-$(BUILD)/bench_search: bench/bench_search.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS) $(LIBS_CLI)
-
-$(BUILD)/bench_sens: bench/bench_sens.c $(BUILD)/libbike.a
-	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -o $@ $< $(BUILD)/libbike.a $(LIBS) $(LIBS_CLI)
+# Every bench/*.c is a benchmark program (-Itests: bench_whipple uses the
+# tests' ARKODE loop, tests/whipple_ode.h).
+$(BUILD)/bench/%: bench/%.c $(BUILD)/libbike.a
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(BUILD)/libbike.a \
+	  $(LIBS) $(LIBS_CLI)
 
 # The page's scenario of tests/serve/page_test.py (the browser test of
 # make test) on a scratch copy of designs/, keeping its screenshots.
