@@ -95,17 +95,45 @@ typedef struct bike_interval {
     bike_bound lo_kind, hi_kind;
 } bike_interval;
 
+/* A stable set of fixed capacity: a plain value, cheap to copy.  The exact
+ * method never needs more than BIKE_EXACT_MAX_INTERVALS (proof at
+ * bike_eig_stable_exact, checked by a static assertion in eig.c); the
+ * sweeps, which can find any number, fill a bike_stable_list. */
 #define BIKE_MAX_INTERVALS 16
+#define BIKE_EXACT_MAX_INTERVALS 4
 
 typedef struct bike_stable_set {
     size_t n;
     bike_interval iv[BIKE_MAX_INTERVALS];
 } bike_stable_set;
 
+/* A stable set of any size (zero-initialize it; the intervals are owned
+ * and freed by bike_stable_list_free). */
+typedef struct bike_stable_list {
+    size_t n, cap;
+    bike_interval *iv; /* [cap] */
+} bike_stable_list;
+
+void bike_stable_list_free(bike_stable_list *l);
+
+/* Receives the intervals of a set one by one, in increasing speed;
+ * returns BIKE_OK or an error that stops the method. */
+typedef int (*bike_interval_fn)(void *ctx, const bike_interval *iv);
+
+/* A bike_interval_fn that appends to the bike_stable_list ctx (ENOMEM
+ * when it cannot grow). */
+int bike_stable_list_push(void *list, const bike_interval *iv);
+
 /* Exact stable set within [vmin, vmax], 0 <= vmin < vmax (vmax may be
  * INFINITY).  Ends inside the range are roots of the Routh-Hurwitz
  * polynomials, polished to full precision; ends at vmin or vmax have kind
- * BIKE_BOUND_RANGE (or BIKE_BOUND_INF when vmax is infinite). */
+ * BIKE_BOUND_RANGE (or BIKE_BOUND_INF when vmax is infinite).
+ *
+ * At most BIKE_EXACT_MAX_INTERVALS intervals: in u = v^2 the conditions
+ * are a3 (a constant: no root), a2 and a1 (linear: one root each), a0 and
+ * D3 (quadratic: two each), so at most 6 breaks cut the range into at
+ * most 7 pieces, and stable pieces alternate with unstable ones (adjacent
+ * stable pieces are one interval): at most 4. */
 int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
                           bike_stable_set *set, bike_err *err);
 
@@ -129,10 +157,38 @@ void bike_eig_sweep_defaults(bike_sweep_opts *o);
  * golden-section search around each grid point where max Re has a local
  * extremum close to zero; it can still be missed when max Re has several
  * extrema within two grid cells, or when it lies inside the first or the
- * last cell. */
+ * last cell.  Every interval goes to out as soon as it is complete; there
+ * is no limit on their number. */
+int bike_eig_stable_sweep_each(bike_eig_ws *ws, const bike_model *m,
+                               double vmin, double vmax,
+                               const bike_sweep_opts *opts,
+                               bike_interval_fn out, void *out_ctx,
+                               bike_err *err);
+
+/* The same into a list (emptied first; it grows as needed). */
+int bike_eig_stable_sweep_list(bike_eig_ws *ws, const bike_model *m,
+                               double vmin, double vmax,
+                               const bike_sweep_opts *opts,
+                               bike_stable_list *list, bike_err *err);
+
+/* The same into a fixed set, for callers that know their sets are small:
+ * BIKE_EFAIL (err gives the count) when the sweep finds more intervals
+ * than BIKE_MAX_INTERVALS: never a silent drop. */
 int bike_eig_stable_sweep(bike_eig_ws *ws, const bike_model *m, double vmin,
                           double vmax, const bike_sweep_opts *opts,
                           bike_stable_set *set, bike_err *err);
+
+/* Stable set with margin sigma >= 0: the speeds in [0, vmax] where the
+ * largest real part is <= -sigma (every mode decays at least as e^(-sigma
+ * t)).  max Re by dgeev on `points` evenly spaced speeds, each change of
+ * side bisected to vtol [m/s]; the ends are the last speeds on the stable
+ * side, of kind BIKE_BOUND_OTHER (BIKE_BOUND_RANGE at 0 and vmax).  The
+ * shift s -> s - sigma does not keep the v-structure of the exact method.
+ * Every interval goes to out; no limit on their number. */
+int bike_eig_stable_margin_each(bike_eig_ws *ws, const bike_model *m,
+                                double sigma, double vmax, size_t points,
+                                double vtol, bike_interval_fn out,
+                                void *out_ctx, bike_err *err);
 
 /* Convenience readings of a set. */
 double bike_eig_lowest_stable(const bike_stable_set *set); /* NAN if none */

@@ -17,6 +17,8 @@
  */
 #include "bike_eig.h"
 
+#include "bike_numeric.h"
+
 #include <float.h>
 #include <lapacke.h>
 #include <math.h>
@@ -237,22 +239,19 @@ int bike_eig_max_real(bike_eig_ws *ws, const bike_model *m, double v,
 
 /* ---- exact stable set ------------------------------------------------ */
 
-/* The five Routh-Hurwitz conditions as quadratics in u = v^2. */
-enum { RH_A3, RH_A2, RH_A1, RH_A0, RH_D3, RH_N };
+/* The Routh-Hurwitz conditions (bike_numeric.h, in its order) divided by
+ * the positive factors v and v^2: quadratics in u = v^2, q[k][0..2].  This
+ * is bike_num_hurwitz4_poly worked out by hand for the benchmark's
+ * structure (a3 = v P1, a1 = v r(u): D3 is v^2 times a quadratic in u); it
+ * stays written out because every exact stable set, and with it the
+ * search's results bit for bit, rests on this rounding. */
+#define RH_DEG 2
 
-typedef struct quad {
-    double c[3]; /* c0 + c1 u + c2 u^2 */
-} quad;
-
-static double quad_eval(const quad *q, double u)
-{
-    return q->c[0] + (q->c[1] + q->c[2] * u) * u;
-}
-
-static void rh_conditions(const bike_model *m, quad q[RH_N])
+static void rh_conditions(const bike_model *m, bike_num_hurwitz_t *h)
 {
     double P[BIKE_CHARPOLY_NCOEF];
     double p0, p1, r0, r1, s0, s1;
+    double(*q)[BIKE_NUM_HW_CDEG + 1] = h->c;
 
     bike_model_charpoly_v(m, P);
     p0 = P[0];
@@ -261,26 +260,36 @@ static void rh_conditions(const bike_model *m, quad q[RH_N])
     s1 = P[3];
     r0 = P[4];
     r1 = P[5];
-    memset(q, 0, RH_N * sizeof(q[0]));
-    q[RH_A3].c[0] = p1;
-    q[RH_A2].c[0] = s0;
-    q[RH_A2].c[1] = s1;
-    q[RH_A1].c[0] = r0;
-    q[RH_A1].c[1] = r1;
-    q[RH_A0].c[0] = P[6];
-    q[RH_A0].c[1] = P[7];
-    q[RH_A0].c[2] = P[8];
-    q[RH_D3].c[0] = p1 * r0 * s0 - p0 * r0 * r0 - p1 * p1 * P[6];
-    q[RH_D3].c[1] =
+    memset(h, 0, sizeof(*h));
+    h->deg = RH_DEG;
+    q[BIKE_NUM_HW_A3][0] = p1;
+    q[BIKE_NUM_HW_A2][0] = s0;
+    q[BIKE_NUM_HW_A2][1] = s1;
+    q[BIKE_NUM_HW_A1][0] = r0;
+    q[BIKE_NUM_HW_A1][1] = r1;
+    q[BIKE_NUM_HW_A0][0] = P[6];
+    q[BIKE_NUM_HW_A0][1] = P[7];
+    q[BIKE_NUM_HW_A0][2] = P[8];
+    q[BIKE_NUM_HW_D3][0] = p1 * r0 * s0 - p0 * r0 * r0 - p1 * p1 * P[6];
+    q[BIKE_NUM_HW_D3][1] =
         p1 * (r0 * s1 + r1 * s0) - 2.0 * p0 * r0 * r1 - p1 * p1 * P[7];
-    q[RH_D3].c[2] = p1 * r1 * s1 - p0 * r1 * r1 - p1 * p1 * P[8];
+    q[BIKE_NUM_HW_D3][2] = p1 * r1 * s1 - p0 * r1 * r1 - p1 * p1 * P[8];
 }
 
-/* Positive real roots of a quadratic in u, polished by bisection on the
- * sign of the polynomial.  Returns the count (0..2). */
-static size_t quad_pos_roots(const quad *q, double roots[2])
+/* Side of a root of the quadratic c: c(u) > 0. */
+static int quad_side(double u, void *ctx, int *side)
 {
-    double a = q->c[2], b = q->c[1], c = q->c[0];
+    *side = (bike_num_poly_eval(ctx, RH_DEG, u) > 0.0);
+    return BIKE_OK;
+}
+
+/* Positive real roots of c0 + c1 u + c2 u^2, polished by bisection on
+ * the sign of the polynomial to adjacent doubles.  Returns the count
+ * (0..2). */
+static size_t quad_pos_roots(const double c3[RH_DEG + 1], double roots[2])
+{
+    static const bike_num_tol LAST_BIT = {0.0, 0.0, 0};
+    double a = c3[2], b = c3[1], c = c3[0];
     double scale = fabs(a) + fabs(b) + fabs(c);
     double cand[2];
     size_t nc = 0, n = 0, i;
@@ -306,47 +315,24 @@ static size_t quad_pos_roots(const quad *q, double roots[2])
         }
     }
     for (i = 0; i < nc; i++) {
-        double u = cand[i], lo, hi, flo;
-        size_t it;
+        double u = cand[i], lo, hi;
+        int slo;
         if (!(u > 0.0) || !isfinite(u)) {
             continue;
         }
         /* Bracket the sign change around u and bisect to the last bit. */
         lo = u * (1.0 - 1e-9);
         hi = u * (1.0 + 1e-9);
-        flo = quad_eval(q, lo);
-        if ((flo > 0.0) == (quad_eval(q, hi) > 0.0)) {
+        slo = (bike_num_poly_eval(c3, RH_DEG, lo) > 0.0);
+        if (slo == (bike_num_poly_eval(c3, RH_DEG, hi) > 0.0)) {
             roots[n++] = u; /* a double root or a tangency: keep as is */
             continue;
         }
-        for (it = 0; it < 200; it++) {
-            double mid = 0.5 * (lo + hi);
-            double fm;
-            if ((mid <= lo) || (mid >= hi)) {
-                break;
-            }
-            fm = quad_eval(q, mid);
-            if ((fm > 0.0) == (flo > 0.0)) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        roots[n++] = 0.5 * (lo + hi);
+        (void)bike_num_bisect(quad_side, (void *)c3, slo, &lo, &hi,
+                              &LAST_BIT);
+        roots[n++] = bike_num_mid(lo, hi);
     }
     return n;
-}
-
-static int rh_stable(const quad q[RH_N], double u)
-{
-    size_t i;
-
-    for (i = 0; i < RH_N; i++) {
-        if (!(quad_eval(&q[i], u) > 0.0)) {
-            return 0;
-        }
-    }
-    return 1;
 }
 
 typedef struct breakpoint {
@@ -354,22 +340,37 @@ typedef struct breakpoint {
     int cond;
 } breakpoint;
 
+/* By speed, ties by condition (qsort is not stable). */
 static int cmp_break(const void *a, const void *b)
 {
-    double x = ((const breakpoint *)a)->v, y = ((const breakpoint *)b)->v;
-    return (x > y) - (x < y);
+    const breakpoint *p = a, *q = b;
+
+    if (p->v != q->v) {
+        return (p->v > q->v) - (p->v < q->v);
+    }
+    return p->cond - q->cond;
 }
 
 static bike_bound cond_kind(int cond)
 {
-    if (cond == RH_D3) {
+    switch (bike_num_hurwitz_crossing(cond)) {
+    case BIKE_NUM_CROSS_HOPF:
         return BIKE_BOUND_WEAVE;
-    }
-    if (cond == RH_A0) {
+    case BIKE_NUM_CROSS_REAL:
         return BIKE_BOUND_CAPSIZE;
+    default:
+        return BIKE_BOUND_OTHER;
     }
-    return BIKE_BOUND_OTHER;
 }
+
+/* The exact set's bound (bike_eig.h): roots per condition in u, in the
+ * order of bike_numeric.h: a0 2, a1 1, a2 1, a3 0, D3 2; pieces = roots
+ * + 1, every other one stable. */
+#define EXACT_MAX_ROOTS (2 + 1 + 1 + 0 + 2)
+_Static_assert(BIKE_EXACT_MAX_INTERVALS == (EXACT_MAX_ROOTS + 2) / 2,
+               "the exact set's interval bound");
+_Static_assert(BIKE_MAX_INTERVALS >= BIKE_EXACT_MAX_INTERVALS,
+               "a bike_stable_set holds every exact set");
 
 static int set_push(bike_stable_set *set, double lo, bike_bound lk,
                     double hi, bike_bound hk, bike_err *err)
@@ -395,8 +396,8 @@ static int set_push(bike_stable_set *set, double lo, bike_bound lk,
 int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
                           bike_stable_set *set, bike_err *err)
 {
-    quad q[RH_N];
-    breakpoint bp[2 * RH_N + 2];
+    bike_num_hurwitz_t q;
+    breakpoint bp[2 * BIKE_NUM_HW_N + 2];
     size_t nb = 0, i, k;
 
     set->n = 0;
@@ -404,15 +405,15 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
         return bike_err_set(err, BIKE_EINVAL,
                             "speed range must satisfy 0 <= from < to");
     }
-    rh_conditions(m, q);
+    rh_conditions(m, &q);
     if (!(m->M[0] * m->M[3] - m->M[1] * m->M[2] > 0.0)) {
         return bike_err_set(err, BIKE_EINVAL, "mass matrix not definite");
     }
     bp[nb].v = vmin;
     bp[nb++].cond = -1;
-    for (i = 0; i < RH_N; i++) {
+    for (i = 0; i < BIKE_NUM_HW_N; i++) {
         double r[2];
-        size_t nr = quad_pos_roots(&q[i], r);
+        size_t nr = quad_pos_roots(q.c[i], r);
         for (k = 0; k < nr; k++) {
             double v = sqrt(r[k]);
             if ((v > vmin) && (v < vmax)) {
@@ -433,7 +434,7 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
             continue;
         }
         mid = isinf(b) ? ((a > 0.0) ? 2.0 * a + 1.0 : 1.0) : 0.5 * (a + b);
-        if (!rh_stable(q, mid * mid)) {
+        if (!bike_num_hurwitz_poly_positive(&q, mid * mid)) {
             continue;
         }
         lk = (bp[i].cond < 0) ? BIKE_BOUND_RANGE : cond_kind(bp[i].cond);
@@ -748,33 +749,43 @@ static int sweep_max_real(const fast_track *t, bike_eig_ws *ws,
     return BIKE_OK;
 }
 
+/* What the sweep's bisection and golden-section search evaluate: max Re
+ * at a speed, by the fast path from the warm start t or by dgeev. */
+typedef struct sweep_probe {
+    const fast_track *t;
+    bike_eig_ws *ws;
+    const bike_model *m;
+    int use_dgeev;
+    int want_stable; /* golden: the sign looked for */
+} sweep_probe;
+
+/* Bisection side: stable (max Re < 0) or not. */
+static int probe_side(double v, void *ctx, int *side)
+{
+    const sweep_probe *p = ctx;
+    double mr;
+    int st = sweep_max_real(p->t, p->ws, p->m, v, p->use_dgeev, &mr, NULL);
+
+    *side = (mr < 0.0);
+    return st;
+}
+
 /* Bisects the sign change of max Re between lo (stable iff stable_lo) and
  * hi; t holds the warm start at lo. */
 static int refine(const fast_track *t, bike_eig_ws *ws, const bike_model *m,
                   double lo, double hi, int stable_lo, int use_dgeev,
                   double vtol, double *root, bike_bound *kind)
 {
-    while (hi - lo > vtol) {
-        double mid = 0.5 * (lo + hi), mr;
-        int st;
-        if ((mid <= lo) || (mid >= hi)) {
-            break;
-        }
-        st = sweep_max_real(t, ws, m, mid, use_dgeev, &mr, NULL);
-        if (st != BIKE_OK) {
-            return st;
-        }
-        if ((mr < 0.0) == stable_lo) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
+    sweep_probe p = {t, ws, m, use_dgeev, 0};
+    bike_num_tol tol = {vtol, 0.0, 0};
+    double mr;
+    int st = bike_num_bisect(probe_side, &p, stable_lo, &lo, &hi, &tol);
+
+    if (st != BIKE_OK) {
+        return st;
     }
-    *root = 0.5 * (lo + hi);
-    {
-        double mr;
-        return sweep_max_real(t, ws, m, *root, use_dgeev, &mr, kind);
-    }
+    *root = bike_num_mid(lo, hi);
+    return sweep_max_real(t, ws, m, *root, use_dgeev, &mr, kind);
 }
 
 /* Narrow intervals.  A stable interval narrower than the grid spacing has
@@ -792,15 +803,56 @@ static int refine(const fast_track *t, bike_eig_ws *ws, const bike_model *m,
  * while flat stretches of max Re (differences at rounding level) are not
  * searched. */
 static const double EXT_NEAR = 16.0;
-static const double GOLDEN = 0.38196601125010515; /* (3 - sqrt 5) / 2 */
 
+/* The sweep's intervals go to out one by one; the last one is held back
+ * (pending) until the next one shows it does not continue there. */
 typedef struct sweep_state {
-    bike_stable_set *set;
+    bike_interval_fn out;
+    void *out_ctx;
     bike_err *err;
     double lo;          /* start of the open stable interval */
     bike_bound lk;
     int in;             /* inside a stable interval */
+    int have_pending;
+    bike_interval pending;
 } sweep_state;
+
+static int sweep_emit(sweep_state *S)
+{
+    int st;
+
+    if (!S->have_pending) {
+        return BIKE_OK;
+    }
+    S->have_pending = 0;
+    st = S->out(S->out_ctx, &S->pending);
+    if (st != BIKE_OK) {
+        return bike_err_set(S->err, st, "stable set: %s",
+                            bike_strerror(st));
+    }
+    return BIKE_OK;
+}
+
+/* [lo, hi] is stable: joins the pending interval when it starts where
+ * that one ends (as the exact method's set_push does). */
+static int sweep_push(sweep_state *S, double lo, bike_bound lk, double hi,
+                      bike_bound hk)
+{
+    int st;
+
+    if (S->have_pending && (S->pending.hi == lo)) {
+        S->pending.hi = hi;
+        S->pending.hi_kind = hk;
+        return BIKE_OK;
+    }
+    st = sweep_emit(S);
+    S->pending.lo = lo;
+    S->pending.lo_kind = lk;
+    S->pending.hi = hi;
+    S->pending.hi_kind = hk;
+    S->have_pending = 1;
+    return st;
+}
 
 /* A crossing at speed root: becomes stable (stable = 1) or unstable. */
 static int sweep_cross(sweep_state *S, double root, bike_bound kind,
@@ -813,55 +865,40 @@ static int sweep_cross(sweep_state *S, double root, bike_bound kind,
         return BIKE_OK;
     }
     S->in = 0;
-    return set_push(S->set, S->lo, S->lk, root, kind, S->err);
+    return sweep_push(S, S->lo, S->lk, root, kind);
 }
 
-/* Golden-section search for the extremum of max Re over [a, b]: the
- * minimum when want_stable (stops at the first value < 0), else the
- * maximum (stops at the first value >= 0).  *found is set when a value
- * of the other sign turned up, at speed *vx. */
+/* Golden-section objective: sgn max Re, minimised (the minimum when a
+ * stable speed is wanted, else the maximum); a speed of the wanted sign
+ * ends the search. */
+static int probe_golden(double v, void *ctx, double *f)
+{
+    const sweep_probe *p = ctx;
+    double mr;
+    int st = sweep_max_real(p->t, p->ws, p->m, v, p->use_dgeev, &mr, NULL);
+
+    if (st != BIKE_OK) {
+        return st;
+    }
+    *f = p->want_stable ? mr : -mr;
+    return ((mr < 0.0) == p->want_stable) ? BIKE_NUM_FOUND : BIKE_OK;
+}
+
+/* Golden-section search over [a, b] for a speed where max Re has the sign
+ * of want_stable; *found is set when one turned up, at speed *vx. */
 static int golden(const fast_track *t, bike_eig_ws *ws, const bike_model *m,
                   double a, double b, int want_stable, int use_dgeev,
                   double vtol, int *found, double *vx)
 {
-    double sgn = want_stable ? 1.0 : -1.0; /* minimise sgn * maxre */
-    double x1 = a + GOLDEN * (b - a), x2 = b - GOLDEN * (b - a), f1, f2;
+    sweep_probe p = {t, ws, m, use_dgeev, want_stable};
+    bike_num_tol tol = {vtol, 0.0, 0};
+    double fbest = HUGE_VAL;
     int st;
 
-    *found = 0;
-    st = sweep_max_real(t, ws, m, x1, use_dgeev, &f1, NULL);
-    if (st == BIKE_OK) {
-        st = sweep_max_real(t, ws, m, x2, use_dgeev, &f2, NULL);
-    }
-    while (st == BIKE_OK) {
-        if ((f1 < 0.0) == want_stable) {
-            *found = 1;
-            *vx = x1;
-            return BIKE_OK;
-        }
-        if ((f2 < 0.0) == want_stable) {
-            *found = 1;
-            *vx = x2;
-            return BIKE_OK;
-        }
-        if ((b - a <= vtol) || !((a < x1) && (x1 < x2) && (x2 < b))) {
-            return BIKE_OK; /* converged, or down to adjacent doubles */
-        }
-        if (sgn * f1 < sgn * f2) {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = a + GOLDEN * (b - a);
-            st = sweep_max_real(t, ws, m, x1, use_dgeev, &f1, NULL);
-        } else {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = b - GOLDEN * (b - a);
-            st = sweep_max_real(t, ws, m, x2, use_dgeev, &f2, NULL);
-        }
-    }
-    return st;
+    *vx = a;
+    st = bike_num_golden(probe_golden, &p, a, b, &tol, vx, &fbest);
+    *found = (st == BIKE_NUM_FOUND);
+    return (st == BIKE_NUM_FOUND) ? BIKE_OK : st;
 }
 
 /* Point i (speed v1, max Re f1) between neighbours (v0, f0) and (v2, f2)
@@ -904,9 +941,11 @@ static int sweep_extremum(sweep_state *S, const fast_track *t,
     return st;
 }
 
-int bike_eig_stable_sweep(bike_eig_ws *ws, const bike_model *m, double vmin,
-                          double vmax, const bike_sweep_opts *opts,
-                          bike_stable_set *set, bike_err *err)
+int bike_eig_stable_sweep_each(bike_eig_ws *ws, const bike_model *m,
+                               double vmin, double vmax,
+                               const bike_sweep_opts *opts,
+                               bike_interval_fn out, void *out_ctx,
+                               bike_err *err)
 {
     size_t n = opts->points, i;
     double vq[3] = {0.0, 0.0, 0.0}, fq[3] = {0.0, 0.0, 0.0};
@@ -914,13 +953,14 @@ int bike_eig_stable_sweep(bike_eig_ws *ws, const bike_model *m, double vmin,
     sweep_state S;
     int st;
 
-    set->n = 0;
     if (!(vmin >= 0.0) || !(vmax > vmin) || !isfinite(vmax) || (n < 2)) {
         return bike_err_set(err, BIKE_EINVAL,
                             "sweep needs 0 <= from < to (finite) and at "
                             "least 2 points");
     }
-    S.set = set;
+    memset(&S, 0, sizeof(S));
+    S.out = out;
+    S.out_ctx = out_ctx;
     S.err = err;
     S.lo = vmin;
     S.lk = BIKE_BOUND_RANGE;
@@ -930,9 +970,7 @@ int bike_eig_stable_sweep(bike_eig_ws *ws, const bike_model *m, double vmin,
     /* vq, fq, tq hold the last three grid points (index 2 the newest);
      * tq[k] is the warm start for speeds after vq[k - 1]. */
     for (i = 0; i < n; i++) {
-        double v = (i + 1 == n) ? vmax
-                                : vmin + (vmax - vmin) * (double)i /
-                                             (double)(n - 1);
+        double v = bike_num_grid(vmin, vmax, i, n);
         double mr, re[4], im[4];
         tq[0] = tq[1];
         tq[1] = tq[2];
@@ -974,10 +1012,180 @@ int bike_eig_stable_sweep(bike_eig_ws *ws, const bike_model *m, double vmin,
         }
     }
     if (S.in) {
-        st = set_push(set, S.lo, S.lk, vmax, BIKE_BOUND_RANGE, err);
+        st = sweep_push(&S, S.lo, S.lk, vmax, BIKE_BOUND_RANGE);
         if (st != BIKE_OK) {
             return st;
         }
+    }
+    return sweep_emit(&S);
+}
+
+/* ---- collecting a set ---------------------------------------------------- */
+
+void bike_stable_list_free(bike_stable_list *l)
+{
+    if (l != NULL) {
+        free(l->iv);
+        l->iv = NULL;
+        l->n = 0;
+        l->cap = 0;
+    }
+}
+
+int bike_stable_list_push(void *list, const bike_interval *iv)
+{
+    bike_stable_list *l = list;
+
+    if (l->n == l->cap) {
+        size_t cap = (l->cap > 0) ? 2 * l->cap : 8;
+        bike_interval *p = realloc(l->iv, cap * sizeof(*p));
+        if (p == NULL) {
+            return BIKE_ENOMEM;
+        }
+        l->iv = p;
+        l->cap = cap;
+    }
+    l->iv[l->n++] = *iv;
+    return BIKE_OK;
+}
+
+/* Into a fixed set: more than it holds is an error, never a silent drop. */
+typedef struct set_fill {
+    bike_stable_set *set;
+    size_t found;
+} set_fill;
+
+static int set_fill_push(void *ctx, const bike_interval *iv)
+{
+    set_fill *f = ctx;
+
+    f->found++;
+    if (f->set->n < BIKE_MAX_INTERVALS) {
+        f->set->iv[f->set->n++] = *iv;
+    }
+    return BIKE_OK;
+}
+
+int bike_eig_stable_sweep_list(bike_eig_ws *ws, const bike_model *m,
+                               double vmin, double vmax,
+                               const bike_sweep_opts *opts,
+                               bike_stable_list *list, bike_err *err)
+{
+    list->n = 0;
+    return bike_eig_stable_sweep_each(ws, m, vmin, vmax, opts,
+                                      bike_stable_list_push, list, err);
+}
+
+int bike_eig_stable_sweep(bike_eig_ws *ws, const bike_model *m, double vmin,
+                          double vmax, const bike_sweep_opts *opts,
+                          bike_stable_set *set, bike_err *err)
+{
+    set_fill f = {set, 0};
+    int st;
+
+    set->n = 0;
+    st = bike_eig_stable_sweep_each(ws, m, vmin, vmax, opts, set_fill_push,
+                                    &f, err);
+    if ((st == BIKE_OK) && (f.found > BIKE_MAX_INTERVALS)) {
+        st = bike_err_set(err, BIKE_EFAIL,
+                          "the sweep found %zu stable intervals, more than "
+                          "a bike_stable_set holds (%d): use "
+                          "bike_eig_stable_sweep_list",
+                          f.found, BIKE_MAX_INTERVALS);
+    }
+    return st;
+}
+
+/* ---- the sigma margin set ------------------------------------------------ */
+
+typedef struct margin_probe {
+    bike_eig_ws *ws;
+    const bike_model *m;
+    double sigma;
+} margin_probe;
+
+/* max Re + sigma at v into *g. */
+static int margin_g(const margin_probe *p, double v, double *g)
+{
+    if (bike_eig_max_real(p->ws, p->m, v, g) != BIKE_OK) {
+        return BIKE_EFAIL;
+    }
+    *g += p->sigma;
+    return BIKE_OK;
+}
+
+static int margin_side(double v, void *ctx, int *side)
+{
+    double g = 0.0;
+    int st = margin_g(ctx, v, &g);
+
+    *side = (g <= 0.0);
+    return st;
+}
+
+int bike_eig_stable_margin_each(bike_eig_ws *ws, const bike_model *m,
+                                double sigma, double vmax, size_t points,
+                                double vtol, bike_interval_fn out,
+                                void *out_ctx, bike_err *err)
+{
+    margin_probe p = {ws, m, sigma};
+    bike_num_tol tol = {vtol, 0.0, 0};
+    bike_interval iv = {0.0, 0.0, BIKE_BOUND_RANGE, BIKE_BOUND_RANGE};
+    double vprev = 0.0, gprev = 0.0;
+    size_t i;
+    int open = 0, st;
+
+    if (!(sigma >= 0.0) || !(vmax > 0.0) || !isfinite(vmax) ||
+        (points < 2) || !(vtol > 0.0)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "margin set needs sigma >= 0, 0 < vmax "
+                            "(finite), at least 2 points and vtol > 0");
+    }
+    for (i = 0; i < points; i++) {
+        double v = bike_num_grid(0.0, vmax, i, points), g;
+        if (margin_g(&p, v, &g) != BIKE_OK) {
+            return bike_err_set(err, BIKE_EFAIL,
+                                "LAPACK dgeev failed at %g m/s", v);
+        }
+        if (i == 0) {
+            if (g <= 0.0) {
+                open = 1;
+                iv.lo = 0.0;
+                iv.lo_kind = BIKE_BOUND_RANGE;
+            }
+        } else if ((g <= 0.0) != (gprev <= 0.0)) {
+            double a = vprev, b = v;
+            st = bike_num_bisect(margin_side, &p, gprev <= 0.0, &a, &b,
+                                 &tol);
+            if (st != BIKE_OK) {
+                return bike_err_set(err, st, "LAPACK dgeev failed");
+            }
+            if (g <= 0.0) {
+                open = 1;
+                iv.lo = b; /* the ends are on the stable side */
+                iv.lo_kind = BIKE_BOUND_OTHER;
+            } else {
+                open = 0;
+                iv.hi = a;
+                iv.hi_kind = BIKE_BOUND_OTHER;
+                st = out(out_ctx, &iv);
+                if (st != BIKE_OK) {
+                    return bike_err_set(err, st, "margin set: %s",
+                                        bike_strerror(st));
+                }
+            }
+        }
+        if ((i + 1 == points) && open) {
+            iv.hi = vmax;
+            iv.hi_kind = BIKE_BOUND_RANGE;
+            st = out(out_ctx, &iv);
+            if (st != BIKE_OK) {
+                return bike_err_set(err, st, "margin set: %s",
+                                    bike_strerror(st));
+            }
+        }
+        vprev = v;
+        gprev = g;
     }
     return BIKE_OK;
 }
@@ -1029,33 +1237,34 @@ static double quartic_disc(const double c[5])
            4 * b * b * cc * cc * cc * e + b * b * cc * cc * d * d;
 }
 
+/* Side of the weave onset: the discriminant > 0 (four real roots). */
+static int disc_side(double v, void *ctx, int *side)
+{
+    double c[5];
+
+    bike_model_charpoly(ctx, v, c);
+    *side = (quartic_disc(c) > 0.0);
+    return BIKE_OK;
+}
+
 double bike_eig_weave_onset(const bike_model *m, double vmin, double vmax)
 {
     static const size_t GRID = 2000;
+    static const bike_num_tol LAST_BIT = {0.0, 0.0, 0};
     double c[5], vprev = vmin, dprev;
     size_t i;
 
     bike_model_charpoly(m, vmin, c);
     dprev = quartic_disc(c);
     for (i = 1; i <= GRID; i++) {
-        double v = vmin + (vmax - vmin) * (double)i / (double)GRID, d;
+        double v = bike_num_grid(vmin, vmax, i, GRID + 1), d;
         bike_model_charpoly(m, v, c);
         d = quartic_disc(c);
         if ((dprev > 0.0) && (d < 0.0)) {
             double lo = vprev, hi = v;
-            while (1) {
-                double mid = 0.5 * (lo + hi);
-                if ((mid <= lo) || (mid >= hi)) {
-                    break;
-                }
-                bike_model_charpoly(m, mid, c);
-                if (quartic_disc(c) > 0.0) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            return 0.5 * (lo + hi);
+            (void)bike_num_bisect(disc_side, (void *)m, 1, &lo, &hi,
+                                  &LAST_BIT);
+            return bike_num_mid(lo, hi);
         }
         dprev = d;
         vprev = v;

@@ -23,6 +23,8 @@
  */
 #include "bike_rlocus.h"
 
+#include "bike_numeric.h"
+
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -269,36 +271,38 @@ int bike_rlocus_transfer(bike_eig_ws *ws, const bike_model *m, double v,
 
 static double poly_eval(const double *c, int deg, double x)
 {
-    double y = 0.0;
-    int i;
-
-    for (i = deg; i >= 0; i--) {
-        y = y * x + c[i];
-    }
-    return y;
+    return bike_num_poly_eval(c, (size_t)deg, x);
 }
 
-/* Bisects a sign change of p in [lo, hi] down to adjacent doubles. */
+/* Bisection side of a polynomial's sign change: p(x) < 0; an exact zero
+ * is the root. */
+typedef struct poly_ref {
+    const double *c;
+    int deg;
+} poly_ref;
+
+static int poly_side(double x, void *ctx, int *side)
+{
+    const poly_ref *p = ctx;
+    double f = poly_eval(p->c, p->deg, x);
+
+    *side = (f < 0.0);
+    return (f == 0.0) ? BIKE_NUM_FOUND : BIKE_OK;
+}
+
+/* Bisects a sign change of p in [lo, hi] down to adjacent doubles; the end
+ * of smaller |p|. */
 static double poly_bisect(const double *c, int deg, double lo, double hi)
 {
+    static const bike_num_tol LAST_BIT = {0.0, 0.0, 0};
+    poly_ref p = {c, deg};
     double flo = poly_eval(c, deg, lo), fhi;
 
-    for (;;) {
-        double mid = 0.5 * lo + 0.5 * hi, fm;
-        if ((mid <= lo) || (mid >= hi)) {
-            break;
-        }
-        fm = poly_eval(c, deg, mid);
-        if (fm == 0.0) {
-            return mid;
-        }
-        if ((fm < 0.0) == (flo < 0.0)) {
-            lo = mid;
-            flo = fm;
-        } else {
-            hi = mid;
-        }
+    if (bike_num_bisect(poly_side, &p, flo < 0.0, &lo, &hi, &LAST_BIT) ==
+        BIKE_NUM_FOUND) {
+        return lo;
     }
+    flo = poly_eval(c, deg, lo);
     fhi = poly_eval(c, deg, hi);
     return (fabs(flo) <= fabs(fhi)) ? lo : hi;
 }
@@ -357,72 +361,32 @@ static size_t poly_real_roots(const double *c, int deg, double *roots)
     return n;
 }
 
-/* out = p * q (ascending coefficients). */
-static void poly_mul(const double *p, int dp, const double *q, int dq,
-                     double *out)
-{
-    int i, j;
-
-    for (i = 0; i <= dp + dq; i++) {
-        out[i] = 0.0;
-    }
-    for (i = 0; i <= dp; i++) {
-        for (j = 0; j <= dq; j++) {
-            out[i + j] += p[i] * q[j];
-        }
-    }
-}
-
 /* ---- exact stabilizing set ---------------------------------------------- */
 
-enum { RH_A0, RH_A1, RH_A2, RH_A3, RH_D3, RH_N };
-
-/* The Routh-Hurwitz conditions as polynomials in k: cond[c][0..3]. */
+/* The Routh-Hurwitz conditions (bike_numeric.h) of den(s) + k num(s) as
+ * polynomials in k: the coefficients are linear in k, D3 is a cubic. */
 static void rh_conditions(const double a[5], const double b[5],
-                          double cond[RH_N][POLY_MAX + 1])
+                          bike_num_hurwitz_t *h)
 {
-    double l[4][2], t2[3], t3[4], u[4];
+    bike_num_quartic_t q;
     int i;
 
-    memset(cond, 0, RH_N * sizeof(cond[0]));
-    for (i = 0; i < 4; i++) {
-        l[i][0] = a[i];
-        l[i][1] = b[i];
-        cond[i][0] = a[i];
-        cond[i][1] = b[i];
+    memset(&q, 0, sizeof(q));
+    q.deg = 1;
+    for (i = 0; i < 5; i++) {
+        q.a[i][0] = a[i];
+        q.a[i][1] = b[i];
     }
-    /* D3 = a1 a2 a3 - a4 a1^2 - a0 a3^2, a4 constant (b4 = 0). */
-    poly_mul(l[1], 1, l[2], 1, t2);
-    poly_mul(t2, 2, l[3], 1, t3);
-    for (i = 0; i < 4; i++) {
-        cond[RH_D3][i] = t3[i];
-    }
-    poly_mul(l[1], 1, l[1], 1, t2);
-    for (i = 0; i < 3; i++) {
-        cond[RH_D3][i] -= a[4] * t2[i];
-    }
-    poly_mul(l[3], 1, l[3], 1, t2);
-    poly_mul(t2, 2, l[0], 1, u);
-    for (i = 0; i < 4; i++) {
-        cond[RH_D3][i] -= u[i];
-    }
+    bike_num_hurwitz4_poly(&q, h);
 }
 
-static int rh_stable(double cond[RH_N][POLY_MAX + 1], double a4,
-                     double k)
-{
-    int c;
-
-    if (!(a4 > 0.0)) {
-        return 0;
-    }
-    for (c = 0; c < RH_N; c++) {
-        if (!(poly_eval(cond[c], POLY_MAX, k) > 0.0)) {
-            return 0;
-        }
-    }
-    return 1;
-}
+/* Bounds of the exact set: each a_i(k) has at most one real root and
+ * D3(k) at most three, so there are at most 7 breaks and 8 segments, of
+ * which at most 4 are stabilizing intervals once adjacent ones are one. */
+_Static_assert(BIKE_RLOCUS_MAX_BREAKS >= 4 + 3,
+               "breaks: four linear conditions and a cubic");
+_Static_assert(BIKE_RLOCUS_MAX_INTERVALS >= (BIKE_RLOCUS_MAX_BREAKS + 2) / 2,
+               "intervals: every other segment between breaks");
 
 typedef struct rh_break {
     double k;
@@ -441,10 +405,10 @@ static int cmp_break(const void *pa, const void *pb)
 
 static bike_rlocus_end cond_end(int cond)
 {
-    switch (cond) {
-    case RH_A0:
+    switch (bike_num_hurwitz_crossing(cond)) {
+    case BIKE_NUM_CROSS_REAL:
         return BIKE_RLOCUS_END_REAL;
-    case RH_D3:
+    case BIKE_NUM_CROSS_HOPF:
         return BIKE_RLOCUS_END_HOPF;
     default:
         return BIKE_RLOCUS_END_OTHER;
@@ -472,7 +436,8 @@ int bike_rlocus_stable_exact(const bike_model *m, double v,
                              double breaks[BIKE_RLOCUS_MAX_BREAKS],
                              size_t *nbreaks, bike_err *err)
 {
-    double num[5], den[5], cond[RH_N][POLY_MAX + 1];
+    double num[5], den[5];
+    bike_num_hurwitz_t cond;
     double val[BIKE_RLOCUS_MAX_BREAKS];
     rh_break br[BIKE_RLOCUS_MAX_BREAKS];
     bike_rlocus_end kind[BIKE_RLOCUS_MAX_BREAKS];
@@ -482,10 +447,10 @@ int bike_rlocus_stable_exact(const bike_model *m, double v,
 
     set->n = 0;
     tf_coefs(m, v, fb, num, den);
-    rh_conditions(den, num, cond);
-    for (c = 0; c < RH_N; c++) {
+    rh_conditions(den, num, &cond);
+    for (c = 0; c < BIKE_NUM_HW_N; c++) {
         double r[POLY_MAX];
-        size_t nr = poly_real_roots(cond[c], POLY_MAX, r);
+        size_t nr = poly_real_roots(cond.c[c], (int)cond.deg, r);
         for (j = 0; j < nr; j++) {
             if (isfinite(r[j])) {
                 br[nb].k = r[j];
@@ -525,7 +490,7 @@ int bike_rlocus_stable_exact(const bike_model *m, double v,
         } else {
             t = 0.5 * val[j - 1] + 0.5 * val[j];
         }
-        stab[j] = rh_stable(cond, den[4], t);
+        stab[j] = (den[4] > 0.0) && bike_num_hurwitz_poly_positive(&cond, t);
     }
     for (j = 0; j <= nu; j++) {
         double lo, hi;
@@ -658,9 +623,7 @@ int bike_rlocus_locus_compute(bike_eig_ws *ws, const bike_model *m,
         return bike_err_set(err, BIKE_ENOMEM, "out of memory (root locus)");
     }
     for (i = 0; i < n; i++) {
-        double k = (i + 1 == n) ? khi
-                                : klo + (khi - klo) * (double)i /
-                                            (double)(n - 1);
+        double k = bike_num_grid(klo, khi, i, n);
         st = locus_sample(ws, m, v, fb, L, i, k);
         if (st != BIKE_OK) {
             goto fail_eig;
@@ -726,28 +689,37 @@ fail_eig:
 
 /* ---- sampled stabilizing set -------------------------------------------- */
 
+/* The closed loop at one speed, for the bisection and golden-section
+ * callbacks. */
+typedef struct gain_probe {
+    bike_eig_ws *ws;
+    const bike_model *m;
+    double v;
+    bike_rlocus_feedback fb;
+    double max_freq; /* choose_obj's bandwidth */
+} gain_probe;
+
+/* Bisection side: stable (max Re < 0) or not. */
+static int gain_side(double k, void *ctx, int *side)
+{
+    const gain_probe *p = ctx;
+    double mr = 0.0;
+    int st = bike_rlocus_eval(p->ws, p->m, p->v, p->fb, k, &mr, NULL);
+
+    *side = (mr < 0.0);
+    return st;
+}
+
 static int bisect_gain(bike_eig_ws *ws, const bike_model *m, double v,
                        bike_rlocus_feedback fb, double lo, double hi,
                        int stable_lo, double ktol_rel, double *root)
 {
-    while (hi - lo > ktol_rel * fmax(fabs(lo), fabs(hi))) {
-        double mid = 0.5 * lo + 0.5 * hi, mr;
-        int st;
-        if ((mid <= lo) || (mid >= hi)) {
-            break;
-        }
-        st = bike_rlocus_eval(ws, m, v, fb, mid, &mr, NULL);
-        if (st != BIKE_OK) {
-            return st;
-        }
-        if ((mr < 0.0) == stable_lo) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    *root = 0.5 * lo + 0.5 * hi;
-    return BIKE_OK;
+    gain_probe p = {ws, m, v, fb, 0.0};
+    bike_num_tol tol = {0.0, ktol_rel, 0};
+    int st = bike_num_bisect(gain_side, &p, stable_lo, &lo, &hi, &tol);
+
+    *root = bike_num_mid(lo, hi);
+    return st;
 }
 
 /* Kind of a crossing at k: the eigenvalue of largest real part is complex
@@ -846,53 +818,23 @@ static int choose_obj(bike_eig_ws *ws, const bike_model *m, double v,
     return BIKE_OK;
 }
 
-/* Golden-section search for the least f on [a, b], started from the best
- * grid point (kbest, fbest); keeps the best point seen. */
+static int choose_probe(double k, void *ctx, double *f)
+{
+    const gain_probe *p = ctx;
+
+    return choose_obj(p->ws, p->m, p->v, p->fb, p->max_freq, k, f);
+}
+
+/* Golden-section search for the least choose_obj on [a, b], started from
+ * the best grid point (kbest, fbest); keeps the best point seen. */
 static int golden(bike_eig_ws *ws, const bike_model *m, double v,
                   bike_rlocus_feedback fb, double max_freq, double a,
                   double b, double ktol_rel, double *kbest, double *fbest)
 {
-    static const double R = 0.61803398874989484820; /* (sqrt 5 - 1) / 2 */
-    double c = b - R * (b - a), d = a + R * (b - a), fc, fd;
-    int st;
+    gain_probe p = {ws, m, v, fb, max_freq};
+    bike_num_tol tol = {0.0, ktol_rel, 0};
 
-    if ((st = choose_obj(ws, m, v, fb, max_freq, c, &fc)) != BIKE_OK ||
-        (st = choose_obj(ws, m, v, fb, max_freq, d, &fd)) != BIKE_OK) {
-        return st;
-    }
-    while (b - a > ktol_rel * fmax(fabs(a), fabs(b))) {
-        if (fc <= fd) {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - R * (b - a);
-            if (!(c > a) || !(c < d)) {
-                break;
-            }
-            st = choose_obj(ws, m, v, fb, max_freq, c, &fc);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + R * (b - a);
-            if (!(d < b) || !(d > c)) {
-                break;
-            }
-            st = choose_obj(ws, m, v, fb, max_freq, d, &fd);
-        }
-        if (st != BIKE_OK) {
-            return st;
-        }
-        if (fc < *fbest) {
-            *fbest = fc;
-            *kbest = c;
-        }
-        if (fd < *fbest) {
-            *fbest = fd;
-            *kbest = d;
-        }
-    }
-    return BIKE_OK;
+    return bike_num_golden(choose_probe, &p, a, b, &tol, kbest, fbest);
 }
 
 static double nice_up(double x)

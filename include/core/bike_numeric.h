@@ -1,0 +1,192 @@
+/* bike_numeric.h: the shared numeric tools of the core, one implementation
+ * of each (prefix bike_num_):
+ *  - constants (BIKE_PI) and uniform grids;
+ *  - bisection of a bracketed sign change, to a tolerance or to adjacent
+ *    doubles (every bisection of the code base: the exact and the swept
+ *    stable sets, the weave onset, the gain sets, the sigma margin set);
+ *  - golden-section search for a minimum, with an early stop (the narrow
+ *    intervals of the sweep, the choice of a feedback gain);
+ *  - the Routh-Hurwitz (Lienard-Chipart) conditions of a real quartic, at
+ *    a point and as polynomials in a parameter (the stable speed set, the
+ *    stabilizing gain set);
+ *  - the growth or decay rate and the frequency of a sampled time response
+ *    (what `analyze` and the search's verification report as "measured").
+ * Callbacks take a void *ctx and return a status, as GSL's root and
+ * minimizer drivers do (Galassi et al., GSL Reference Manual, Ch. 34-35).
+ * Nothing here allocates, prints or keeps state; tests/test_numeric.c
+ * tests each tool once.
+ */
+#ifndef BIKE_NUMERIC_H
+#define BIKE_NUMERIC_H
+
+#include <stddef.h>
+
+#include "bike_err.h"
+
+/* pi to more digits than a double holds (M_PI is not C11). */
+#define BIKE_PI 3.14159265358979323846
+
+/* Point i of n >= 2 evenly spaced points from a to b: a + (b - a) i /
+ * (n - 1), and exactly b for i = n - 1. */
+double bike_num_grid(double a, double b, size_t i, size_t n);
+
+/* A callback's status besides BIKE_OK and the negative BIKE_E* errors: it
+ * found what the search looks for (an exact root, a value of the wanted
+ * sign) and the search stops there. */
+#define BIKE_NUM_FOUND 1
+
+/* Where an iteration stops: the bracket is narrower than atol + rtol
+ * max(|lo|, |hi|) (rtol = 0: atol alone, atol = rtol = 0: adjacent
+ * doubles), or after max_iter steps (0: BIKE_NUM_MAX_ITER). */
+typedef struct bike_num_tol {
+    double atol;     /* absolute width [unit of x] */
+    double rtol;     /* width relative to the larger |end| */
+    size_t max_iter; /* 0: BIKE_NUM_MAX_ITER */
+} bike_num_tol;
+
+/* Halvings that take any finite bracket to adjacent doubles: from
+ * 2^1024 down to 2^-1074 is 2098 of them. */
+#define BIKE_NUM_MAX_ITER 2200
+
+/* ---- bisection ---------------------------------------------------------- */
+
+/* Which side of a sign change x lies on: *side = 0 or 1, however the
+ * caller defines the sides ("max Re < 0", "p(x) > 0", ...).  Returns
+ * BIKE_OK, BIKE_NUM_FOUND (x is an exact root: stop) or an error. */
+typedef int (*bike_num_side_fn)(double x, void *ctx, int *side);
+
+/* Bisects the bracket lo < hi, *lo on side side_lo and *hi on the other
+ * (the caller has evaluated both), at midpoints 0.5 lo + 0.5 hi, until tol
+ * says stop or lo and hi are adjacent doubles.  On return [*lo, *hi] is
+ * the final bracket, still with *lo on side side_lo; both are the root
+ * when side returned BIKE_NUM_FOUND.  Returns BIKE_OK, BIKE_NUM_FOUND or
+ * the callback's error (the bracket is then the last one). */
+int bike_num_bisect(bike_num_side_fn side, void *ctx, int side_lo,
+                    double *lo, double *hi, const bike_num_tol *tol);
+
+/* 0.5 lo + 0.5 hi: the midpoint of a bracket, without overflow. */
+double bike_num_mid(double lo, double hi);
+
+/* ---- golden-section search ---------------------------------------------- */
+
+/* f(x) into *f.  Returns BIKE_OK, BIKE_NUM_FOUND (stop the search at x)
+ * or an error. */
+typedef int (*bike_num_fn)(double x, void *ctx, double *f);
+
+/* Golden-section search for a minimum of a unimodal f on [a, b] (Kiefer
+ * 1953, Proc. AMS 4:502-506): interior points c = b - R (b - a) and
+ * d = a + R (b - a), R = (sqrt 5 - 1) / 2; the bracket keeps the side of
+ * the smaller value (the left one on a tie) until tol says stop or the new
+ * point is not strictly inside.  *xbest, *fbest: on entry a point already
+ * known (fbest = HUGE_VAL for none), on return the lowest value evaluated
+ * (the first of equal ones).  When f returns BIKE_NUM_FOUND the search
+ * stops: *xbest is that x, *fbest its value, and BIKE_NUM_FOUND is
+ * returned.  Returns BIKE_OK or f's error otherwise. */
+int bike_num_golden(bike_num_fn f, void *ctx, double a, double b,
+                    const bike_num_tol *tol, double *xbest, double *fbest);
+
+/* ---- Routh-Hurwitz (Lienard-Chipart) conditions of a quartic ------------- */
+
+/* For p(s) = a4 s^4 + a3 s^3 + a2 s^2 + a1 s + a0 with a4 > 0, every root
+ * lies in the open left half plane iff
+ *     a0 > 0, a1 > 0, a2 > 0, a3 > 0 and D3 = a1 a2 a3 - a4 a1^2 - a0 a3^2 > 0
+ * (Lienard & Chipart 1914; Gantmacher 1959, The Theory of Matrices, Vol.
+ * 2, Ch. XV, Sec. 13: for n = 4 the Hurwitz minors Delta_1 = a3 and
+ * Delta_3 = D3 suffice).  The conditions in this order: */
+enum {
+    BIKE_NUM_HW_A0,
+    BIKE_NUM_HW_A1,
+    BIKE_NUM_HW_A2,
+    BIKE_NUM_HW_A3,
+    BIKE_NUM_HW_D3,
+    BIKE_NUM_HW_N
+};
+
+/* What a root crossing through the boundary of condition c means: a0 = 0
+ * is a real root through s = 0; D3 = 0 (with a1, a3 > 0) is a complex
+ * pair through the imaginary axis (a Hopf bifurcation); the others change
+ * sign only outside the stable set's interior. */
+typedef enum bike_num_crossing {
+    BIKE_NUM_CROSS_REAL,
+    BIKE_NUM_CROSS_HOPF,
+    BIKE_NUM_CROSS_OTHER
+} bike_num_crossing;
+
+bike_num_crossing bike_num_hurwitz_crossing(int cond);
+
+/* "a0", "a1", "a2", "a3", "D3". */
+const char *bike_num_hurwitz_name(int cond);
+
+/* The condition values of a[0..4] (a[i]: coefficient of s^i). */
+void bike_num_hurwitz4(const double a[5], double c[BIKE_NUM_HW_N]);
+
+/* 1 when a4 > 0 and every condition is > 0 (NaN: 0). */
+int bike_num_hurwitz4_stable(const double a[5]);
+
+/* A quartic whose coefficients are polynomials in a parameter t:
+ * a_i(t) = sum_{j <= deg} a[i][j] t^j. */
+#define BIKE_NUM_HW_MAXDEG 2
+typedef struct bike_num_quartic_t {
+    size_t deg; /* <= BIKE_NUM_HW_MAXDEG */
+    double a[5][BIKE_NUM_HW_MAXDEG + 1];
+} bike_num_quartic_t;
+
+/* Its conditions as polynomials in t: c[k][j], j <= deg. */
+#define BIKE_NUM_HW_CDEG (3 * BIKE_NUM_HW_MAXDEG)
+typedef struct bike_num_hurwitz_t {
+    size_t deg; /* <= BIKE_NUM_HW_CDEG */
+    double c[BIKE_NUM_HW_N][BIKE_NUM_HW_CDEG + 1];
+} bike_num_hurwitz_t;
+
+/* c[A_i] = a_i and D3 = (a1 a2) a3 - a4 (a1 a1) - (a3 a3) a0, products of
+ * polynomials in that order; h->deg = 3 q->deg. */
+void bike_num_hurwitz4_poly(const bike_num_quartic_t *q,
+                            bike_num_hurwitz_t *h);
+
+/* 1 when every condition of h (Horner) is > 0 at t. */
+int bike_num_hurwitz_poly_positive(const bike_num_hurwitz_t *h, double t);
+
+/* sum_{i <= deg} c[i] t^i by Horner's rule. */
+double bike_num_poly_eval(const double *c, size_t deg, double t);
+
+/* ---- rate and frequency of a time response ------------------------------- */
+
+/* The measurement.  Samples y[i * stride] at increasing times t[i],
+ * i < n.  Window: the last three quarters, i >= n / BIKE_NUM_RATE_SKIP
+ * (the fast modes of a run from rest have died out by then).  Samples
+ * with |y| <= BIKE_NUM_RATE_FLOOR max |y| (over all n) are left out:
+ * there the integrator's absolute tolerance, not the dynamics, sets y.
+ *  - Peaks: the local maxima of |y| in the window (|y_i| > |y_{i-1}|,
+ *    |y_i| >= |y_{i+1}|), each moved to the vertex of the parabola
+ *    through log |y| at its three samples.
+ *  - Oscillating (at least BIKE_NUM_RATE_MIN_PEAKS peaks and a sign
+ *    change in the window): the rate is the least-squares slope of
+ *    log |y| at the peaks against their times (for y = A e^(s t)
+ *    cos(w t + p) the peaks lie on a line of slope s, pi / w apart), the
+ *    frequency half the inverse of their mean spacing.
+ *  - No sign change in the window (a real mode, or a real mode with a
+ *    ripple): the rate is the least-squares slope of log |y| over the
+ *    window's samples, the frequency 0.
+ *  - A sign change but too few peaks (a half cycle longer than the
+ *    window allows to measure): both NAN. */
+#define BIKE_NUM_RATE_SKIP 4
+#define BIKE_NUM_RATE_MIN_PEAKS 2
+#define BIKE_NUM_RATE_FLOOR 1e-9
+
+typedef enum bike_num_rate_kind {
+    BIKE_NUM_RATE_NONE,       /* not measurable: rate and freq NAN */
+    BIKE_NUM_RATE_OSCILLATES, /* from the envelope peaks */
+    BIKE_NUM_RATE_REAL        /* from the samples; freq 0 */
+} bike_num_rate_kind;
+
+typedef struct bike_num_rate {
+    double rate;    /* growth (> 0) or decay (< 0) [1 / unit of t] */
+    double freq;    /* [cycles / unit of t]: Hz for t in s */
+    size_t npeaks;  /* peaks in the window */
+    bike_num_rate_kind kind;
+} bike_num_rate;
+
+void bike_num_rate_measure(const double *t, const double *y, size_t stride,
+                           size_t n, bike_num_rate *r);
+
+#endif
