@@ -78,6 +78,9 @@ struct cJSON *bike_cli_json_num(double x);
  * ends: [[lo, hi|null, lo_kind, hi_kind], ...]. */
 struct cJSON *bike_cli_json_intervals(const bike_stable_set *s,
                                       int with_kinds);
+/* The same for n intervals of any set (a bike_stable_list's). */
+struct cJSON *bike_cli_json_interval_array(const bike_interval *iv, size_t n,
+                                           int with_kinds);
 
 /* Prints o (indented) and a newline on stdout, then frees o. */
 void bike_cli_print_json(struct cJSON *o);

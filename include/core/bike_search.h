@@ -71,10 +71,16 @@ typedef enum bike_scorer {
     BIKE_SCORER_SWEEP  /* bike_eig_stable_sweep over [0, sweep_vmax] */
 } bike_scorer;
 
+/* The built-in objectives: their row numbers in bike_search_objectives()
+ * (a config's objective is a row number; a new objective is a new row). */
 typedef enum bike_objective {
     BIKE_OBJ_CRUISE,  /* lower end of the interval containing cruise_speed */
     BIKE_OBJ_LOWEST   /* lowest lower end of an interval >= min_width wide */
 } bike_objective;
+
+const char *bike_search_scorer_name(bike_scorer s); /* "exact", "sweep" */
+/* BIKE_OK, or BIKE_ENOTFOUND for an unknown name. */
+int bike_search_scorer_from_string(const char *name, bike_scorer *s);
 
 /* Defaults (bike_search_defaults). */
 #define BIKE_SEARCH_CRUISE 6.0         /* [m/s] */
@@ -92,21 +98,29 @@ typedef enum bike_objective {
 #define BIKE_SEARCH_MAX_STARTS 1024
 #define BIKE_SEARCH_MARGIN_POINTS 401  /* grid of the margin set */
 
-/* Score.  A candidate's stable intervals each cost lo + W (d + s), d the
- * interval's distance from the cruise speed (cruise objective), s its
- * shortfall from min_width; the cheapest is its interval, and
- * W * (constraint violations) is added: an exact L1 penalty, continuous
- * where an interval reaches the cruise speed or a constraint becomes
- * active, so the optimizer is led back to feasible designs.  Without any
- * stable interval: BIKE_SEARCH_PENALTY + BIKE_SEARCH_NO_INTERVAL_GAP + the
- * largest real part at the cruise speed + W * violation.  Not realizable:
- * BIKE_SEARCH_PENALTY_UNREAL + distance from the base design (in units of
- * the ranges).  Always finite.  Candidates are ranked feasible first (an
- * infeasible one ranks as score + BIKE_SEARCH_PENALTY). */
+/* Score (bike_search_score), from the rows of the objective and
+ * constraint tables below.  A candidate's stable intervals each cost
+ * value + W (gap + s), value and gap from the objective (cruise: lo and
+ * the distance from the cruise speed; lowest: lo and 0), s the interval
+ * constraints' shortfalls (min_width); the cheapest is its interval, and
+ * W * (the design and chosen-interval constraints' violations) is added:
+ * an exact L1 penalty, continuous where an interval reaches the cruise
+ * speed or a constraint becomes active, so the optimizer is led back to
+ * feasible designs.  Without any stable interval: BIKE_SEARCH_PENALTY +
+ * the objective's no-interval gap (BIKE_SEARCH_NO_INTERVAL_GAP + the
+ * largest real part at the cruise speed) + W * violation.  A broken gate
+ * (not realizable): BIKE_SEARCH_PENALTY_UNREAL + distance from the base
+ * design (in units of the ranges).  Always finite.  Candidates are ranked
+ * feasible first (an infeasible one ranks as score +
+ * BIKE_SEARCH_PENALTY). */
 #define BIKE_SEARCH_PENALTY 1000.0
 #define BIKE_SEARCH_PENALTY_UNREAL 10000.0
 #define BIKE_SEARCH_VIOLATION_WEIGHT 100.0
 #define BIKE_SEARCH_NO_INTERVAL_GAP 100.0
+
+/* A total mass centre on a wheel contact (xT = 0 or xT = w) violates
+ * 0 < xT < w by this much [m], so that "strictly inside" is rewarded. */
+#define BIKE_SEARCH_XT_TOL 1e-13
 
 typedef struct bike_search_config {
     bike_params base;
@@ -121,7 +135,7 @@ typedef struct bike_search_config {
                                   width an interval needs) */
     double max_weave_freq;     /* [Hz] at the lowest stable speed; 0 off */
 
-    /* objective and scorer */
+    /* objective (a row of bike_search_objectives) and scorer */
     bike_objective objective;
     double cruise_speed;       /* [m/s] */
     bike_scorer scorer;
@@ -164,6 +178,134 @@ void bike_search_base_values(const bike_search_config *cfg, double x[]);
 void bike_search_apply(const bike_search_config *cfg, const double x[],
                        bike_params *p);
 
+/* ---- objectives and constraints: rows of two tables --------------------- */
+
+/* A number a row reads from the config's "objective" or "constraints"
+ * object: its key, unit and allowed values, and where it lives in
+ * bike_search_config.  io parses every row by these descriptors, and
+ * bike_search_defaults and bike_search_check_config use them too, so a new
+ * row needs no code outside its table entry. */
+typedef enum bike_search_param_kind {
+    BIKE_SPARAM_NUMBER, /* "key": x */
+    BIKE_SPARAM_RANGE   /* "key": [lo, hi], lo <= hi */
+} bike_search_param_kind;
+
+typedef struct bike_search_param {
+    const char *key;      /* e.g. "cruise_speed" */
+    const char *unit;     /* e.g. "m/s" */
+    const char *meaning;  /* one line for documents */
+    bike_search_param_kind kind;
+    double def[2];        /* default value(s) */
+    double min, max;      /* allowed values, inclusive (+-HUGE_VAL: none) */
+    size_t offset[2];     /* offsetof(bike_search_config, ...) of the
+                             double(s) */
+    size_t given;         /* offsetof of an int set to 1 when the key is
+                             in the config, or BIKE_SPARAM_NOFLAG */
+} bike_search_param;
+
+#define BIKE_SPARAM_NOFLAG ((size_t)-1)
+
+/* The value(s) of p in cfg into v (v[1]: RANGE only). */
+void bike_search_param_get(const bike_search_config *cfg,
+                           const bike_search_param *p, double v[2]);
+/* Sets p's value(s) in cfg from v and marks the key as given. */
+void bike_search_param_set(bike_search_config *cfg,
+                           const bike_search_param *p, const double v[2]);
+/* BIKE_OK when v[0] (and v[1]) are finite, in [min, max] (and v[0] <=
+ * v[1]); else BIKE_EINVAL with the rule ("must be >= 0", ...) in err. */
+int bike_search_param_check(const bike_search_param *p, const double v[2],
+                            bike_err *err);
+
+/* What a row sees of a candidate while it is scored. */
+typedef struct bike_search_cand {
+    const bike_search_config *cfg;
+    bike_eig_ws *ws;        /* the caller's eigenvalue workspace */
+    const bike_params *p;   /* the candidate design */
+    const bike_model *m;    /* its model (valid after the gates) */
+    struct bike_search_eval *ev; /* filled so far: xT, fork_offset, once an
+                               interval is chosen lowest, upper, value */
+} bike_search_cand;
+
+/* An objective.  Every stable interval iv of a candidate gets a value
+ * (what is minimised, in unit) and a gap (how far iv is from what the
+ * objective requires, 0 when met; weighted by
+ * BIKE_SEARCH_VIOLATION_WEIGHT); the interval of least value + W (gap +
+ * interval constraints' shortfalls) is the candidate's.  A value may read
+ * the design instead of iv (a mass, a trail), so objectives on the whole
+ * design fit the same row. */
+typedef struct bike_search_objective_def {
+    const char *name;     /* the config's "objective": {"type": name} */
+    const char *unit;     /* of the value */
+    const char *text;     /* what is minimised, one clause for reports */
+    size_t nparams;
+    const bike_search_param *params; /* the object's other keys */
+    void (*interval)(const bike_search_cand *c, const bike_interval *iv,
+                     double *value, double *gap);
+    /* The gap of a candidate with no stable interval (guides the
+     * optimizer towards one); > 0. */
+    double (*no_interval)(const bike_search_cand *c);
+    /* text with the config's values, into buf (always terminated). */
+    void (*describe)(const bike_search_config *cfg, char *buf, size_t cap);
+} bike_search_objective_def;
+
+/* When a constraint is evaluated, and what it reads. */
+typedef enum bike_search_stage {
+    BIKE_SSTAGE_GATE,     /* the design only; broken: the candidate is not
+                             scored (BIKE_SEARCH_PENALTY_UNREAL + distance) */
+    BIKE_SSTAGE_DESIGN,   /* the design only, before the stable set */
+    BIKE_SSTAGE_SET,      /* defines the stable set the objective reads */
+    BIKE_SSTAGE_INTERVAL, /* a shortfall of each stable interval */
+    BIKE_SSTAGE_CHOSEN    /* the candidate's chosen interval */
+} bike_search_stage;
+
+typedef struct bike_search_constraint_def {
+    const char *name;     /* also its config key when it has parameters */
+    const char *text;     /* the rule, one clause for reports */
+    int always;           /* on in every search (no config key) */
+    size_t nparams;
+    const bike_search_param *params; /* keys of "constraints" */
+    bike_search_stage stage;
+    int (*active)(const bike_search_config *cfg); /* NULL: always */
+    /* The violation (>= 0, 0 when met, in its unit); iv is the interval
+     * for BIKE_SSTAGE_INTERVAL, else NULL.  May fill fields of c->ev. */
+    double (*violation)(const bike_search_cand *c, const bike_interval *iv);
+    /* BIKE_SSTAGE_SET: the stable set, interval by interval. */
+    int (*stable_set)(const bike_search_cand *c, bike_interval_fn out,
+                      void *ctx);
+    void (*describe)(const bike_search_config *cfg, char *buf, size_t cap);
+} bike_search_constraint_def;
+
+/* The tables (n rows each); rows are looked up by name. */
+const bike_search_objective_def *bike_search_objectives(size_t *n);
+const bike_search_constraint_def *bike_search_constraints(size_t *n);
+/* Row number of an objective name, or -1. */
+int bike_search_objective_find(const char *name);
+/* The row of cfg's objective (NULL for an invalid row number). */
+const bike_search_objective_def *
+bike_search_objective_of(const bike_search_config *cfg);
+/* Whether constraint row r is on in cfg. */
+int bike_search_constraint_on(const bike_search_constraint_def *r,
+                              const bike_search_config *cfg);
+
+/* What a config's search minimises and obeys, for reports and
+ * summary.json: the objective first, then every constraint that is on
+ * (the always-on ones included), in table order. */
+typedef struct bike_search_goal {
+    const char *role;     /* "objective" or "constraint" */
+    const char *name;     /* the row's name */
+    int always;           /* always on (not from the config) */
+    size_t nparams;       /* the row's parameters, with their values */
+    const bike_search_param *params;
+    double value[4][2];   /* value[i]: params[i] in the config */
+    char text[256];       /* the row's describe() */
+} bike_search_goal;
+
+#define BIKE_SEARCH_MAX_GOALS 16
+
+/* Fills goal[0 .. min(count, cap) - 1]; returns the count. */
+size_t bike_search_goals(const bike_search_config *cfg,
+                         bike_search_goal *goal, size_t cap);
+
 /* ---- scoring ------------------------------------------------------------ */
 
 typedef struct bike_search_eval {
@@ -180,7 +322,11 @@ typedef struct bike_search_eval {
     double weave_freq;    /* [Hz] at the lowest stable speed (computed by
                              bike_search_score only with max_weave_freq;
                              always for bike_search_run candidates) */
-    bike_stable_set set;  /* the stable set the objective read */
+    double value;         /* the objective's value of the chosen interval
+                             (the lowest stable speed for cruise and
+                             lowest), NAN without one */
+    size_t nintervals;    /* stable intervals the objective read (all of
+                             them: no limit) */
 } bike_search_eval;
 
 /* Scores the candidate x.  ws is the caller's workspace (one per thread).

@@ -212,25 +212,31 @@ struct cJSON *bike_cli_json_num(double x)
     return isfinite(x) ? cJSON_CreateNumber(x) : cJSON_CreateNull();
 }
 
-struct cJSON *bike_cli_json_intervals(const bike_stable_set *s,
-                                      int with_kinds)
+struct cJSON *bike_cli_json_interval_array(const bike_interval *iv, size_t n,
+                                           int with_kinds)
 {
     cJSON *arr = cJSON_CreateArray();
     size_t i;
 
-    for (i = 0; i < s->n; i++) {
+    for (i = 0; i < n; i++) {
         cJSON *pair = cJSON_CreateArray();
-        cJSON_AddItemToArray(pair, cJSON_CreateNumber(s->iv[i].lo));
-        cJSON_AddItemToArray(pair, bike_cli_json_num(s->iv[i].hi));
+        cJSON_AddItemToArray(pair, cJSON_CreateNumber(iv[i].lo));
+        cJSON_AddItemToArray(pair, bike_cli_json_num(iv[i].hi));
         if (with_kinds) {
             cJSON_AddItemToArray(
-                pair, cJSON_CreateString(bike_bound_name(s->iv[i].lo_kind)));
+                pair, cJSON_CreateString(bike_bound_name(iv[i].lo_kind)));
             cJSON_AddItemToArray(
-                pair, cJSON_CreateString(bike_bound_name(s->iv[i].hi_kind)));
+                pair, cJSON_CreateString(bike_bound_name(iv[i].hi_kind)));
         }
         cJSON_AddItemToArray(arr, pair);
     }
     return arr;
+}
+
+struct cJSON *bike_cli_json_intervals(const bike_stable_set *s,
+                                      int with_kinds)
+{
+    return bike_cli_json_interval_array(s->iv, s->n, with_kinds);
 }
 
 void bike_cli_print_json(struct cJSON *o)

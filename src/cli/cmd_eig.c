@@ -55,20 +55,21 @@ static void clip_set(const bike_stable_set *full, double from, double to,
     }
 }
 
-static void print_set(FILE *f, const char *label, const bike_stable_set *s)
+static void print_set(FILE *f, const char *label, const bike_interval *iv,
+                      size_t n)
 {
     size_t i;
 
     fprintf(f, "%s", label);
-    if (s->n == 0) {
+    if (n == 0) {
         fprintf(f, " none\n");
         return;
     }
-    for (i = 0; i < s->n; i++) {
-        if (isinf(s->iv[i].hi)) {
-            fprintf(f, " [%.6f, inf)", s->iv[i].lo);
+    for (i = 0; i < n; i++) {
+        if (isinf(iv[i].hi)) {
+            fprintf(f, " [%.6f, inf)", iv[i].lo);
         } else {
-            fprintf(f, " [%.6f, %.6f]", s->iv[i].lo, s->iv[i].hi);
+            fprintf(f, " [%.6f, %.6f]", iv[i].lo, iv[i].hi);
         }
     }
     fprintf(f, "\n");
@@ -83,7 +84,8 @@ int bike_cmd_eig(int argc, char **argv)
     bike_design d;
     bike_model m;
     bike_err err;
-    bike_stable_set full, exact, sweep;
+    bike_stable_set full, exact;
+    bike_stable_list sweep = {0, 0, NULL};
     bike_sweep_opts so;
     bike_eig_ws *ws = NULL;
     double *v = NULL, *re = NULL, *im = NULL;
@@ -169,7 +171,7 @@ int bike_cmd_eig(int argc, char **argv)
     bike_eig_sweep_defaults(&so);
     so.points = points;
     if (st == BIKE_OK) {
-        st = bike_eig_stable_sweep(ws, &m, from, to, &so, &sweep, &err);
+        st = bike_eig_stable_sweep_list(ws, &m, from, to, &so, &sweep, &err);
     }
     if (st != BIKE_OK) {
         bike_cli_error("eig", "%s: %s", path, err.msg);
@@ -212,8 +214,8 @@ int bike_cmd_eig(int argc, char **argv)
 
     human = json ? stderr : stdout;
     fprintf(human, "design: %s (%s)\n", d.name, path);
-    print_set(human, "self-stable speeds [m/s] (exact):", &exact);
-    print_set(human, "self-stable speeds [m/s] (sweep):", &sweep);
+    print_set(human, "self-stable speeds [m/s] (exact):", exact.iv, exact.n);
+    print_set(human, "self-stable speeds [m/s] (sweep):", sweep.iv, sweep.n);
     if (isfinite(weave)) {
         fprintf(human, "weave speed:   %.14g m/s\n", weave);
     } else {
@@ -240,7 +242,8 @@ int bike_cmd_eig(int argc, char **argv)
         cJSON_AddItemToObject(o, "stable_interval_kinds",
                               bike_cli_json_intervals(&exact, 1));
         cJSON_AddItemToObject(o, "sweep_intervals",
-                              bike_cli_json_intervals(&sweep, 0));
+                              bike_cli_json_interval_array(sweep.iv,
+                                                           sweep.n, 0));
         cJSON_AddItemToObject(o, "weave_speed", bike_cli_json_num(weave));
         cJSON_AddItemToObject(o, "capsize_speed", bike_cli_json_num(capsize));
         cJSON_AddItemToObject(o, "lowest_stable_speed", bike_cli_json_num(lowest));
@@ -251,6 +254,7 @@ int bike_cmd_eig(int argc, char **argv)
         bike_cli_print_json(o);
     }
 done:
+    bike_stable_list_free(&sweep);
     free(v);
     free(re);
     free(im);

@@ -13,11 +13,14 @@
 #include "bike_search.h"
 
 #include "bike_model.h"
+#include "bike_numeric.h"
 
 #include <float.h>
 #include <math.h>
 #include <nlopt.h>
 #include <pthread.h>
+#include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -80,12 +83,38 @@ const char *bike_search_var_unit(const bike_search_var *v)
     return "";
 }
 
+static void defaults_of(bike_search_config *cfg, const bike_search_param *p)
+{
+    char *base = (char *)cfg;
+
+    memcpy(base + p->offset[0], &p->def[0], sizeof(double));
+    if (p->kind == BIKE_SPARAM_RANGE) {
+        memcpy(base + p->offset[1], &p->def[1], sizeof(double));
+    }
+}
+
 void bike_search_defaults(bike_search_config *cfg)
 {
+    const bike_search_objective_def *objs;
+    const bike_search_constraint_def *rows;
+    size_t nobj, nrows, i, k;
+
     memset(cfg, 0, sizeof(*cfg));
     bike_params_benchmark(&cfg->base);
     cfg->objective = BIKE_OBJ_CRUISE;
-    cfg->cruise_speed = BIKE_SEARCH_CRUISE;
+    /* Each row's parameters at their defaults (not marked as given). */
+    objs = bike_search_objectives(&nobj);
+    for (i = 0; i < nobj; i++) {
+        for (k = 0; k < objs[i].nparams; k++) {
+            defaults_of(cfg, &objs[i].params[k]);
+        }
+    }
+    rows = bike_search_constraints(&nrows);
+    for (i = 0; i < nrows; i++) {
+        for (k = 0; k < rows[i].nparams; k++) {
+            defaults_of(cfg, &rows[i].params[k]);
+        }
+    }
     cfg->scorer = BIKE_SCORER_EXACT;
     cfg->sweep_vmax = BIKE_SEARCH_SWEEP_VMAX;
     cfg->sweep_points = BIKE_SWEEP_POINTS;
@@ -100,6 +129,36 @@ void bike_search_defaults(bike_search_config *cfg)
     cfg->seed = 1;
     cfg->top = BIKE_SEARCH_TOP;
     cfg->distinct = BIKE_SEARCH_DISTINCT;
+}
+
+static const struct {
+    const char *name;
+    bike_scorer s;
+} SCORERS[] = {{"exact", BIKE_SCORER_EXACT}, {"sweep", BIKE_SCORER_SWEEP}};
+
+const char *bike_search_scorer_name(bike_scorer s)
+{
+    size_t i;
+
+    for (i = 0; i < sizeof(SCORERS) / sizeof(SCORERS[0]); i++) {
+        if (SCORERS[i].s == s) {
+            return SCORERS[i].name;
+        }
+    }
+    return "unknown";
+}
+
+int bike_search_scorer_from_string(const char *name, bike_scorer *s)
+{
+    size_t i;
+
+    for (i = 0; i < sizeof(SCORERS) / sizeof(SCORERS[0]); i++) {
+        if (strcmp(name, SCORERS[i].name) == 0) {
+            *s = SCORERS[i].s;
+            return BIKE_OK;
+        }
+    }
+    return BIKE_ENOTFOUND;
 }
 
 /* The base design's uH and hH. */
@@ -239,6 +298,43 @@ int bike_search_check_algorithm(const char *name, int global, bike_err *err)
     return BIKE_OK;
 }
 
+/* Every parameter of the objective's row and of every constraint row
+ * (on or off) within its descriptor's rules ("objective.cruise_speed: must
+ * be >= 1e-09"). */
+static int check_goals(const bike_search_config *cfg, bike_err *err)
+{
+    const bike_search_objective_def *o = bike_search_objective_of(cfg);
+    const bike_search_constraint_def *rows;
+    size_t nrows, i, k;
+    bike_err e2;
+    double v[2];
+
+    if (o == NULL) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "objective.type: unknown objective (row %d)",
+                            (int)cfg->objective);
+    }
+    for (k = 0; k < o->nparams; k++) {
+        bike_search_param_get(cfg, &o->params[k], v);
+        if (bike_search_param_check(&o->params[k], v, &e2) != BIKE_OK) {
+            return bike_err_set(err, BIKE_EINVAL, "objective.%s: %s",
+                                o->params[k].key, e2.msg);
+        }
+    }
+    rows = bike_search_constraints(&nrows);
+    for (i = 0; i < nrows; i++) {
+        for (k = 0; k < rows[i].nparams; k++) {
+            bike_search_param_get(cfg, &rows[i].params[k], v);
+            if (bike_search_param_check(&rows[i].params[k], v, &e2) !=
+                BIKE_OK) {
+                return bike_err_set(err, BIKE_EINVAL, "constraints.%s: %s",
+                                    rows[i].params[k].key, e2.msg);
+            }
+        }
+    }
+    return BIKE_OK;
+}
+
 int bike_search_check_config(const bike_search_config *cfg, bike_err *err)
 {
     double x[BIKE_SEARCH_MAX_VARS];
@@ -305,19 +401,9 @@ int bike_search_check_config(const bike_search_config *cfg, bike_err *err)
             }
         }
     }
-    if (cfg->has_offset && !(cfg->offset_lo <= cfg->offset_hi)) {
-        return bike_err_set(err, BIKE_EINVAL,
-                            "constraints.fork_offset: lower > upper");
-    }
-    if (!(cfg->sigma >= 0.0) || !(cfg->min_width >= 0.0) ||
-        !(cfg->max_weave_freq >= 0.0)) {
-        return bike_err_set(err, BIKE_EINVAL,
-                            "constraints: sigma, min_width and "
-                            "max_weave_freq must be >= 0");
-    }
-    if (!(cfg->cruise_speed > 0.0) || !isfinite(cfg->cruise_speed)) {
-        return bike_err_set(err, BIKE_EINVAL,
-                            "objective.cruise_speed: must be > 0");
+    st = check_goals(cfg, err);
+    if (st != BIKE_OK) {
+        return st;
     }
     if (!(cfg->sweep_vmax > 0.0) || !(cfg->sweep_vmax <= BIKE_SEARCH_MAX_VMAX) ||
         (cfg->sweep_points < 2) ||
@@ -373,67 +459,420 @@ int bike_search_check_config(const bike_search_config *cfg, bike_err *err)
     return BIKE_OK;
 }
 
-/* ---- scoring ------------------------------------------------------------ */
+/* ---- objectives and constraints ------------------------------------------ */
 
-/* Stable set with margin: speeds in [0, vmax] where the largest real part
- * is <= -sigma, from a grid refined by bisection (the shift s -> s - sigma
- * does not keep the v-structure that the exact method needs). */
-static int margin_set(bike_eig_ws *ws, const bike_model *m, double sigma,
-                      double vmax, bike_stable_set *set)
+void bike_search_param_get(const bike_search_config *cfg,
+                           const bike_search_param *p, double v[2])
 {
-    const size_t n = BIKE_SEARCH_MARGIN_POINTS;
-    double vprev = 0.0, gprev = 0.0;
-    size_t i;
-    int k;
+    const char *base = (const char *)cfg;
 
-    set->n = 0;
-    for (i = 0; i < n; i++) {
-        double v = vmax * (double)i / (double)(n - 1), g;
-        if (bike_eig_max_real(ws, m, v, &g) != BIKE_OK) {
-            return BIKE_EFAIL;
+    memcpy(&v[0], base + p->offset[0], sizeof(double));
+    v[1] = v[0];
+    if (p->kind == BIKE_SPARAM_RANGE) {
+        memcpy(&v[1], base + p->offset[1], sizeof(double));
+    }
+}
+
+void bike_search_param_set(bike_search_config *cfg,
+                           const bike_search_param *p, const double v[2])
+{
+    char *base = (char *)cfg;
+    const int one = 1;
+
+    memcpy(base + p->offset[0], &v[0], sizeof(double));
+    if (p->kind == BIKE_SPARAM_RANGE) {
+        memcpy(base + p->offset[1], &v[1], sizeof(double));
+    }
+    if (p->given != BIKE_SPARAM_NOFLAG) {
+        memcpy(base + p->given, &one, sizeof(int));
+    }
+}
+
+int bike_search_param_check(const bike_search_param *p, const double v[2],
+                            bike_err *err)
+{
+    size_t k, nv = (p->kind == BIKE_SPARAM_RANGE) ? 2 : 1;
+
+    for (k = 0; k < nv; k++) {
+        if (!isfinite(v[k])) {
+            return bike_err_set(err, BIKE_EINVAL, "must be %s",
+                                (nv == 2) ? "[lower, upper] (two finite "
+                                            "numbers)"
+                                          : "a finite number");
         }
-        g += sigma;
-        if (i == 0) {
-            if (g <= 0.0) {
-                set->iv[0].lo = 0.0;
-                set->iv[0].lo_kind = BIKE_BOUND_RANGE;
-                set->n = 1;
-            }
-        } else if ((g <= 0.0) != (gprev <= 0.0)) {
-            double a = vprev, b = v, ga = gprev;
-            for (k = 0; k < 200 && (b - a) > BIKE_SWEEP_VTOL; k++) {
-                double mid = 0.5 * (a + b), gm;
-                if (bike_eig_max_real(ws, m, mid, &gm) != BIKE_OK) {
-                    return BIKE_EFAIL;
-                }
-                gm += sigma;
-                if ((gm <= 0.0) == (ga <= 0.0)) {
-                    a = mid;
-                    ga = gm;
-                } else {
-                    b = mid;
-                }
-            }
-            if (g <= 0.0) {
-                if (set->n < BIKE_MAX_INTERVALS) {
-                    set->iv[set->n].lo = b;
-                    set->iv[set->n].lo_kind = BIKE_BOUND_OTHER;
-                    set->n++;
-                }
-            } else if (set->n > 0) {
-                set->iv[set->n - 1].hi = a;
-                set->iv[set->n - 1].hi_kind = BIKE_BOUND_OTHER;
-            }
+        if (!(v[k] >= p->min)) {
+            return bike_err_set(err, BIKE_EINVAL, "must be >= %g", p->min);
         }
-        if ((i + 1 == n) && (g <= 0.0) && (set->n > 0)) {
-            set->iv[set->n - 1].hi = vmax;
-            set->iv[set->n - 1].hi_kind = BIKE_BOUND_RANGE;
+        if (!(v[k] <= p->max)) {
+            return bike_err_set(err, BIKE_EINVAL, "must be <= %g", p->max);
         }
-        vprev = v;
-        gprev = g;
+    }
+    if ((nv == 2) && (v[0] > v[1])) {
+        return bike_err_set(err, BIKE_EINVAL, "lower bound > upper bound");
     }
     return BIKE_OK;
 }
+
+#define CFG(field) offsetof(bike_search_config, field)
+
+static const bike_search_param CRUISE_SPEED[] = {
+    {"cruise_speed", "m/s",
+     "the speed the design must be self-stable at (cruise objective); an "
+     "unstable candidate's largest real part there guides the optimizer",
+     BIKE_SPARAM_NUMBER, {BIKE_SEARCH_CRUISE, 0.0}, 1e-9, HUGE_VAL,
+     {CFG(cruise_speed), 0}, BIKE_SPARAM_NOFLAG}};
+static const bike_search_param FORK_OFFSET[] = {
+    {"fork_offset", "m", "bounds of the fork offset rF sin(lambda) - c "
+                         "cos(lambda)",
+     BIKE_SPARAM_RANGE, {0.0, 0.0}, -HUGE_VAL, HUGE_VAL,
+     {CFG(offset_lo), CFG(offset_hi)}, CFG(has_offset)}};
+static const bike_search_param SIGMA[] = {
+    {"sigma", "1/s", "stability margin: stable means max Re <= -sigma (0: "
+                     "off)",
+     BIKE_SPARAM_NUMBER, {0.0, 0.0}, 0.0, HUGE_VAL, {CFG(sigma), 0},
+     BIKE_SPARAM_NOFLAG}};
+static const bike_search_param MIN_WIDTH[] = {
+    {"min_width", "m/s", "the narrowest stable interval that counts (0: "
+                         "off)",
+     BIKE_SPARAM_NUMBER, {0.0, 0.0}, 0.0, HUGE_VAL, {CFG(min_width), 0},
+     BIKE_SPARAM_NOFLAG}};
+static const bike_search_param MAX_WEAVE_FREQ[] = {
+    {"max_weave_freq", "Hz", "the fastest weave allowed at the lowest "
+                             "stable speed (0: off)",
+     BIKE_SPARAM_NUMBER, {0.0, 0.0}, 0.0, HUGE_VAL,
+     {CFG(max_weave_freq), 0}, BIKE_SPARAM_NOFLAG}};
+
+#define NPARAMS(a) (sizeof(a) / sizeof((a)[0]))
+
+/* Largest |Im| of the eigenvalues at v, in Hz. */
+static double weave_freq(bike_eig_ws *ws, const bike_model *m, double v)
+{
+    double A[16], re[4], im[4], f = 0.0;
+    size_t j;
+
+    bike_model_A(m, v, A);
+    if (bike_eig_values(ws, A, re, im) != BIKE_OK) {
+        return nan("");
+    }
+    for (j = 0; j < 4; j++) {
+        f = fmax(f, fabs(im[j]));
+    }
+    return f / (2.0 * BIKE_PI);
+}
+
+/* Objectives. */
+
+static void cruise_interval(const bike_search_cand *c,
+                            const bike_interval *iv, double *value,
+                            double *gap)
+{
+    double v = c->cfg->cruise_speed;
+
+    *value = iv->lo;
+    *gap = fmax(0.0, iv->lo - v) + fmax(0.0, v - iv->hi);
+}
+
+static void lowest_interval(const bike_search_cand *c,
+                            const bike_interval *iv, double *value,
+                            double *gap)
+{
+    (void)c;
+    *value = iv->lo;
+    *gap = 0.0;
+}
+
+/* No stable interval: the largest real part at the cruise speed (clamped
+ * to [0, 1e6]) beyond a fixed gap. */
+static double guide_at_cruise(const bike_search_cand *c)
+{
+    double g;
+
+    if (bike_eig_max_real(c->ws, c->m, c->cfg->cruise_speed, &g) !=
+        BIKE_OK) {
+        g = 0.0;
+    }
+    return BIKE_SEARCH_NO_INTERVAL_GAP + fmin(fmax(g, 0.0), 1e6);
+}
+
+static void cruise_describe(const bike_search_config *cfg, char *buf,
+                            size_t cap)
+{
+    (void)snprintf(buf, cap, "the lower end of the self-stable interval "
+                             "that contains the cruise speed %g m/s",
+                   cfg->cruise_speed);
+}
+
+static void lowest_describe(const bike_search_config *cfg, char *buf,
+                            size_t cap)
+{
+    (void)snprintf(buf, cap, "the lowest speed of a self-stable interval "
+                             "at least min_width = %g m/s wide",
+                   cfg->min_width);
+}
+
+static const bike_search_objective_def OBJECTIVES[] = {
+    {"cruise", "m/s",
+     "the lower end of the self-stable interval that contains the cruise "
+     "speed",
+     NPARAMS(CRUISE_SPEED), CRUISE_SPEED, cruise_interval, guide_at_cruise,
+     cruise_describe},
+    {"lowest", "m/s",
+     "the lowest speed of a self-stable interval at least min_width wide",
+     NPARAMS(CRUISE_SPEED), CRUISE_SPEED, lowest_interval, guide_at_cruise,
+     lowest_describe},
+};
+#define NOBJECTIVES NPARAMS(OBJECTIVES)
+
+_Static_assert(BIKE_OBJ_CRUISE == 0 && BIKE_OBJ_LOWEST == 1,
+               "BIKE_OBJ_* are rows of OBJECTIVES");
+
+/* Constraints. */
+
+static int realizable_gate(const bike_search_cand *c)
+{
+    return (bike_params_check(c->p, NULL) == BIKE_OK) &&
+           isfinite(c->ev->xT);
+}
+
+static double realizable_violation(const bike_search_cand *c,
+                                   const bike_interval *iv)
+{
+    (void)iv;
+    return realizable_gate(c) ? 0.0 : 1.0;
+}
+
+static double xt_violation(const bike_search_cand *c, const bike_interval *iv)
+{
+    double xT = c->ev->xT, w = c->p->w;
+    double v = fmax(0.0, -xT) + fmax(0.0, xT - w);
+
+    (void)iv;
+    if ((xT <= 0.0) || (xT >= w)) {
+        v += BIKE_SEARCH_XT_TOL; /* strictly inside */
+    }
+    return v;
+}
+
+static int offset_on(const bike_search_config *cfg)
+{
+    return cfg->has_offset;
+}
+
+static double offset_violation(const bike_search_cand *c,
+                               const bike_interval *iv)
+{
+    const bike_search_config *cfg = c->cfg;
+    double f = c->ev->fork_offset;
+
+    (void)iv;
+    return fmax(0.0, cfg->offset_lo - f) + fmax(0.0, f - cfg->offset_hi);
+}
+
+static int sigma_on(const bike_search_config *cfg)
+{
+    return cfg->sigma > 0.0;
+}
+
+/* The margin set over [0, sweep_vmax] (bike_eig_stable_margin_each). */
+static int sigma_set(const bike_search_cand *c, bike_interval_fn out,
+                     void *ctx)
+{
+    return bike_eig_stable_margin_each(c->ws, c->m, c->cfg->sigma,
+                                       c->cfg->sweep_vmax,
+                                       BIKE_SEARCH_MARGIN_POINTS,
+                                       BIKE_SWEEP_VTOL, out, ctx, NULL);
+}
+
+static int width_on(const bike_search_config *cfg)
+{
+    return cfg->min_width > 0.0;
+}
+
+static double width_violation(const bike_search_cand *c,
+                              const bike_interval *iv)
+{
+    return fmax(0.0, c->cfg->min_width - (iv->hi - iv->lo));
+}
+
+static int weave_on(const bike_search_config *cfg)
+{
+    return cfg->max_weave_freq > 0.0;
+}
+
+/* One dgeev: only when the constraint is on (the reported candidates get
+ * the frequency in bike_search_run). */
+static double weave_violation(const bike_search_cand *c,
+                              const bike_interval *iv)
+{
+    bike_search_eval *ev = c->ev;
+
+    (void)iv;
+    ev->weave_freq = weave_freq(c->ws, c->m, ev->lowest);
+    return isfinite(ev->weave_freq)
+               ? fmax(0.0, ev->weave_freq - c->cfg->max_weave_freq)
+               : 0.0;
+}
+
+static void realizable_describe(const bike_search_config *cfg, char *buf,
+                                size_t cap)
+{
+    (void)cfg;
+    (void)snprintf(buf, cap, "realizable: the parameters pass "
+                             "bike_params_check and give a positive "
+                             "definite mass matrix");
+}
+
+static void xt_describe(const bike_search_config *cfg, char *buf,
+                        size_t cap)
+{
+    (void)cfg;
+    (void)snprintf(buf, cap, "0 < xT < w: the total mass centre lies "
+                             "between the wheel contacts");
+}
+
+static void offset_describe(const bike_search_config *cfg, char *buf,
+                            size_t cap)
+{
+    (void)snprintf(buf, cap, "fork offset in [%g, %g] m", cfg->offset_lo,
+                   cfg->offset_hi);
+}
+
+static void sigma_describe(const bike_search_config *cfg, char *buf,
+                           size_t cap)
+{
+    (void)snprintf(buf, cap, "stability margin: stable means every "
+                             "eigenvalue has Re <= -%g 1/s",
+                   cfg->sigma);
+}
+
+static void width_describe(const bike_search_config *cfg, char *buf,
+                           size_t cap)
+{
+    (void)snprintf(buf, cap, "the stable interval is at least %g m/s wide",
+                   cfg->min_width);
+}
+
+static void weave_describe(const bike_search_config *cfg, char *buf,
+                           size_t cap)
+{
+    (void)snprintf(buf, cap, "weave frequency at the lowest stable speed "
+                             "at most %g Hz",
+                   cfg->max_weave_freq);
+}
+
+static const bike_search_constraint_def CONSTRAINTS[] = {
+    {"realizable", "the design can exist (bike_params_check) and its mass "
+                   "matrix is positive definite",
+     1, 0, NULL, BIKE_SSTAGE_GATE, NULL, realizable_violation, NULL,
+     realizable_describe},
+    {"mass_centre", "0 < xT < w: the total mass centre lies between the "
+                    "wheel contacts",
+     1, 0, NULL, BIKE_SSTAGE_DESIGN, NULL, xt_violation, NULL, xt_describe},
+    {"fork_offset", "the fork offset lies within bounds", 0,
+     NPARAMS(FORK_OFFSET), FORK_OFFSET, BIKE_SSTAGE_DESIGN, offset_on,
+     offset_violation, NULL, offset_describe},
+    {"sigma", "every mode decays at least as e^(-sigma t) on the stable "
+              "set",
+     0, NPARAMS(SIGMA), SIGMA, BIKE_SSTAGE_SET, sigma_on, NULL, sigma_set,
+     sigma_describe},
+    {"min_width", "the stable interval is at least min_width wide", 0,
+     NPARAMS(MIN_WIDTH), MIN_WIDTH, BIKE_SSTAGE_INTERVAL, width_on,
+     width_violation, NULL, width_describe},
+    {"max_weave_freq", "the weave at the lowest stable speed is at most "
+                       "max_weave_freq",
+     0, NPARAMS(MAX_WEAVE_FREQ), MAX_WEAVE_FREQ, BIKE_SSTAGE_CHOSEN,
+     weave_on, weave_violation, NULL, weave_describe},
+};
+#define NCONSTRAINTS NPARAMS(CONSTRAINTS)
+#define MAX_ROW_PARAMS 4 /* bike_search_goal.value */
+
+const bike_search_objective_def *bike_search_objectives(size_t *n)
+{
+    *n = NOBJECTIVES;
+    return OBJECTIVES;
+}
+
+const bike_search_constraint_def *bike_search_constraints(size_t *n)
+{
+    *n = NCONSTRAINTS;
+    return CONSTRAINTS;
+}
+
+int bike_search_objective_find(const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < NOBJECTIVES; i++) {
+        if (strcmp(name, OBJECTIVES[i].name) == 0) {
+            return (int)i;
+        }
+    }
+    return -1;
+}
+
+const bike_search_objective_def *
+bike_search_objective_of(const bike_search_config *cfg)
+{
+    return ((int)cfg->objective >= 0) &&
+                   ((size_t)cfg->objective < NOBJECTIVES)
+               ? &OBJECTIVES[cfg->objective]
+               : NULL;
+}
+
+int bike_search_constraint_on(const bike_search_constraint_def *r,
+                              const bike_search_config *cfg)
+{
+    return r->always || (r->active == NULL) || r->active(cfg);
+}
+
+static void goal_fill(bike_search_goal *g, const bike_search_config *cfg,
+                      const char *role, const char *name, int always,
+                      size_t np, const bike_search_param *params,
+                      void (*describe)(const bike_search_config *, char *,
+                                       size_t))
+{
+    size_t k;
+
+    memset(g, 0, sizeof(*g));
+    g->role = role;
+    g->name = name;
+    g->always = always;
+    g->nparams = (np < MAX_ROW_PARAMS) ? np : MAX_ROW_PARAMS;
+    g->params = params;
+    for (k = 0; k < g->nparams; k++) {
+        bike_search_param_get(cfg, &params[k], g->value[k]);
+    }
+    describe(cfg, g->text, sizeof(g->text));
+}
+
+size_t bike_search_goals(const bike_search_config *cfg,
+                         bike_search_goal *goal, size_t cap)
+{
+    const bike_search_objective_def *o = bike_search_objective_of(cfg);
+    size_t n = 0, i;
+
+    if (o != NULL) {
+        if (n < cap) {
+            goal_fill(&goal[n], cfg, "objective", o->name, 1, o->nparams,
+                      o->params, o->describe);
+        }
+        n++;
+    }
+    for (i = 0; i < NCONSTRAINTS; i++) {
+        const bike_search_constraint_def *r = &CONSTRAINTS[i];
+        if (!bike_search_constraint_on(r, cfg)) {
+            continue;
+        }
+        if (n < cap) {
+            goal_fill(&goal[n], cfg, "constraint", r->name, r->always,
+                      r->nparams, r->params, r->describe);
+        }
+        n++;
+    }
+    return n;
+}
+
+/* ---- scoring ------------------------------------------------------------ */
 
 static double dist_unit(const bike_search_config *cfg, const double x[],
                         const double y[])
@@ -450,20 +889,83 @@ static double dist_unit(const bike_search_config *cfg, const double x[],
     return d;
 }
 
-/* Largest |Im| of the eigenvalues at v, in Hz. */
-static double weave_freq(bike_eig_ws *ws, const bike_model *m, double v)
+/* The choice of the candidate's interval, fed one interval at a time. */
+typedef struct pick {
+    const bike_search_cand *c;
+    const bike_search_objective_def *obj;
+    size_t nrows;
+    const bike_search_constraint_def *rows[NCONSTRAINTS]; /* INTERVAL */
+    int found;
+    double cost, value, gap;
+    bike_interval iv;
+    size_t n;
+} pick;
+
+static int pick_interval(void *ctx, const bike_interval *iv)
 {
-    double A[16], re[4], im[4], f = 0.0;
+    pick *k = ctx;
+    double value, gap, cost;
     size_t j;
 
-    bike_model_A(m, v, A);
-    if (bike_eig_values(ws, A, re, im) != BIKE_OK) {
-        return nan("");
+    k->obj->interval(k->c, iv, &value, &gap);
+    for (j = 0; j < k->nrows; j++) {
+        gap += k->rows[j]->violation(k->c, iv);
     }
-    for (j = 0; j < 4; j++) {
-        f = fmax(f, fabs(im[j]));
+    cost = value + BIKE_SEARCH_VIOLATION_WEIGHT * gap;
+    if (!k->found || (cost < k->cost)) {
+        k->found = 1;
+        k->cost = cost;
+        k->value = value;
+        k->gap = gap;
+        k->iv = *iv;
     }
-    return f / (2.0 * 3.14159265358979323846);
+    k->n++;
+    return BIKE_OK;
+}
+
+/* The stable set the objective reads: a SET-stage constraint's when one
+ * is on, else the scorer's. */
+static int stable_set(const bike_search_cand *c, pick *k)
+{
+    const bike_search_config *cfg = c->cfg;
+    size_t i;
+
+    for (i = 0; i < NCONSTRAINTS; i++) {
+        const bike_search_constraint_def *r = &CONSTRAINTS[i];
+        if ((r->stage == BIKE_SSTAGE_SET) && bike_search_constraint_on(r, cfg)) {
+            return r->stable_set(c, pick_interval, k);
+        }
+    }
+    if (cfg->scorer == BIKE_SCORER_SWEEP) {
+        bike_sweep_opts so;
+        bike_eig_sweep_defaults(&so);
+        so.points = cfg->sweep_points;
+        so.vtol = cfg->sweep_vtol;
+        return bike_eig_stable_sweep_each(c->ws, c->m, 0.0, cfg->sweep_vmax,
+                                          &so, pick_interval, k, NULL);
+    } else {
+        bike_stable_set set;
+        int st = bike_eig_stable_exact(c->m, 0.0, HUGE_VAL, &set, NULL);
+        for (i = 0; (st == BIKE_OK) && (i < set.n); i++) {
+            st = pick_interval(k, &set.iv[i]);
+        }
+        return st;
+    }
+}
+
+/* Sum of the violations of the constraints of one stage that are on. */
+static double stage_violation(const bike_search_cand *c,
+                              bike_search_stage stage, double viol)
+{
+    size_t i;
+
+    for (i = 0; i < NCONSTRAINTS; i++) {
+        const bike_search_constraint_def *r = &CONSTRAINTS[i];
+        if ((r->stage == stage) && bike_search_constraint_on(r, c->cfg)) {
+            viol += r->violation(c, NULL);
+        }
+    }
+    return viol;
 }
 
 int bike_search_score(const bike_search_config *cfg, bike_eig_ws *ws,
@@ -471,99 +973,62 @@ int bike_search_score(const bike_search_config *cfg, bike_eig_ws *ws,
 {
     bike_params p;
     bike_model m;
-    double zT, viol = 0.0, gap = 0.0, best_cost = 0.0;
+    bike_search_cand c = {cfg, ws, &p, &m, ev};
+    pick k;
+    double zT, viol, gap;
     size_t i;
-    int st, found = -1;
 
     memset(ev, 0, sizeof(*ev));
     ev->lowest = nan("");
     ev->upper = nan("");
     ev->weave_freq = nan("");
+    ev->value = nan("");
+    memset(&k, 0, sizeof(k));
+    k.c = &c;
+    k.obj = bike_search_objective_of(cfg);
     bike_search_apply(cfg, x, &p);
     bike_params_total_com(&p, &ev->xT, &zT);
     ev->fork_offset = p.rF * sin(p.lambda) - p.c * cos(p.lambda);
-    if ((bike_params_check(&p, NULL) != BIKE_OK) ||
-        (bike_model_from_params(&p, &m, NULL) != BIKE_OK) ||
-        !isfinite(ev->xT)) {
+    if ((k.obj == NULL) ||
+        (stage_violation(&c, BIKE_SSTAGE_GATE, 0.0) > 0.0) ||
+        (bike_model_from_params(&p, &m, NULL) != BIKE_OK)) {
         double x0[BIKE_SEARCH_MAX_VARS];
         bike_search_base_values(cfg, x0);
         ev->score = BIKE_SEARCH_PENALTY_UNREAL + dist_unit(cfg, x, x0);
         return BIKE_OK;
     }
     ev->realizable = 1;
-    viol += fmax(0.0, -ev->xT) + fmax(0.0, ev->xT - p.w);
-    if ((ev->xT <= 0.0) || (ev->xT >= p.w)) {
-        viol += BIKE_SWEEP_VTOL; /* strictly inside */
+    viol = stage_violation(&c, BIKE_SSTAGE_DESIGN, 0.0);
+    for (i = 0; i < NCONSTRAINTS; i++) {
+        if ((CONSTRAINTS[i].stage == BIKE_SSTAGE_INTERVAL) &&
+            bike_search_constraint_on(&CONSTRAINTS[i], cfg)) {
+            k.rows[k.nrows++] = &CONSTRAINTS[i];
+        }
     }
-    if (cfg->has_offset) {
-        viol += fmax(0.0, cfg->offset_lo - ev->fork_offset) +
-                fmax(0.0, ev->fork_offset - cfg->offset_hi);
-    }
-    if (cfg->sigma > 0.0) {
-        st = margin_set(ws, &m, cfg->sigma, cfg->sweep_vmax, &ev->set);
-    } else if (cfg->scorer == BIKE_SCORER_SWEEP) {
-        bike_sweep_opts so;
-        bike_eig_sweep_defaults(&so);
-        so.points = cfg->sweep_points;
-        so.vtol = cfg->sweep_vtol;
-        st = bike_eig_stable_sweep(ws, &m, 0.0, cfg->sweep_vmax, &so,
-                                   &ev->set, NULL);
-    } else {
-        st = bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &ev->set, NULL);
-    }
-    if (st != BIKE_OK) {
+    if (stable_set(&c, &k) != BIKE_OK) {
         ev->realizable = 0;
         ev->score = BIKE_SEARCH_PENALTY_UNREAL;
         return BIKE_OK;
     }
-    /* Each interval i costs lo_i + W (d_i + s_i): d_i its distance from the
-     * cruise speed (cruise objective), s_i its shortfall from min_width.
-     * The cheapest one is the candidate's interval; the cost is an exact
-     * L1 penalty, continuous where an interval reaches the cruise speed. */
-    for (i = 0; i < ev->set.n; i++) {
-        const bike_interval *iv = &ev->set.iv[i];
-        double d = 0.0, s = 0.0, cost;
-        if (cfg->objective == BIKE_OBJ_CRUISE) {
-            d = fmax(0.0, iv->lo - cfg->cruise_speed) +
-                fmax(0.0, cfg->cruise_speed - iv->hi);
-        }
-        if (cfg->min_width > 0.0) {
-            s = fmax(0.0, cfg->min_width - (iv->hi - iv->lo));
-        }
-        cost = iv->lo + BIKE_SEARCH_VIOLATION_WEIGHT * (d + s);
-        if ((found < 0) || (cost < best_cost)) {
-            found = (int)i;
-            best_cost = cost;
-            gap = d + s;
-        }
-    }
-    if (found < 0) {
-        double g;
-        if (bike_eig_max_real(ws, &m, cfg->cruise_speed, &g) != BIKE_OK) {
-            g = 0.0;
-        }
-        gap = BIKE_SEARCH_NO_INTERVAL_GAP + fmin(fmax(g, 0.0), 1e6);
+    ev->nintervals = k.n;
+    if (!k.found) {
+        gap = k.obj->no_interval(&c);
     } else {
-        ev->lowest = ev->set.iv[found].lo;
-        ev->upper = ev->set.iv[found].hi;
-        /* One dgeev: only when the constraint needs it (the reported
-         * candidates get it in bike_search_run). */
-        if (cfg->max_weave_freq > 0.0) {
-            ev->weave_freq = weave_freq(ws, &m, ev->lowest);
-            if (isfinite(ev->weave_freq)) {
-                viol += fmax(0.0, ev->weave_freq - cfg->max_weave_freq);
-            }
-        }
+        gap = k.gap;
+        ev->lowest = k.iv.lo;
+        ev->upper = k.iv.hi;
+        ev->value = k.value;
+        viol = stage_violation(&c, BIKE_SSTAGE_CHOSEN, viol);
     }
     ev->violation = viol;
     ev->gap = gap;
     viol = fmin(viol, 1e6);
-    if (found < 0) {
+    if (!k.found) {
         ev->score = BIKE_SEARCH_PENALTY + gap +
                     BIKE_SEARCH_VIOLATION_WEIGHT * viol;
     } else {
         ev->feasible = (gap == 0.0) && (viol == 0.0);
-        ev->score = best_cost + BIKE_SEARCH_VIOLATION_WEIGHT * viol;
+        ev->score = k.cost + BIKE_SEARCH_VIOLATION_WEIGHT * viol;
     }
     if (!isfinite(ev->score)) {
         ev->score = BIKE_SEARCH_PENALTY_UNREAL;
