@@ -7,10 +7,14 @@
  *                          the config file's folder
  *   "variables"            required: {"NAME": [lower, upper], ...}, NAME a
  *                          benchmark parameter or kF, kR, xB_frac, uH, hH
- *   "constraints"          optional: "fork_offset": [lo, hi] [m], "sigma"
- *                          [1/s], "min_width" [m/s], "max_weave_freq" [Hz]
- *   "objective"            optional: "type": "cruise" | "lowest",
- *                          "cruise_speed" [m/s]
+ *   "constraints"          optional: the parameters of the core's
+ *                          constraint rows (bike_search_constraints):
+ *                          "fork_offset": [lo, hi] [m], "sigma" [1/s],
+ *                          "min_width" [m/s], "max_weave_freq" [Hz]
+ *   "objective"            optional: "type" names a row of
+ *                          bike_search_objectives ("cruise" | "lowest",
+ *                          default "cruise"); the other keys are that
+ *                          row's parameters ("cruise_speed" [m/s])
  *   "scorer"               optional: "method": "exact" | "sweep", "vmax"
  *                          [m/s], "points", "vtol" [m/s]
  *   "optimizer"            optional: "global", "local" (NLopt names; ""

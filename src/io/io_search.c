@@ -1,8 +1,10 @@
 /* io_search.c: strict loading of search configs (see bike_io_search.h).
  *
  * Every object is checked for duplicate and unknown keys against a table
- * of the keys it may hold; every value for its type and range.  Messages
- * read "FILE: "section.key": rule".
+ * of the keys it may hold; every value for its type and range.  The
+ * objective and the constraints are parsed generically from the
+ * parameter descriptors of the core's rows (bike_search.h), so a new row
+ * needs nothing here.  Messages read "FILE: "section.key": rule".
  */
 #include "bike_io_search.h"
 
@@ -149,9 +151,9 @@ static int get_pair(parser *ps, const cJSON *it, const char *key, double *a,
 static const char *const TOP_KEYS[] = {
     "name",       "description", "base",   "variables", "constraints",
     "objective",  "scorer",      "optimizer", "verify", NULL};
-static const char *const CON_KEYS[] = {"fork_offset", "sigma", "min_width",
-                                       "max_weave_freq", NULL};
-static const char *const OBJ_KEYS[] = {"type", "cruise_speed", NULL};
+/* The keys of "constraints" and "objective" come from the rows of the
+ * core's tables (bike_search_constraints, bike_search_objectives). */
+#define MAX_ROW_KEYS 32
 static const char *const SCO_KEYS[] = {"method", "vmax", "points", "vtol",
                                        NULL};
 static const char *const OPT_KEYS[] = {
@@ -172,6 +174,111 @@ static int resolve(const char *path, const char *rel, char *dst, size_t cap)
         n = snprintf(dst, cap, "%.*s/%s", (int)(slash - path), path, rel);
     }
     return ((n < 0) || ((size_t)n >= cap)) ? -1 : 0;
+}
+
+/* One parameter of a row, by its descriptor: section.key. */
+static int parse_param(parser *ps, const cJSON *sec, const char *section,
+                       const bike_search_param *d, bike_search_config *c)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(sec, d->key);
+    char key[160];
+    double v[2];
+    bike_err e2;
+    int st;
+
+    if (it == NULL) {
+        return BIKE_OK; /* optional: keep the default */
+    }
+    (void)snprintf(key, sizeof(key), "%s.%s", section, d->key);
+    if (d->kind == BIKE_SPARAM_RANGE) {
+        st = get_pair(ps, it, key, &v[0], &v[1]);
+        if (st != BIKE_OK) {
+            return st;
+        }
+    } else if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble)) {
+        return fail(ps, key, "must be a finite number");
+    } else {
+        v[0] = it->valuedouble;
+        v[1] = v[0];
+    }
+    if (bike_search_param_check(d, v, &e2) != BIKE_OK) {
+        return fail(ps, key, e2.msg);
+    }
+    bike_search_param_set(c, d, v);
+    return BIKE_OK;
+}
+
+/* "constraints": the keys are the parameters of the constraint rows. */
+static int parse_constraints(parser *ps, const cJSON *sec,
+                             bike_search_config *c)
+{
+    const char *keys[MAX_ROW_KEYS + 1];
+    size_t nrows, nk = 0, i, k;
+    const bike_search_constraint_def *rows = bike_search_constraints(&nrows);
+    int st;
+
+    for (i = 0; i < nrows; i++) {
+        for (k = 0; (k < rows[i].nparams) && (nk < MAX_ROW_KEYS); k++) {
+            keys[nk++] = rows[i].params[k].key;
+        }
+    }
+    keys[nk] = NULL;
+    st = check_keys(ps, sec, "constraints", keys);
+    for (i = 0; (st == BIKE_OK) && (i < nrows); i++) {
+        for (k = 0; (st == BIKE_OK) && (k < rows[i].nparams); k++) {
+            st = parse_param(ps, sec, "constraints", &rows[i].params[k], c);
+        }
+    }
+    return st;
+}
+
+/* "objective": "type" names a row (default: the first, "cruise"); the
+ * other keys are that row's parameters. */
+static int parse_objective(parser *ps, const cJSON *sec,
+                           bike_search_config *c)
+{
+    const char *keys[MAX_ROW_KEYS + 2];
+    const bike_search_objective_def *rows, *o;
+    size_t nrows, nk = 0, i, k;
+    char type[64] = "";
+    int st, row = 0;
+
+    if (!cJSON_IsObject(sec)) {
+        return fail(ps, "objective", "must be a JSON object");
+    }
+    st = get_string(ps, sec, "objective", "type", type, sizeof(type));
+    if (st != BIKE_OK) {
+        return st;
+    }
+    rows = bike_search_objectives(&nrows);
+    if (type[0] != '\0') {
+        row = bike_search_objective_find(type);
+    }
+    if (row < 0) {
+        char rule[256];
+        size_t n = 0;
+        n += (size_t)snprintf(rule, sizeof(rule), "must be");
+        for (i = 0; (i < nrows) && (n < sizeof(rule)); i++) {
+            n += (size_t)snprintf(rule + n, sizeof(rule) - n, "%s \"%s\"",
+                                  (i == 0) ? ""
+                                  : (i + 1 == nrows) ? " or"
+                                                     : ",",
+                                  rows[i].name);
+        }
+        return fail(ps, "objective.type", rule);
+    }
+    o = &rows[row];
+    keys[nk++] = "type";
+    for (k = 0; (k < o->nparams) && (nk < MAX_ROW_KEYS); k++) {
+        keys[nk++] = o->params[k].key;
+    }
+    keys[nk] = NULL;
+    st = check_keys(ps, sec, "objective", keys);
+    for (k = 0; (st == BIKE_OK) && (k < o->nparams); k++) {
+        st = parse_param(ps, sec, "objective", &o->params[k], c);
+    }
+    c->objective = (bike_objective)row;
+    return st;
 }
 
 static int parse_verify(parser *ps, const cJSON *ver, bike_search_file *f)
@@ -297,45 +404,19 @@ int bike_io_parse_search(const char *text, size_t len, const char *path,
     /* Constraints first: variables are checked against the base. */
     sec = cJSON_GetObjectItemCaseSensitive(root, "constraints");
     if (sec != NULL) {
-        TRY(check_keys(&ps, sec, "constraints", CON_KEYS));
-        it = cJSON_GetObjectItemCaseSensitive(sec, "fork_offset");
-        if (it != NULL) {
-            TRY(get_pair(&ps, it, "constraints.fork_offset", &c->offset_lo,
-                         &c->offset_hi));
-            c->has_offset = 1;
-        }
-        TRY(get_number(&ps, sec, "constraints", "sigma", 0.0, &c->sigma));
-        TRY(get_number(&ps, sec, "constraints", "min_width", 0.0,
-                       &c->min_width));
-        TRY(get_number(&ps, sec, "constraints", "max_weave_freq", 0.0,
-                       &c->max_weave_freq));
+        TRY(parse_constraints(&ps, sec, c));
     }
     sec = cJSON_GetObjectItemCaseSensitive(root, "objective");
     if (sec != NULL) {
-        TRY(check_keys(&ps, sec, "objective", OBJ_KEYS));
-        buf[0] = '\0';
-        TRY(get_string(&ps, sec, "objective", "type", buf, sizeof(buf)));
-        if ((buf[0] == '\0') || (strcmp(buf, "cruise") == 0)) {
-            c->objective = BIKE_OBJ_CRUISE;
-        } else if (strcmp(buf, "lowest") == 0) {
-            c->objective = BIKE_OBJ_LOWEST;
-        } else {
-            TRY(fail(&ps, "objective.type",
-                     "must be \"cruise\" or \"lowest\""));
-        }
-        TRY(get_number(&ps, sec, "objective", "cruise_speed", 1e-9,
-                       &c->cruise_speed));
+        TRY(parse_objective(&ps, sec, c));
     }
     sec = cJSON_GetObjectItemCaseSensitive(root, "scorer");
     if (sec != NULL) {
         TRY(check_keys(&ps, sec, "scorer", SCO_KEYS));
         buf[0] = '\0';
         TRY(get_string(&ps, sec, "scorer", "method", buf, sizeof(buf)));
-        if ((buf[0] == '\0') || (strcmp(buf, "exact") == 0)) {
-            c->scorer = BIKE_SCORER_EXACT;
-        } else if (strcmp(buf, "sweep") == 0) {
-            c->scorer = BIKE_SCORER_SWEEP;
-        } else {
+        if ((buf[0] != '\0') &&
+            (bike_search_scorer_from_string(buf, &c->scorer) != BIKE_OK)) {
             TRY(fail(&ps, "scorer.method", "must be \"exact\" or \"sweep\""));
         }
         TRY(get_number(&ps, sec, "scorer", "vmax", 1e-9, &c->sweep_vmax));
