@@ -616,6 +616,246 @@ static void test_grid_and_determinism(void **state)
     bike_sim_result_free(&b);
 }
 
+/* ---- a second system: the driver is generic ----------------------------- */
+
+/* A damped oscillator q'' + 2 zeta w q' + w^2 q = T_delta (unit mass),
+ * state [q, q'], seen as a bicycle that only rolls: phi = q, phi_dot = q'.
+ * Closed form (e.g. Meirovitch, Elements of Vibration Analysis, 1986,
+ * eq. 2.40): with s = zeta w and wd = w sqrt(1 - zeta^2),
+ *     q(t) = e^(-s t) (q0 cos(wd t) + (v0 + s q0) / wd sin(wd t)).
+ * Roll-rate feedback T_delta = -k phi_dot adds k to the damping 2 zeta w,
+ * so the same closed form holds with zeta' = zeta + k / (2 w). */
+typedef struct osc {
+    double w, zeta;
+    double q_stop; /* event: q reaches q_stop (a non-failing end) */
+    int fail_after; /* rhs calls before the rhs fails; < 0: never */
+} osc;
+
+static const char *const OSC_OUT[] = {"energy"};
+static const char *const OSC_UNIT[] = {"J/kg"};
+
+static int osc_rhs(double t, const double *x, const double u[2], double *dx,
+                   void *params)
+{
+    osc *p = params;
+
+    (void)t;
+    if (p->fail_after == 0) {
+        return BIKE_EFAIL;
+    }
+    if (p->fail_after > 0) {
+        p->fail_after--;
+    }
+    dx[0] = x[1];
+    dx[1] = -2.0 * p->zeta * p->w * x[1] - p->w * p->w * x[0] + u[1];
+    return BIKE_OK;
+}
+
+static void osc_view(const double *x, double v[4], void *params)
+{
+    (void)params;
+    v[0] = x[0];
+    v[1] = 0.0;
+    v[2] = x[1];
+    v[3] = 0.0;
+}
+
+static int osc_init(const bike_sim_opts *o, double *x0, void *params,
+                    bike_err *err)
+{
+    (void)params;
+    (void)err;
+    x0[0] = o->x0[0];
+    x0[1] = o->x0[2];
+    return BIKE_OK;
+}
+
+static int osc_energy(double t, const double *x, const double u[2],
+                      double *y, void *params)
+{
+    const osc *p = params;
+
+    (void)t;
+    (void)u;
+    y[0] = 0.5 * x[1] * x[1] + 0.5 * p->w * p->w * x[0] * x[0];
+    return BIKE_OK;
+}
+
+static int osc_events(double t, const double *x, double *g, void *params)
+{
+    const osc *p = params;
+
+    (void)t;
+    g[0] = x[0] - p->q_stop;
+    return BIKE_OK;
+}
+
+static const bike_sim_event_def OSC_EVENT[] = {{"q reached q_stop", 0}};
+
+static void osc_system(osc *p, bike_sim_system *sys, int with_event)
+{
+    memset(sys, 0, sizeof(*sys));
+    sys->name = "damped oscillator";
+    sys->n = 2;
+    sys->rhs = osc_rhs;
+    sys->view = osc_view;
+    sys->init = osc_init;
+    sys->nout = 1;
+    sys->out_names = OSC_OUT;
+    sys->out_units = OSC_UNIT;
+    sys->outputs = osc_energy;
+    if (with_event) {
+        sys->nevent = 1;
+        sys->event_defs = OSC_EVENT;
+        sys->events = osc_events;
+    }
+    sys->params = p;
+}
+
+static void osc_exact(double w, double zeta, double q0, double v0, double t,
+                      double *q, double *v)
+{
+    double s = zeta * w, wd = w * sqrt(1.0 - zeta * zeta);
+    double a = q0, b = (v0 + s * q0) / wd, e = exp(-s * t);
+    double c = cos(wd * t), sn = sin(wd * t);
+
+    *q = e * (a * c + b * sn);
+    *v = e * (-s * (a * c + b * sn) + wd * (-a * sn + b * c));
+}
+
+/* The oscillator through the driver: every row equals the closed form
+ * (to the integrator's tolerances), the state, view and energy output are
+ * where the result says, and roll-rate feedback (a bicycle law) acts on
+ * it as extra damping. */
+static void test_system_oscillator(void **state)
+{
+    osc p = {2.3, 0.15, -10.0, -1};
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
+    double maxerr = 0.0;
+    size_t i;
+    int law;
+
+    (void)state;
+    for (law = 0; law < 2; law++) {
+        double zeta = p.zeta;
+        osc_system(&p, &sys, 0);
+        bike_sim_defaults(&o);
+        o.duration = 6.0;
+        o.x0[0] = 0.3;
+        o.x0[1] = 0.0;
+        o.x0[2] = -0.7;
+        if (law == 1) {
+            o.control = BIKE_CONTROL_ROLL_RATE;
+            o.gain = 0.9;
+            zeta += o.gain / (2.0 * p.w);
+        }
+        assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+        assert_int_equal(r.n, 601);
+        assert_int_equal(r.nstate, 2);
+        assert_int_equal(r.nout, 1);
+        assert_string_equal(r.out_names[0], "energy");
+        assert_true(r.state != r.x);
+        assert_int_equal(r.event, -1);
+        assert_int_equal(r.failed, 0);
+        for (i = 0; i < r.n; i++) {
+            double q, v;
+            osc_exact(p.w, zeta, 0.3, -0.7, r.t[i], &q, &v);
+            maxerr = fmax(maxerr, fabs(r.x[4 * i] - q));
+            assert_close(r.x[4 * i], q, 0.0, 1e-7);
+            assert_close(r.x[4 * i + 2], v, 0.0, 1e-7);
+            assert_close(r.state[2 * i], r.x[4 * i], 0.0, 0.0);
+            assert_close(r.state[2 * i + 1], r.x[4 * i + 2], 0.0, 0.0);
+            assert_close(r.x[4 * i + 1], 0.0, 0.0, 0.0);
+            assert_close(r.y[i], 0.5 * v * v + 0.5 * p.w * p.w * q * q,
+                         0.0, 1e-7);
+            assert_close(r.u[2 * i + 1],
+                         (law == 1) ? -o.gain * r.x[4 * i + 2] : 0.0, 0.0,
+                         0.0);
+        }
+        bike_sim_result_free(&r);
+    }
+    print_message("oscillator: max |q - closed form| = %.2g\n", maxerr);
+}
+
+/* Events end the run where the closed form says: q first reaches 0 at
+ * wd t = pi/2 + atan2(b, a) (a, b as in osc_exact); a non-failing event
+ * is an outcome (BIKE_OK).  A right-hand side that fails, and systems
+ * without what they need, are errors with a message. */
+static void test_system_events_and_errors(void **state)
+{
+    osc p = {2.3, 0.15, 0.0, -1};
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
+    double s = p.zeta * p.w, wd = p.w * sqrt(1.0 - p.zeta * p.zeta);
+    double a = 0.3, b = (-0.7 + s * 0.3) / wd;
+    double t0 = (0.5 * PI + atan2(b, a)) / wd;
+
+    (void)state;
+    osc_system(&p, &sys, 1);
+    bike_sim_defaults(&o);
+    o.x0[0] = 0.3;
+    o.x0[2] = -0.7;
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+    assert_int_equal(r.event, 0);
+    assert_int_equal(r.failed, 0);
+    assert_close(r.event_time, t0, 0.0, 1e-6);
+    assert_true(r.t[r.n - 1] <= r.event_time);
+    assert_true(r.t[r.n - 1] > r.event_time - o.step - 1e-12);
+    bike_sim_result_free(&r);
+
+    p.fail_after = 50;
+    osc_system(&p, &sys, 0);
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_EFAIL);
+    assert_int_equal(r.failed, 1);
+    assert_non_null(strstr(err.msg, "damped oscillator"));
+    assert_true(r.n >= 1);
+    bike_sim_result_free(&r);
+
+    p.fail_after = -1;
+    osc_system(&p, &sys, 0);
+    sys.init = NULL; /* n = 2 < 4 needs its own initial state */
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "initial state"));
+    osc_system(&p, &sys, 0);
+    sys.outputs = NULL;
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_EINVAL);
+    assert_int_equal(r.n, 0);
+}
+
+/* The linear benchmark is a system whose state is its bicycle view: one
+ * array, and bike_sim_run is bike_sim_integrate of that system. */
+static void test_linear_is_a_system(void **state)
+{
+    bike_model m;
+    bike_sim_linear lin;
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result a, b;
+    bike_err err;
+
+    (void)state;
+    benchmark(&m);
+    bike_sim_defaults(&o);
+    o.speed = 4.7;
+    bike_sim_linear_system(&m, o.speed, &lin, &sys);
+    assert_int_equal(sys.n, 4);
+    assert_int_equal(bike_sim_integrate(&sys, &o, &a, &err), BIKE_OK);
+    run_ok(&m, &o, &b);
+    assert_true(a.state == a.x);
+    assert_int_equal(a.nstate, 4);
+    assert_int_equal(a.nout, 0);
+    assert_int_equal(a.n, b.n);
+    assert_memory_equal(a.x, b.x, 4 * a.n * sizeof(double));
+    assert_memory_equal(a.u, b.u, 2 * a.n * sizeof(double));
+    bike_sim_result_free(&a);
+    bike_sim_result_free(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -634,6 +874,9 @@ int main(void)
         cmocka_unit_test(test_blowup),
         cmocka_unit_test(test_bad_options),
         cmocka_unit_test(test_grid_and_determinism),
+        cmocka_unit_test(test_system_oscillator),
+        cmocka_unit_test(test_system_events_and_errors),
+        cmocka_unit_test(test_linear_is_a_system),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,10 +1,17 @@
-/* bike_sim.h: time response of x' = A(v) x + B u(t, x) with SUNDIALS
- * ARKODE ERKStep and the Dormand-Prince 5(4) table (MATLAB ode45's
- * method), output on a fixed time grid.
+/* bike_sim.h: time responses with SUNDIALS ARKODE ERKStep and the
+ * Dormand-Prince 5(4) table (MATLAB ode45's method), output on a fixed
+ * time grid.
  *
- * x = [phi, delta, phi_dot, delta_dot] (rad, rad/s), u = [T_phi, T_delta]
- * (N m).  Sign convention of the seed lab: positive roll and steer are to
- * the right.
+ * The integrator advances a system (bike_sim_system): a state of any
+ * dimension n, a right-hand side x' = f(t, x, u, params), event functions
+ * whose zeros stop the run, named extra outputs, and the bicycle view of
+ * its state, [phi, delta, phi_dot, delta_dot] (rad, rad/s), that input
+ * laws, tables and figures read.  Every system takes the two bicycle
+ * inputs u = [T_phi, T_delta] (N m).  The linearized benchmark x' = A(v) x
+ * + B u, whose state is the bicycle view itself, is one instance
+ * (bike_sim_linear_system, and bike_sim_run for short); a nonlinear model
+ * is another, with no change to the driver.  Sign convention of the seed
+ * lab: positive roll and steer are to the right.
  */
 #ifndef BIKE_SIM_H
 #define BIKE_SIM_H
@@ -14,8 +21,10 @@
 #include "bike_err.h"
 #include "bike_model.h"
 
-/* An input law: writes u[2] = [T_phi, T_delta] for time t and state x.
- * Returns BIKE_OK or a negative status (the integration then stops). */
+/* An input law: writes u[2] = [T_phi, T_delta] for time t and the bicycle
+ * view x = [phi, delta, phi_dot, delta_dot] of the state (so a law works
+ * on any system).  Returns BIKE_OK or a negative status (the integration
+ * then stops). */
 typedef int (*bike_sim_law_fn)(double t, const double x[4], double u[2],
                                void *params);
 
@@ -53,26 +62,112 @@ typedef struct bike_sim_opts {
  * control, no torque limit, BIKE_SIM_RTOL/ATOL. */
 void bike_sim_defaults(bike_sim_opts *o);
 
-/* The result: rows at t_i = i * step (the last row at duration). */
+/* ---- systems ------------------------------------------------------------- */
+
+/* Inputs of every system: u = [T_phi, T_delta] [N m]. */
+#define BIKE_SIM_NINPUT 2
+
+/* dxdt = f(t, x, u) for a state x of the system's dimension.  Returns
+ * BIKE_OK or a negative status (the integration then stops). */
+typedef int (*bike_sim_rhs_fn)(double t, const double *x,
+                               const double u[BIKE_SIM_NINPUT], double *dxdt,
+                               void *params);
+
+/* The bicycle view of a state: view = [phi, delta, phi_dot, delta_dot]. */
+typedef void (*bike_sim_view_fn)(const double *x, double view[4],
+                                 void *params);
+
+/* The initial state x0 (dimension n) of a run with options o (o->x0 is
+ * the initial bicycle view, o->speed the speed).  Returns BIKE_OK or
+ * BIKE_EINVAL (err says why). */
+typedef int (*bike_sim_init_fn)(const bike_sim_opts *o, double *x0,
+                                void *params, bike_err *err);
+
+/* The named extra outputs y[0 .. nout - 1] at a row. */
+typedef int (*bike_sim_output_fn)(double t, const double *x,
+                                  const double u[BIKE_SIM_NINPUT], double *y,
+                                  void *params);
+
+/* Event functions g[0 .. nevent - 1]: the run stops where one of them
+ * crosses zero (ARKODE's root finding locates the time). */
+typedef int (*bike_sim_event_fn)(double t, const double *x, double *g,
+                                 void *params);
+
+typedef struct bike_sim_event_def {
+    const char *what; /* a sentence: "the response blew up: ..."; the
+                         driver adds " at t = T s" */
+    int fails;        /* 1: the run fails (BIKE_EFAIL, res->failed); 0: it
+                         ends there as an outcome (BIKE_OK) */
+} bike_sim_event_def;
+
+typedef struct bike_sim_system {
+    const char *name;           /* e.g. "linear benchmark" */
+    size_t n;                   /* state dimension (>= 1) */
+    bike_sim_rhs_fn rhs;
+    bike_sim_view_fn view;      /* NULL: the state's first four entries */
+    bike_sim_init_fn init;      /* NULL: x0 = [o->x0, 0, ...] (n >= 4) */
+    size_t nout;                /* named extra outputs */
+    const char *const *out_names; /* [nout], e.g. "forward_speed" */
+    const char *const *out_units; /* [nout], e.g. "m/s" */
+    bike_sim_output_fn outputs;
+    size_t nevent;
+    const bike_sim_event_def *event_defs; /* [nevent] */
+    bike_sim_event_fn events;
+    void *params;               /* passed to every callback */
+} bike_sim_system;
+
+/* The result: rows at t_i = i * step (the last row at duration).  x holds
+ * the bicycle view of every row, whatever the system; state the full
+ * state (the same array as x when the state is the view: the linear
+ * benchmark). */
 typedef struct bike_sim_result {
-    size_t n;        /* rows computed (all of them unless failed) */
+    size_t n;        /* rows computed (all of them unless the run ended
+                        early) */
     size_t cap;      /* rows allocated */
     double *t;       /* [cap] s */
-    double *x;       /* [4 cap] state rows */
+    double *x;       /* [4 cap] bicycle view rows */
     double *u;       /* [2 cap] input rows [T_phi, T_delta] */
+    size_t nstate;   /* the system's state dimension */
+    double *state;   /* [nstate cap] state rows (== x when the same) */
+    size_t nout;     /* extra outputs */
+    const char *const *out_names; /* the system's names [nout] */
+    const char *const *out_units;
+    double *y;       /* [nout cap] output rows (NULL when nout = 0) */
+    int event;       /* the event that ended the run, -1 none */
+    double event_time; /* [s] when it did (NAN: none) */
     int failed;      /* 1 if the integration stopped early */
     double fail_time;/* time it stopped at [s] */
     char fail_msg[256];
 } bike_sim_result;
 
-/* Runs the simulation.  Returns BIKE_OK, BIKE_EINVAL for bad options (err
- * names the option) or BIKE_EFAIL when the integration fails or the state
- * blows up (res->n rows are still valid, res->fail_time says when).  The
- * caller frees res with bike_sim_result_free. */
-int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
-                 bike_sim_result *res, bike_err *err);
+/* Integrates sys from t = 0 under the options o (grid, tolerances, input
+ * law; o->speed is for the system's init).  Returns BIKE_OK (also when an
+ * event that does not fail ended the run), BIKE_EINVAL for bad options or
+ * a bad system (err names the option) or BIKE_EFAIL when the integration
+ * fails, the law fails or a failing event fires (res->n rows are still
+ * valid, res->fail_time says when).  The caller frees res with
+ * bike_sim_result_free. */
+int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
+                       bike_sim_result *res, bike_err *err);
 
 void bike_sim_result_free(bike_sim_result *res);
+
+/* The linearized benchmark at speed v as a system: state = the bicycle
+ * view, x' = A(v) x + B u, events: |x_i| reaching BIKE_SIM_BLOWUP (a
+ * failure).  lin holds the parameters and must outlive sys. */
+typedef struct bike_sim_linear {
+    double A[16];                  /* A(v) */
+    double B[8];                   /* B */
+    char blowup_what[128];
+    bike_sim_event_def blowup[4];
+} bike_sim_linear;
+
+void bike_sim_linear_system(const bike_model *m, double v,
+                            bike_sim_linear *lin, bike_sim_system *sys);
+
+/* bike_sim_integrate of the linear benchmark at o->speed. */
+int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
+                 bike_sim_result *res, bike_err *err);
 
 /* "none", "roll-rate", "roll-angle" ("custom" for other values). */
 const char *bike_sim_control_name(bike_control c);

@@ -3,8 +3,9 @@
  *
  * simulation.csv: a header row with the column names
  * t,phi,delta,phi_dot,delta_dot,T_delta,T_phi (DESIGN.md's names, T_phi
- * added), a comment row "# s,rad,rad,rad/s,rad/s,N m,N m" with the units,
- * then one row per output time, 17 significant digits.
+ * added; the system's bicycle view and inputs) and then the system's
+ * extra outputs by name (none for the linear model), then one row per
+ * output time, 17 significant digits.
  *
  * The figure: five stacked panels (roll and steer angle in deg, roll and
  * steer rate in deg/s, steer torque in N m) over one time axis, the title

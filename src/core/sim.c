@@ -1,17 +1,20 @@
-/* sim.c: time response of the linearized bicycle x' = A(v) x + B u(t, x)
- * under an input law, integrated with SUNDIALS ARKODE's explicit stepper
- * ERKStep and the Dormand-Prince 5(4) pair (Dormand & Prince 1980, J.
- * Comput. Appl. Math. 6:19-26; MATLAB ode45's method), the seed lab's
- * integrator.
+/* sim.c: time responses of a system (bike_sim.h) under an input law,
+ * integrated with SUNDIALS ARKODE's explicit stepper ERKStep and the
+ * Dormand-Prince 5(4) pair (Dormand & Prince 1980, J. Comput. Appl. Math.
+ * 6:19-26; MATLAB ode45's method), the seed lab's integrator; and the
+ * linearized bicycle x' = A(v) x + B u as one system.
  *
  * Method.  The output grid is t_i = i * step, its last point moved onto
  * the duration.  Each output time is also the integrator's stop time, so
- * rows are integrator steps, not interpolants.  A blow-up (some |x_i| past
- * BIKE_SIM_BLOWUP) is found by ARKODE's root finding on the four functions
- * BIKE_SIM_BLOWUP - |x_i|, which gives the time it happens; the rows before
- * it are kept.  ARKODE's messages go to a buffer, never to stderr.
+ * rows are integrator steps, not interpolants.  The system's events are
+ * ARKODE root functions, which give the time they cross zero; the run
+ * stops there and the rows before it are kept.  The input law reads the
+ * system's bicycle view of the state, so the same law drives every
+ * system.  ARKODE's messages go to a buffer, never to stderr.
  */
 #include "bike_sim.h"
+
+#include "bike_numeric.h"
 
 #include <arkode/arkode_erkstep.h>
 #include <math.h>
@@ -20,16 +23,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Degrees to radians (M_PI is not C11). */
-static const double DEG = 3.14159265358979323846 / 180.0;
+/* Degrees to radians. */
+static const double DEG = BIKE_PI / 180.0;
 
 /* What the right-hand side needs; one per run (no global state). */
 typedef struct sim_ctx {
-    double A[16];          /* A(v) */
-    double B[8];           /* B */
+    const bike_sim_system *sys;
     const bike_sim_opts *o;
     double limit;          /* torque limit [N m], HUGE_VAL when none */
     int law_status;        /* last failing status of the law, else 0 */
+    int rhs_failed;        /* the system's right-hand side failed */
     double law_time;       /* when it failed [s] */
     char msg[256];         /* last ARKODE error message */
 } sim_ctx;
@@ -130,39 +133,43 @@ static int inputs(sim_ctx *c, double t, const double x[4], double u[2])
     return BIKE_OK;
 }
 
+/* The bicycle view of state x into v (x itself when the system has no
+ * view function: then v may alias x). */
+static const double *view_of(const bike_sim_system *sys, const double *x,
+                             double v[4])
+{
+    if (sys->view == NULL) {
+        return x;
+    }
+    sys->view(x, v, sys->params);
+    return v;
+}
+
 static int rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
 {
     sim_ctx *c = data;
     const double *x = N_VGetArrayPointer(y);
     double *dx = N_VGetArrayPointer(ydot);
-    double u[2];
-    int i, j;
+    double u[2], v[4];
 
-    if (inputs(c, t, x, u) != BIKE_OK) {
+    if (inputs(c, t, view_of(c->sys, x, v), u) != BIKE_OK) {
         return -1; /* unrecoverable: the integration stops */
     }
-    for (i = 0; i < 4; i++) {
-        double s = c->B[2 * i] * u[0] + c->B[2 * i + 1] * u[1];
-        for (j = 0; j < 4; j++) {
-            s += c->A[4 * i + j] * x[j];
-        }
-        dx[i] = s;
+    if (c->sys->rhs(t, x, u, dx, c->sys->params) != BIKE_OK) {
+        c->rhs_failed = 1;
+        return -1;
     }
     return 0;
 }
 
-/* Root functions: zero when a state reaches the blow-up bound. */
-static int blowup(realtype t, N_Vector y, realtype *g, void *data)
+static int events(realtype t, N_Vector y, realtype *g, void *data)
 {
-    const double *x = N_VGetArrayPointer(y);
-    int i;
+    const bike_sim_system *sys = ((sim_ctx *)data)->sys;
 
-    (void)t;
-    (void)data;
-    for (i = 0; i < 4; i++) {
-        g[i] = BIKE_SIM_BLOWUP - fabs(x[i]);
-    }
-    return 0;
+    return (sys->events(t, N_VGetArrayPointer(y), g, sys->params) ==
+            BIKE_OK)
+               ? 0
+               : -1;
 }
 
 static void on_error(int code, const char *module, const char *function,
@@ -243,15 +250,25 @@ static int check_opts(const bike_sim_opts *o, size_t *rows, bike_err *err)
     return BIKE_OK;
 }
 
-static void store(bike_sim_result *res, double t, const double x[4],
-                  const double u[2])
+/* Row res->n: time, bicycle view, inputs, state (when kept apart from the
+ * view) and outputs.  Returns the outputs' status. */
+static int store(const bike_sim_system *sys, bike_sim_result *res,
+                 double t, const double *x, const double u[2])
 {
     size_t i = res->n;
+    double v[4];
 
     res->t[i] = t;
-    memcpy(&res->x[4 * i], x, 4 * sizeof(double));
+    memcpy(&res->x[4 * i], view_of(sys, x, v), 4 * sizeof(double));
     memcpy(&res->u[2 * i], u, 2 * sizeof(double));
+    if (res->state != res->x) {
+        memcpy(&res->state[sys->n * i], x, sys->n * sizeof(double));
+    }
     res->n = i + 1;
+    if (sys->nout > 0) {
+        return sys->outputs(t, x, u, &res->y[sys->nout * i], sys->params);
+    }
+    return BIKE_OK;
 }
 
 static void fail(bike_sim_result *res, double t, const char *what)
@@ -261,57 +278,133 @@ static void fail(bike_sim_result *res, double t, const char *what)
     (void)snprintf(res->fail_msg, sizeof(res->fail_msg), "%s", what);
 }
 
-int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
-                 bike_sim_result *res, bike_err *err)
+static int check_system(const bike_sim_system *sys, bike_err *err)
+{
+    if ((sys->n < 1) || (sys->rhs == NULL)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "system: needs a state dimension >= 1 and a "
+                            "right-hand side");
+    }
+    if ((sys->n < 4) && ((sys->view == NULL) || (sys->init == NULL))) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "system %s: a state of dimension %zu < 4 needs "
+                            "a bicycle view and an initial state function",
+                            (sys->name != NULL) ? sys->name : "", sys->n);
+    }
+    if (((sys->nout > 0) && (sys->outputs == NULL)) ||
+        ((sys->nevent > 0) &&
+         ((sys->events == NULL) || (sys->event_defs == NULL)))) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "system %s: outputs or events without their "
+                            "function",
+                            (sys->name != NULL) ? sys->name : "");
+    }
+    return BIKE_OK;
+}
+
+/* The rows' arrays; the state shares x when it is the bicycle view. */
+static int alloc_rows(const bike_sim_system *sys, size_t rows,
+                      bike_sim_result *res)
+{
+    res->t = malloc(rows * sizeof(*res->t));
+    res->x = malloc(4 * rows * sizeof(*res->x));
+    res->u = malloc(2 * rows * sizeof(*res->u));
+    res->state = ((sys->view == NULL) && (sys->n == 4))
+                     ? res->x
+                     : malloc(sys->n * rows * sizeof(*res->state));
+    res->y = (sys->nout > 0) ? malloc(sys->nout * rows * sizeof(*res->y))
+                             : NULL;
+    if ((res->t == NULL) || (res->x == NULL) || (res->u == NULL) ||
+        (res->state == NULL) || ((sys->nout > 0) && (res->y == NULL))) {
+        return BIKE_ENOMEM;
+    }
+    res->cap = rows;
+    return BIKE_OK;
+}
+
+/* The first event that fired (ARKODE's root information), else 0. */
+static int which_event(void *mem, size_t nevent)
+{
+    int found[64];
+    size_t k;
+
+    if ((nevent > sizeof(found) / sizeof(found[0])) ||
+        (ERKStepGetRootInfo(mem, found) != ARK_SUCCESS)) {
+        return 0;
+    }
+    for (k = 0; k < nevent; k++) {
+        if (found[k] != 0) {
+            return (int)k;
+        }
+    }
+    return 0;
+}
+
+int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
+                       bike_sim_result *res, bike_err *err)
 {
     SUNContext sctx = NULL;
     N_Vector y = NULL;
     void *mem = NULL;
     sim_ctx c;
     size_t rows = 0, i;
-    double u[2], *x;
+    double u[2], v[4], *x;
     char what[256];
     int st;
 
     memset(res, 0, sizeof(*res));
     res->fail_time = nan("");
-    st = check_opts(o, &rows, err);
+    res->event = -1;
+    res->event_time = nan("");
+    st = check_system(sys, err);
+    if (st == BIKE_OK) {
+        st = check_opts(o, &rows, err);
+    }
     if (st != BIKE_OK) {
         return st;
     }
     memset(&c, 0, sizeof(c));
-    bike_model_A(m, o->speed, c.A);
-    bike_model_B(m, c.B);
+    c.sys = sys;
     c.o = o;
     c.limit = (o->torque_limit > 0.0) ? o->torque_limit : HUGE_VAL;
-
-    res->t = malloc(rows * sizeof(*res->t));
-    res->x = malloc(4 * rows * sizeof(*res->x));
-    res->u = malloc(2 * rows * sizeof(*res->u));
-    if ((res->t == NULL) || (res->x == NULL) || (res->u == NULL)) {
+    res->nstate = sys->n;
+    res->nout = sys->nout;
+    res->out_names = sys->out_names;
+    res->out_units = sys->out_units;
+    if (alloc_rows(sys, rows, res) != BIKE_OK) {
         bike_sim_result_free(res);
         return bike_err_set(err, BIKE_ENOMEM, "sim: out of memory (%zu rows)",
                             rows);
     }
-    res->cap = rows;
-
-    if (inputs(&c, 0.0, o->x0, u) != BIKE_OK) {
-        fail(res, 0.0, "the input law failed at t = 0 s");
-        goto done;
-    }
-    store(res, 0.0, o->x0, u);
 
     if (SUNContext_Create(NULL, &sctx) != 0) {
         st = bike_err_set(err, BIKE_ENOMEM, "sim: SUNContext_Create failed");
         goto cleanup;
     }
-    y = N_VNew_Serial(4, sctx);
+    y = N_VNew_Serial((sunindextype)sys->n, sctx);
     if (y == NULL) {
         st = bike_err_set(err, BIKE_ENOMEM, "sim: N_VNew_Serial failed");
         goto cleanup;
     }
     x = N_VGetArrayPointer(y);
-    memcpy(x, o->x0, 4 * sizeof(double));
+    if (sys->init != NULL) {
+        st = sys->init(o, x, sys->params, err);
+        if (st != BIKE_OK) {
+            goto cleanup;
+        }
+    } else {
+        memset(x, 0, sys->n * sizeof(double));
+        memcpy(x, o->x0, 4 * sizeof(double));
+    }
+    if (inputs(&c, 0.0, view_of(sys, x, v), u) != BIKE_OK) {
+        fail(res, 0.0, "the input law failed at t = 0 s");
+        goto done;
+    }
+    if (store(sys, res, 0.0, x, u) != BIKE_OK) {
+        fail(res, 0.0, "the outputs failed at t = 0 s");
+        goto done;
+    }
+
     mem = ERKStepCreate(rhs, 0.0, y, sctx);
     if (mem == NULL) {
         st = bike_err_set(err, BIKE_ENOMEM, "sim: ERKStepCreate failed");
@@ -323,8 +416,9 @@ int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
          ARK_SUCCESS) ||
         (ERKStepSStolerances(mem, o->rtol, o->atol) != ARK_SUCCESS) ||
         (ERKStepSetMaxNumSteps(mem, BIKE_SIM_MAX_STEPS) != ARK_SUCCESS) ||
-        (ERKStepRootInit(mem, 4, blowup) != ARK_SUCCESS) ||
-        (ERKStepSetNoInactiveRootWarn(mem) != ARK_SUCCESS)) {
+        ((sys->nevent > 0) &&
+         ((ERKStepRootInit(mem, (int)sys->nevent, events) != ARK_SUCCESS) ||
+          (ERKStepSetNoInactiveRootWarn(mem) != ARK_SUCCESS)))) {
         st = bike_err_set(err, BIKE_EFAIL, "sim: ARKODE setup failed: %s",
                           c.msg);
         goto cleanup;
@@ -338,11 +432,14 @@ int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
         (void)ERKStepSetStopTime(mem, tout);
         flag = ERKStepEvolve(mem, tout, y, &tret, ARK_NORMAL);
         if (flag == ARK_ROOT_RETURN) {
-            (void)snprintf(what, sizeof(what),
-                           "the response blew up: a state passed %g "
-                           "(rad, rad/s) at t = %.6g s",
-                           BIKE_SIM_BLOWUP, tret);
-            fail(res, tret, what);
+            int k = which_event(mem, sys->nevent);
+            res->event = k;
+            res->event_time = tret;
+            (void)snprintf(what, sizeof(what), "%s at t = %.6g s",
+                           sys->event_defs[k].what, tret);
+            if (sys->event_defs[k].fails) {
+                fail(res, tret, what);
+            }
             break;
         }
         if (flag < 0) {
@@ -353,6 +450,13 @@ int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
                                "the input law failed (%s) at t = %.6g s",
                                bike_strerror(c.law_status), c.law_time);
                 fail(res, c.law_time, what);
+            } else if (c.rhs_failed) {
+                (void)snprintf(what, sizeof(what),
+                               "the right-hand side of %s failed at t = "
+                               "%.6g s",
+                               (sys->name != NULL) ? sys->name : "the system",
+                               tcur);
+                fail(res, tcur, what);
             } else {
                 char *name = ERKStepGetReturnFlagName(flag);
                 if (snprintf(what, sizeof(what),
@@ -367,14 +471,19 @@ int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
             }
             break;
         }
-        if (inputs(&c, tout, x, u) != BIKE_OK) {
+        if (inputs(&c, tout, view_of(sys, x, v), u) != BIKE_OK) {
             (void)snprintf(what, sizeof(what),
                            "the input law failed (%s) at t = %.6g s",
                            bike_strerror(c.law_status), tout);
             fail(res, tout, what);
             break;
         }
-        store(res, tout, x, u);
+        if (store(sys, res, tout, x, u) != BIKE_OK) {
+            (void)snprintf(what, sizeof(what),
+                           "the outputs failed at t = %.6g s", tout);
+            fail(res, tout, what);
+            break;
+        }
     }
 
 done:
@@ -396,17 +505,90 @@ cleanup:
     return st;
 }
 
+/* ---- the linear benchmark as a system ----------------------------------- */
+
+static int linear_rhs(double t, const double *x, const double u[2],
+                      double *dx, void *params)
+{
+    const bike_sim_linear *lin = params;
+    int i, j;
+
+    (void)t;
+    for (i = 0; i < 4; i++) {
+        double s = lin->B[2 * i] * u[0] + lin->B[2 * i + 1] * u[1];
+        for (j = 0; j < 4; j++) {
+            s += lin->A[4 * i + j] * x[j];
+        }
+        dx[i] = s;
+    }
+    return BIKE_OK;
+}
+
+/* Zero when a state reaches the blow-up bound. */
+static int linear_blowup(double t, const double *x, double *g, void *params)
+{
+    int i;
+
+    (void)t;
+    (void)params;
+    for (i = 0; i < 4; i++) {
+        g[i] = BIKE_SIM_BLOWUP - fabs(x[i]);
+    }
+    return BIKE_OK;
+}
+
+void bike_sim_linear_system(const bike_model *m, double v,
+                            bike_sim_linear *lin, bike_sim_system *sys)
+{
+    int i;
+
+    memset(lin, 0, sizeof(*lin));
+    bike_model_A(m, v, lin->A);
+    bike_model_B(m, lin->B);
+    (void)snprintf(lin->blowup_what, sizeof(lin->blowup_what),
+                   "the response blew up: a state passed %g (rad, rad/s)",
+                   BIKE_SIM_BLOWUP);
+    for (i = 0; i < 4; i++) {
+        lin->blowup[i].what = lin->blowup_what;
+        lin->blowup[i].fails = 1;
+    }
+    memset(sys, 0, sizeof(*sys));
+    sys->name = "linear benchmark";
+    sys->n = 4;
+    sys->rhs = linear_rhs;
+    sys->nevent = 4;
+    sys->event_defs = lin->blowup;
+    sys->events = linear_blowup;
+    sys->params = lin;
+}
+
+int bike_sim_run(const bike_model *m, const bike_sim_opts *o,
+                 bike_sim_result *res, bike_err *err)
+{
+    bike_sim_linear lin;
+    bike_sim_system sys;
+
+    bike_sim_linear_system(m, o->speed, &lin, &sys);
+    return bike_sim_integrate(&sys, o, res, err);
+}
+
 void bike_sim_result_free(bike_sim_result *res)
 {
     if (res == NULL) {
         return;
     }
+    if (res->state != res->x) {
+        free(res->state);
+    }
     free(res->t);
     free(res->x);
     free(res->u);
+    free(res->y);
     res->t = NULL;
     res->x = NULL;
     res->u = NULL;
+    res->state = NULL;
+    res->y = NULL;
     res->n = 0;
     res->cap = 0;
 }

@@ -7,6 +7,7 @@
  */
 #include "bike_report_sim.h"
 #include "bike_report.h"
+#include "bike_numeric.h"
 
 #include <math.h>
 #include <plplot.h>
@@ -14,23 +15,32 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double RAD2DEG = 180.0 / 3.14159265358979323846;
+static const double RAD2DEG = 180.0 / BIKE_PI;
 
 int bike_report_sim_csv(bike_out *out, const char *name,
                         const bike_sim_result *r, bike_err *err)
 {
     FILE *f = bike_out_fopen(out, name, err);
-    size_t i;
+    size_t i, k;
 
     if (f == NULL) {
         return BIKE_EIO;
     }
-    /* One header row (DESIGN.md); SI units: s, rad, rad/s, N m. */
-    fprintf(f, "t,phi,delta,phi_dot,delta_dot,T_delta,T_phi\n");
+    /* One header row (DESIGN.md); SI units: s, rad, rad/s, N m; then the
+     * system's extra outputs by name (none for the linear model). */
+    fprintf(f, "t,phi,delta,phi_dot,delta_dot,T_delta,T_phi");
+    for (k = 0; k < r->nout; k++) {
+        fprintf(f, ",%s", r->out_names[k]);
+    }
+    fprintf(f, "\n");
     for (i = 0; i < r->n; i++) {
         const double *x = &r->x[4 * i], *u = &r->u[2 * i];
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r->t[i],
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", r->t[i],
                 x[0], x[1], x[2], x[3], u[1], u[0]);
+        for (k = 0; k < r->nout; k++) {
+            fprintf(f, ",%.17g", r->y[r->nout * i + k]);
+        }
+        fprintf(f, "\n");
     }
     return bike_out_fclose(out, f, name, err);
 }
