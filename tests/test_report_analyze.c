@@ -61,7 +61,7 @@ static void check_signal(double sig, double w, double tol_rate,
     if (w > 0.0) {
         assert_close(m.freq_hz, w / (2.0 * PI), 0.0, tol_f);
     } else {
-        assert_true(isnan(m.freq_hz));
+        assert_close(m.freq_hz, 0.0, 0.0, 0.0); /* does not oscillate */
     }
     assert_close(m.final_phi, x[4 * (n - 1)], 0.0, 0.0);
     assert_close(m.t_end, 5.0, 1e-15, 0.0);
@@ -85,7 +85,8 @@ static void test_measure_decaying_weave(void **state)
 static void test_measure_real_mode(void **state)
 {
     (void)state;
-    /* A real capsize root, 0.1436 1/s at 8 m/s: no crossings. */
+    /* A real capsize root, 0.1436 1/s at 8 m/s: no crossings, frequency
+     * 0. */
     check_signal(0.1436, 0.0, 1e-9, 0.0);
 }
 

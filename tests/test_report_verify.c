@@ -34,7 +34,8 @@ static void benchmark(bike_model *m)
  * spaced pi / w apart on the line log A + s t, so the measured rate and
  * frequency are s and w / 2 pi up to the sampling (0.01 s); a pure
  * exponential (a real mode) gives its rate and frequency 0; a signal
- * without enough peaks that changes sign gives NAN. */
+ * without enough peaks that changes sign in the last quarter gives NAN
+ * (bike_num_rate_measure). */
 static void test_rate_synthetic(void **state)
 {
     enum { N = 501 };
@@ -57,7 +58,7 @@ static void test_rate_synthetic(void **state)
     assert_close(rate, -0.45, 1e-12, 0.0);
     assert_close(freq, 0.0, 0.0, 0.0);
     for (i = 0; i < N; i++) {
-        y[i] = t[i] - 3.1; /* one sign change, no interior maximum */
+        y[i] = t[i] - 4.4; /* a sign change late, no interior maximum */
     }
     bike_report_verify_rate(t, y, 1, N, &rate, &freq);
     assert_true(isnan(rate) && isnan(freq));

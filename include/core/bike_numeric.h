@@ -152,24 +152,27 @@ double bike_num_poly_eval(const double *c, size_t deg, double t);
 /* ---- rate and frequency of a time response ------------------------------- */
 
 /* The measurement.  Samples y[i * stride] at increasing times t[i],
- * i < n.  Window: the last three quarters, i >= n / BIKE_NUM_RATE_SKIP
- * (the fast modes of a run from rest have died out by then).  Samples
- * with |y| <= BIKE_NUM_RATE_FLOOR max |y| (over all n) are left out:
- * there the integrator's absolute tolerance, not the dynamics, sets y.
- *  - Peaks: the local maxima of |y| in the window (|y_i| > |y_{i-1}|,
- *    |y_i| >= |y_{i+1}|), each moved to the vertex of the parabola
- *    through log |y| at its three samples.
- *  - Oscillating (at least BIKE_NUM_RATE_MIN_PEAKS peaks and a sign
- *    change in the window): the rate is the least-squares slope of
- *    log |y| at the peaks against their times (for y = A e^(s t)
+ * i < n (a run from rest: the fast modes die out first, the slowest one
+ * is left).  Samples with |y| <= BIKE_NUM_RATE_FLOOR max |y| (over all
+ * n) are left out: there the integrator's absolute tolerance, not the
+ * dynamics, sets y.
+ *  - Peaks: the local maxima of |y| (|y_i| > |y_{i-1}|, |y_i| >=
+ *    |y_{i+1}|) in the last three quarters, i > n / BIKE_NUM_RATE_SKIP,
+ *    each moved to the vertex of the parabola through log |y| at its
+ *    three samples.
+ *  - Oscillating (at least BIKE_NUM_RATE_MIN_PEAKS peaks, and y changes
+ *    sign in those three quarters): the rate is the least-squares slope
+ *    of log |y| at the peaks against their times (for y = A e^(s t)
  *    cos(w t + p) the peaks lie on a line of slope s, pi / w apart), the
  *    frequency half the inverse of their mean spacing.
- *  - No sign change in the window (a real mode, or a real mode with a
+ *  - Otherwise, when y keeps its sign over the last quarter, i >= n - n /
+ *    BIKE_NUM_RATE_TAIL (a real mode has taken over, possibly with a
  *    ripple): the rate is the least-squares slope of log |y| over the
- *    window's samples, the frequency 0.
- *  - A sign change but too few peaks (a half cycle longer than the
- *    window allows to measure): both NAN. */
+ *    last quarter, the frequency 0.
+ *  - Otherwise (a sign change late in the run and too few peaks to call
+ *    it an oscillation): both NAN. */
 #define BIKE_NUM_RATE_SKIP 4
+#define BIKE_NUM_RATE_TAIL 4
 #define BIKE_NUM_RATE_MIN_PEAKS 2
 #define BIKE_NUM_RATE_FLOOR 1e-9
 
@@ -188,5 +191,9 @@ typedef struct bike_num_rate {
 
 void bike_num_rate_measure(const double *t, const double *y, size_t stride,
                            size_t n, bike_num_rate *r);
+
+/* The method above in one sentence, for reports ("the measured rate is
+ * ..."). */
+const char *bike_num_rate_method(void);
 
 #endif

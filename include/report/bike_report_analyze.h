@@ -30,8 +30,9 @@ typedef struct bike_analyze_measured {
     int failed;          /* 1 when it stopped early (blow-up) */
     double rate;         /* fitted growth (> 0) or decay (< 0) rate of the
                             roll envelope [1/s], NAN if not measurable */
-    double freq_hz;      /* roll oscillation frequency from zero crossings
-                            [Hz], NAN if fewer than 3 crossings */
+    double freq_hz;      /* roll oscillation frequency from the envelope
+                            peaks [Hz]; 0 when roll does not oscillate,
+                            NAN if not measurable */
     double final_phi, final_delta; /* [rad] at the last row */
     double t_end;        /* time of the last row [s] */
     double t_fall;       /* first time |phi| > 90 deg [s], NAN if never */
@@ -91,12 +92,11 @@ void bike_report_analyze_mode(const double re[4], const double im[4],
                               bike_analyze_mode *m);
 
 /* Reads a time response (rows t[i], x[4 i + 0..3], i < n) into *s: the
- * roll oscillation frequency from the mean spacing of the roll angle's zero
- * crossings (needs 3), and the envelope rate as the least-squares slope of
- * log |phi| at the peaks between crossings in the second half of the run
- * (at least 2 peaks), else of log |phi| itself over the last quarter (a
- * non-oscillatory response, where the slowest-decaying or fastest-growing
- * real mode has taken over).  failed marks a run that stopped early. */
+ * envelope rate and oscillation frequency of the roll angle by the core's
+ * measurement, bike_num_rate_measure (bike_numeric.h: the same numbers
+ * the search's verification reports for the same run), the final state
+ * and the time roll passes 90 deg.  failed marks a run that stopped
+ * early. */
 void bike_report_analyze_measure(const double *t, const double *x, size_t n,
                                  int failed, bike_analyze_measured *s);
 

@@ -31,12 +31,14 @@
 #include "bike_err.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_numeric.h"
 #include "bike_rlocus.h"
 #include "bike_sim.h"
 
 /* Fewest roll-angle envelope peaks (half cycles) over the last three
- * quarters of the run for a measured oscillation rate and frequency. */
-#define BIKE_REPORT_VERIFY_MIN_PEAKS 2
+ * quarters of the run for a measured oscillation rate and frequency (the
+ * core's measurement, bike_num_rate_measure). */
+#define BIKE_REPORT_VERIFY_MIN_PEAKS BIKE_NUM_RATE_MIN_PEAKS
 
 typedef struct bike_report_verify_sim {
     double speed;          /* [m/s] */
@@ -76,13 +78,9 @@ void bike_report_verify_response(const bike_sim_result *r, int stable,
                                  double peak[4], double *peak_torque,
                                  int *decays);
 
-/* Envelope rate [1/s] and frequency [Hz] of y[i * stride] at times t[i],
- * i in [n / 4, n): a least-squares line through the logarithms of the
- * local maxima of |y| (one per half cycle), and half the inverse of the
- * mean spacing of those maxima.  With fewer than
- * BIKE_REPORT_VERIFY_MIN_PEAKS maxima and no sign change (a real mode),
- * the rate of |y| between the two ends and frequency 0; otherwise both
- * NAN. */
+/* Envelope rate [1/s] and frequency [Hz] of y[i * stride] at times t[i]:
+ * bike_num_rate_measure (bike_numeric.h), the one measurement that
+ * `analyze` reports too. */
 void bike_report_verify_rate(const double *t, const double *y,
                              size_t stride, size_t n, double *rate,
                              double *freq);

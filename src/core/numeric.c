@@ -314,13 +314,31 @@ static void vertex(double t0, double l0, double t1, double l1, double t2,
     *lp = l0 + f01 * (tv - t0) + f012 * (tv - t0) * (tv - t1);
 }
 
+/* Whether y changes sign in samples [i0, n) (zeros do not hide one). */
+static int sign_change(const double *y, size_t stride, size_t i0, size_t n)
+{
+    int last = 0;
+    size_t i;
+
+    for (i = i0; i < n; i++) {
+        double v = y[i * stride];
+        int sg = (v > 0.0) - (v < 0.0);
+        if ((sg != 0) && (last != 0) && (sg != last)) {
+            return 1;
+        }
+        if (sg != 0) {
+            last = sg;
+        }
+    }
+    return 0;
+}
+
 void bike_num_rate_measure(const double *t, const double *y, size_t stride,
                            size_t n, bike_num_rate *r)
 {
-    size_t i, i0 = n / BIKE_NUM_RATE_SKIP;
+    size_t i, i0 = n / BIKE_NUM_RATE_SKIP, i1 = n - n / BIKE_NUM_RATE_TAIL;
     double tiny = 0.0, tfirst = 0.0, tlast = 0.0;
-    int sign_change = 0, last_sign = 0;
-    lsq peaks, samples;
+    lsq peaks, tail;
 
     memset(r, 0, sizeof(*r));
     r->rate = nan("");
@@ -334,44 +352,55 @@ void bike_num_rate_measure(const double *t, const double *y, size_t stride,
     }
     tiny *= BIKE_NUM_RATE_FLOOR;
     memset(&peaks, 0, sizeof(peaks));
-    memset(&samples, 0, sizeof(samples));
-    for (i = i0; i < n; i++) {
-        double v = y[i * stride], a = fabs(v);
-        int sg = (v > 0.0) - (v < 0.0);
-        if ((sg != 0) && (last_sign != 0) && (sg != last_sign)) {
-            sign_change = 1;
+    memset(&tail, 0, sizeof(tail));
+    for (i = i0 + 1; i + 1 < n; i++) {
+        double a = fabs(y[i * stride]);
+        double am = fabs(y[(i - 1) * stride]), ap = fabs(y[(i + 1) * stride]);
+        double tp = t[i], lp;
+        if (!(a > tiny) || !(a > am) || !(a >= ap)) {
+            continue;
         }
-        if (sg != 0) {
-            last_sign = sg; /* zeros do not hide a change */
+        lp = log(a);
+        if ((am > 0.0) && (ap > 0.0)) {
+            vertex(t[i - 1], log(am), t[i], lp, t[i + 1], log(ap), &tp, &lp);
         }
-        if (a > tiny) {
-            lsq_add(&samples, t[i], log(a));
+        if (peaks.n == 0) {
+            tfirst = tp;
         }
-        if ((i > i0) && (i + 1 < n) && (a > tiny) &&
-            (a > fabs(y[(i - 1) * stride])) &&
-            (a >= fabs(y[(i + 1) * stride]))) {
-            double am = fabs(y[(i - 1) * stride]);
-            double ap = fabs(y[(i + 1) * stride]), tp = t[i], lp = log(a);
-            if ((am > 0.0) && (ap > 0.0)) {
-                vertex(t[i - 1], log(am), t[i], lp, t[i + 1], log(ap), &tp,
-                       &lp);
-            }
-            if (peaks.n == 0) {
-                tfirst = tp;
-            }
-            tlast = tp;
-            lsq_add(&peaks, tp, lp);
-        }
+        tlast = tp;
+        lsq_add(&peaks, tp, lp);
     }
     r->npeaks = peaks.n;
-    if (sign_change && (peaks.n >= BIKE_NUM_RATE_MIN_PEAKS) &&
-        (tlast > tfirst)) {
+    if ((peaks.n >= BIKE_NUM_RATE_MIN_PEAKS) && (tlast > tfirst) &&
+        sign_change(y, stride, i0, n)) {
         r->kind = BIKE_NUM_RATE_OSCILLATES;
         r->rate = lsq_slope(&peaks);
         r->freq = 0.5 * (double)(peaks.n - 1) / (tlast - tfirst);
-    } else if (!sign_change && (samples.n >= 2)) {
+        return;
+    }
+    if (sign_change(y, stride, i1, n)) {
+        return; /* too few half cycles to measure */
+    }
+    for (i = i1; i < n; i++) {
+        double a = fabs(y[i * stride]);
+        if (a > tiny) {
+            lsq_add(&tail, t[i], log(a));
+        }
+    }
+    if (tail.n >= 2) {
         r->kind = BIKE_NUM_RATE_REAL;
-        r->rate = lsq_slope(&samples);
+        r->rate = lsq_slope(&tail);
         r->freq = 0.0;
     }
+}
+
+const char *bike_num_rate_method(void)
+{
+    return "the measured rate is the slope of a least-squares line through "
+           "the logarithms of the peaks of |y| over the last three quarters "
+           "of the run (after the fast modes have died out) and the "
+           "measured frequency half the inverse of their mean spacing; "
+           "when y does not oscillate (fewer than two peaks or no sign "
+           "change), the rate is the slope of log |y| over the last quarter "
+           "and the frequency 0";
 }

@@ -5,6 +5,7 @@
  * the parameter table. */
 #include "bike_report_analyze.h"
 
+#include "bike_numeric.h"
 #include "bike_params.h"
 
 #include <math.h>
@@ -13,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double PI = 3.14159265358979323846;
+static const double PI = BIKE_PI;
 
 /* A rate read off a simulation within this fraction of the dominant
  * eigenvalue's real part is said to agree with it. */
@@ -197,8 +198,10 @@ static void measured_text(sbuf *b, const bike_analyze_measured *s,
     } else {
         add(b, "no envelope rate measurable");
     }
-    if (isfinite(s->freq_hz)) {
-        add(b, ", oscillation %.4f Hz from zero crossings", s->freq_hz);
+    if (s->freq_hz > 0.0) {
+        add(b, ", oscillation %.4f Hz from the envelope peaks", s->freq_hz);
+    } else if (s->freq_hz == 0.0) {
+        add(b, ", no oscillation");
     }
     add(b, " (dominant eigenvalue: rate %+.3f 1/s", dom->re);
     if (fabs(dom->im) >= IM_PRINT_ZERO) {
@@ -450,40 +453,15 @@ char *bike_report_analyze_md(const bike_analysis *a)
 
 /* ---- reading a simulation --------------------------------------------- */
 
-/* Least-squares slope of y against x over m points; NAN when m < 2. */
-static double slope(const double *x, const double *y, size_t m)
-{
-    double mx = 0.0, my = 0.0, sxx = 0.0, sxy = 0.0;
-    size_t i;
-
-    if (m < 2) {
-        return nan("");
-    }
-    for (i = 0; i < m; i++) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= (double)m;
-    my /= (double)m;
-    for (i = 0; i < m; i++) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
-    }
-    return (sxx > 0.0) ? sxy / sxx : nan("");
-}
-
 /* Roll angle past which the bicycle has fallen [rad] (90 deg). */
 static const double FALL_ANGLE = 1.5707963267948966;
 
-/* Samples with |phi| below this are left out of log fits [rad]. */
-static const double PHI_FLOOR = 1e-12;
 
 void bike_report_analyze_measure(const double *t, const double *x, size_t n,
                                  int failed, bike_analyze_measured *s)
 {
-    double first = nan(""), last = nan("");
-    size_t ncross = 0, i, half, np = 0, nl = 0;
-    double *pt, *pl;
+    bike_num_rate r;
+    size_t i;
 
     memset(s, 0, sizeof(*s));
     s->have = 1;
@@ -503,48 +481,7 @@ void bike_report_analyze_measure(const double *t, const double *x, size_t n,
             break;
         }
     }
-    for (i = 0; i + 1 < n; i++) {
-        double a = x[4 * i], b = x[4 * (i + 1)];
-        if (((a < 0.0) && (b >= 0.0)) || ((a > 0.0) && (b <= 0.0))) {
-            double tc = t[i] + (t[i + 1] - t[i]) * a / (a - b);
-            if (ncross == 0) {
-                first = tc;
-            }
-            last = tc;
-            ncross++;
-        }
-    }
-    if (ncross >= 3) {
-        double halfper = (last - first) / (double)(ncross - 1);
-        s->freq_hz = 1.0 / (2.0 * halfper);
-    }
-    pt = malloc(2 * n * sizeof(double));
-    if (pt == NULL) {
-        return;
-    }
-    pl = pt + n;
-    half = n / 2;
-    /* Peaks of |phi| (local maxima) in the second half. */
-    for (i = (half > 0) ? half : 1; i + 1 < n; i++) {
-        double a = fabs(x[4 * (i - 1)]), b = fabs(x[4 * i]);
-        double c = fabs(x[4 * (i + 1)]);
-        if ((b > a) && (b >= c) && (b > PHI_FLOOR)) {
-            pt[np] = t[i];
-            pl[np] = log(b);
-            np++;
-        }
-    }
-    if ((ncross >= 3) && (np >= 2)) {
-        s->rate = slope(pt, pl, np);
-    } else {
-        for (i = n - n / 4; i < n; i++) {
-            if (fabs(x[4 * i]) > PHI_FLOOR) {
-                pt[nl] = t[i];
-                pl[nl] = log(fabs(x[4 * i]));
-                nl++;
-            }
-        }
-        s->rate = slope(pt, pl, nl);
-    }
-    free(pt);
+    bike_num_rate_measure(t, x, 4, n, &r);
+    s->rate = r.rate;
+    s->freq_hz = r.freq;
 }

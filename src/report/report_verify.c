@@ -10,6 +10,7 @@
  */
 #include "bike_report_verify.h"
 #include "bike_eig.h"
+#include "bike_numeric.h"
 #include "bike_report_rlocus.h"
 #include "bike_report_sim.h"
 
@@ -17,7 +18,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static const double TWO_PI = 2.0 * 3.14159265358979323846;
+static const double TWO_PI = 2.0 * BIKE_PI;
 
 void bike_report_verify_response(const bike_sim_result *r, int stable,
                                  double peak[4], double *peak_torque,
@@ -60,54 +61,11 @@ void bike_report_verify_rate(const double *t, const double *y,
                              size_t stride, size_t n, double *rate,
                              double *freq)
 {
-    size_t i, i0 = n / 4, np = 0;
-    double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, tfirst = 0.0;
-    double tlast = 0.0;
-    int sign_change = 0, last_sign = 0;
+    bike_num_rate r;
 
-    *rate = nan("");
-    *freq = nan("");
-    if (n < 3) {
-        return;
-    }
-    for (i = i0 + 1; i + 1 < n; i++) {
-        double a = fabs(y[i * stride]);
-        if ((a > 0.0) && (a > fabs(y[(i - 1) * stride])) &&
-            (a >= fabs(y[(i + 1) * stride]))) {
-            double l = log(a);
-            if (np == 0) {
-                tfirst = t[i];
-            }
-            tlast = t[i];
-            st += t[i];
-            sl += l;
-            stt += t[i] * t[i];
-            stl += t[i] * l;
-            np++;
-        }
-    }
-    for (i = i0; i < n; i++) {
-        int sg = (y[i * stride] > 0.0) - (y[i * stride] < 0.0);
-        if ((sg != 0) && (last_sign != 0) && (sg != last_sign)) {
-            sign_change = 1;
-        }
-        if (sg != 0) {
-            last_sign = sg; /* zeros do not hide a change */
-        }
-    }
-    if (np >= BIKE_REPORT_VERIFY_MIN_PEAKS) {
-        double d = (double)np * stt - st * st;
-        if (d > 0.0) {
-            *rate = ((double)np * stl - st * sl) / d;
-        }
-        *freq = 0.5 * (double)(np - 1) / (tlast - tfirst);
-    } else if (!sign_change) {
-        double a = fabs(y[i0 * stride]), b = fabs(y[(n - 1) * stride]);
-        if ((a > 0.0) && (b > 0.0) && (t[n - 1] > t[i0])) {
-            *rate = log(b / a) / (t[n - 1] - t[i0]);
-            *freq = 0.0;
-        }
-    }
+    bike_num_rate_measure(t, y, stride, n, &r);
+    *rate = r.rate;
+    *freq = r.freq;
 }
 
 char *bike_report_verify_control_text(char *buf, size_t cap,
