@@ -3,12 +3,11 @@
  * off a time response.  Properties checked on signals with known answers. */
 #include "bike_test.h"
 
+#include "bike_numeric.h"
 #include "bike_report_analyze.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-static const double PI = 3.14159265358979323846;
 
 /* Property: for an eigenvector with phi = 1 and delta = r e^{i a}, the
  * reading is steer/roll = r and phase a (steer leads by a). */
@@ -18,7 +17,7 @@ static void test_mode_phase(void **state)
     bike_mode mode[4] = {BIKE_MODE_WEAVE, BIKE_MODE_WEAVE, BIKE_MODE_CAPSIZE,
                          BIKE_MODE_CASTER};
     double vre[16] = {0}, vim[16] = {0};
-    double r = 1.7, a = 40.0 * PI / 180.0, c = 0.3, s = -0.8;
+    double r = 1.7, a = 40.0 * BIKE_PI / 180.0, c = 0.3, s = -0.8;
     bike_analyze_mode m;
 
     (void)state;
@@ -59,7 +58,7 @@ static void check_signal(double sig, double w, double tol_rate,
     assert_int_equal(m.have, 1);
     assert_close(m.rate, sig, 0.0, tol_rate);
     if (w > 0.0) {
-        assert_close(m.freq_hz, w / (2.0 * PI), 0.0, tol_f);
+        assert_close(m.freq_hz, w / (2.0 * BIKE_PI), 0.0, tol_f);
     } else {
         assert_close(m.freq_hz, 0.0, 0.0, 0.0); /* does not oscillate */
     }

@@ -13,13 +13,14 @@
 #include "bike_test.h"
 
 #include "bike_model.h"
+#include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_report_verify.h"
 
 #include <math.h>
 #include <string.h>
 
-static const double TWO_PI = 2.0 * 3.14159265358979323846;
+static const double TWO_PI = 2.0 * BIKE_PI;
 
 static void benchmark(bike_model *m)
 {

@@ -10,13 +10,14 @@
 #include "bike_test.h"
 
 #include "bike_io_search.h"
+#include "bike_numeric.h"
 #include "bike_search.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static const double DEG = 3.14159265358979323846 / 180.0;
+static const double DEG = BIKE_PI / 180.0;
 
 static void add_var(bike_search_config *c, const char *name, double lo,
                     double hi)

@@ -16,11 +16,10 @@
 
 #include "bike_eig.h"
 #include "bike_model.h"
+#include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_sim.h"
-
-static const double PI = 3.14159265358979323846;
-static const double DEG = 3.14159265358979323846 / 180.0;
+static const double DEG = BIKE_PI / 180.0;
 
 /* Stabilizing gains found from the closed-loop eigenvalues (checked in
  * test_gains_stabilize): negative k steers into the fall. */
@@ -395,7 +394,7 @@ static void test_weave_period(void **state)
         n = crossings(&r, 1.0, t, 32);
         assert_true(n >= 2);
         period = 2.0 * (t[n - 1] - t[0]) / (double)(n - 1);
-        assert_close(period, 2.0 * PI / im, 0.01, 0.0);
+        assert_close(period, 2.0 * BIKE_PI / im, 0.01, 0.0);
         /* it grows: the last second's peak beats the first second's */
         assert_true(fabs(r.x[4 * (r.n - 1)]) + fabs(r.x[4 * (r.n - 1) + 2]) >
                     10.0 * (fabs(o.x0[0]) + fabs(o.x0[1])));
@@ -793,7 +792,7 @@ static void test_system_events_and_errors(void **state)
     bike_err err;
     double s = p.zeta * p.w, wd = p.w * sqrt(1.0 - p.zeta * p.zeta);
     double a = 0.3, b = (-0.7 + s * 0.3) / wd;
-    double t0 = (0.5 * PI + atan2(b, a)) / wd;
+    double t0 = (0.5 * BIKE_PI + atan2(b, a)) / wd;
 
     (void)state;
     osc_system(&p, &sys, 1);

@@ -165,10 +165,13 @@ double bike_num_poly_eval(const double *c, size_t deg, double t);
  *    of log |y| at the peaks against their times (for y = A e^(s t)
  *    cos(w t + p) the peaks lie on a line of slope s, pi / w apart), the
  *    frequency half the inverse of their mean spacing.
- *  - Otherwise, when y keeps its sign over the last quarter, i >= n - n /
- *    BIKE_NUM_RATE_TAIL (a real mode has taken over, possibly with a
- *    ripple): the rate is the least-squares slope of log |y| over the
- *    last quarter, the frequency 0.
+ *  - Otherwise y does not oscillate (a real mode has taken over, possibly
+ *    with a ripple of a mode that decays as fast): the rate is the
+ *    least-squares slope of log |y| over those three quarters when y
+ *    keeps its sign there (the ripple averages out over the longer span),
+ *    else over the last quarter, i >= n - n / BIKE_NUM_RATE_TAIL, when y
+ *    keeps its sign there (real modes of both signs, the slowest has
+ *    taken over after the crossing); the frequency is 0.
  *  - Otherwise (a sign change late in the run and too few peaks to call
  *    it an oscillation): both NAN. */
 #define BIKE_NUM_RATE_SKIP 4

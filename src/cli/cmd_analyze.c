@@ -8,6 +8,7 @@
 #include "bike_eig.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_report.h"
 #include "bike_report_analyze.h"
@@ -26,8 +27,6 @@ static const char USAGE[] =
     "bikedesign analyze DESIGN.json --out DIR [--from 0] [--to 10]\n"
     "                          [--rate-speed 2] [--angle-speed 8] "
     "[--json]";
-
-static const double PI = 3.14159265358979323846;
 
 /* The seed lab's choices: eigenvalues over 0-10 m/s, roll-rate feedback at
  * 2 m/s and roll-angle feedback at 8 m/s, 5 s simulations from
@@ -168,7 +167,7 @@ static cJSON *modes_json(const bike_analyze_mode *m)
         cJSON_AddNumberToObject(o, "re", m[j].re);
         cJSON_AddNumberToObject(o, "im", m[j].im);
         cJSON_AddNumberToObject(o, "frequency_hz",
-                                fabs(m[j].im) / (2.0 * PI));
+                                fabs(m[j].im) / (2.0 * BIKE_PI));
         cJSON_AddItemToObject(o, "steer_roll_ratio",
                               bike_cli_json_num(m[j].steer_roll));
         cJSON_AddItemToObject(o, "steer_roll_phase_deg",
@@ -553,8 +552,8 @@ int bike_cmd_analyze(int argc, char **argv)
     a->from = from;
     a->to = to;
     a->sim_duration = ANALYZE_DURATION;
-    a->x0[0] = 5.0 * PI / 180.0;
-    a->x0[1] = -2.0 * PI / 180.0;
+    a->x0[0] = 5.0 * BIKE_PI / 180.0;
+    a->x0[1] = -2.0 * BIKE_PI / 180.0;
 
     /* Speeds of interest: the exact set (as `bikedesign eig`). */
     st = bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &full, &err);

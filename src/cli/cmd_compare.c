@@ -6,6 +6,7 @@
 #include "bike_eig.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_report.h"
 
@@ -19,7 +20,7 @@ static const char USAGE[] =
     "bikedesign compare A.json B.json... [--from 0] [--to 10]\n"
     "                         [--points 1001] [--out DIR] [--json]";
 
-static const double TWO_PI = 6.283185307179586476925286766559;
+static const double TWO_PI = 2.0 * BIKE_PI;
 
 static void help(void)
 {

@@ -6,11 +6,12 @@
 #include "bike_io.h"
 #include "bike_io_search.h"
 #include "bike_model.h"
+#include "bike_numeric.h"
 #include "bike_report.h"
 #include "bike_report_verify.h"
 #include "bike_rlocus.h"
-#include "bike_sim.h"
 #include "bike_search.h"
+#include "bike_sim.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -605,7 +606,7 @@ static void fmt_gain_set(char *buf, size_t cap, const bike_rlocus_set *s)
     }
 }
 
-static const double RAD2DEG = 180.0 / 3.14159265358979323846;
+static const double RAD2DEG = 180.0 / BIKE_PI;
 /* Measured and predicted rates further apart than this (relative) get a
  * note on mixed modes. */
 static const double MIX_TOL = 0.2;

@@ -4,6 +4,7 @@
 #include "bike_cli.h"
 #include "bike_io.h"
 #include "bike_model.h"
+#include "bike_numeric.h"
 #include "bike_report_verify.h"
 #include "bike_sim.h"
 
@@ -13,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double DEG = 3.14159265358979323846 / 180.0;
+static const double DEG = BIKE_PI / 180.0;
 
 static const char USAGE[] =
     "bikedesign sim DESIGN.json --speed V\n"

@@ -378,10 +378,15 @@ void bike_num_rate_measure(const double *t, const double *y, size_t stride,
         r->freq = 0.5 * (double)(peaks.n - 1) / (tlast - tfirst);
         return;
     }
-    if (sign_change(y, stride, i1, n)) {
-        return; /* too few half cycles to measure */
+    /* Not oscillating: the log slope over the window, or over the last
+     * quarter when y changed sign before it. */
+    if (sign_change(y, stride, i0, n)) {
+        if (sign_change(y, stride, i1, n)) {
+            return; /* too few half cycles to measure */
+        }
+        i0 = i1;
     }
-    for (i = i1; i < n; i++) {
+    for (i = i0; i < n; i++) {
         double a = fabs(y[i * stride]);
         if (a > tiny) {
             lsq_add(&tail, t[i], log(a));
@@ -401,6 +406,7 @@ const char *bike_num_rate_method(void)
            "of the run (after the fast modes have died out) and the "
            "measured frequency half the inverse of their mean spacing; "
            "when y does not oscillate (fewer than two peaks or no sign "
-           "change), the rate is the slope of log |y| over the last quarter "
+           "change), the rate is the slope of log |y| over those three "
+           "quarters (over the last quarter when y changed sign before it) "
            "and the frequency 0";
 }

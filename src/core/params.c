@@ -5,6 +5,7 @@
  * Ruina & Schwab (2011), Science 332:339-342, supplementary Table S1.
  */
 #include "bike_params.h"
+#include "bike_numeric.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -78,12 +79,11 @@ double bike_params_get(const bike_params *p, size_t i)
 
 void bike_params_benchmark(bike_params *p)
 {
-    static const double PI = 3.14159265358979323846;
 
     memset(p, 0, sizeof(*p));
     p->w = 1.02;
     p->c = 0.08;
-    p->lambda = PI / 10.0;
+    p->lambda = BIKE_PI / 10.0;
     p->g = 9.81;
     p->rR = 0.3;
     p->mR = 2.0;
@@ -190,7 +190,7 @@ static int check_body(const char *body, double m, double xx, double yy,
 
 int bike_params_check(const bike_params *p, bike_err *err)
 {
-    static const double HALF_PI = 1.57079632679489661923;
+    static const double HALF_PI = BIKE_PI / 2.0;
     size_t i;
     int st;
 

@@ -14,8 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double PI = BIKE_PI;
-
 /* A rate read off a simulation within this fraction of the dominant
  * eigenvalue's real part is said to agree with it. */
 static const double MEASURE_RTOL = 0.10;
@@ -44,7 +42,7 @@ void bike_report_analyze_mode(const double re[4], const double im[4],
         /* delta / phi = (dr + i di)(pr - i pi) / |phi|^2 */
         double qr = dr * pr + di * pi, qi = di * pr - dr * pi;
         m->steer_roll = nd / np;
-        m->phase_deg = atan2(qi, qr) * 180.0 / PI;
+        m->phase_deg = atan2(qi, qr) * 180.0 / BIKE_PI;
         if (m->phase_deg <= -180.0) {
             m->phase_deg += 360.0;
         }
@@ -161,7 +159,7 @@ static void modes_table(sbuf *b, const bike_analyze_mode *m)
         }
         add(b, " | %+.4f | ", m[j].re);
         if (m[j].im != 0.0) {
-            double f = fabs(m[j].im) / (2.0 * PI);
+            double f = fabs(m[j].im) / (2.0 * BIKE_PI);
             add(b, "%.4f (%.3f s)", f, 1.0 / f);
         } else {
             add(b, "- (real)");
@@ -205,7 +203,7 @@ static void measured_text(sbuf *b, const bike_analyze_measured *s,
     }
     add(b, " (dominant eigenvalue: rate %+.3f 1/s", dom->re);
     if (fabs(dom->im) >= IM_PRINT_ZERO) {
-        add(b, ", %.4f Hz", fabs(dom->im) / (2.0 * PI));
+        add(b, ", %.4f Hz", fabs(dom->im) / (2.0 * BIKE_PI));
     }
     add(b, ").");
     if (isfinite(s->rate) &&
@@ -226,7 +224,7 @@ static void measured_text(sbuf *b, const bike_analyze_measured *s,
                "bound.");
     } else if (!isfinite(s->t_fall)) {
         add(b, " After %.3g s roll is %.3g deg and steer %.3g deg.", s->t_end,
-            s->final_phi * 180.0 / PI, s->final_delta * 180.0 / PI);
+            s->final_phi * 180.0 / BIKE_PI, s->final_delta * 180.0 / BIKE_PI);
     }
     add(b, "\n\n");
 }
@@ -258,7 +256,7 @@ static void regime(sbuf *b, const bike_analysis *a, size_t i)
         rate_text(b, m[dom].re);
         if (m[dom].im != 0.0) {
             add(b, " while oscillating at %.3f Hz",
-                fabs(m[dom].im) / (2.0 * PI));
+                fabs(m[dom].im) / (2.0 * BIKE_PI));
         }
         add(b, "; it sets how fast the lean and steer die out.\n\n");
     } else {
@@ -269,7 +267,7 @@ static void regime(sbuf *b, const bike_analysis *a, size_t i)
                 rate_text(b, m[j].re);
                 if (m[j].im != 0.0) {
                     add(b, " and oscillates at %.3f Hz (",
-                        fabs(m[j].im) / (2.0 * PI));
+                        fabs(m[j].im) / (2.0 * BIKE_PI));
                     phase_text(b, &m[j]);
                     add(b, ")");
                 } else {
@@ -315,7 +313,7 @@ static void gain_section(sbuf *b, const bike_analyze_gain *g)
             add(b, "| ");
             eigenvalue(b, g->cl_re[j], g->cl_im[j]);
             add(b, " | %.4f | %.4f | %.4f |\n", -g->cl_re[j],
-                fabs(g->cl_im[j]), fabs(g->cl_im[j]) / (2.0 * PI));
+                fabs(g->cl_im[j]), fabs(g->cl_im[j]) / (2.0 * BIKE_PI));
         }
         add(b, "\n");
     }
@@ -406,8 +404,8 @@ char *bike_report_analyze_md(const bike_analysis *a)
             "the eigenvector's steer component relative to its roll "
             "component gives the amplitude ratio and phase between steer "
             "and roll in that mode.\n\n",
-        a->sim_duration, a->x0[0] * 180.0 / PI, a->x0[1] * 180.0 / PI,
-        a->x0[2] * 180.0 / PI, a->x0[3] * 180.0 / PI);
+        a->sim_duration, a->x0[0] * 180.0 / BIKE_PI, a->x0[1] * 180.0 / BIKE_PI,
+        a->x0[2] * 180.0 / BIKE_PI, a->x0[3] * 180.0 / BIKE_PI);
     if (a->nreg == 0) {
         add(&b, "No regime speeds in the range.\n\n");
     }
@@ -454,7 +452,7 @@ char *bike_report_analyze_md(const bike_analysis *a)
 /* ---- reading a simulation --------------------------------------------- */
 
 /* Roll angle past which the bicycle has fallen [rad] (90 deg). */
-static const double FALL_ANGLE = 1.5707963267948966;
+static const double FALL_ANGLE = BIKE_PI / 2.0;
 
 
 void bike_report_analyze_measure(const double *t, const double *x, size_t n,

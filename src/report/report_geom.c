@@ -7,6 +7,7 @@
  * lambda from the vertical.
  */
 #include "bike_report.h"
+#include "bike_numeric.h"
 
 #include <math.h>
 #include <plplot.h>
@@ -21,7 +22,7 @@ static void circle(double cx, double cy, double r, int col)
     size_t i;
 
     for (i = 0; i < CIRCLE_N; i++) {
-        double a = 2.0 * 3.14159265358979323846 * (double)i /
+        double a = 2.0 * BIKE_PI * (double)i /
                    (double)(CIRCLE_N - 1);
         x[i] = cx + r * cos(a);
         y[i] = cy + r * sin(a);
@@ -35,7 +36,6 @@ static void circle(double cx, double cy, double r, int col)
  * filled. */
 static void mass_centre(double cx, double cy, double r)
 {
-    static const double PI = 3.14159265358979323846;
     int q;
 
     for (q = 0; q < 4; q++) {
@@ -44,7 +44,7 @@ static void mass_centre(double cx, double cy, double r)
         x[n] = cx;
         y[n++] = cy;
         for (i = 0; i <= 16; i++) {
-            double a = (PI / 2.0) * ((double)q + (double)i / 16.0);
+            double a = (BIKE_PI / 2.0) * ((double)q + (double)i / 16.0);
             x[n] = cx + r * cos(a);
             y[n++] = cy + r * sin(a);
         }
@@ -172,7 +172,7 @@ static void draw_one(const geom_ctx *c, const bike_design *d)
     (void)snprintf(buf, sizeof(buf),
                    "w = %.3f m, #gl = %.1f deg, r#dR#u = %.3f m, "
                    "r#dF#u = %.3f m",
-                   p->w, p->lambda * 180.0 / 3.14159265358979323846, p->rR,
+                   p->w, p->lambda * 180.0 / BIKE_PI, p->rR,
                    p->rF);
     plmtex("t", -1.5, 0.02, 0.0, buf);
     plschr(0.0, BIKE_PLOT_CHR);

@@ -1,6 +1,7 @@
 /* report_rlocus.c: root locus table and figures (PLplot, cairo drivers). */
 #include "bike_report_rlocus.h"
 
+#include "bike_numeric.h"
 #include "bike_report.h"
 
 #include <math.h>
@@ -140,7 +141,7 @@ static void marker(double x, double y, int cross, double size_mm)
         plline(2, ax, by);
     } else {
         for (i = 0; i <= 32; i++) {
-            double t = 2.0 * 3.14159265358979323846 * i / 32.0;
+            double t = 2.0 * BIKE_PI * i / 32.0;
             px[i] = x + sx * cos(t);
             py[i] = y + sy * sin(t);
         }
