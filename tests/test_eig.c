@@ -733,6 +733,106 @@ static void test_two_intervals(void **state)
     bike_eig_ws_free(ws);
 }
 
+/* Issue 10: no fixed cap drops or fails a sweep.  Over 0 to 1e9 m/s the
+ * benchmark's capsize root tends to 0+ and the sweep's max Re flips sign
+ * at rounding level many times: the list holds every interval the sweep
+ * found (more than a bike_stable_set's 16), in order; the fixed-set call
+ * says how many it found instead of dropping any; the list grows past its
+ * first allocation. */
+static void test_sweep_no_cap(void **state)
+{
+    bike_model m;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_stable_list l = {0, 0, NULL};
+    bike_interval iv = {1.0, 2.0, BIKE_BOUND_WEAVE, BIKE_BOUND_CAPSIZE};
+    bike_stable_set s;
+    bike_sweep_opts o;
+    bike_err err;
+    size_t i;
+
+    (void)state;
+    benchmark_model(&m);
+    bike_eig_sweep_defaults(&o);
+    assert_int_equal(bike_eig_stable_sweep_list(ws, &m, 0.0, 1e9, &o, &l,
+                                                &err),
+                     BIKE_OK);
+    print_message("sweep to 1e9 m/s: %zu intervals\n", l.n);
+    assert_true(l.n > BIKE_MAX_INTERVALS);
+    for (i = 0; i < l.n; i++) {
+        assert_true(l.iv[i].lo <= l.iv[i].hi);
+        if (i > 0) {
+            assert_true(l.iv[i].lo > l.iv[i - 1].hi);
+        }
+    }
+    assert_int_equal(bike_eig_stable_sweep(ws, &m, 0.0, 1e9, &o, &s, &err),
+                     BIKE_EFAIL);
+    assert_non_null(strstr(err.msg, "stable intervals"));
+    assert_int_equal(s.n, BIKE_MAX_INTERVALS);
+    bike_stable_list_free(&l);
+    for (i = 0; i < 100; i++) {
+        assert_int_equal(bike_stable_list_push(&l, &iv), BIKE_OK);
+    }
+    assert_int_equal(l.n, 100);
+    assert_true(l.cap >= 100);
+    bike_stable_list_free(&l);
+    assert_null(l.iv);
+    bike_eig_ws_free(ws);
+}
+
+/* The sigma margin set (bike_eig_stable_margin_each): with sigma = 0 it is
+ * the exact set (the ends within 1e-9 m/s); with sigma = 0.2 1/s every
+ * speed inside has max Re <= -0.2 and its ends are where max Re = -0.2
+ * (to 1e-9 1/s), inside the exact set. */
+static int collect(void *ctx, const bike_interval *iv)
+{
+    return bike_stable_list_push(ctx, iv);
+}
+
+static void test_margin_set(void **state)
+{
+    bike_model m;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_stable_list l = {0, 0, NULL};
+    bike_stable_set ex;
+    bike_err err;
+    double mr;
+    int k;
+
+    (void)state;
+    benchmark_model(&m);
+    assert_int_equal(bike_eig_stable_exact(&m, 0.0, HUGE_VAL, &ex, &err),
+                     BIKE_OK);
+    assert_int_equal(bike_eig_stable_margin_each(ws, &m, 0.0, 20.0, 401,
+                                                 1e-13, collect, &l, &err),
+                     BIKE_OK);
+    assert_int_equal(l.n, 1);
+    assert_close(l.iv[0].lo, ex.iv[0].lo, 0.0, 1e-9);
+    assert_close(l.iv[0].hi, ex.iv[0].hi, 0.0, 1e-9);
+    l.n = 0;
+    assert_int_equal(bike_eig_stable_margin_each(ws, &m, 0.2, 20.0, 401,
+                                                 1e-13, collect, &l, &err),
+                     BIKE_OK);
+    assert_int_equal(l.n, 1);
+    assert_true(l.iv[0].lo > ex.iv[0].lo);
+    assert_true(l.iv[0].hi < ex.iv[0].hi);
+    assert_int_equal(l.iv[0].lo_kind, BIKE_BOUND_OTHER);
+    for (k = 0; k < 2; k++) {
+        double v = (k == 0) ? l.iv[0].lo : l.iv[0].hi;
+        assert_int_equal(bike_eig_max_real(ws, &m, v, &mr), BIKE_OK);
+        assert_close(mr, -0.2, 0.0, 1e-9);
+    }
+    for (k = 1; k < 10; k++) {
+        double v = l.iv[0].lo + (l.iv[0].hi - l.iv[0].lo) * k / 10.0;
+        assert_int_equal(bike_eig_max_real(ws, &m, v, &mr), BIKE_OK);
+        assert_true(mr <= -0.2);
+    }
+    assert_int_equal(bike_eig_stable_margin_each(ws, &m, -1.0, 20.0, 401,
+                                                 1e-13, collect, &l, &err),
+                     BIKE_EINVAL);
+    bike_stable_list_free(&l);
+    bike_eig_ws_free(ws);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -748,6 +848,8 @@ int main(void)
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_random_designs),
         cmocka_unit_test(test_two_intervals),
+        cmocka_unit_test(test_sweep_no_cap),
+        cmocka_unit_test(test_margin_set),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

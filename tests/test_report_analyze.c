@@ -5,6 +5,8 @@
 
 #include "bike_numeric.h"
 #include "bike_report_analyze.h"
+#include "bike_report_verify.h"
+#include "bike_sim.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -89,6 +91,42 @@ static void test_measure_real_mode(void **state)
     check_signal(0.1436, 0.0, 1e-9, 0.0);
 }
 
+/* Issue 10: analyze and the search's verification report the same
+ * measured rate and frequency for the same run (both read it with
+ * bike_num_rate_measure): the benchmark at 2.488 and 5.158 m/s and the
+ * roll-rate loop at 2 m/s (k = -25 N m s/rad). */
+static void test_measure_same_as_verify(void **state)
+{
+    const double v[3] = {2.488, 5.158, 2.0};
+    bike_params p;
+    bike_model m;
+    bike_err err;
+    size_t k;
+
+    (void)state;
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    for (k = 0; k < 3; k++) {
+        bike_sim_opts o;
+        bike_sim_result r;
+        bike_analyze_measured a;
+        double rate, freq;
+        bike_sim_defaults(&o);
+        o.speed = v[k];
+        if (k == 2) {
+            o.control = BIKE_CONTROL_ROLL_RATE;
+            o.gain = -25.0;
+        }
+        assert_int_equal(bike_sim_run(&m, &o, &r, &err), BIKE_OK);
+        bike_report_analyze_measure(r.t, r.x, r.n, 0, &a);
+        bike_report_verify_rate(r.t, r.x, 4, r.n, &rate, &freq);
+        assert_true(isfinite(a.rate));
+        assert_close(a.rate, rate, 0.0, 0.0);
+        assert_close(a.freq_hz, freq, 0.0, 0.0);
+        bike_sim_result_free(&r);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -96,6 +134,7 @@ int main(void)
         cmocka_unit_test(test_measure_growing_weave),
         cmocka_unit_test(test_measure_decaying_weave),
         cmocka_unit_test(test_measure_real_mode),
+        cmocka_unit_test(test_measure_same_as_verify),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

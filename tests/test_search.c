@@ -483,6 +483,129 @@ static void test_verify_plan(void **state)
     free(f);
 }
 
+/* Issue 10: objectives and constraints are rows of two tables.  Every
+ * row's parameters have unique keys and defaults within their own rules;
+ * a config's goals (objective first, then the constraints that are on, in
+ * table order, the always-on ones included) carry the config's values; a
+ * parameter read by io lands where its descriptor says. */
+static void test_goal_table(void **state)
+{
+    const bike_search_objective_def *obj;
+    const bike_search_constraint_def *con;
+    bike_search_goal g[BIKE_SEARCH_MAX_GOALS];
+    bike_search_file *f = malloc(sizeof(*f));
+    bike_search_config cfg;
+    size_t nobj, ncon, i, j, k, n;
+    bike_err err;
+
+    (void)state;
+    assert_non_null(f);
+    obj = bike_search_objectives(&nobj);
+    con = bike_search_constraints(&ncon);
+    assert_int_equal(nobj, 2);
+    assert_string_equal(obj[BIKE_OBJ_CRUISE].name, "cruise");
+    assert_string_equal(obj[BIKE_OBJ_LOWEST].name, "lowest");
+    assert_int_equal(bike_search_objective_find("lowest"), BIKE_OBJ_LOWEST);
+    assert_int_equal(bike_search_objective_find("fastest"), -1);
+    bike_search_defaults(&cfg);
+    for (i = 0; i < ncon; i++) {
+        for (k = 0; k < con[i].nparams; k++) {
+            double v[2];
+            bike_search_param_get(&cfg, &con[i].params[k], v);
+            assert_int_equal(bike_search_param_check(&con[i].params[k], v,
+                                                     &err),
+                             BIKE_OK);
+            for (j = 0; j < ncon; j++) {
+                size_t l;
+                for (l = 0; l < con[j].nparams; l++) {
+                    if ((i != j) || (k != l)) {
+                        assert_true(strcmp(con[i].params[k].key,
+                                           con[j].params[l].key) != 0);
+                    }
+                }
+            }
+        }
+        assert_true(con[i].always || (con[i].active != NULL));
+    }
+    assert_close(cfg.cruise_speed, BIKE_SEARCH_CRUISE, 0.0, 0.0);
+
+    /* Defaults: the objective and the two always-on rules. */
+    n = bike_search_goals(&cfg, g, BIKE_SEARCH_MAX_GOALS);
+    assert_int_equal(n, 3);
+    assert_string_equal(g[0].role, "objective");
+    assert_string_equal(g[0].name, "cruise");
+    assert_close(g[0].value[0][0], 6.0, 0.0, 0.0);
+    assert_non_null(strstr(g[0].text, "6 m/s"));
+    assert_string_equal(g[1].name, "realizable");
+    assert_string_equal(g[2].name, "mass_centre");
+    assert_true(g[1].always && g[2].always);
+
+    assert_int_equal(
+        parse("{\"base\": \"../benchmark.json\", \"variables\": {\"w\": "
+              "[1, 1.2]}, \"objective\": {\"type\": \"lowest\", "
+              "\"cruise_speed\": 5}, \"constraints\": {\"min_width\": 1.5, "
+              "\"fork_offset\": [0.01, 0.08], \"max_weave_freq\": 0.9, "
+              "\"sigma\": 0.25}}",
+              f, &err),
+        BIKE_OK);
+    assert_int_equal(f->cfg.has_offset, 1);
+    assert_close(f->cfg.offset_lo, 0.01, 0.0, 0.0);
+    assert_close(f->cfg.offset_hi, 0.08, 0.0, 0.0);
+    assert_close(f->cfg.sigma, 0.25, 0.0, 0.0);
+    assert_close(f->cfg.max_weave_freq, 0.9, 0.0, 0.0);
+    assert_close(f->cfg.cruise_speed, 5.0, 0.0, 0.0);
+    n = bike_search_goals(&f->cfg, g, 4);
+    assert_int_equal(n, 7); /* objective + 6 constraints, 4 filled */
+    n = bike_search_goals(&f->cfg, g, BIKE_SEARCH_MAX_GOALS);
+    assert_string_equal(g[0].name, "lowest");
+    assert_non_null(strstr(g[0].text, "1.5 m/s"));
+    assert_string_equal(g[3].name, "fork_offset");
+    assert_close(g[3].value[0][0], 0.01, 0.0, 0.0);
+    assert_close(g[3].value[0][1], 0.08, 0.0, 0.0);
+    assert_string_equal(g[4].name, "sigma");
+    assert_string_equal(g[5].name, "min_width");
+    assert_string_equal(g[6].name, "max_weave_freq");
+    assert_false(g[6].always);
+    free(f);
+}
+
+/* 0 < xT < w is a length: a mass centre on the rear contact or beyond the
+ * front one violates it by BIKE_SEARCH_XT_TOL metres more than its
+ * distance outside (not by a speed tolerance). */
+static void test_mass_centre_row(void **state)
+{
+    const bike_search_constraint_def *con;
+    bike_search_config cfg;
+    bike_search_eval ev;
+    bike_search_cand c;
+    size_t ncon, i;
+    const bike_search_constraint_def *xt = NULL;
+
+    (void)state;
+    con = bike_search_constraints(&ncon);
+    for (i = 0; i < ncon; i++) {
+        if (strcmp(con[i].name, "mass_centre") == 0) {
+            xt = &con[i];
+        }
+    }
+    assert_non_null(xt);
+    assert_int_equal(xt->stage, BIKE_SSTAGE_DESIGN);
+    bike_search_defaults(&cfg);
+    memset(&ev, 0, sizeof(ev));
+    c.cfg = &cfg;
+    c.ws = NULL;
+    c.p = &cfg.base;
+    c.m = NULL;
+    c.ev = &ev;
+    ev.xT = 0.5 * cfg.base.w;
+    assert_close(xt->violation(&c, NULL), 0.0, 0.0, 0.0);
+    ev.xT = 0.0;
+    assert_close(xt->violation(&c, NULL), BIKE_SEARCH_XT_TOL, 0.0, 0.0);
+    ev.xT = cfg.base.w + 0.0125;
+    assert_close(xt->violation(&c, NULL), 0.0125 + BIKE_SEARCH_XT_TOL, 1e-12,
+                 0.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -494,6 +617,8 @@ int main(void)
         cmocka_unit_test(test_exact_vs_sweep_default),
         cmocka_unit_test(test_config_errors),
         cmocka_unit_test(test_verify_plan),
+        cmocka_unit_test(test_goal_table),
+        cmocka_unit_test(test_mass_centre_row),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,625 @@
+/* test_numeric.c: the shared numeric tools (src/core/numeric.c): grids,
+ * bisection, golden-section search, the Lienard-Chipart conditions of a
+ * quartic and the rate measurement of a time response.
+ *
+ * Oracles: closed-form roots and minima; quartics built from chosen roots
+ * (stable iff every root has Re < 0: Lienard & Chipart 1914, Gantmacher
+ * 1959 Vol. 2 Ch. XV); sampled signals A e^(s t) cos(w t + p) with known s
+ * and w; and the benchmark bicycle simulated at 3 m/s, whose weave grows
+ * at 1.706756 1/s with 2.315824 rad/s (Meijaard et al. 2007, Table 2),
+ * against the eigenvalues of the same model (bike_eig).
+ */
+#include "bike_test.h"
+
+#include <float.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bike_eig.h"
+#include "bike_model.h"
+#include "bike_numeric.h"
+#include "bike_params.h"
+#include "bike_sim.h"
+
+/* ---- grid ----------------------------------------------------------------- */
+
+static void test_grid(void **state)
+{
+    (void)state;
+    assert_close(bike_num_grid(0.1, 0.7, 0, 7), 0.1, 0.0, 0.0);
+    assert_close(bike_num_grid(0.1, 0.7, 6, 7), 0.7, 0.0, 0.0);
+    assert_close(bike_num_grid(0.1, 0.7, 3, 7), 0.4, 1e-15, 0.0);
+    /* 0.1 + 0.6 * 6 / 6 need not round to 0.7: the end is exact anyway */
+    assert_close(bike_num_grid(-2.385, 1e9, 1000, 1001), 1e9, 0.0, 0.0);
+    assert_close(bike_num_mid(-DBL_MAX, DBL_MAX), 0.0, 0.0, 0.0);
+    assert_close(bike_num_mid(DBL_MAX, DBL_MAX), DBL_MAX, 0.0, 0.0);
+}
+
+/* ---- bisection -------------------------------------------------------------- */
+
+typedef struct fcount {
+    double c;      /* root of x^3 - c or x - c */
+    int cubic;
+    size_t calls;
+    size_t fail_at; /* call number that fails (0: none) */
+    int exact;      /* an exact zero is the root (BIKE_NUM_FOUND) */
+} fcount;
+
+static int side_fn(double x, void *ctx, int *side)
+{
+    fcount *f = ctx;
+    double v = f->cubic ? x * x * x - f->c : x - f->c;
+
+    f->calls++;
+    if ((f->fail_at > 0) && (f->calls == f->fail_at)) {
+        return BIKE_EFAIL;
+    }
+    *side = (v < 0.0);
+    return (f->exact && (v == 0.0)) ? BIKE_NUM_FOUND : BIKE_OK;
+}
+
+/* To the last bit: cbrt(2) between adjacent doubles; to an absolute width
+ * in exactly ceil(log2(w0 / atol)) steps; to a relative width. */
+static void test_bisect_tolerances(void **state)
+{
+    static const bike_num_tol LAST = {0.0, 0.0, 0};
+    fcount f = {2.0, 1, 0, 0, 0};
+    bike_num_tol tol = {1e-6, 0.0, 0};
+    double lo = 1.0, hi = 2.0;
+
+    (void)state;
+    assert_int_equal(bike_num_bisect(side_fn, &f, 1, &lo, &hi, &LAST),
+                     BIKE_OK);
+    assert_true(lo < hi);
+    assert_true(nextafter(lo, HUGE_VAL) == hi);
+    assert_true(lo * lo * lo < 2.0);
+    assert_true(hi * hi * hi >= 2.0);
+    assert_close(bike_num_mid(lo, hi), cbrt(2.0), 2.0 * DBL_EPSILON, 0.0);
+
+    f.calls = 0;
+    lo = 1.0;
+    hi = 2.0;
+    assert_int_equal(bike_num_bisect(side_fn, &f, 1, &lo, &hi, &tol),
+                     BIKE_OK);
+    assert_true(hi - lo <= 1e-6);
+    assert_int_equal(f.calls, 20); /* 2^-20 < 1e-6 < 2^-19 */
+    assert_true((lo * lo * lo < 2.0) && (hi * hi * hi >= 2.0));
+
+    f.cubic = 0;
+    f.c = 1234567.891;
+    tol.atol = 0.0;
+    tol.rtol = 1e-12;
+    lo = 1e6;
+    hi = 2e6;
+    assert_int_equal(bike_num_bisect(side_fn, &f, 1, &lo, &hi, &tol),
+                     BIKE_OK);
+    assert_true(hi - lo <= 1e-12 * hi);
+    assert_true(hi - lo > 0.5e-12 * hi);
+    assert_true((lo < f.c) && (hi >= f.c));
+}
+
+/* An exact root ends the bisection there; a failing callback's status is
+ * returned with the last bracket; max_iter caps the halvings; a bracket
+ * over the whole double range still ends at adjacent doubles within
+ * BIKE_NUM_MAX_ITER. */
+static void test_bisect_stops(void **state)
+{
+    static const bike_num_tol LAST = {0.0, 0.0, 0};
+    fcount f = {0.75, 0, 0, 0, 1};
+    bike_num_tol five = {0.0, 0.0, 5};
+    double lo = 0.0, hi = 1.0;
+
+    (void)state;
+    assert_int_equal(bike_num_bisect(side_fn, &f, 1, &lo, &hi, &LAST),
+                     BIKE_NUM_FOUND);
+    assert_close(lo, 0.75, 0.0, 0.0);
+    assert_close(hi, 0.75, 0.0, 0.0);
+    assert_int_equal(f.calls, 2);
+
+    f.c = 0.3;
+    f.calls = 0;
+    f.fail_at = 3;
+    lo = 0.0;
+    hi = 1.0;
+    assert_int_equal(bike_num_bisect(side_fn, &f, 1, &lo, &hi, &LAST),
+                     BIKE_EFAIL);
+    assert_close(hi - lo, 0.25, 0.0, 0.0);
+    assert_true((lo <= 0.3) && (hi >= 0.3));
+
+    f.fail_at = 0;
+    f.exact = 0;
+    f.calls = 0;
+    lo = 0.0;
+    hi = 1.0;
+    assert_int_equal(bike_num_bisect(side_fn, &f, 1, &lo, &hi, &five),
+                     BIKE_OK);
+    assert_close(hi - lo, 1.0 / 32.0, 0.0, 0.0);
+    assert_int_equal(f.calls, 5);
+
+    f.c = 3.3e-200;
+    f.calls = 0;
+    lo = -DBL_MAX;
+    hi = DBL_MAX;
+    assert_int_equal(bike_num_bisect(side_fn, &f, 1, &lo, &hi, &LAST),
+                     BIKE_OK);
+    assert_true(nextafter(lo, HUGE_VAL) == hi);
+    assert_true((lo < f.c) && (hi >= f.c));
+    assert_true(f.calls < BIKE_NUM_MAX_ITER);
+}
+
+/* ---- golden-section search ---------------------------------------------------- */
+
+typedef struct gcount {
+    double x0, f0; /* f = (x - x0)^2 + f0 */
+    int stop_below; /* FOUND once f < 0 */
+    int constant;
+    size_t calls;
+    double last; /* the last x evaluated */
+} gcount;
+
+static int golden_fn(double x, void *ctx, double *f)
+{
+    gcount *g = ctx;
+
+    g->calls++;
+    g->last = x;
+    *f = g->constant ? 1.0 : (x - g->x0) * (x - g->x0) + g->f0;
+    return (g->stop_below && (*f < 0.0)) ? BIKE_NUM_FOUND : BIKE_OK;
+}
+
+/* A parabola's minimum to the width asked for, in 2 + ceil(log(w0 / tol)
+ * / log(1 / R)) evaluations (each step keeps a fraction R of the
+ * bracket). */
+static void test_golden_minimum(void **state)
+{
+    static const double R = 0.61803398874989484820;
+    gcount g = {0.3, 1.0, 0, 0, 0, 0.0};
+    bike_num_tol tol = {1e-10, 0.0, 0};
+    double x = 0.0, fx = HUGE_VAL;
+    size_t want = 2 + (size_t)ceil(log(3.0 / 1e-10) / log(1.0 / R));
+
+    (void)state;
+    assert_int_equal(bike_num_golden(golden_fn, &g, -1.0, 2.0, &tol, &x, &fx),
+                     BIKE_OK);
+    assert_close(x, 0.3, 0.0, 1e-7); /* f is flat to eps below 1e-8 */
+    assert_close(fx, 1.0, 1e-15, 0.0);
+    assert_true((g.calls >= want - 1) && (g.calls <= want + 1));
+}
+
+/* An early stop at the first value of the wanted sign; a better point the
+ * caller knew is kept; on a constant f the first point evaluated stays the
+ * best and the bracket moves left on every tie. */
+static void test_golden_stops(void **state)
+{
+    static const double R = 0.61803398874989484820;
+    gcount g = {0.3, -1e-3, 1, 0, 0, 0.0};
+    bike_num_tol tol = {1e-12, 0.0, 0};
+    double x = 0.0, fx = HUGE_VAL;
+
+    (void)state;
+    assert_int_equal(bike_num_golden(golden_fn, &g, -1.0, 2.0, &tol, &x, &fx),
+                     BIKE_NUM_FOUND);
+    assert_true(fabs(x - 0.3) < sqrt(1e-3));
+    assert_true(fx < 0.0);
+    assert_true(g.calls < 20);
+
+    g.stop_below = 0;
+    g.f0 = 1.0;
+    x = 7.0;
+    fx = 0.5;
+    assert_int_equal(bike_num_golden(golden_fn, &g, -1.0, 2.0, &tol, &x, &fx),
+                     BIKE_OK);
+    assert_close(x, 7.0, 0.0, 0.0);
+    assert_close(fx, 0.5, 0.0, 0.0);
+
+    g.constant = 1;
+    x = 0.0;
+    fx = HUGE_VAL;
+    assert_int_equal(bike_num_golden(golden_fn, &g, -1.0, 2.0, &tol, &x, &fx),
+                     BIKE_OK);
+    assert_close(x, 2.0 - R * 3.0, 0.0, 0.0);
+    assert_true(g.last < -1.0 + 1e-9); /* ties keep the left side */
+}
+
+/* ---- Routh-Hurwitz ------------------------------------------------------------ */
+
+/* Coefficients a[j] (of s^j) of prod_k (s - r_k), r_k = re[k] + i im[k]
+ * (conjugate pairs give real coefficients). */
+static void quartic(const double re[4], const double im[4], double a[5])
+{
+    double pr[5] = {1.0, 0.0, 0.0, 0.0, 0.0}, pim[5] = {0.0};
+    int k, j;
+
+    for (k = 0; k < 4; k++) { /* p <- p (s - r_k) */
+        for (j = k + 1; j >= 0; j--) {
+            double lr = (j > 0) ? pr[j - 1] : 0.0;
+            double li = (j > 0) ? pim[j - 1] : 0.0;
+            double mr = re[k] * pr[j] - im[k] * pim[j];
+            double mi = re[k] * pim[j] + im[k] * pr[j];
+            pr[j] = lr - mr;
+            pim[j] = li - mi;
+        }
+    }
+    for (j = 0; j < 5; j++) {
+        a[j] = pr[j];
+    }
+}
+
+/* Known quartics: (s+1)(s+2)(s^2+s+3) is stable; with s - 0.1 for s + 1 a
+ * real root crosses (a0 < 0); (s+1)(s+2)(s^2-0.2s+3) has every a_i > 0
+ * but D3 < 0 (a pair crossed); (s+1)(s+2)(s^2+3) sits on the boundary,
+ * D3 = 0 exactly. */
+static void test_hurwitz_known(void **state)
+{
+    const double hopf[5] = {6.0, 8.6, 4.4, 2.8, 1.0};
+    const double edge[5] = {6.0, 9.0, 5.0, 3.0, 1.0};
+    double c[BIKE_NUM_HW_N];
+
+    (void)state;
+    /* (s^2 + 3 s + 2)(s^2 + s + 3) = s^4 + 4 s^3 + 8 s^2 + 11 s + 6 */
+    {
+        const double a[5] = {6.0, 11.0, 8.0, 4.0, 1.0};
+        assert_int_equal(bike_num_hurwitz4_stable(a), 1);
+        bike_num_hurwitz4(a, c);
+        assert_close(c[BIKE_NUM_HW_D3], 11.0 * 8.0 * 4.0 - 121.0 - 96.0,
+                     0.0, 0.0);
+    }
+    /* (s - 0.1)(s + 2)(s^2 + s + 3): a0 = -0.6 */
+    {
+        const double a[5] = {-0.6, 5.7, 4.9, 2.9, 1.0};
+        assert_int_equal(bike_num_hurwitz4_stable(a), 0);
+        bike_num_hurwitz4(a, c);
+        assert_true(c[BIKE_NUM_HW_A0] < 0.0);
+    }
+    assert_int_equal(bike_num_hurwitz4_stable(hopf), 0);
+    bike_num_hurwitz4(hopf, c);
+    assert_true((c[BIKE_NUM_HW_A0] > 0.0) && (c[BIKE_NUM_HW_A1] > 0.0) &&
+                (c[BIKE_NUM_HW_A2] > 0.0) && (c[BIKE_NUM_HW_A3] > 0.0));
+    assert_true(c[BIKE_NUM_HW_D3] < 0.0);
+    bike_num_hurwitz4(edge, c);
+    assert_close(c[BIKE_NUM_HW_D3], 0.0, 0.0, 0.0);
+    assert_int_equal(bike_num_hurwitz4_stable(edge), 0);
+    {
+        const double neg4[5] = {6.0, 11.0, 8.0, 4.0, -1.0};
+        assert_int_equal(bike_num_hurwitz4_stable(neg4), 0);
+    }
+    assert_int_equal(bike_num_hurwitz_crossing(BIKE_NUM_HW_A0),
+                     BIKE_NUM_CROSS_REAL);
+    assert_int_equal(bike_num_hurwitz_crossing(BIKE_NUM_HW_D3),
+                     BIKE_NUM_CROSS_HOPF);
+    assert_int_equal(bike_num_hurwitz_crossing(BIKE_NUM_HW_A2),
+                     BIKE_NUM_CROSS_OTHER);
+    assert_string_equal(bike_num_hurwitz_name(BIKE_NUM_HW_D3), "D3");
+    assert_string_equal(bike_num_hurwitz_name(BIKE_NUM_HW_A0), "a0");
+}
+
+/* Property: for 4000 quartics built from random roots (real or complex
+ * pairs, real parts in [-3, 3] at least 0.02 from the axis), the
+ * conditions say stable exactly when every root has Re < 0. */
+static void test_hurwitz_random(void **state)
+{
+    unsigned long seed = 12345;
+    int k, nst = 0;
+
+    (void)state;
+    for (k = 0; k < 4000; k++) {
+        double re[4], im[4], a[5];
+        int j, stable = 1;
+        for (j = 0; j < 4; j += 2) {
+            double u[3];
+            int i;
+            for (i = 0; i < 3; i++) {
+                seed = seed * 6364136223846793005ul + 1442695040888963407ul;
+                u[i] = (double)(seed >> 11) / 9007199254740992.0;
+            }
+            re[j] = -3.0 + 6.0 * u[0];
+            if (fabs(re[j]) < 0.02) {
+                re[j] = (re[j] < 0.0) ? -0.02 : 0.02;
+            }
+            if (u[2] < 0.5) { /* a complex pair */
+                re[j + 1] = re[j];
+                im[j] = 4.0 * u[1];
+                im[j + 1] = -im[j];
+            } else { /* two real roots */
+                re[j + 1] = -3.0 + 6.0 * u[1];
+                if (fabs(re[j + 1]) < 0.02) {
+                    re[j + 1] = 0.02;
+                }
+                im[j] = im[j + 1] = 0.0;
+            }
+        }
+        for (j = 0; j < 4; j++) {
+            stable = stable && (re[j] < 0.0);
+        }
+        quartic(re, im, a);
+        if (bike_num_hurwitz4_stable(a) != stable) {
+            fail_msg("case %d: roots %g%+gi %g%+gi %g%+gi %g%+gi", k, re[0],
+                     im[0], re[1], im[1], re[2], im[2], re[3], im[3]);
+        }
+        nst += stable;
+    }
+    assert_true(nst > 100); /* both outcomes are exercised */
+    assert_true(nst < 3900);
+}
+
+/* The conditions as polynomials in t agree with the conditions of the
+ * quartic evaluated at t: linear coefficients (the gain set's
+ * structure, D3 a cubic) and quadratic ones; degree 3 deg. */
+static void test_hurwitz_poly(void **state)
+{
+    bike_num_quartic_t q;
+    bike_num_hurwitz_t h;
+    int deg, k, i;
+
+    (void)state;
+    for (deg = 1; deg <= 2; deg++) {
+        memset(&q, 0, sizeof(q));
+        q.deg = (size_t)deg;
+        for (i = 0; i < 5; i++) {
+            for (k = 0; k <= deg; k++) {
+                q.a[i][k] = 0.37 * (double)(i + 1) - 0.91 * (double)k +
+                            0.113 * (double)(i * k);
+            }
+        }
+        bike_num_hurwitz4_poly(&q, &h);
+        assert_int_equal(h.deg, 3 * deg);
+        for (k = 0; k < 7; k++) {
+            double t = -2.385 + 0.77 * (double)k, a[5], c[BIKE_NUM_HW_N];
+            int j;
+            for (j = 0; j < 5; j++) {
+                a[j] = bike_num_poly_eval(q.a[j], q.deg, t);
+            }
+            bike_num_hurwitz4(a, c);
+            for (j = 0; j < BIKE_NUM_HW_N; j++) {
+                double got = bike_num_poly_eval(h.c[j], h.deg, t);
+                assert_close(got, c[j], 1e-12, 1e-12);
+            }
+            assert_int_equal(bike_num_hurwitz_poly_positive(&h, t),
+                             (c[0] > 0.0) && (c[1] > 0.0) && (c[2] > 0.0) &&
+                                 (c[3] > 0.0) && (c[4] > 0.0));
+        }
+    }
+}
+
+/* The benchmark's conditions in u = v^2 (the structure eig.c expands by
+ * hand): the generic polynomial conditions of the quartic with a3 / v and
+ * a1 / v give D3 / v^2 at every speed. */
+static void test_hurwitz_benchmark_structure(void **state)
+{
+    bike_params p;
+    bike_model m;
+    bike_err err;
+    double P[BIKE_CHARPOLY_NCOEF];
+    bike_num_quartic_t q;
+    bike_num_hurwitz_t h;
+    int k;
+
+    (void)state;
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    bike_model_charpoly_v(&m, P);
+    memset(&q, 0, sizeof(q));
+    q.deg = 2;
+    q.a[4][0] = P[0];
+    q.a[3][0] = P[1];
+    q.a[2][0] = P[2];
+    q.a[2][1] = P[3];
+    q.a[1][0] = P[4];
+    q.a[1][1] = P[5];
+    q.a[0][0] = P[6];
+    q.a[0][1] = P[7];
+    q.a[0][2] = P[8];
+    bike_num_hurwitz4_poly(&q, &h);
+    for (k = 1; k <= 10; k++) {
+        double v = 0.913 * (double)k, a[5], c[BIKE_NUM_HW_N];
+        bike_model_charpoly(&m, v, a);
+        bike_num_hurwitz4(a, c);
+        assert_close(v * v * bike_num_poly_eval(h.c[BIKE_NUM_HW_D3], h.deg,
+                                                v * v),
+                     c[BIKE_NUM_HW_D3], 1e-10,
+                     1e-12 * fabs(a[1] * a[2] * a[3]));
+    }
+}
+
+/* ---- rate measurement ------------------------------------------------------- */
+
+enum { NS = 501 }; /* the seed lab's grid: 0 to 5 s every 0.01 s */
+
+static void sample(double (*f)(double, const double *), const double *c,
+                   double *t, double *y)
+{
+    size_t i;
+
+    for (i = 0; i < NS; i++) {
+        t[i] = 0.01 * (double)i;
+        y[i] = f(t[i], c);
+    }
+}
+
+static double damped(double t, const double *c)
+{
+    return c[0] * exp(c[1] * t) * cos(c[2] * t + c[3]);
+}
+
+static double expo(double t, const double *c)
+{
+    return c[0] * exp(c[1] * t);
+}
+
+static double two_real(double t, const double *c)
+{
+    return exp(c[0] * t) - exp(c[1]) * exp(c[2] * t);
+}
+
+static double line(double t, const double *c)
+{
+    return t - c[0];
+}
+
+/* Oscillations, decaying and growing: rate and frequency to 1e-5 (the
+ * peaks, refined by the vertex of a parabola through log |y|, lie on the
+ * envelope; the samples alone would be off by ~1e-3). */
+static void test_rate_oscillating(void **state)
+{
+    static double t[NS], y[NS];
+    const double dec[4] = {0.087, -0.37, 2.0 * BIKE_PI * 0.83, 0.4};
+    const double gro[4] = {-0.05, 0.6474, 2.7779, -1.1};
+    bike_num_rate r;
+
+    (void)state;
+    sample(damped, dec, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_OSCILLATES);
+    assert_close(r.rate, -0.37, 1e-5, 0.0);
+    assert_close(r.freq, 0.83, 1e-5, 0.0);
+    assert_true(r.npeaks >= 6);
+    sample(damped, gro, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_OSCILLATES);
+    assert_close(r.rate, 0.6474, 1e-5, 0.0);
+    assert_close(r.freq, 2.7779 / (2.0 * BIKE_PI), 1e-5, 0.0);
+    print_message("oscillating: rate %.6f (want 0.6474), freq %.6f "
+                  "(want %.6f)\n",
+                  r.rate, r.freq, 2.7779 / (2.0 * BIKE_PI));
+}
+
+/* Real responses: a decaying and a growing exponential to rounding, with
+ * frequency 0; real modes of both signs crossing zero at t = 2 s: the
+ * last quarter's slope, within 20% of the dominant 1.5 1/s (the slower
+ * mode still adds e^(2 - t) / (1 - e^(2 - t)) there); a sign change late
+ * without peaks, or fewer than 3 samples: not measurable. */
+static void test_rate_real(void **state)
+{
+    static double t[NS], y[NS];
+    const double dec[2] = {-2.0, -0.45}, gro[2] = {3.0, 0.1436};
+    const double both[3] = {1.5, 2.0, 0.5}, late[1] = {4.4};
+    bike_num_rate r;
+
+    (void)state;
+    sample(expo, dec, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_REAL);
+    assert_close(r.rate, -0.45, 1e-12, 0.0);
+    assert_close(r.freq, 0.0, 0.0, 0.0);
+    sample(expo, gro, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_close(r.rate, 0.1436, 1e-12, 0.0);
+    sample(two_real, both, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_REAL);
+    assert_close(r.rate, 1.5, 0.2, 0.0);
+    assert_true(r.rate > 1.5); /* the bias has its sign */
+    sample(line, late, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_NONE);
+    assert_true(isnan(r.rate) && isnan(r.freq));
+    bike_num_rate_measure(t, y, 1, 2, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_NONE);
+}
+
+/* Samples below BIKE_NUM_RATE_FLOOR max |y| do not count: e^(-10 t) falls
+ * below 1e-9 at 2.07 s and to 2e-22 at 5 s, and its rate is still -10;
+ * exact zeros at the end change nothing.  A strided array reads as the
+ * plain one. */
+static void test_rate_floor_and_stride(void **state)
+{
+    static double t[NS], y[NS], y4[4 * NS];
+    const double fast[2] = {0.087, -10.0};
+    const double dec[4] = {0.087, -0.9115, 4.6963, 0.3};
+    bike_num_rate r, r4;
+    size_t i;
+
+    (void)state;
+    sample(expo, fast, t, y);
+    for (i = 450; i < NS; i++) {
+        y[i] = 0.0;
+    }
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_REAL);
+    assert_close(r.rate, -10.0, 1e-9, 0.0);
+    sample(damped, dec, t, y);
+    for (i = 0; i < NS; i++) {
+        y4[4 * i] = y[i];
+        y4[4 * i + 1] = -7.0;
+        y4[4 * i + 2] = 1e300;
+        y4[4 * i + 3] = 0.0;
+    }
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    bike_num_rate_measure(t, y4, 4, NS, &r4);
+    assert_memory_equal(&r, &r4, sizeof(r));
+    assert_close(r.rate, -0.9115, 1e-5, 0.0);
+    assert_close(r.freq, 4.6963 / (2.0 * BIKE_PI), 1e-5, 0.0);
+}
+
+/* The benchmark at 3 m/s from x0 = [5 deg, -2 deg, 0, 0]: the roll angle
+ * grows with the weave, 1.706756 1/s at 2.315824 rad/s (Meijaard et al.
+ * 2007, Table 2); the measurement agrees with bike_eig's eigenvalue of
+ * the same model to 1e-4 in rate and frequency.  Inside the
+ * stable range, at 5.6 m/s, the slowest mode is the real capsize root:
+ * a real reading within 5% of it (what is left of the other modes is the
+ * weave's ripple, which decays 14 times faster). */
+static void test_rate_benchmark(void **state)
+{
+    bike_params p;
+    bike_model m;
+    bike_sim_opts o;
+    bike_sim_result res;
+    bike_err err;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    double A[16], re[4], im[4];
+    bike_num_rate r;
+
+    (void)state;
+    assert_non_null(ws);
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    bike_model_A(&m, 3.0, A);
+    assert_int_equal(bike_eig_values(ws, A, re, im), BIKE_OK);
+    assert_close(re[0], 1.706756, 0.0, 1e-6); /* weave, Table 2 */
+    assert_close(fabs(im[0]), 2.315824, 0.0, 1e-6);
+    bike_sim_defaults(&o);
+    o.speed = 3.0;
+    assert_int_equal(bike_sim_run(&m, &o, &res, &err), BIKE_OK);
+    bike_num_rate_measure(res.t, res.x, 4, res.n, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_OSCILLATES);
+    assert_close(r.rate, re[0], 1e-4, 0.0);
+    assert_close(r.freq, fabs(im[0]) / (2.0 * BIKE_PI), 1e-4, 0.0);
+    print_message("benchmark 3 m/s: measured %.5f 1/s, %.5f Hz; eigenvalue "
+                  "%.5f 1/s, %.5f Hz\n",
+                  r.rate, r.freq, re[0], fabs(im[0]) / (2.0 * BIKE_PI));
+    bike_sim_result_free(&res);
+
+    bike_model_A(&m, 5.6, A);
+    assert_int_equal(bike_eig_values(ws, A, re, im), BIKE_OK);
+    assert_close(im[2], 0.0, 0.0, 0.0);
+    assert_true(re[2] > re[0]); /* capsize is the slowest */
+    o.speed = 5.6;
+    assert_int_equal(bike_sim_run(&m, &o, &res, &err), BIKE_OK);
+    bike_num_rate_measure(res.t, res.x, 4, res.n, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_REAL);
+    assert_close(r.rate, re[2], 5e-2, 0.0);
+    print_message("benchmark 5.6 m/s: measured %.5f 1/s; capsize %.5f 1/s\n",
+                  r.rate, re[2]);
+    bike_sim_result_free(&res);
+    bike_eig_ws_free(ws);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_grid),
+        cmocka_unit_test(test_bisect_tolerances),
+        cmocka_unit_test(test_bisect_stops),
+        cmocka_unit_test(test_golden_minimum),
+        cmocka_unit_test(test_golden_stops),
+        cmocka_unit_test(test_hurwitz_known),
+        cmocka_unit_test(test_hurwitz_random),
+        cmocka_unit_test(test_hurwitz_poly),
+        cmocka_unit_test(test_hurwitz_benchmark_structure),
+        cmocka_unit_test(test_rate_oscillating),
+        cmocka_unit_test(test_rate_real),
+        cmocka_unit_test(test_rate_floor_and_stride),
+        cmocka_unit_test(test_rate_benchmark),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
