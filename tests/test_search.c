@@ -606,6 +606,77 @@ static void test_mass_centre_row(void **state)
                  0.0);
 }
 
+/* The rows at work on the base benchmark (exact set [4.292383, 6.024262]
+ * m/s, Meijaard et al. 2007): min_width 2 m/s leaves a shortfall of
+ * 2 - 1.731879 m/s, added to the cost with the violation weight; the
+ * lowest objective has no gap of its own; max_weave_freq below the weave
+ * frequency at 4.292 m/s (|Im| / 2 pi of the eigenvalues there) violates
+ * by the difference; a fork offset bound violates by the distance; sigma
+ * 0.3 1/s narrows the set to where max Re <= -0.3. */
+static void test_goal_rows_score(void **state)
+{
+    bike_search_config c;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_search_eval ev, ev0;
+    double x[1], width, f;
+
+    (void)state;
+    bike_search_defaults(&c);
+    add_var(&c, "w", 0.9, 1.2);
+    x[0] = c.base.w;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev0), BIKE_OK);
+    assert_true(ev0.feasible);
+    assert_int_equal(ev0.nintervals, 1);
+    assert_close(ev0.value, ev0.lowest, 0.0, 0.0);
+    assert_close(ev0.lowest, 4.29238253634111, 0.0, 1e-9);
+    width = ev0.upper - ev0.lowest;
+
+    c.min_width = 2.0;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_false(ev.feasible);
+    assert_close(ev.gap, 2.0 - width, 1e-12, 0.0);
+    assert_close(ev.score,
+                 ev.lowest + BIKE_SEARCH_VIOLATION_WEIGHT * (2.0 - width),
+                 1e-12, 0.0);
+
+    c.objective = BIKE_OBJ_LOWEST;
+    c.min_width = 0.0;
+    c.cruise_speed = 9.0; /* outside the set: no gap for "lowest" */
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_true(ev.feasible);
+    c.objective = BIKE_OBJ_CRUISE;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_close(ev.gap, 9.0 - ev.upper, 1e-12, 0.0);
+    c.cruise_speed = BIKE_SEARCH_CRUISE;
+
+    c.max_weave_freq = 0.5;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    f = ev.weave_freq;
+    assert_true(f > 0.5);
+    assert_close(ev.violation, f - 0.5, 1e-12, 0.0);
+    c.max_weave_freq = 0.0;
+
+    c.has_offset = 1;
+    c.offset_lo = 0.0;
+    c.offset_hi = ev0.fork_offset - 0.01;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_close(ev.violation, 0.01, 1e-9, 0.0);
+    c.has_offset = 0;
+
+    c.sigma = 0.3;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_true(ev.lowest > ev0.lowest);
+    assert_true(ev.upper < ev0.upper);
+    {
+        bike_model m;
+        double mr;
+        assert_int_equal(bike_model_from_params(&c.base, &m, NULL), BIKE_OK);
+        assert_int_equal(bike_eig_max_real(ws, &m, ev.lowest, &mr), BIKE_OK);
+        assert_close(mr, -0.3, 0.0, 1e-9);
+    }
+    bike_eig_ws_free(ws);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -618,6 +689,7 @@ int main(void)
         cmocka_unit_test(test_config_errors),
         cmocka_unit_test(test_verify_plan),
         cmocka_unit_test(test_goal_table),
+        cmocka_unit_test(test_goal_rows_score),
         cmocka_unit_test(test_mass_centre_row),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
