@@ -558,12 +558,15 @@ static void test_goal_table(void **state)
     assert_int_equal(n, 7); /* objective + 6 constraints, 4 filled */
     n = bike_search_goals(&f->cfg, g, BIKE_SEARCH_MAX_GOALS);
     assert_string_equal(g[0].name, "lowest");
-    assert_non_null(strstr(g[0].text, "1.5 m/s"));
+    assert_non_null(strstr(g[0].text, "(cruise_speed = 5 m/s)"));
     assert_string_equal(g[3].name, "fork_offset");
     assert_close(g[3].value[0][0], 0.01, 0.0, 0.0);
     assert_close(g[3].value[0][1], 0.08, 0.0, 0.0);
     assert_string_equal(g[4].name, "sigma");
     assert_string_equal(g[5].name, "min_width");
+    assert_non_null(strstr(g[5].text, "(min_width = 1.5 m/s)"));
+    assert_non_null(strstr(g[3].text, "(fork_offset = [0.01, 0.08] m)"));
+    print_message("%s: %s\n", g[3].name, g[3].text);
     assert_string_equal(g[6].name, "max_weave_freq");
     assert_false(g[6].always);
     free(f);

@@ -244,7 +244,8 @@ typedef struct bike_search_objective_def {
     /* The gap of a candidate with no stable interval (guides the
      * optimizer towards one); > 0. */
     double (*no_interval)(const bike_search_cand *c);
-    /* text with the config's values, into buf (always terminated). */
+    /* Text with the config's values into buf (always terminated); NULL:
+     * text followed by the parameters' values. */
     void (*describe)(const bike_search_config *cfg, char *buf, size_t cap);
 } bike_search_objective_def;
 
@@ -272,6 +273,7 @@ typedef struct bike_search_constraint_def {
     /* BIKE_SSTAGE_SET: the stable set, interval by interval. */
     int (*stable_set)(const bike_search_cand *c, bike_interval_fn out,
                       void *ctx);
+    /* As the objective's (NULL: text and the parameters' values). */
     void (*describe)(const bike_search_config *cfg, char *buf, size_t cap);
 } bike_search_constraint_def;
 
@@ -297,7 +299,9 @@ typedef struct bike_search_goal {
     size_t nparams;       /* the row's parameters, with their values */
     const bike_search_param *params;
     double value[4][2];   /* value[i]: params[i] in the config */
-    char text[256];       /* the row's describe() */
+    char text[256];       /* the row's text with the config's values,
+                             e.g. "... the cruise speed (cruise_speed = 6
+                             m/s)" */
 } bike_search_goal;
 
 #define BIKE_SEARCH_MAX_GOALS 16

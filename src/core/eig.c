@@ -1123,6 +1123,16 @@ static int margin_side(double v, void *ctx, int *side)
     return st;
 }
 
+static int margin_emit(bike_interval_fn out, void *out_ctx,
+                       const bike_interval *iv, bike_err *err)
+{
+    int st = out(out_ctx, iv);
+
+    return (st == BIKE_OK) ? BIKE_OK
+                           : bike_err_set(err, st, "margin set: %s",
+                                          bike_strerror(st));
+}
+
 int bike_eig_stable_margin_each(bike_eig_ws *ws, const bike_model *m,
                                 double sigma, double vmax, size_t points,
                                 double vtol, bike_interval_fn out,
@@ -1168,20 +1178,18 @@ int bike_eig_stable_margin_each(bike_eig_ws *ws, const bike_model *m,
                 open = 0;
                 iv.hi = a;
                 iv.hi_kind = BIKE_BOUND_OTHER;
-                st = out(out_ctx, &iv);
+                st = margin_emit(out, out_ctx, &iv, err);
                 if (st != BIKE_OK) {
-                    return bike_err_set(err, st, "margin set: %s",
-                                        bike_strerror(st));
+                    return st;
                 }
             }
         }
         if ((i + 1 == points) && open) {
             iv.hi = vmax;
             iv.hi_kind = BIKE_BOUND_RANGE;
-            st = out(out_ctx, &iv);
+            st = margin_emit(out, out_ctx, &iv, err);
             if (st != BIKE_OK) {
-                return bike_err_set(err, st, "margin set: %s",
-                                    bike_strerror(st));
+                return st;
             }
         }
         vprev = v;

@@ -594,32 +594,16 @@ static double guide_at_cruise(const bike_search_cand *c)
     return BIKE_SEARCH_NO_INTERVAL_GAP + fmin(fmax(g, 0.0), 1e6);
 }
 
-static void cruise_describe(const bike_search_config *cfg, char *buf,
-                            size_t cap)
-{
-    (void)snprintf(buf, cap, "the lower end of the self-stable interval "
-                             "that contains the cruise speed %g m/s",
-                   cfg->cruise_speed);
-}
-
-static void lowest_describe(const bike_search_config *cfg, char *buf,
-                            size_t cap)
-{
-    (void)snprintf(buf, cap, "the lowest speed of a self-stable interval "
-                             "at least min_width = %g m/s wide",
-                   cfg->min_width);
-}
-
 static const bike_search_objective_def OBJECTIVES[] = {
     {"cruise", "m/s",
      "the lower end of the self-stable interval that contains the cruise "
      "speed",
      NPARAMS(CRUISE_SPEED), CRUISE_SPEED, cruise_interval, guide_at_cruise,
-     cruise_describe},
+     NULL},
     {"lowest", "m/s",
      "the lowest speed of a self-stable interval at least min_width wide",
      NPARAMS(CRUISE_SPEED), CRUISE_SPEED, lowest_interval, guide_at_cruise,
-     lowest_describe},
+     NULL},
 };
 #define NOBJECTIVES NPARAMS(OBJECTIVES)
 
@@ -713,75 +697,28 @@ static double weave_violation(const bike_search_cand *c,
                : 0.0;
 }
 
-static void realizable_describe(const bike_search_config *cfg, char *buf,
-                                size_t cap)
-{
-    (void)cfg;
-    (void)snprintf(buf, cap, "realizable: the parameters pass "
-                             "bike_params_check and give a positive "
-                             "definite mass matrix");
-}
-
-static void xt_describe(const bike_search_config *cfg, char *buf,
-                        size_t cap)
-{
-    (void)cfg;
-    (void)snprintf(buf, cap, "0 < xT < w: the total mass centre lies "
-                             "between the wheel contacts");
-}
-
-static void offset_describe(const bike_search_config *cfg, char *buf,
-                            size_t cap)
-{
-    (void)snprintf(buf, cap, "fork offset in [%g, %g] m", cfg->offset_lo,
-                   cfg->offset_hi);
-}
-
-static void sigma_describe(const bike_search_config *cfg, char *buf,
-                           size_t cap)
-{
-    (void)snprintf(buf, cap, "stability margin: stable means every "
-                             "eigenvalue has Re <= -%g 1/s",
-                   cfg->sigma);
-}
-
-static void width_describe(const bike_search_config *cfg, char *buf,
-                           size_t cap)
-{
-    (void)snprintf(buf, cap, "the stable interval is at least %g m/s wide",
-                   cfg->min_width);
-}
-
-static void weave_describe(const bike_search_config *cfg, char *buf,
-                           size_t cap)
-{
-    (void)snprintf(buf, cap, "weave frequency at the lowest stable speed "
-                             "at most %g Hz",
-                   cfg->max_weave_freq);
-}
-
 static const bike_search_constraint_def CONSTRAINTS[] = {
     {"realizable", "the design can exist (bike_params_check) and its mass "
                    "matrix is positive definite",
      1, 0, NULL, BIKE_SSTAGE_GATE, NULL, realizable_violation, NULL,
-     realizable_describe},
+     NULL},
     {"mass_centre", "0 < xT < w: the total mass centre lies between the "
                     "wheel contacts",
-     1, 0, NULL, BIKE_SSTAGE_DESIGN, NULL, xt_violation, NULL, xt_describe},
+     1, 0, NULL, BIKE_SSTAGE_DESIGN, NULL, xt_violation, NULL, NULL},
     {"fork_offset", "the fork offset lies within bounds", 0,
      NPARAMS(FORK_OFFSET), FORK_OFFSET, BIKE_SSTAGE_DESIGN, offset_on,
-     offset_violation, NULL, offset_describe},
+     offset_violation, NULL, NULL},
     {"sigma", "every mode decays at least as e^(-sigma t) on the stable "
               "set",
      0, NPARAMS(SIGMA), SIGMA, BIKE_SSTAGE_SET, sigma_on, NULL, sigma_set,
-     sigma_describe},
+     NULL},
     {"min_width", "the stable interval is at least min_width wide", 0,
      NPARAMS(MIN_WIDTH), MIN_WIDTH, BIKE_SSTAGE_INTERVAL, width_on,
-     width_violation, NULL, width_describe},
+     width_violation, NULL, NULL},
     {"max_weave_freq", "the weave at the lowest stable speed is at most "
                        "max_weave_freq",
      0, NPARAMS(MAX_WEAVE_FREQ), MAX_WEAVE_FREQ, BIKE_SSTAGE_CHOSEN,
-     weave_on, weave_violation, NULL, weave_describe},
+     weave_on, weave_violation, NULL, NULL},
 };
 #define NCONSTRAINTS NPARAMS(CONSTRAINTS)
 #define MAX_ROW_PARAMS 4 /* bike_search_goal.value */
@@ -825,9 +762,34 @@ int bike_search_constraint_on(const bike_search_constraint_def *r,
     return r->always || (r->active == NULL) || r->active(cfg);
 }
 
+/* The row's text and its parameters' values: "TEXT (key = 6 m/s)". */
+static void goal_text(bike_search_goal *g, const char *text)
+{
+    size_t k, n;
+    int w = snprintf(g->text, sizeof(g->text), "%s", text);
+
+    n = (w > 0) ? (size_t)w : 0;
+    for (k = 0; (k < g->nparams) && (n < sizeof(g->text)); k++) {
+        const bike_search_param *p = &g->params[k];
+        w = (p->kind == BIKE_SPARAM_RANGE)
+                ? snprintf(g->text + n, sizeof(g->text) - n,
+                           "%s%s = [%g, %g] %s", (k == 0) ? " (" : ", ",
+                           p->key, g->value[k][0], g->value[k][1], p->unit)
+                : snprintf(g->text + n, sizeof(g->text) - n, "%s%s = %g %s",
+                           (k == 0) ? " (" : ", ", p->key, g->value[k][0],
+                           p->unit);
+        n += (w > 0) ? (size_t)w : 0;
+    }
+    if ((g->nparams > 0) && (n + 1 < sizeof(g->text))) {
+        g->text[n] = ')';
+        g->text[n + 1] = '\0';
+    }
+}
+
 static void goal_fill(bike_search_goal *g, const bike_search_config *cfg,
                       const char *role, const char *name, int always,
                       size_t np, const bike_search_param *params,
+                      const char *text,
                       void (*describe)(const bike_search_config *, char *,
                                        size_t))
 {
@@ -842,7 +804,11 @@ static void goal_fill(bike_search_goal *g, const bike_search_config *cfg,
     for (k = 0; k < g->nparams; k++) {
         bike_search_param_get(cfg, &params[k], g->value[k]);
     }
-    describe(cfg, g->text, sizeof(g->text));
+    if (describe != NULL) {
+        describe(cfg, g->text, sizeof(g->text));
+    } else {
+        goal_text(g, text);
+    }
 }
 
 size_t bike_search_goals(const bike_search_config *cfg,
@@ -854,7 +820,7 @@ size_t bike_search_goals(const bike_search_config *cfg,
     if (o != NULL) {
         if (n < cap) {
             goal_fill(&goal[n], cfg, "objective", o->name, 1, o->nparams,
-                      o->params, o->describe);
+                      o->params, o->text, o->describe);
         }
         n++;
     }
@@ -865,7 +831,7 @@ size_t bike_search_goals(const bike_search_config *cfg,
         }
         if (n < cap) {
             goal_fill(&goal[n], cfg, "constraint", r->name, r->always,
-                      r->nparams, r->params, r->describe);
+                      r->nparams, r->params, r->text, r->describe);
         }
         n++;
     }
