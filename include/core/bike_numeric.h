@@ -55,17 +55,65 @@ typedef struct bike_num_tol {
  * BIKE_OK, BIKE_NUM_FOUND (x is an exact root: stop) or an error. */
 typedef int (*bike_num_side_fn)(double x, void *ctx, int *side);
 
+/* 0.5 lo + 0.5 hi: the midpoint of a bracket, without overflow (the
+ * halves are exact; away from the subnormal range the sum rounds to the
+ * same double as 0.5 (lo + hi)). */
+static inline double bike_num_mid(double lo, double hi)
+{
+    return 0.5 * lo + 0.5 * hi;
+}
+
 /* Bisects the bracket lo < hi, *lo on side side_lo and *hi on the other
- * (the caller has evaluated both), at midpoints 0.5 lo + 0.5 hi, until tol
+ * (the caller has evaluated both), at midpoints bike_num_mid, until tol
  * says stop or lo and hi are adjacent doubles.  On return [*lo, *hi] is
  * the final bracket, still with *lo on side side_lo; both are the root
  * when side returned BIKE_NUM_FOUND.  Returns BIKE_OK, BIKE_NUM_FOUND or
- * the callback's error (the bracket is then the last one). */
-int bike_num_bisect(bike_num_side_fn side, void *ctx, int side_lo,
-                    double *lo, double *hi, const bike_num_tol *tol);
+ * the callback's error (the bracket is then the last one).
+ *
+ * Defined here, inline, so that a call with a constant callback compiles
+ * to a loop around the inlined callback: the exact stable set polishes
+ * six roots per candidate this way, millions of times per search. */
+static inline int bike_num_bisect(bike_num_side_fn side, void *ctx,
+                                  int side_lo, double *lo, double *hi,
+                                  const bike_num_tol *tol)
+{
+    double a = *lo, b = *hi;
+    size_t it, n = (tol->max_iter > 0) ? tol->max_iter : BIKE_NUM_MAX_ITER;
+    int st = BIKE_OK;
 
-/* 0.5 lo + 0.5 hi: the midpoint of a bracket, without overflow. */
-double bike_num_mid(double lo, double hi);
+    for (it = 0; it < n; it++) {
+        double mid, w = tol->atol;
+        int s = 0;
+        if (tol->rtol > 0.0) {
+            double fa = (a < 0.0) ? -a : a, fb = (b < 0.0) ? -b : b;
+            w += tol->rtol * ((fa > fb) ? fa : fb);
+        }
+        if (!(b - a > w)) {
+            break;
+        }
+        mid = bike_num_mid(a, b);
+        if ((mid <= a) || (mid >= b)) {
+            break; /* adjacent doubles */
+        }
+        st = side(mid, ctx, &s);
+        if (st == BIKE_NUM_FOUND) {
+            a = mid;
+            b = mid;
+            break;
+        }
+        if (st != BIKE_OK) {
+            break;
+        }
+        if ((s != 0) == (side_lo != 0)) {
+            a = mid;
+        } else {
+            b = mid;
+        }
+    }
+    *lo = a;
+    *hi = b;
+    return st;
+}
 
 /* ---- golden-section search ---------------------------------------------- */
 
@@ -143,11 +191,35 @@ typedef struct bike_num_hurwitz_t {
 void bike_num_hurwitz4_poly(const bike_num_quartic_t *q,
                             bike_num_hurwitz_t *h);
 
-/* 1 when every condition of h (Horner) is > 0 at t. */
-int bike_num_hurwitz_poly_positive(const bike_num_hurwitz_t *h, double t);
 
-/* sum_{i <= deg} c[i] t^i by Horner's rule. */
-double bike_num_poly_eval(const double *c, size_t deg, double t);
+/* sum_{i <= deg} c[i] t^i by Horner's rule (inline: the bisections of
+ * polynomial roots call it in their inner loop). */
+static inline double bike_num_poly_eval(const double *c, size_t deg,
+                                        double t)
+{
+    double y = c[deg];
+    size_t i;
+
+    for (i = deg; i-- > 0;) {
+        y = y * t + c[i];
+    }
+    return y;
+}
+
+/* 1 when every condition of h (Horner) is > 0 at t (inline, as above: the
+ * exact stable set tests each piece between roots with it). */
+static inline int bike_num_hurwitz_poly_positive(const bike_num_hurwitz_t *h,
+                                                 double t)
+{
+    int k;
+
+    for (k = 0; k < BIKE_NUM_HW_N; k++) {
+        if (!(bike_num_poly_eval(h->c[k], h->deg, t) > 0.0)) {
+            return 0;
+        }
+    }
+    return 1;
+}
 
 /* ---- rate and frequency of a time response ------------------------------- */
 

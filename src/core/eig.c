@@ -260,13 +260,18 @@ static void rh_conditions(const bike_model *m, bike_num_hurwitz_t *h)
     s1 = P[3];
     r0 = P[4];
     r1 = P[5];
-    memset(h, 0, sizeof(*h));
+    /* Every coefficient up to RH_DEG is set (no memset of the whole
+     * struct: this runs once per candidate of a search). */
     h->deg = RH_DEG;
     q[BIKE_NUM_HW_A3][0] = p1;
+    q[BIKE_NUM_HW_A3][1] = 0.0;
+    q[BIKE_NUM_HW_A3][2] = 0.0;
     q[BIKE_NUM_HW_A2][0] = s0;
     q[BIKE_NUM_HW_A2][1] = s1;
+    q[BIKE_NUM_HW_A2][2] = 0.0;
     q[BIKE_NUM_HW_A1][0] = r0;
     q[BIKE_NUM_HW_A1][1] = r1;
+    q[BIKE_NUM_HW_A1][2] = 0.0;
     q[BIKE_NUM_HW_A0][0] = P[6];
     q[BIKE_NUM_HW_A0][1] = P[7];
     q[BIKE_NUM_HW_A0][2] = P[8];

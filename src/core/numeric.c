@@ -6,9 +6,8 @@
  * iteration, the midpoint formula and the stopping rule, so that every
  * search of the code base stops the same way.
  *
- * Midpoints are 0.5 lo + 0.5 hi: the halves are exact (no overflow for
- * ends near DBL_MAX) and, away from the subnormal range, the sum rounds
- * to the same double as 0.5 (lo + hi).
+ * The bisection driver (and Horner's rule) are inline in bike_numeric.h,
+ * so that the exact stable set's root polishing costs no call per step.
  *
  * The rate measurement fits lines by Welford's one-pass updates of the
  * centred sums (Welford 1962, Technometrics 4:419-420), which do not lose
@@ -27,11 +26,6 @@ double bike_num_grid(double a, double b, size_t i, size_t n)
     return a + (b - a) * (double)i / (double)(n - 1);
 }
 
-double bike_num_mid(double lo, double hi)
-{
-    return 0.5 * lo + 0.5 * hi;
-}
-
 /* The stopping width of a bracket [a, b]. */
 static double width(const bike_num_tol *tol, double a, double b)
 {
@@ -46,45 +40,6 @@ static double width(const bike_num_tol *tol, double a, double b)
 static size_t max_iter(const bike_num_tol *tol)
 {
     return (tol->max_iter > 0) ? tol->max_iter : BIKE_NUM_MAX_ITER;
-}
-
-/* ---- bisection ---------------------------------------------------------- */
-
-int bike_num_bisect(bike_num_side_fn side, void *ctx, int side_lo,
-                    double *lo, double *hi, const bike_num_tol *tol)
-{
-    double a = *lo, b = *hi;
-    size_t it, n = max_iter(tol);
-    int st = BIKE_OK;
-
-    for (it = 0; it < n; it++) {
-        double mid;
-        int s = 0;
-        if (!(b - a > width(tol, a, b))) {
-            break;
-        }
-        mid = bike_num_mid(a, b);
-        if ((mid <= a) || (mid >= b)) {
-            break; /* adjacent doubles */
-        }
-        st = side(mid, ctx, &s);
-        if (st == BIKE_NUM_FOUND) {
-            a = mid;
-            b = mid;
-            break;
-        }
-        if (st != BIKE_OK) {
-            break;
-        }
-        if ((s != 0) == (side_lo != 0)) {
-            a = mid;
-        } else {
-            b = mid;
-        }
-    }
-    *lo = a;
-    *hi = b;
-    return st;
 }
 
 /* ---- golden-section search ---------------------------------------------- */
@@ -242,29 +197,6 @@ void bike_num_hurwitz4_poly(const bike_num_quartic_t *q,
     for (j = 0; j <= 3 * deg; j++) {
         h->c[BIKE_NUM_HW_D3][j] -= w[j];
     }
-}
-
-double bike_num_poly_eval(const double *c, size_t deg, double t)
-{
-    double y = c[deg];
-    size_t i;
-
-    for (i = deg; i-- > 0;) {
-        y = y * t + c[i];
-    }
-    return y;
-}
-
-int bike_num_hurwitz_poly_positive(const bike_num_hurwitz_t *h, double t)
-{
-    int k;
-
-    for (k = 0; k < BIKE_NUM_HW_N; k++) {
-        if (!(bike_num_poly_eval(h->c[k], h->deg, t) > 0.0)) {
-            return 0;
-        }
-    }
-    return 1;
 }
 
 /* ---- rate and frequency -------------------------------------------------- */
