@@ -67,6 +67,9 @@ void bike_sim_defaults(bike_sim_opts *o);
 /* Inputs of every system: u = [T_phi, T_delta] [N m]. */
 #define BIKE_SIM_NINPUT 2
 
+/* Most event functions a system may have. */
+#define BIKE_SIM_MAX_EVENTS 64
+
 /* dxdt = f(t, x, u) for a state x of the system's dimension.  Returns
  * BIKE_OK or a negative status (the integration then stops). */
 typedef int (*bike_sim_rhs_fn)(double t, const double *x,

@@ -291,6 +291,12 @@ static int check_system(const bike_sim_system *sys, bike_err *err)
                             "a bicycle view and an initial state function",
                             (sys->name != NULL) ? sys->name : "", sys->n);
     }
+    if (sys->nevent > BIKE_SIM_MAX_EVENTS) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "system %s: more than %d events",
+                            (sys->name != NULL) ? sys->name : "",
+                            BIKE_SIM_MAX_EVENTS);
+    }
     if (((sys->nout > 0) && (sys->outputs == NULL)) ||
         ((sys->nevent > 0) &&
          ((sys->events == NULL) || (sys->event_defs == NULL)))) {
@@ -325,10 +331,10 @@ static int alloc_rows(const bike_sim_system *sys, size_t rows,
 /* The first event that fired (ARKODE's root information), else 0. */
 static int which_event(void *mem, size_t nevent)
 {
-    int found[64];
+    int found[BIKE_SIM_MAX_EVENTS];
     size_t k;
 
-    if ((nevent > sizeof(found) / sizeof(found[0])) ||
+    if ((nevent > BIKE_SIM_MAX_EVENTS) ||
         (ERKStepGetRootInfo(mem, found) != ARK_SUCCESS)) {
         return 0;
     }
