@@ -446,6 +446,12 @@ static double expo(double t, const double *c)
     return c[0] * exp(c[1] * t);
 }
 
+/* e^(s t) (1 + b e^(d t) cos(w t)): a real mode with a ripple. */
+static double ripple(double t, const double *c)
+{
+    return exp(c[0] * t) * (1.0 + c[1] * exp(c[2] * t) * cos(c[3] * t + 0.3));
+}
+
 static double two_real(double t, const double *c)
 {
     return exp(c[0] * t) - exp(c[1]) * exp(c[2] * t);
@@ -515,6 +521,33 @@ static void test_rate_real(void **state)
     assert_true(isnan(r.rate) && isnan(r.freq));
     bike_num_rate_measure(t, y, 1, 2, &r);
     assert_int_equal(r.kind, BIKE_NUM_RATE_NONE);
+}
+
+/* A real mode with a ripple that does not cross zero: frequency 0, and
+ * the rate from one slope through the maxima and the minima of |y|.  When
+ * the ripple decays as fast as the real mode (what a chosen gain gives: a
+ * real root and a pair with the same real part, -0.8947 1/s and 6.5714
+ * rad/s for the benchmark's roll-rate loop at 2 m/s) the rate is exact to
+ * 1e-5; when it decays 0.2 1/s faster, within 2% (peaks alone would be
+ * 5.6% off, samples over an incomplete number of ripple periods 6% for
+ * the first signal). */
+static void test_rate_ripple(void **state)
+{
+    static double t[NS], y[NS];
+    const double same[4] = {-0.8947, 0.4, 0.0, 6.5714};
+    const double faster[4] = {-0.3, 0.15, -0.2, 9.0};
+    bike_num_rate r;
+
+    (void)state;
+    sample(ripple, same, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_REAL);
+    assert_close(r.freq, 0.0, 0.0, 0.0);
+    assert_close(r.rate, -0.8947, 1e-5, 0.0);
+    sample(ripple, faster, t, y);
+    bike_num_rate_measure(t, y, 1, NS, &r);
+    assert_int_equal(r.kind, BIKE_NUM_RATE_REAL);
+    assert_close(r.rate, -0.3, 2e-2, 0.0);
 }
 
 /* Samples below BIKE_NUM_RATE_FLOOR max |y| do not count: e^(-10 t) falls
@@ -618,6 +651,7 @@ int main(void)
         cmocka_unit_test(test_hurwitz_benchmark_structure),
         cmocka_unit_test(test_rate_oscillating),
         cmocka_unit_test(test_rate_real),
+        cmocka_unit_test(test_rate_ripple),
         cmocka_unit_test(test_rate_floor_and_stride),
         cmocka_unit_test(test_rate_benchmark),
     };

@@ -227,24 +227,28 @@ static inline int bike_num_hurwitz_poly_positive(const bike_num_hurwitz_t *h,
  * i < n (a run from rest: the fast modes die out first, the slowest one
  * is left).  Samples with |y| <= BIKE_NUM_RATE_FLOOR max |y| (over all
  * n) are left out: there the integrator's absolute tolerance, not the
- * dynamics, sets y.
- *  - Peaks: the local maxima of |y| (|y_i| > |y_{i-1}|, |y_i| >=
- *    |y_{i+1}|) in the last three quarters, i > n / BIKE_NUM_RATE_SKIP,
- *    each moved to the vertex of the parabola through log |y| at its
- *    three samples.
- *  - Oscillating (at least BIKE_NUM_RATE_MIN_PEAKS peaks, and y changes
- *    sign in those three quarters): the rate is the least-squares slope
- *    of log |y| at the peaks against their times (for y = A e^(s t)
- *    cos(w t + p) the peaks lie on a line of slope s, pi / w apart), the
- *    frequency half the inverse of their mean spacing.
- *  - Otherwise y does not oscillate (a real mode has taken over, possibly
- *    with a ripple of a mode that decays as fast): the rate is the
- *    least-squares slope of log |y| over those three quarters when y
- *    keeps its sign there (the ripple averages out over the longer span),
- *    else over the last quarter, i >= n - n / BIKE_NUM_RATE_TAIL, when y
- *    keeps its sign there (real modes of both signs, the slowest has
- *    taken over after the crossing); the frequency is 0.
- *  - Otherwise (a sign change late in the run and too few peaks to call
+ * dynamics, sets y.  The window is the last three quarters, i > n /
+ * BIKE_NUM_RATE_SKIP; its extrema of |y| (local maxima |y_i| > |y_{i-1}|,
+ * |y_i| >= |y_{i+1}|, and minima likewise) are moved to the vertex of the
+ * parabola through log |y| at their three samples.
+ *  - y changes sign in the window and has at least BIKE_NUM_RATE_MIN_PEAKS
+ *    maxima (an oscillation): the rate is the least-squares slope of
+ *    log |y| at the maxima against their times (for y = A e^(s t) cos(w t
+ *    + p) they lie on a line of slope s, pi / w apart), the frequency half
+ *    the inverse of their mean spacing.
+ *  - y keeps its sign in the window (a real mode has taken over): the
+ *    frequency is 0 and the rate is, with a ripple (at least
+ *    BIKE_NUM_RATE_MIN_PEAKS maxima and minima), one least-squares slope
+ *    through log |y| at the maxima and at the minima, each set with its
+ *    own offset (for y = e^(s t) (A + B cos(w t)) both lie on lines of
+ *    slope s; a faster-decaying ripple biases the two sets oppositely, so
+ *    to first order it cancels); without one, the least-squares slope of
+ *    log |y| over the window's samples.
+ *  - y changes sign in the window but not in the last quarter, i >= n -
+ *    n / BIKE_NUM_RATE_TAIL, and has too few maxima (real modes of both
+ *    signs: the slowest has taken over after the crossing): the slope of
+ *    log |y| over the last quarter, frequency 0.
+ *  - Otherwise (a sign change late in the run and too few maxima to call
  *    it an oscillation): both NAN. */
 #define BIKE_NUM_RATE_SKIP 4
 #define BIKE_NUM_RATE_TAIL 4

@@ -225,17 +225,18 @@ static double lsq_slope(const lsq *s)
 }
 
 /* The vertex of the parabola through (t0, l0), (t1, l1), (t2, l2) when it
- * opens downwards and lies in [t0, t2]; else (t1, l1).  Newton's divided
- * differences: p(t) = l0 + f01 (t - t0) + f012 (t - t0) (t - t1). */
+ * opens the way sgn says (-1: down, a maximum; +1: up, a minimum) and lies
+ * in [t0, t2]; else (t1, l1).  Newton's divided differences: p(t) = l0 +
+ * f01 (t - t0) + f012 (t - t0) (t - t1). */
 static void vertex(double t0, double l0, double t1, double l1, double t2,
-                   double l2, double *tp, double *lp)
+                   double l2, double sgn, double *tp, double *lp)
 {
     double f01 = (l1 - l0) / (t1 - t0), f12 = (l2 - l1) / (t2 - t1);
     double f012 = (f12 - f01) / (t2 - t0), tv;
 
     *tp = t1;
     *lp = l1;
-    if (!(f012 < 0.0)) {
+    if (!(sgn * f012 > 0.0)) {
         return;
     }
     tv = 0.5 * (t0 + t1) - f01 / (2.0 * f012);
@@ -265,12 +266,51 @@ static int sign_change(const double *y, size_t stride, size_t i0, size_t n)
     return 0;
 }
 
+/* The extrema of |y| in samples (i0, n - 1), refined, into two lines:
+ * maxima (peaks) and minima above the floor (troughs of a ripple; at a
+ * sign change |y| has its minima at zero, below any floor). */
+typedef struct extrema {
+    lsq max, min;
+    double tfirst, tlast; /* first and last maximum */
+} extrema;
+
+static void find_extrema(const double *t, const double *y, size_t stride,
+                         size_t i0, size_t n, double tiny, extrema *e)
+{
+    size_t i;
+
+    memset(e, 0, sizeof(*e));
+    for (i = i0 + 1; i + 1 < n; i++) {
+        double a = fabs(y[i * stride]);
+        double am = fabs(y[(i - 1) * stride]), ap = fabs(y[(i + 1) * stride]);
+        double tp = t[i], lp;
+        int is_max = (a > am) && (a >= ap), is_min = (a < am) && (a <= ap);
+        if (!(a > tiny) || !(is_max || is_min) || !(am > 0.0) ||
+            !(ap > 0.0)) {
+            continue;
+        }
+        lp = log(a);
+        vertex(t[i - 1], log(am), t[i], lp, t[i + 1], log(ap),
+               is_max ? -1.0 : 1.0, &tp, &lp);
+        if (is_max) {
+            if (e->max.n == 0) {
+                e->tfirst = tp;
+            }
+            e->tlast = tp;
+            lsq_add(&e->max, tp, lp);
+        } else {
+            lsq_add(&e->min, tp, lp);
+        }
+    }
+}
+
 void bike_num_rate_measure(const double *t, const double *y, size_t stride,
                            size_t n, bike_num_rate *r)
 {
     size_t i, i0 = n / BIKE_NUM_RATE_SKIP, i1 = n - n / BIKE_NUM_RATE_TAIL;
-    double tiny = 0.0, tfirst = 0.0, tlast = 0.0;
-    lsq peaks, tail;
+    double tiny = 0.0;
+    extrema e;
+    lsq tail;
 
     memset(r, 0, sizeof(*r));
     r->rate = nan("");
@@ -283,41 +323,31 @@ void bike_num_rate_measure(const double *t, const double *y, size_t stride,
         tiny = fmax(tiny, fabs(y[i * stride]));
     }
     tiny *= BIKE_NUM_RATE_FLOOR;
-    memset(&peaks, 0, sizeof(peaks));
-    memset(&tail, 0, sizeof(tail));
-    for (i = i0 + 1; i + 1 < n; i++) {
-        double a = fabs(y[i * stride]);
-        double am = fabs(y[(i - 1) * stride]), ap = fabs(y[(i + 1) * stride]);
-        double tp = t[i], lp;
-        if (!(a > tiny) || !(a > am) || !(a >= ap)) {
-            continue;
-        }
-        lp = log(a);
-        if ((am > 0.0) && (ap > 0.0)) {
-            vertex(t[i - 1], log(am), t[i], lp, t[i + 1], log(ap), &tp, &lp);
-        }
-        if (peaks.n == 0) {
-            tfirst = tp;
-        }
-        tlast = tp;
-        lsq_add(&peaks, tp, lp);
-    }
-    r->npeaks = peaks.n;
-    if ((peaks.n >= BIKE_NUM_RATE_MIN_PEAKS) && (tlast > tfirst) &&
-        sign_change(y, stride, i0, n)) {
-        r->kind = BIKE_NUM_RATE_OSCILLATES;
-        r->rate = lsq_slope(&peaks);
-        r->freq = 0.5 * (double)(peaks.n - 1) / (tlast - tfirst);
-        return;
-    }
-    /* Not oscillating: the log slope over the window, or over the last
-     * quarter when y changed sign before it. */
+    find_extrema(t, y, stride, i0, n, tiny, &e);
+    r->npeaks = e.max.n;
     if (sign_change(y, stride, i0, n)) {
+        if ((e.max.n >= BIKE_NUM_RATE_MIN_PEAKS) && (e.tlast > e.tfirst)) {
+            r->kind = BIKE_NUM_RATE_OSCILLATES;
+            r->rate = lsq_slope(&e.max);
+            r->freq = 0.5 * (double)(e.max.n - 1) / (e.tlast - e.tfirst);
+            return;
+        }
         if (sign_change(y, stride, i1, n)) {
             return; /* too few half cycles to measure */
         }
-        i0 = i1;
+        i0 = i1; /* real modes of both signs: after the crossing */
+    } else if ((e.max.n >= BIKE_NUM_RATE_MIN_PEAKS) &&
+               (e.min.n >= BIKE_NUM_RATE_MIN_PEAKS) &&
+               (e.max.sxx + e.min.sxx > 0.0)) {
+        /* A real mode with a ripple: one slope through the maxima and the
+         * minima, each with its own offset; the ripple's first-order
+         * terms cancel between the two. */
+        r->kind = BIKE_NUM_RATE_REAL;
+        r->rate = (e.max.sxy + e.min.sxy) / (e.max.sxx + e.min.sxx);
+        r->freq = 0.0;
+        return;
     }
+    memset(&tail, 0, sizeof(tail));
     for (i = i0; i < n; i++) {
         double a = fabs(y[i * stride]);
         if (a > tiny) {
@@ -337,8 +367,8 @@ const char *bike_num_rate_method(void)
            "the logarithms of the peaks of |y| over the last three quarters "
            "of the run (after the fast modes have died out) and the "
            "measured frequency half the inverse of their mean spacing; "
-           "when y does not oscillate (fewer than two peaks or no sign "
-           "change), the rate is the slope of log |y| over those three "
-           "quarters (over the last quarter when y changed sign before it) "
-           "and the frequency 0";
+           "when y does not change sign there, the rate is one "
+           "least-squares slope through the logarithms of its maxima and "
+           "of its minima (a ripple on a real mode), or of all its samples "
+           "(no ripple), and the frequency 0";
 }
