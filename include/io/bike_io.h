@@ -57,7 +57,9 @@ int bike_io_write_atomic(const char *path, const char *text, size_t len,
 typedef struct bike_out bike_out;
 
 /* Starts a result folder that will become `dir`.  Creates the staging
- * folder; fails (BIKE_EIO) if the parent of dir cannot be written. */
+ * folder; fails (BIKE_EIO) if the parent of dir cannot be written or dir
+ * exists and is not a folder, so that commands open their folder before
+ * they compute. */
 int bike_out_open(const char *dir, bike_out **out, bike_err *err);
 
 /* Path of a file called name inside the staging folder (valid until the
@@ -83,6 +85,11 @@ void bike_out_abort(bike_out *out);
 
 /* Final folder name given at open. */
 const char *bike_out_dir(const bike_out *out);
+
+/* The figure formats of the folder: a bit mask that io stores and never
+ * reads (the report layer defines it: bike_plot_set_formats); 0 at open. */
+void bike_out_set_figure_formats(bike_out *out, unsigned formats);
+unsigned bike_out_figure_formats(const bike_out *out);
 
 /* Creates dir and its parents (mkdir -p). */
 int bike_io_mkdirs(const char *dir, bike_err *err);

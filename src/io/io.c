@@ -382,6 +382,7 @@ struct bike_out {
     char dir[PATH_MAX];     /* final folder */
     char stage[PATH_MAX];   /* staging folder, a hidden sibling */
     char path[PATH_MAX];    /* scratch for bike_out_path */
+    unsigned figure_formats; /* opaque to io: the report layer's mask */
 };
 
 static void remove_tree(const char *dir)
@@ -526,6 +527,14 @@ int bike_out_open(const char *dir, bike_out **outp, bike_err *err)
                                 "folder it points to",
                                 dir);
         }
+        /* Found now, before any work, rather than at the commit. */
+        if ((lstat(out->dir, &ls) == 0) && !S_ISDIR(ls.st_mode)) {
+            int st2 = bike_err_set(err, BIKE_EIO,
+                                   "%s: exists and is not a folder",
+                                   out->dir);
+            free(out);
+            return st2;
+        }
     }
     st = bike_io_mkdirs(parent, err);
     if (st != BIKE_OK) {
@@ -555,6 +564,16 @@ int bike_out_open(const char *dir, bike_out **outp, bike_err *err)
 const char *bike_out_dir(const bike_out *out)
 {
     return out->dir;
+}
+
+void bike_out_set_figure_formats(bike_out *out, unsigned formats)
+{
+    out->figure_formats = formats;
+}
+
+unsigned bike_out_figure_formats(const bike_out *out)
+{
+    return out->figure_formats;
 }
 
 const char *bike_out_path(bike_out *out, const char *name)

@@ -60,7 +60,7 @@ static const int PANEL_COL[NPANEL] = {BIKE_COL_BLUE, BIKE_COL_VERMILLION,
                                       BIKE_COL_GREEN};
 
 /* Layout of the page (normalized subpage coordinates) and text sizes. */
-static const double VP_LEFT = 0.095, VP_RIGHT = 0.835;
+static const double VP_LEFT = 0.095, VP_MARGIN = 0.012;
 static const double VP_BOTTOM = 0.095, VP_TOP = 0.900, VP_GAP = 0.016;
 static const double CHR_TITLE = 1.15, CHR_LABEL = 1.0, CHR_TICK = 0.85;
 static const double CHR_NAME = 0.95, CHR_NOTE = 0.8;
@@ -72,6 +72,7 @@ typedef struct sim_ctx {
     double *tt;        /* time [r->n] */
     size_t nview;      /* rows before the angles pass the clip (all if none) */
     int clipped;       /* some angle passes the clip */
+    double right;      /* right edge of the panels, from the names' width */
 } sim_ctx;
 
 static double value(const bike_sim_result *r, size_t i, int p)
@@ -161,6 +162,41 @@ static void vline(double x, double y0, double y1, int col, int style)
     plcol0(BIKE_COL_FG);
 }
 
+/* The note of panel p into note (empty if none) and its axis range. */
+static void panel_note(const sim_ctx *c, int p, char *note, size_t cap,
+                       double *plo, double *phi)
+{
+    const bike_sim_plot_info *info = c->info;
+    const bike_sim_result *r = c->r;
+    double lim = info->torque_limit, lo, hi;
+    int has_lim = (p == 4) && (lim > 0.0) && isfinite(lim);
+
+    note[0] = '\0';
+    if ((p < 2) && info->unstable) {
+        range(c->y[p], r->n, &lo, &hi);
+        if ((hi > BIKE_REPORT_SIM_CLIP_DEG) ||
+            (lo < -BIKE_REPORT_SIM_CLIP_DEG)) {
+            lo = -BIKE_REPORT_SIM_CLIP_DEG;
+            hi = BIKE_REPORT_SIM_CLIP_DEG;
+            (void)snprintf(note, cap, "grows beyond ±%g°",
+                           BIKE_REPORT_SIM_CLIP_DEG);
+        }
+    } else {
+        /* Rates and torque of a clipped run: the part before the clip. */
+        range(c->y[p], c->clipped ? c->nview : r->n, &lo, &hi);
+        if (c->clipped && outside(c->y[p], r->n, lo, hi)) {
+            (void)snprintf(note, cap, "grows off the axis");
+        }
+    }
+    if (has_lim) {
+        lo = fmin(lo, -1.15 * lim);
+        hi = fmax(hi, 1.15 * lim);
+        (void)snprintf(note, cap, "- - limit ±%g N m", lim);
+    }
+    *plo = lo;
+    *phi = hi;
+}
+
 static void panel(const sim_ctx *c, int p)
 {
     const bike_sim_plot_info *info = c->info;
@@ -173,29 +209,8 @@ static void panel(const sim_ctx *c, int p)
     int has_lim = (p == 4) && (lim > 0.0) && isfinite(lim);
     char note[128];
 
-    note[0] = '\0';
-    plvpor(VP_LEFT, VP_RIGHT, top - h, top);
-    if ((p < 2) && info->unstable) {
-        range(c->y[p], r->n, &lo, &hi);
-        if ((hi > BIKE_REPORT_SIM_CLIP_DEG) ||
-            (lo < -BIKE_REPORT_SIM_CLIP_DEG)) {
-            lo = -BIKE_REPORT_SIM_CLIP_DEG;
-            hi = BIKE_REPORT_SIM_CLIP_DEG;
-            (void)snprintf(note, sizeof(note), "clipped ±%g°",
-                           BIKE_REPORT_SIM_CLIP_DEG);
-        }
-    } else {
-        /* Rates and torque of a clipped run: the part before the clip. */
-        range(c->y[p], c->clipped ? c->nview : r->n, &lo, &hi);
-        if (c->clipped && outside(c->y[p], r->n, lo, hi)) {
-            (void)snprintf(note, sizeof(note), "clipped");
-        }
-    }
-    if (has_lim) {
-        lo = fmin(lo, -1.15 * lim);
-        hi = fmax(hi, 1.15 * lim);
-        (void)snprintf(note, sizeof(note), "- - limit ±%g N m", lim);
-    }
+    plvpor(VP_LEFT, c->right, top - h, top);
+    panel_note(c, p, note, sizeof(note), &lo, &hi);
     ytick = tick_step(hi - lo);
     plwind(0.0, tmax, lo, hi);
     plcol0(BIKE_COL_LIGHTGREY);
@@ -211,7 +226,7 @@ static void panel(const sim_ctx *c, int p)
     plcol0(PANEL_COL[p]);
     plwidth(2.0);
     if (r->n >= 2) {
-        plline((PLINT)r->n, c->tt, c->y[p]);
+        (void)bike_plot_line(c->tt, c->y[p], r->n);
     } else {
         PLFLT x0 = c->tt[0], y0 = c->y[p][0];
         plssym(0.0, 0.8);
@@ -233,26 +248,36 @@ static void panel(const sim_ctx *c, int p)
     if (note[0] != '\0') {
         plmtex("rv", 1.2, 0.08, 0.0, note);
     }
-    if ((p == 0) && r->failed && isfinite(r->fail_time)) {
-        char buf[96];
-        (void)snprintf(buf, sizeof(buf), "stopped at t = %.3f s",
-                       r->fail_time);
-        plcol0(BIKE_COL_VERMILLION);
-        plptex(r->fail_time - 0.01 * tmax, lo + 0.12 * (hi - lo), 1.0, 0.0,
-               1.0, buf);
-    }
     plcol0(BIKE_COL_FG);
     plschr(0.0, BIKE_PLOT_CHR);
 }
 
 static int draw_sim(void *ctx)
 {
-    const sim_ctx *c = ctx;
+    sim_ctx *c = ctx; /* c->right is set here */
     const bike_sim_plot_info *info = c->info;
     char title[384];
     int p;
 
     pladv(0);
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    {
+        /* The names and notes right of the panels set their width. */
+        double need = 0.0, lo, hi;
+        char note[128];
+        for (p = 0; p < NPANEL; p++) {
+            plschr(0.0, CHR_NAME);
+            need = fmax(need, bike_plot_text_width(PANEL_NAME[p]));
+            need = fmax(need, bike_plot_text_width(PANEL_SYM[p]));
+            panel_note(c, p, note, sizeof(note), &lo, &hi);
+            plschr(0.0, CHR_NOTE);
+            need = fmax(need, 1.2 * bike_plot_text_width("M") +
+                                  bike_plot_text_width(note));
+        }
+
+        plschr(0.0, BIKE_PLOT_CHR);
+        c->right = 1.0 - VP_MARGIN - 0.015 - need;
+    }
     for (p = 0; p < NPANEL; p++) {
         panel(c, p);
     }
@@ -260,12 +285,21 @@ static int draw_sim(void *ctx)
                  info->design, info->speed) >= (int)sizeof(title)) {
         title[sizeof(title) - 1] = '\0';
     }
-    plvpor(VP_LEFT, VP_RIGHT, VP_BOTTOM, VP_TOP);
+    plvpor(VP_LEFT, c->right, VP_BOTTOM, VP_TOP);
     plwind(0.0, 1.0, 0.0, 1.0);
     plschr(0.0, CHR_TITLE);
     plmtex("t", 2.5, 0.5, 0.5, title); /* clear of the law line */
     plschr(0.0, CHR_NAME);
-    plmtex("t", 0.75, 0.5, 0.5, info->control);
+    if (c->r->failed && isfinite(c->r->fail_time)) {
+        /* The law line says where a failed run stopped (the dashed line). */
+        char law[512];
+        (void)snprintf(law, sizeof(law), "%s; the run stopped at t = %.3f s "
+                                         "(dashed)",
+                       info->control, c->r->fail_time);
+        plmtex("t", 0.75, 0.5, 0.5, law);
+    } else {
+        plmtex("t", 0.75, 0.5, 0.5, info->control);
+    }
     plschr(0.0, CHR_LABEL);
     plmtex("b", 2.7, 0.5, 0.5, "time t [s]");
     plschr(0.0, BIKE_PLOT_CHR);
@@ -312,7 +346,7 @@ int bike_report_sim_plot(bike_out *out, const char *name,
         }
     }
     st = bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                        BIKE_PLOT_ALL, draw_sim, &c, err);
+                        draw_sim, &c, err);
 done:
     free(c.tt);
     for (p = 0; p < NPANEL; p++) {

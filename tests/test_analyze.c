@@ -1,11 +1,13 @@
-/* test_report_analyze.c: the readings behind `bikedesign analyze`'s text:
+/* test_analyze.c: the readings behind `bikedesign analyze`'s text:
  * eigenvector phase between steer and roll, and rates and frequencies read
  * off a time response.  Properties checked on signals with known answers. */
 #include "bike_test.h"
 
+#include "bike_analyze.h"
+#include "bike_model.h"
 #include "bike_numeric.h"
-#include "bike_report_analyze.h"
-#include "bike_report_verify.h"
+#include "bike_params.h"
+#include "bike_response.h"
 #include "bike_sim.h"
 
 #include <stdlib.h>
@@ -31,11 +33,11 @@ static void test_mode_phase(void **state)
     vim[1 * 4 + 0] = r * (cos(a) * s + sin(a) * c);
     vre[0 * 4 + 2] = 0.5;
     vre[1 * 4 + 2] = -0.25;
-    bike_report_analyze_mode(re, im, mode, vre, vim, 0, &m);
+    bike_analyze_mode_read(re, im, mode, vre, vim, 0, &m);
     assert_close(m.steer_roll, r, 1e-13, 0.0);
     assert_close(m.phase_deg, 40.0, 1e-12, 0.0);
     assert_int_equal(m.mode, BIKE_MODE_WEAVE);
-    bike_report_analyze_mode(re, im, mode, vre, vim, 2, &m);
+    bike_analyze_mode_read(re, im, mode, vre, vim, 2, &m);
     assert_close(m.steer_roll, 0.5, 1e-15, 0.0);
     assert_close(fabs(m.phase_deg), 180.0, 1e-12, 0.0);
 }
@@ -56,7 +58,7 @@ static void check_signal(double sig, double w, double tol_rate,
         x[4 * i] = 0.087 * exp(sig * t[i]) * cos(w * t[i] + 0.3);
         x[4 * i + 1] = -0.5 * x[4 * i];
     }
-    bike_report_analyze_measure(t, x, n, 0, &m);
+    bike_analyze_measure(t, x, n, 0, &m);
     assert_int_equal(m.have, 1);
     assert_close(m.rate, sig, 0.0, tol_rate);
     if (w > 0.0) {
@@ -86,8 +88,7 @@ static void test_measure_decaying_weave(void **state)
 static void test_measure_real_mode(void **state)
 {
     (void)state;
-    /* A real capsize root, 0.1436 1/s at 8 m/s: no crossings, frequency
-     * 0. */
+    /* A real capsize root, 0.1436 1/s at 8 m/s: no crossings. */
     check_signal(0.1436, 0.0, 1e-9, 0.0);
 }
 
@@ -118,8 +119,8 @@ static void test_measure_same_as_verify(void **state)
             o.gain = -25.0;
         }
         assert_int_equal(bike_sim_run(&m, &o, &r, &err), BIKE_OK);
-        bike_report_analyze_measure(r.t, r.x, r.n, 0, &a);
-        bike_report_verify_rate(r.t, r.x, 4, r.n, &rate, &freq);
+        bike_analyze_measure(r.t, r.x, r.n, 0, &a);
+        bike_response_rate(r.t, r.x, 4, r.n, &rate, &freq);
         assert_true(isfinite(a.rate));
         assert_close(a.rate, rate, 0.0, 0.0);
         assert_close(a.freq_hz, freq, 0.0, 0.0);

@@ -1,0 +1,215 @@
+/* response.c: a time response with the numbers that verify it (see
+ * bike_response.h), and a gain choice with its closed loop (bike_gain.h).
+ *
+ * The eigenvalues of the linear (closed-loop) system predict the response:
+ * after the fast modes have died out, x(t) ~ e^(max Re t) times an
+ * oscillation at the slowest pair's |Im|.  The measured rate and frequency
+ * of the roll angle over the last three quarters of the run are set
+ * beside them, so that a reader sees the simulation and the eigenvalues
+ * agree (or not).
+ */
+#include "bike_eig.h"
+#include "bike_gain.h"
+#include "bike_numeric.h"
+#include "bike_response.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static const double TWO_PI = 2.0 * BIKE_PI;
+
+void bike_response_peaks(const bike_sim_result *r, int stable,
+                         double peak[4], double *peak_torque, int *decays)
+{
+    size_t i, j, q = (r->n >= 4) ? r->n / 4 : 1;
+    int any = 0;
+
+    *decays = !r->failed;
+    *peak_torque = 0.0;
+    for (j = 0; j < 4; j++) {
+        double first = 0.0, last = 0.0;
+        peak[j] = 0.0;
+        for (i = 0; i < r->n; i++) {
+            double a = fabs(r->x[4 * i + j]);
+            peak[j] = fmax(peak[j], a);
+            if (i < q) {
+                first = fmax(first, a);
+            }
+            if (i + q >= r->n) {
+                last = fmax(last, a);
+            }
+        }
+        if (peak[j] > 0.0) {
+            any = 1;
+            if (!(last < first)) {
+                *decays = 0;
+            }
+        }
+    }
+    for (i = 0; i < r->n; i++) {
+        *peak_torque = fmax(*peak_torque, fabs(r->u[2 * i + 1]));
+    }
+    if (!any) {
+        *decays = stable; /* x0 = 0: nothing moves */
+    }
+}
+
+void bike_response_rate(const double *t, const double *y, size_t stride,
+                        size_t n, double *rate, double *freq)
+{
+    bike_num_rate r;
+
+    bike_num_rate_measure(t, y, stride, n, &r);
+    *rate = r.rate;
+    *freq = r.freq;
+}
+
+/* Eigenvalues of the linear law of o into s. */
+static int eig_summary(const bike_model *m, const bike_sim_opts *o,
+                       bike_response *s, bike_err *err)
+{
+    bike_eig_ws *ws;
+    bike_mode mode[4];
+    double A[16];
+    int st, j;
+
+    st = bike_sim_closed_loop(m, o, A, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    ws = bike_eig_ws_alloc();
+    if (ws == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    st = bike_eig_values(ws, A, s->re, s->im);
+    bike_eig_ws_free(ws);
+    if (st != BIKE_OK) {
+        return bike_err_set(err, st, "eigenvalues did not converge");
+    }
+    bike_eig_sort(s->re, s->im, mode);
+    s->max_re = -HUGE_VAL;
+    for (j = 0; j < 4; j++) {
+        if (s->re[j] > s->max_re) {
+            s->max_re = s->re[j];
+            s->slow_freq = fabs(s->im[j]) / TWO_PI;
+        }
+    }
+    s->stable = (s->max_re < 0.0);
+    s->tau = (s->max_re != 0.0) ? 1.0 / fabs(s->max_re) : HUGE_VAL;
+    /* bike_eig_sort puts the weave pair first. */
+    s->weave_re = fmax(s->re[0], s->re[1]);
+    s->weave_freq = fabs(s->im[0]) / TWO_PI;
+    return BIKE_OK;
+}
+
+/* Fills s from its rows s->run, the result of options o. */
+static void fill(bike_response *s, const bike_sim_opts *o)
+{
+    const bike_sim_result *r = &s->run;
+    size_t j;
+
+    s->speed = o->speed;
+    s->control = o->control;
+    s->gain = o->gain;
+    s->torque_limit = o->torque_limit;
+    s->rows = r->n;
+    s->duration = o->duration;
+    s->step = o->step;
+    s->final_time = (r->n > 0) ? r->t[r->n - 1] : nan("");
+    for (j = 0; j < 4; j++) {
+        s->x0[j] = o->x0[j];
+        s->final_state[j] = (r->n > 0) ? r->x[4 * (r->n - 1) + j] : nan("");
+    }
+    s->failed = r->failed;
+    s->fail_time = r->failed ? r->fail_time : nan("");
+    (void)snprintf(s->fail_msg, sizeof(s->fail_msg), "%s",
+                   r->failed ? r->fail_msg : "");
+    bike_response_peaks(r, s->stable, s->peak, &s->peak_torque, &s->decays);
+    bike_response_rate(r->t, r->x, 4, r->n, &s->sim_rate, &s->sim_freq);
+}
+
+int bike_response_run(const bike_model *m, const bike_sim_opts *o,
+                      bike_response *s, bike_err *err)
+{
+    int st;
+
+    memset(s, 0, sizeof(*s));
+    st = eig_summary(m, o, s, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    st = bike_sim_run(m, o, &s->run, err);
+    if ((st != BIKE_OK) && (st != BIKE_EFAIL)) {
+        return st;
+    }
+    fill(s, o);
+    return BIKE_OK;
+}
+
+void bike_response_free(bike_response *s)
+{
+    if (s != NULL) {
+        bike_sim_result_free(&s->run);
+    }
+}
+
+/* ---- a gain and its closed loop --------------------------------------- */
+
+bike_control bike_gain_control(bike_rlocus_feedback fb)
+{
+    return (fb == BIKE_RLOCUS_ROLL_RATE) ? BIKE_CONTROL_ROLL_RATE
+                                         : BIKE_CONTROL_ROLL_ANGLE;
+}
+
+const char *bike_gain_outcome_text(bike_rlocus_outcome o)
+{
+    switch (o) {
+    case BIKE_RLOCUS_CHOSEN:
+        return "chosen";
+    case BIKE_RLOCUS_NONE_STABLE:
+        return "no gain stabilizes";
+    case BIKE_RLOCUS_NONE_IN_BAND:
+        return "no stabilizing gain within the bandwidth";
+    }
+    return "unknown";
+}
+
+int bike_gain_run(const bike_model *m, double v, bike_rlocus_feedback fb,
+                  const bike_rlocus_opts *o, double duration, bike_gain *g,
+                  bike_err *err)
+{
+    bike_sim_opts so;
+    int st;
+
+    memset(g, 0, sizeof(*g));
+    g->fb = fb;
+    g->speed = v;
+    g->gain = nan("");
+    st = bike_rlocus_run(m, v, fb, o, &g->rl, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    g->outcome = g->rl.outcome;
+    g->gain = g->rl.gain;
+    if (g->rl.outcome != BIKE_RLOCUS_CHOSEN) {
+        return BIKE_OK;
+    }
+    /* The closed loop from the seed lab's x0 = [5 deg, -2 deg, 0, 0]. */
+    bike_sim_defaults(&so);
+    so.speed = v;
+    so.duration = duration;
+    so.control = bike_gain_control(fb);
+    so.gain = g->rl.gain;
+    st = bike_response_run(m, &so, &g->sim, err);
+    g->have_sim = (st == BIKE_OK);
+    return st;
+}
+
+void bike_gain_free(bike_gain *g)
+{
+    if (g != NULL) {
+        bike_rlocus_result_free(&g->rl);
+        bike_response_free(&g->sim);
+    }
+}
