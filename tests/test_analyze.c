@@ -4,11 +4,14 @@
 #include "bike_test.h"
 
 #include "bike_analyze.h"
+#include "bike_model.h"
+#include "bike_numeric.h"
+#include "bike_params.h"
+#include "bike_response.h"
+#include "bike_sim.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-static const double PI = 3.14159265358979323846;
 
 /* Property: for an eigenvector with phi = 1 and delta = r e^{i a}, the
  * reading is steer/roll = r and phase a (steer leads by a). */
@@ -18,7 +21,7 @@ static void test_mode_phase(void **state)
     bike_mode mode[4] = {BIKE_MODE_WEAVE, BIKE_MODE_WEAVE, BIKE_MODE_CAPSIZE,
                          BIKE_MODE_CASTER};
     double vre[16] = {0}, vim[16] = {0};
-    double r = 1.7, a = 40.0 * PI / 180.0, c = 0.3, s = -0.8;
+    double r = 1.7, a = 40.0 * BIKE_PI / 180.0, c = 0.3, s = -0.8;
     bike_analyze_mode m;
 
     (void)state;
@@ -59,9 +62,9 @@ static void check_signal(double sig, double w, double tol_rate,
     assert_int_equal(m.have, 1);
     assert_close(m.rate, sig, 0.0, tol_rate);
     if (w > 0.0) {
-        assert_close(m.freq_hz, w / (2.0 * PI), 0.0, tol_f);
+        assert_close(m.freq_hz, w / (2.0 * BIKE_PI), 0.0, tol_f);
     } else {
-        assert_true(isnan(m.freq_hz));
+        assert_close(m.freq_hz, 0.0, 0.0, 0.0); /* does not oscillate */
     }
     assert_close(m.final_phi, x[4 * (n - 1)], 0.0, 0.0);
     assert_close(m.t_end, 5.0, 1e-15, 0.0);
@@ -89,6 +92,42 @@ static void test_measure_real_mode(void **state)
     check_signal(0.1436, 0.0, 1e-9, 0.0);
 }
 
+/* Issue 10: analyze and the search's verification report the same
+ * measured rate and frequency for the same run (both read it with
+ * bike_num_rate_measure): the benchmark at 2.488 and 5.158 m/s and the
+ * roll-rate loop at 2 m/s (k = -25 N m s/rad). */
+static void test_measure_same_as_verify(void **state)
+{
+    const double v[3] = {2.488, 5.158, 2.0};
+    bike_params p;
+    bike_model m;
+    bike_err err;
+    size_t k;
+
+    (void)state;
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
+    for (k = 0; k < 3; k++) {
+        bike_sim_opts o;
+        bike_sim_result r;
+        bike_analyze_measured a;
+        double rate, freq;
+        bike_sim_defaults(&o);
+        o.speed = v[k];
+        if (k == 2) {
+            o.control = BIKE_CONTROL_ROLL_RATE;
+            o.gain = -25.0;
+        }
+        assert_int_equal(bike_sim_run(&m, &o, &r, &err), BIKE_OK);
+        bike_analyze_measure(r.t, r.x, r.n, 0, &a);
+        bike_response_rate(r.t, r.x, 4, r.n, &rate, &freq);
+        assert_true(isfinite(a.rate));
+        assert_close(a.rate, rate, 0.0, 0.0);
+        assert_close(a.freq_hz, freq, 0.0, 0.0);
+        bike_sim_result_free(&r);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -96,6 +135,7 @@ int main(void)
         cmocka_unit_test(test_measure_growing_weave),
         cmocka_unit_test(test_measure_decaying_weave),
         cmocka_unit_test(test_measure_real_mode),
+        cmocka_unit_test(test_measure_same_as_verify),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

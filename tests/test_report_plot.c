@@ -19,6 +19,7 @@
 #include "bike_test.h"
 
 #include "bike_io.h"
+#include "bike_numeric.h"
 #include "bike_report.h"
 
 #include <math.h>
@@ -27,8 +28,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-static const double PI = 3.14159265358979323846;
 
 /* Under LeakSanitizer (make sanitize): the font stack under PLplot's cairo
  * driver keeps caches until exit, as tests/cli/lsan.supp says for the CLI
@@ -237,7 +236,7 @@ static void test_decimate_smooth(void **state)
         for (i = 0; i < n; i++) {
             double s = (double)i / (double)(n - 1);
             x[i] = 800.0 * s + 13.7;
-            y[i] = 200.0 * sin(2.385 * PI * s) * exp(-0.7 * s) + 0.31 * s;
+            y[i] = 200.0 * sin(2.385 * BIKE_PI * s) * exp(-0.7 * s) + 0.31 * s;
         }
         nk[j] = bike_plot_decimate(x, y, n, tol, keep);
         check_keep(keep, nk[j], n);
@@ -343,7 +342,7 @@ static void test_decimate_circle(void **state)
     assert_non_null(y);
     assert_non_null(keep);
     for (i = 0; i < N; i++) {
-        double t = 2.0 * PI * (double)i / (double)(N - 1);
+        double t = 2.0 * BIKE_PI * (double)i / (double)(N - 1);
         x[i] = 300.0 + 150.0 * cos(t);
         y[i] = 200.0 + 150.0 * sin(t);
     }

@@ -71,6 +71,9 @@ bike_json *bike_json_poly(const double *c, size_t deg);
 /* A stable speed set as [[lo, hi|null], ...]; with_kinds adds the kinds of
  * both ends: [[lo, hi|null, lo_kind, hi_kind], ...]. */
 bike_json *bike_json_intervals(const bike_stable_set *s, int with_kinds);
+/* The same for n intervals of any set (a sweep's bike_stable_list). */
+bike_json *bike_json_interval_array(const bike_interval *iv, size_t n,
+                                    int with_kinds);
 
 /* A gain set as [[lo|null, hi|null], ...] (null: unbounded); with_kinds
  * adds the kinds of both ends. */

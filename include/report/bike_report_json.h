@@ -26,7 +26,7 @@
  * are ambiguous (modes may be NULL: never). */
 bike_json *bike_report_json_eig(const bike_design *d, const char *path,
                                 const bike_speeds *sp, size_t points,
-                                const bike_stable_set *sweep,
+                                const bike_stable_list *sweep,
                                 const bike_modes_info *modes,
                                 const char *outdir);
 

@@ -54,6 +54,10 @@ const char *bike_text_num(char *buf, size_t cap, const char *fmt, double x,
  * when empty. */
 void bike_text_speed_set(bike_text *b, const bike_stable_set *s, int prec,
                          const char *sep, const char *unit);
+/* The same for n intervals of any set (a sweep's bike_stable_list). */
+void bike_text_speed_intervals(bike_text *b, const bike_interval *iv,
+                               size_t n, int prec, const char *sep,
+                               const char *unit);
 
 /* A gain set: "[lo, hi]", "(-inf, hi]", "[lo, inf)" with prec significant
  * digits (%.*g), joined by sep; "none" when empty. */

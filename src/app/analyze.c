@@ -4,13 +4,12 @@
  * simulation there, and the two feedback gains of the seed lab with their
  * closed-loop simulations. */
 #include "bike_analyze.h"
+#include "bike_numeric.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static const double PI = 3.14159265358979323846;
 
 void bike_analyze_defaults(bike_analyze_opts *o)
 {
@@ -203,8 +202,8 @@ int bike_analyze_run(const bike_design *d, const char *path,
     memset(a, 0, sizeof(*a));
     a->d = *d;
     a->o = *o;
-    a->x0[0] = 5.0 * PI / 180.0;
-    a->x0[1] = -2.0 * PI / 180.0;
+    a->x0[0] = 5.0 * BIKE_PI / 180.0;
+    a->x0[1] = -2.0 * BIKE_PI / 180.0;
     a->path = malloc(n + 1);
     if (a->path == NULL) {
         return bike_err_set(err, BIKE_ENOMEM, "out of memory");
@@ -270,7 +269,7 @@ void bike_analyze_mode_read(const double re[4], const double im[4],
         /* delta / phi = (dr + i di)(pr - i pi) / |phi|^2 */
         double qr = dr * pr + di * pi, qi = di * pr - dr * pi;
         m->steer_roll = nd / np;
-        m->phase_deg = atan2(qi, qr) * 180.0 / PI;
+        m->phase_deg = atan2(qi, qr) * 180.0 / BIKE_PI;
         if (m->phase_deg <= -180.0) {
             m->phase_deg += 360.0;
         }
@@ -280,40 +279,15 @@ void bike_analyze_mode_read(const double re[4], const double im[4],
     }
 }
 
-/* Least-squares slope of y against x over m points; NAN when m < 2. */
-static double slope(const double *x, const double *y, size_t m)
-{
-    double mx = 0.0, my = 0.0, sxx = 0.0, sxy = 0.0;
-    size_t i;
-
-    if (m < 2) {
-        return nan("");
-    }
-    for (i = 0; i < m; i++) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= (double)m;
-    my /= (double)m;
-    for (i = 0; i < m; i++) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
-    }
-    return (sxx > 0.0) ? sxy / sxx : nan("");
-}
-
 /* Roll angle past which the bicycle has fallen [rad] (90 deg). */
-static const double FALL_ANGLE = 1.5707963267948966;
+static const double FALL_ANGLE = BIKE_PI / 2.0;
 
-/* Samples with |phi| below this are left out of log fits [rad]. */
-static const double PHI_FLOOR = 1e-12;
 
 void bike_analyze_measure(const double *t, const double *x, size_t n,
                           int failed, bike_analyze_measured *s)
 {
-    double first = nan(""), last = nan("");
-    size_t ncross = 0, i, half, np = 0, nl = 0;
-    double *pt, *pl;
+    bike_num_rate r;
+    size_t i;
 
     memset(s, 0, sizeof(*s));
     s->have = 1;
@@ -333,48 +307,7 @@ void bike_analyze_measure(const double *t, const double *x, size_t n,
             break;
         }
     }
-    for (i = 0; i + 1 < n; i++) {
-        double a = x[4 * i], b = x[4 * (i + 1)];
-        if (((a < 0.0) && (b >= 0.0)) || ((a > 0.0) && (b <= 0.0))) {
-            double tc = t[i] + (t[i + 1] - t[i]) * a / (a - b);
-            if (ncross == 0) {
-                first = tc;
-            }
-            last = tc;
-            ncross++;
-        }
-    }
-    if (ncross >= 3) {
-        double halfper = (last - first) / (double)(ncross - 1);
-        s->freq_hz = 1.0 / (2.0 * halfper);
-    }
-    pt = malloc(2 * n * sizeof(double));
-    if (pt == NULL) {
-        return;
-    }
-    pl = pt + n;
-    half = n / 2;
-    /* Peaks of |phi| (local maxima) in the second half. */
-    for (i = (half > 0) ? half : 1; i + 1 < n; i++) {
-        double a = fabs(x[4 * (i - 1)]), b = fabs(x[4 * i]);
-        double c = fabs(x[4 * (i + 1)]);
-        if ((b > a) && (b >= c) && (b > PHI_FLOOR)) {
-            pt[np] = t[i];
-            pl[np] = log(b);
-            np++;
-        }
-    }
-    if ((ncross >= 3) && (np >= 2)) {
-        s->rate = slope(pt, pl, np);
-    } else {
-        for (i = n - n / 4; i < n; i++) {
-            if (fabs(x[4 * i]) > PHI_FLOOR) {
-                pt[nl] = t[i];
-                pl[nl] = log(fabs(x[4 * i]));
-                nl++;
-            }
-        }
-        s->rate = slope(pt, pl, nl);
-    }
-    free(pt);
+    bike_num_rate_measure(t, x, 4, n, &r);
+    s->rate = r.rate;
+    s->freq_hz = r.freq;
 }

@@ -9,6 +9,7 @@
 #include "bike_eig.h"
 #include "bike_io.h"
 #include "bike_io_json.h"
+#include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_report_compare.h"
 #include "bike_text.h"
@@ -31,7 +32,7 @@ static const char ABOUT[] =
 
 static const char EPILOGUE[] = "Exit: 0 ok, 2 bad usage or input.";
 
-static const double TWO_PI = 6.283185307179586476925286766559;
+static const double TWO_PI = 2.0 * BIKE_PI;
 
 typedef struct compare_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */

@@ -71,22 +71,23 @@ static int parse(int argc, char **argv, eig_args *a)
     return BIKE_CLI_RUN;
 }
 
-static void print_set(FILE *f, const char *label, const bike_stable_set *s)
+static void print_set(FILE *f, const char *label, const bike_interval *iv,
+                      size_t n)
 {
     bike_text b = BIKE_TEXT_INIT;
 
-    bike_text_speed_set(&b, s, 6, " ", NULL);
+    bike_text_speed_intervals(&b, iv, n, 6, " ", NULL);
     fprintf(f, "%s %s\n", label, bike_text_str(&b));
     bike_text_free(&b);
 }
 
 static void print_human(FILE *f, const bike_design *d, const char *path,
-                        const bike_speeds *sp, const bike_stable_set *sweep,
+                        const bike_speeds *sp, const bike_stable_list *sweep,
                         const bike_modes_info *modes)
 {
     fprintf(f, "design: %s (%s)\n", d->name, path);
-    print_set(f, "self-stable speeds [m/s] (exact):", &sp->set);
-    print_set(f, "self-stable speeds [m/s] (sweep):", sweep);
+    print_set(f, "self-stable speeds [m/s] (exact):", sp->set.iv, sp->set.n);
+    print_set(f, "self-stable speeds [m/s] (sweep):", sweep->iv, sweep->n);
     if (isfinite(sp->weave)) {
         fprintf(f, "weave speed:   %.14g m/s\n", sp->weave);
     } else {
@@ -108,7 +109,7 @@ static void print_human(FILE *f, const bike_design *d, const char *path,
 
 /* The exact speeds, the eigenvalue table and the swept set. */
 static int run(const bike_model *m, const eig_args *a, bike_speeds *sp,
-               bike_speeds_grid *g, bike_stable_set *sweep, bike_err *err)
+               bike_speeds_grid *g, bike_stable_list *sweep, bike_err *err)
 {
     bike_sweep_opts so;
     bike_eig_ws *ws;
@@ -127,7 +128,7 @@ static int run(const bike_model *m, const eig_args *a, bike_speeds *sp,
     }
     bike_eig_sweep_defaults(&so);
     so.points = a->points;
-    st = bike_eig_stable_sweep(ws, m, a->from, a->to, &so, sweep, err);
+    st = bike_eig_stable_sweep_list(ws, m, a->from, a->to, &so, sweep, err);
     bike_eig_ws_free(ws);
     return st;
 }
@@ -160,7 +161,7 @@ int bike_cmd_eig(int argc, char **argv)
     bike_out *out = NULL;
     bike_speeds sp;
     bike_speeds_grid g = {0};
-    bike_stable_set sweep;
+    bike_stable_list sweep = {0, 0, NULL};
     bike_modes_info modes;
     bike_err err;
     int code = parse(argc, argv, &a), st;
@@ -187,13 +188,15 @@ int bike_cmd_eig(int argc, char **argv)
     bike_out_abort(out);
     modes = g.modes;
     bike_speeds_grid_free(&g);
-    if (code != BIKE_EXIT_OK) {
-        return code;
+    if (code == BIKE_EXIT_OK) {
+        print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep,
+                    &modes);
+        if (a.json) {
+            code = bike_cli_print_json(
+                "eig", bike_report_json_eig(&d, a.path, &sp, a.points,
+                                            &sweep, &modes, a.outdir));
+        }
     }
-    print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep, &modes);
-    return a.json ? bike_cli_print_json(
-                        "eig", bike_report_json_eig(&d, a.path, &sp, a.points,
-                                                    &sweep, &modes,
-                                                    a.outdir))
-                  : BIKE_EXIT_OK;
+    bike_stable_list_free(&sweep);
+    return code;
 }

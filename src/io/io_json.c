@@ -174,11 +174,17 @@ static void push_pair(bike_json *a, double lo, double hi, const char *lk,
 
 bike_json *bike_json_intervals(const bike_stable_set *s, int with_kinds)
 {
+    return bike_json_interval_array(s->iv, s->n, with_kinds);
+}
+
+bike_json *bike_json_interval_array(const bike_interval *iv, size_t n,
+                                    int with_kinds)
+{
     bike_json *a = bike_json_array();
     size_t i;
 
-    for (i = 0; i < s->n; i++) {
-        const bike_interval *v = &s->iv[i];
+    for (i = 0; i < n; i++) {
+        const bike_interval *v = &iv[i];
         push_pair(a, v->lo, v->hi,
                   with_kinds ? bike_bound_name(v->lo_kind) : NULL,
                   bike_bound_name(v->hi_kind));

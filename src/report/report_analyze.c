@@ -3,6 +3,7 @@
  * built as a document, and summary.json. */
 #include "bike_report_analyze.h"
 
+#include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_report.h"
 #include "bike_report_response.h"
@@ -13,8 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static const double PI = 3.14159265358979323846;
 
 /* A rate read off a simulation within this fraction of the dominant
  * eigenvalue's real part is said to agree with it. */
@@ -176,7 +175,7 @@ static void modes_table(bike_doc *d, const bike_analyze_mode *m)
         }
         bike_doc_cellf(t, "%+.4f", m[j].re);
         if (m[j].im != 0.0) {
-            double f = fabs(m[j].im) / (2.0 * PI);
+            double f = fabs(m[j].im) / (2.0 * BIKE_PI);
             bike_doc_cellf(t, "%.4f (%.3f s)", f, 1.0 / f);
         } else {
             bike_doc_cellf(t, "- (real)");
@@ -214,13 +213,15 @@ static void measured_text(bike_doc *d, const bike_analyze_measured *s,
     } else {
         bike_doc_printf(p, "no envelope rate measurable");
     }
-    if (isfinite(s->freq_hz)) {
-        bike_doc_printf(p, ", oscillation %.4f Hz from zero crossings",
+    if (s->freq_hz > 0.0) {
+        bike_doc_printf(p, ", oscillation %.4f Hz from the envelope peaks",
                         s->freq_hz);
+    } else if (s->freq_hz == 0.0) {
+        bike_doc_printf(p, ", no oscillation");
     }
     bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s", dom->re);
     if (fabs(dom->im) >= IM_PRINT_ZERO) {
-        bike_doc_printf(p, ", %.4f Hz", fabs(dom->im) / (2.0 * PI));
+        bike_doc_printf(p, ", %.4f Hz", fabs(dom->im) / (2.0 * BIKE_PI));
     }
     bike_doc_printf(p, ").");
     if (isfinite(s->rate) &&
@@ -244,8 +245,8 @@ static void measured_text(bike_doc *d, const bike_analyze_measured *s,
     } else if (!isfinite(s->t_fall)) {
         bike_doc_printf(p, " After %.3g s roll is %.3g deg and steer %.3g "
                            "deg.",
-                        s->t_end, s->final_phi * 180.0 / PI,
-                        s->final_delta * 180.0 / PI);
+                        s->t_end, s->final_phi * 180.0 / BIKE_PI,
+                        s->final_delta * 180.0 / BIKE_PI);
     }
 }
 
@@ -272,7 +273,7 @@ static void unstable_text(bike_doc_inline *p, const bike_analyze_mode *m,
             rate_text(p, m[j].re);
             if (m[j].im != 0.0) {
                 bike_doc_printf(p, " and oscillates at %.3f Hz (",
-                                fabs(m[j].im) / (2.0 * PI));
+                                fabs(m[j].im) / (2.0 * BIKE_PI));
             } else {
                 bike_doc_printf(p, " without oscillating (");
             }
@@ -313,7 +314,7 @@ static void regime(bike_doc *d, const bike_analysis *a, size_t i)
         rate_text(p, m[dom].re);
         if (m[dom].im != 0.0) {
             bike_doc_printf(p, " while oscillating at %.3f Hz",
-                            fabs(m[dom].im) / (2.0 * PI));
+                            fabs(m[dom].im) / (2.0 * BIKE_PI));
         }
         bike_doc_printf(p, "; it sets how fast the lean and steer die out.");
     } else {
@@ -345,7 +346,7 @@ static void gain_choice(bike_doc *d, const bike_analyze_gain *ag)
         eigenvalue(bike_doc_cell(t), r->cl_re[j], r->cl_im[j]);
         bike_doc_cellf(t, "%.4f", -r->cl_re[j]);
         bike_doc_cellf(t, "%.4f", fabs(r->cl_im[j]));
-        bike_doc_cellf(t, "%.4f", fabs(r->cl_im[j]) / (2.0 * PI));
+        bike_doc_cellf(t, "%.4f", fabs(r->cl_im[j]) / (2.0 * BIKE_PI));
     }
 }
 
@@ -490,9 +491,9 @@ bike_doc *bike_report_analyze_doc(const bike_analysis *a)
                     "eigenvector's steer component relative to its roll "
                     "component gives the amplitude ratio and phase between "
                     "steer and roll in that mode.",
-                    a->o.duration, a->x0[0] * 180.0 / PI,
-                    a->x0[1] * 180.0 / PI, a->x0[2] * 180.0 / PI,
-                    a->x0[3] * 180.0 / PI);
+                    a->o.duration, a->x0[0] * 180.0 / BIKE_PI,
+                    a->x0[1] * 180.0 / BIKE_PI, a->x0[2] * 180.0 / BIKE_PI,
+                    a->x0[3] * 180.0 / BIKE_PI);
     if (a->nreg == 0) {
         bike_doc_printf(bike_doc_para(d), "No regime speeds in the range.");
     }
@@ -542,7 +543,7 @@ static bike_json *modes_json(const bike_analyze_mode *m)
         bike_json_put_str(o, "mode", bike_mode_name(m[j].mode));
         bike_json_put_num(o, "re", m[j].re);
         bike_json_put_num(o, "im", m[j].im);
-        bike_json_put_num(o, "frequency_hz", fabs(m[j].im) / (2.0 * PI));
+        bike_json_put_num(o, "frequency_hz", fabs(m[j].im) / (2.0 * BIKE_PI));
         bike_json_put_num(o, "steer_roll_ratio", m[j].steer_roll);
         bike_json_put_num(o, "steer_roll_phase_deg", m[j].phase_deg);
     }

@@ -2,6 +2,7 @@
  * `bikedesign compare` (see bike_report_compare.h). */
 #include "bike_report_compare.h"
 
+#include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_report.h"
 #include "bike_text.h"
@@ -10,7 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static const double TWO_PI = 6.283185307179586476925286766559;
+static const double TWO_PI = 2.0 * BIKE_PI;
 
 void bike_report_compare_figures(bike_out *out, const bike_compare *c,
                                  bike_compare_figures *f)

@@ -19,14 +19,13 @@
  * list of positions around its anchor that meets none (else the one that
  * meets the fewest, lines before ellipses).
  */
+#include "bike_numeric.h"
 #include "bike_report.h"
 
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
 #include <string.h>
-
-static const double PI = 3.14159265358979323846;
 
 int bike_report_inertia_ellipse(double m, double Ixx, double Iyy,
                                 double Izz, double Ixz, double *a,
@@ -64,10 +63,10 @@ int bike_report_inertia_ellipse(double m, double Ixx, double Iyy,
     }
     /* The direction (cos, sin) and its opposite are one axis: keep the
      * angle in (-pi/2, pi/2]. */
-    if (*angle > PI / 2.0) {
-        *angle -= PI;
-    } else if (*angle <= -PI / 2.0) {
-        *angle += PI;
+    if (*angle > BIKE_PI / 2.0) {
+        *angle -= BIKE_PI;
+    } else if (*angle <= -BIKE_PI / 2.0) {
+        *angle += BIKE_PI;
     }
     return BIKE_OK;
 }
@@ -192,7 +191,7 @@ static void place_now(geom_page *g, double ax, double ay, double r0,
         for (k = 0; (k < 16) && (best != 0); k++) {
             /* Directions alternate around angle0: 0, +1, -1, +2, ... */
             int step = (k + 1) / 2 * ((k % 2 == 1) ? 1 : -1);
-            double th = angle0 + step * (PI / 8.0);
+            double th = angle0 + step * (BIKE_PI / 8.0);
             double d = r0 + STEP[ring] * h;
             double ux = cos(th), uy = sin(th);
             /* Centre of the box: its nearest point at distance d. */
@@ -283,7 +282,7 @@ static void ellipse(geom_page *g, double cx, double cy, double a, double b,
     size_t i;
 
     for (i = 0; i < ELLIPSE_N; i++) {
-        double t = 2.0 * PI * (double)i / (double)(ELLIPSE_N - 1);
+        double t = 2.0 * BIKE_PI * (double)i / (double)(ELLIPSE_N - 1);
         x[i] = cx + a * cos(t) * cos(th) - b * sin(t) * sin(th);
         y[i] = cy + a * cos(t) * sin(th) + b * sin(t) * cos(th);
         if (i > 0) {
@@ -311,7 +310,7 @@ static void mass_centre(geom_page *g, double cx, double cy, double r)
         x[n] = cx;
         y[n++] = cy;
         for (i = 0; i <= 16; i++) {
-            double a = (PI / 2.0) * ((double)q + (double)i / 16.0);
+            double a = (BIKE_PI / 2.0) * ((double)q + (double)i / 16.0);
             x[n] = cx + r * cos(a);
             y[n++] = cy + r * sin(a);
         }
@@ -413,7 +412,7 @@ static double ellipse_reach(double m, double Ixx, double Iyy, double Izz,
  * reference, an arc to the axis and the angle. */
 static void tilt(geom_page *g, double hx, double hy, double lambda)
 {
-    double ra = 0.15, a0 = PI / 2.0, a1 = PI / 2.0 + lambda;
+    double ra = 0.15, a0 = BIKE_PI / 2.0, a1 = BIKE_PI / 2.0 + lambda;
     PLFLT ax[25], ay[25];
     char buf[64];
     int k;
@@ -433,7 +432,7 @@ static void tilt(geom_page *g, double hx, double hy, double lambda)
     plwidth(1.5);
     plline(25, ax, ay);
     plwidth(1.0);
-    (void)snprintf(buf, sizeof(buf), "#gl = %.1f°", lambda * 180.0 / PI);
+    (void)snprintf(buf, sizeof(buf), "#gl = %.1f°", lambda * 180.0 / BIKE_PI);
     place_label(g, hx + ra * cos(0.5 * (a0 + a1)),
                 hy + ra * sin(0.5 * (a0 + a1)), 0.005, 0.5 * (a0 + a1),
                 buf, BIKE_COL_FG);
@@ -507,8 +506,8 @@ static void draw_one(const geom_ctx *c, const bike_design *d,
         HIT_LINE);
     pllsty(1);
     /* Wheels with their radii. */
-    wheel(&g, 0.0, p->rR, "R", -0.75 * PI);
-    wheel(&g, p->w, p->rF, "F", -0.25 * PI);
+    wheel(&g, 0.0, p->rR, "R", -0.75 * BIKE_PI);
+    wheel(&g, p->w, p->rF, "F", -0.25 * BIKE_PI);
 
     /* Inertia ellipses of B and H (light: labels may cross them). */
     {
@@ -534,7 +533,7 @@ static void draw_one(const geom_ctx *c, const bike_design *d,
         (void)snprintf(buf, sizeof(buf), "trail c = %.0f mm", 1000.0 * p->c);
         dimension(&g, p->w, 0.0, gx, 0.0, 0.0, -0.05, buf, BIKE_COL_GREEN);
     } else {
-        place_label(&g, p->w, 0.0, 0.01, -PI / 2.0, "trail c = 0",
+        place_label(&g, p->w, 0.0, 0.01, -BIKE_PI / 2.0, "trail c = 0",
                     BIKE_COL_GREEN);
     }
     (void)snprintf(buf, sizeof(buf), "wheelbase w = %.3f m", p->w);
@@ -548,7 +547,7 @@ static void draw_one(const geom_ctx *c, const bike_design *d,
                   BIKE_COL_VERMILLION);
     }
     tilt(&g, h2x, h2y, p->lambda);
-    place_label(&g, gx - s_end * sl, s_end * cl, 0.01, PI / 2.0,
+    place_label(&g, gx - s_end * sl, s_end * cl, 0.01, BIKE_PI / 2.0,
                 "steer axis", BIKE_COL_GREY);
     /* Mass centres. */
     for (i = 0; i < 4; i++) {
@@ -573,12 +572,12 @@ static void draw_one(const geom_ctx *c, const bike_design *d,
             if (mm[i] > 0.0) {
                 (void)snprintf(buf, sizeof(buf), "%s %.3g kg", nm[i],
                                mm[i]);
-                place_label(&g, mx[i], my[i], r[i], PI / 4.0, buf, mcol[i]);
+                place_label(&g, mx[i], my[i], r[i], BIKE_PI / 4.0, buf, mcol[i]);
             }
         }
         (void)snprintf(buf, sizeof(buf), "total %.4g kg",
                        bike_params_total_mass(p));
-        place_label(&g, xT, -zT, 1.6 * mr, -PI / 4.0, buf,
+        place_label(&g, xT, -zT, 1.6 * mr, -BIKE_PI / 4.0, buf,
                     BIKE_COL_VERMILLION);
         for (i = 0; (i < nlater) && (g.nlabel < MAX_LABEL); i++) {
             g.label[g.nlabel++] = later[i];

@@ -8,7 +8,7 @@
 
 bike_json *bike_report_json_eig(const bike_design *d, const char *path,
                                 const bike_speeds *sp, size_t points,
-                                const bike_stable_set *sweep,
+                                const bike_stable_list *sweep,
                                 const bike_modes_info *modes,
                                 const char *outdir)
 {
@@ -22,7 +22,8 @@ bike_json *bike_report_json_eig(const bike_design *d, const char *path,
     bike_json_put(o, "stable_intervals", bike_json_intervals(&sp->set, 0));
     bike_json_put(o, "stable_interval_kinds",
                   bike_json_intervals(&sp->set, 1));
-    bike_json_put(o, "sweep_intervals", bike_json_intervals(sweep, 0));
+    bike_json_put(o, "sweep_intervals",
+                  bike_json_interval_array(sweep->iv, sweep->n, 0));
     bike_json_put_num(o, "weave_speed", sp->weave);
     bike_json_put_num(o, "capsize_speed", sp->capsize);
     bike_json_put_num(o, "lowest_stable_speed", sp->lowest);

@@ -3,6 +3,7 @@
  * formats setting; lines decimated to the figure's resolution; text
  * widths and legends sized from their text. */
 #define _POSIX_C_SOURCE 200809L
+#include "bike_numeric.h"
 #include "bike_report.h"
 
 #include <math.h>
@@ -483,7 +484,7 @@ void bike_plot_marker(double x, double y, int cross, double size_mm)
         plline(2, ax, by);
     } else {
         for (i = 0; i <= 32; i++) {
-            double t = 2.0 * 3.14159265358979323846 * i / 32.0;
+            double t = 2.0 * BIKE_PI * i / 32.0;
             px[i] = x + sx * cos(t);
             py[i] = y + sy * sin(t);
         }

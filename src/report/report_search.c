@@ -2,6 +2,7 @@
  * bike_report_search.h). */
 #include "bike_report_search.h"
 
+#include "bike_numeric.h"
 #include "bike_report.h"
 #include "bike_report_response.h"
 #include "bike_sim.h"
@@ -12,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double RAD2DEG = 180.0 / 3.14159265358979323846;
+static const double RAD2DEG = 180.0 / BIKE_PI;
 /* Measured and predicted rates further apart than this (relative) get a
  * note on mixed modes. */
 static const double MIX_TOL = 0.2;
@@ -122,11 +123,9 @@ int bike_report_search_files(bike_out *out, const bike_winner *w,
 
 const char *bike_report_search_objective_text(const bike_search_config *c)
 {
-    return (c->objective == BIKE_OBJ_CRUISE)
-               ? "the lower end of the self-stable interval that contains "
-                 "the cruise speed"
-               : "the lowest speed of a self-stable interval at least "
-                 "min_width wide";
+    const bike_search_objective_def *o = bike_search_objective_of(c);
+
+    return (o != NULL) ? o->text : "unknown";
 }
 
 static void intro(bike_doc *d, const bike_winner *w)
@@ -499,13 +498,9 @@ static void verification(bike_doc *d, const bike_winner *w)
     bike_doc_printf(p, " reproduces the stable set above (best.json is a\n"
                        "plain design file).  Time responses start from the "
                        "seed lab's x0 = [5 deg, -2 deg, 0, 0] and run for "
-                       "%g s (ARKODE Dormand-Prince 5(4)); the measured "
-                       "rate is the slope of a least-squares line through "
-                       "the logarithms of the roll-angle peaks over the "
-                       "last three quarters of the run (after the fast "
-                       "modes have died out), the measured frequency half "
-                       "the inverse of their mean spacing.",
-                    BIKE_SIM_DURATION);
+                       "%g s (ARKODE Dormand-Prince 5(4)); for the roll "
+                       "angle y, %s.",
+                    BIKE_SIM_DURATION, bike_num_rate_method());
     verdict(d, v);
     for (i = 0; i < v->nsim; i++) {
         sim_section(d, &v->sim[i]);

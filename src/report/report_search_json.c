@@ -26,14 +26,14 @@ static bike_json *variables_json(const bike_winner *w)
     return o;
 }
 
-/* The objective that ran, from the config's fields (the one place that
- * names it in JSON). */
+/* The objective that ran: its row (bike_search_objectives) and the
+ * config's values. */
 static bike_json *objective_json(const bike_search_config *c)
 {
+    const bike_search_objective_def *row = bike_search_objective_of(c);
     bike_json *o = bike_json_object();
 
-    bike_json_put_str(o, "type",
-                      (c->objective == BIKE_OBJ_CRUISE) ? "cruise" : "lowest");
+    bike_json_put_str(o, "type", (row != NULL) ? row->name : "unknown");
     bike_json_put_str(o, "description",
                       bike_report_search_objective_text(c));
     bike_json_put_num(o, "cruise_speed", c->cruise_speed);

@@ -137,20 +137,27 @@ void bike_text_cell_speed(bike_doc_table *t, double v)
 void bike_text_speed_set(bike_text *b, const bike_stable_set *s, int prec,
                          const char *sep, const char *unit)
 {
+    bike_text_speed_intervals(b, s->iv, s->n, prec, sep, unit);
+}
+
+void bike_text_speed_intervals(bike_text *b, const bike_interval *iv,
+                               size_t n, int prec, const char *sep,
+                               const char *unit)
+{
     size_t i;
 
-    if (s->n == 0) {
+    if (n == 0) {
         bike_text_add(b, "none");
         return;
     }
-    for (i = 0; i < s->n; i++) {
+    for (i = 0; i < n; i++) {
         const char *u = (unit != NULL) ? unit : "";
-        if (isinf(s->iv[i].hi)) {
+        if (isinf(iv[i].hi)) {
             bike_text_add(b, "%s[%.*f, inf)%s", (i > 0) ? sep : "", prec,
-                          s->iv[i].lo, u);
+                          iv[i].lo, u);
         } else {
             bike_text_add(b, "%s[%.*f, %.*f]%s", (i > 0) ? sep : "", prec,
-                          s->iv[i].lo, prec, s->iv[i].hi, u);
+                          iv[i].lo, prec, iv[i].hi, u);
         }
     }
 }
