@@ -70,6 +70,7 @@
  * -Im F(lambda) / F'(lambda), which is the implicit-function derivative.
  */
 #include "bike_measure.h"
+#include "bike_numeric.h"
 
 #include <complex.h>
 #include <math.h>
@@ -83,7 +84,7 @@ typedef double complex cx;
 #define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
 #endif
 
-static const double PI = 3.14159265358979323846;
+static const double PI = BIKE_PI;
 
 /* Complex step: small enough that h^2 vanishes against 1 in double. */
 static const double CSTEP = 1e-30;

@@ -70,12 +70,13 @@
  * second-order agreement with the linear response.
  */
 #include "bike_whipple.h"
+#include "bike_numeric.h"
 
 #include <complex.h>
 #include <math.h>
 #include <string.h>
 
-static const double RAD2DEG = 180.0 / 3.14159265358979323846;
+static const double RAD2DEG = 180.0 / BIKE_PI;
 
 /* ---- the two instantiations of whipple_eom.inc ---------------------- */
 
