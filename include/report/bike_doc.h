@@ -14,7 +14,7 @@
  * separated by a blank line; a figure is NAME.png.  Another back-end (an
  * HTML page with the figures inline) reads the same document, so adding
  * one changes neither a command nor a builder: bike_doc_write writes every
- * format there is.
+ * format there is (Markdown and HTML).
  *
  * Text is copied into the document; nothing is cut.  Memory: the first
  * allocation failure marks the document; every later call does nothing
@@ -136,8 +136,23 @@ void bike_doc_image(bike_doc_inline *t, const char *base, const char *alt);
  * with BIKE_ENOMEM in err when out of memory. */
 char *bike_doc_markdown(const bike_doc *d, bike_err *err);
 
+/* The document as one self-contained HTML5 page (UTF-8) in *page; the
+ * caller frees it.  Nothing in it is loaded from elsewhere: the style sheet is inline
+ * (responsive, with a print style), there is no script, and a
+ * Content-Security-Policy allows data: images only.  Headings get ids and
+ * a table of contents (two or more level-2 headings); figures are
+ * numbered, with the caption (or the alt text) below.  The figures and
+ * images are read from the staging folder of out: NAME.svg inline when
+ * the folder's figure formats (bike_plot_formats) include SVG, else
+ * NAME.png as a data: URI, else a link to NAME.pdf; out NULL: an <img> of
+ * NAME.png beside the page.  Returns BIKE_OK, BIKE_ENOMEM, or BIKE_EIO
+ * when a figure file cannot be read (err names it); *page is NULL then. */
+int bike_doc_html(const bike_doc *d, bike_out *out, char **page,
+                  bike_err *err);
+
 /* Writes the document into the result folder in every format: base.md
- * (Markdown).  Returns BIKE_OK, BIKE_ENOMEM or BIKE_EIO. */
+ * (Markdown) and base.html (bike_doc_html, its figures read from out).
+ * Returns BIKE_OK, BIKE_ENOMEM or BIKE_EIO. */
 int bike_doc_write(bike_out *out, const char *base, const bike_doc *d,
                    bike_err *err);
 

@@ -8,78 +8,12 @@
 #include "bike_doc.h"
 
 #include "bike_text.h"
+#include "doc_int.h"
 
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-typedef enum span_kind {
-    SPAN_TEXT,
-    SPAN_CODE,
-    SPAN_EMPH,
-    SPAN_STRONG,
-    SPAN_LINK,
-    SPAN_IMAGE
-} span_kind;
-
-typedef struct span {
-    span_kind kind;
-    char *text; /* the text; the alt text of an image */
-    char *url;  /* link target; image base name */
-} span;
-
-struct bike_doc_inline {
-    bike_doc *doc;
-    size_t n, cap;
-    span *s;
-};
-
-struct bike_doc_list {
-    bike_doc *doc;
-    size_t n, cap;
-    bike_doc_inline **item;
-};
-
-typedef struct row {
-    bike_doc_inline **cell; /* [ncols] */
-    size_t n;               /* cells added */
-} row;
-
-struct bike_doc_table {
-    bike_doc *doc;
-    size_t ncols;
-    char *align; /* [ncols] 'l', 'c', 'r' or '-' */
-    size_t nrows, cap;
-    row *rows;
-};
-
-typedef enum block_kind {
-    BLOCK_HEADING,
-    BLOCK_PARA,
-    BLOCK_LIST,
-    BLOCK_TABLE,
-    BLOCK_FIGURE,
-    BLOCK_CODE,
-    BLOCK_COMMENT
-} block_kind;
-
-typedef struct block {
-    block_kind kind;
-    int level;              /* heading */
-    bike_doc_inline *text;  /* heading, paragraph */
-    bike_doc_list *list;
-    bike_doc_table *table;
-    char *base, *alt, *caption; /* figure */
-    char *body;             /* code block, comment */
-} block;
-
-struct bike_doc {
-    char *title;
-    size_t n, cap;
-    block **b;
-    int oom;
-};
 
 /* ---- allocation ------------------------------------------------------- */
 
@@ -664,21 +598,6 @@ static void md_table(bike_text *b, const bike_doc_table *t)
     }
 }
 
-/* Whether block b writes anything (an empty paragraph does not). */
-static int md_shown(const block *b)
-{
-    switch (b->kind) {
-    case BLOCK_PARA:
-        return (b->text != NULL) && (b->text->n > 0);
-    case BLOCK_LIST:
-        return (b->list != NULL) && (b->list->n > 0);
-    case BLOCK_TABLE:
-        return (b->table != NULL) && (b->table->nrows > 0);
-    default:
-        return 1;
-    }
-}
-
 static void md_block(bike_text *b, const block *k)
 {
     size_t i;
@@ -737,7 +656,7 @@ char *bike_doc_markdown(const bike_doc *d, bike_err *err)
         return NULL;
     }
     for (i = 0; i < d->n; i++) {
-        if (!md_shown(d->b[i])) {
+        if (!bike_doc_block_shown(d->b[i])) {
             continue;
         }
         if (shown++ > 0) {
@@ -755,20 +674,29 @@ char *bike_doc_markdown(const bike_doc *d, bike_err *err)
 int bike_doc_write(bike_out *out, const char *base, const bike_doc *d,
                    bike_err *err)
 {
+    static const char *const EXT[] = {"md", "html"};
     char name[256];
-    char *md;
-    int st, n;
+    size_t i;
+    int st = BIKE_OK, n;
 
-    n = snprintf(name, sizeof(name), "%s.md", base);
-    if ((n < 0) || ((size_t)n >= sizeof(name))) {
-        return bike_err_set(err, BIKE_EINVAL, "%s: document name too long",
-                            base);
+    for (i = 0; (i < sizeof(EXT) / sizeof(EXT[0])) && (st == BIKE_OK);
+         i++) {
+        char *text = NULL;
+        n = snprintf(name, sizeof(name), "%s.%s", base, EXT[i]);
+        if ((n < 0) || ((size_t)n >= sizeof(name))) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: document name too long", base);
+        }
+        if (i == 0) {
+            text = bike_doc_markdown(d, err);
+            st = (text != NULL) ? BIKE_OK : BIKE_ENOMEM;
+        } else {
+            st = bike_doc_html(d, out, &text, err);
+        }
+        if (st == BIKE_OK) {
+            st = bike_out_write(out, name, text, err);
+        }
+        free(text);
     }
-    md = bike_doc_markdown(d, err);
-    if (md == NULL) {
-        return BIKE_ENOMEM;
-    }
-    st = bike_out_write(out, name, md, err);
-    free(md);
     return st;
 }
