@@ -3,7 +3,9 @@
  *
  * bike_winner_run takes the search result, makes the winner a design
  * (NAME_best), computes the exact stable sets of the winner and the base
- * design over [0, inf), their eigenvalues over BIKE_WINNER_PLOT_VMAX m/s
+ * design over [0, inf), scores the base design as the search scores a
+ * candidate (so that the report sets the two side by side), their
+ * eigenvalues over BIKE_WINNER_PLOT_VMAX m/s
  * for the figure, and verifies the winner (bike_verify.h).  It writes
  * nothing.  Ownership: the config, the path and the search result are the
  * caller's (they must outlive w); the rest is w's: free it with
@@ -32,6 +34,10 @@ typedef struct bike_winner {
     bike_stable_set best_set;       /* exact, [0, inf) */
     bike_stable_set base_set;       /* the base design's */
     double base_x[BIKE_SEARCH_MAX_VARS]; /* the base design's variables */
+    bike_search_eval base_ev;       /* the base design file scored as a
+                                       candidate (x_T, fork offset, its
+                                       lowest stable speed and the weave
+                                       frequency there) */
     bike_speeds_grid base_grid;     /* eigenvalues for the figure */
     bike_speeds_grid best_grid;
     bike_verify v;                  /* the verification and its verdict */

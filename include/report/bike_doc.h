@@ -137,9 +137,9 @@ void bike_doc_image(bike_doc_inline *t, const char *base, const char *alt);
 char *bike_doc_markdown(const bike_doc *d, bike_err *err);
 
 /* The document as one self-contained HTML5 page (UTF-8) in *page; the
- * caller frees it.  Nothing in it is loaded from elsewhere: the style sheet is inline
- * (responsive, with a print style), there is no script, and a
- * Content-Security-Policy allows data: images only.  Headings get ids and
+ * caller frees it.  Nothing in it is loaded from elsewhere: the style
+ * sheet is inline (responsive, with a print style), there is no script,
+ * and a Content-Security-Policy allows data: images only.  Headings get ids and
  * a table of contents (two or more level-2 headings); figures are
  * numbered, with the caption (or the alt text) below.  The figures and
  * images are read from the staging folder of out: NAME.svg inline when

@@ -49,6 +49,18 @@ void bike_text_free(bike_text *b);
 const char *bike_text_num(char *buf, size_t cap, const char *fmt, double x,
                           const char *none);
 
+/* Appends path as a reader wants it: lexically normalized, "." parts and
+ * repeated '/' dropped and "DIR/.." removed
+ * ("designs/searches/../benchmark.json" is "designs/benchmark.json"); a
+ * leading ".." stays, "/.." is "/", an empty result is ".".  (A symbolic
+ * link DIR could make the two name different files; the reports name
+ * files the user gave, relative to the folder they were run in.) */
+void bike_text_path(bike_text *b, const char *path);
+
+/* x to 3 significant digits as people write it: "%.3g", but without an
+ * exponent from 1000 to 1e6 ("2100", not "2.1e+03"); into buf. */
+const char *bike_text_sig3(char *buf, size_t cap, double x);
+
 /* A stable speed set: "[lo, hi]" or "[lo, inf)" with prec decimals,
  * unit (e.g. " m/s", or NULL) after each interval, joined by sep; "none"
  * when empty. */

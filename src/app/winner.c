@@ -32,6 +32,30 @@ static int grid(const bike_params *p, bike_speeds_grid *g, bike_err *err)
     return st;
 }
 
+/* The base design file scored as the search scores a candidate: the
+ * config without variables is the base design itself (its variables'
+ * base values applied would not always be: kR sets IRxx = IRyy / 2).
+ * The weave frequency at its lowest stable speed is included:
+ * bike_search_score computes it when the config bounds it, and an
+ * unreachable bound asks for it without adding a constraint. */
+static int base_eval(const bike_search_file *sf, const double x[],
+                     bike_search_eval *ev, bike_err *err)
+{
+    bike_search_config cfg = sf->cfg;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+
+    if (ws == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    cfg.nvars = 0;
+    if (!(cfg.max_weave_freq > 0.0)) {
+        cfg.max_weave_freq = HUGE_VAL;
+    }
+    (void)bike_search_score(&cfg, ws, x, ev);
+    bike_eig_ws_free(ws);
+    return BIKE_OK;
+}
+
 /* The winner as a design file: its name, description and source. */
 static void best_design(const bike_search_file *sf, const char *cfg_path,
                         const bike_search_result *r, bike_design *best)
@@ -65,6 +89,9 @@ int bike_winner_run(const bike_search_file *sf, const char *cfg_path,
     st = exact_set(&w->best.p, &w->best_set, err);
     if (st == BIKE_OK) {
         st = exact_set(&sf->base.p, &w->base_set, err);
+    }
+    if (st == BIKE_OK) {
+        st = base_eval(sf, w->base_x, &w->base_ev, err);
     }
     if (st == BIKE_OK) {
         st = bike_model_from_params(&w->best.p, &m, err);

@@ -27,6 +27,11 @@ static const double IM_PRINT_ZERO = 1e-6;
 /* |lambda| below this is printed as a zero eigenvalue [1/s]. */
 static const double ZERO_EIG = 1e-9;
 
+/* Real parts this close (relative) are one rate: the gain chooser puts
+ * the slowest closed-loop roots at the same real part, and which of them
+ * is the largest is then a matter of the last bits. */
+static const double TIE_RTOL = 1e-6;
+
 /* ---- files -------------------------------------------------------------- */
 
 static int eig_files(bike_out *out, bike_analysis *a, bike_err *err)
@@ -137,17 +142,20 @@ static void rate_text(bike_doc_inline *t, double re)
 
 static void phase_text(bike_doc_inline *t, const bike_analyze_mode *m)
 {
+    char r[32];
+
     if (!isfinite(m->phase_deg)) {
         bike_doc_printf(t, "pure steer (no roll in the eigenvector)");
     } else if (m->im == 0.0) {
-        bike_doc_printf(t, "steer/roll = %.3g, %s", m->steer_roll,
+        bike_doc_printf(t, "steer/roll = %s, %s",
+                        bike_text_sig3(r, sizeof(r), m->steer_roll),
                         (fabs(m->phase_deg) < 90.0)
                             ? "steer to the same side as the roll"
                             : "steer to the side opposite the roll");
     } else {
-        bike_doc_printf(t, "steer/roll amplitude %.3g, steer %s roll by "
+        bike_doc_printf(t, "steer/roll amplitude %s, steer %s roll by "
                            "%.0f deg",
-                        m->steer_roll,
+                        bike_text_sig3(r, sizeof(r), m->steer_roll),
                         (m->phase_deg >= 0.0) ? "leads" : "lags",
                         fabs(m->phase_deg));
     }
@@ -198,10 +206,55 @@ static size_t dominant(const bike_analyze_mode *m)
     return best;
 }
 
+/* The dominant eigenvalues of re[4], im[4]: the largest real part, and
+ * "a real root" and the pairs' frequencies of every root that shares it
+ * (TIE_RTOL), e.g. "(dominant eigenvalue: rate -0.895 1/s, 1.0459 Hz)" or
+ * "(dominant eigenvalues: rate -0.895 1/s, a real root and a 1.0459 Hz
+ * pair)".  Returns the largest real part. */
+static double dominant_text(bike_doc_inline *p, const double *re,
+                           const double *im)
+{
+    double top = re[0], f[4];
+    size_t j, nreal = 0, npair = 0;
+
+    for (j = 1; j < 4; j++) {
+        top = fmax(top, re[j]);
+    }
+    for (j = 0; j < 4; j++) {
+        if (fabs(re[j] - top) > TIE_RTOL * fmax(fabs(top), ZERO_EIG)) {
+            continue;
+        }
+        if (fabs(im[j]) < IM_PRINT_ZERO) {
+            nreal++;
+        } else if (im[j] > 0.0) {
+            f[npair++] = im[j] / (2.0 * PI);
+        }
+    }
+    if (nreal + npair <= 1) {
+        bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s", top);
+        if (npair == 1) {
+            bike_doc_printf(p, ", %.4f Hz", f[0]);
+        }
+        bike_doc_printf(p, ")");
+        return top;
+    }
+    bike_doc_printf(p, " (dominant eigenvalues: rate %+.3f 1/s,", top);
+    if (nreal > 0) {
+        bike_doc_printf(p, " %s", (nreal == 1) ? "a real root" : "real roots");
+    }
+    for (j = 0; j < npair; j++) {
+        bike_doc_printf(p, "%s a %.4f Hz pair",
+                        ((j > 0) || (nreal > 0)) ? " and" : "", f[j]);
+    }
+    bike_doc_printf(p, ")");
+    return top;
+}
+
 static void measured_text(bike_doc *d, const bike_analyze_measured *s,
-                          const bike_analyze_mode *dom)
+                          const double *re, const double *im)
 {
     bike_doc_inline *p;
+    double top;
 
     if (!s->have) {
         return;
@@ -218,18 +271,15 @@ static void measured_text(bike_doc *d, const bike_analyze_measured *s,
         bike_doc_printf(p, ", oscillation %.4f Hz from zero crossings",
                         s->freq_hz);
     }
-    bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s", dom->re);
-    if (fabs(dom->im) >= IM_PRINT_ZERO) {
-        bike_doc_printf(p, ", %.4f Hz", fabs(dom->im) / (2.0 * PI));
-    }
-    bike_doc_printf(p, ").");
+    top = dominant_text(p, re, im);
+    bike_doc_printf(p, ".");
     if (isfinite(s->rate) &&
-        (fabs(s->rate - dom->re) > MEASURE_RTOL * fabs(dom->re))) {
+        (fabs(s->rate - top) > MEASURE_RTOL * fabs(top))) {
         bike_doc_printf(p, " The reading differs from the dominant rate by "
                            "%.0f%%: the other modes have not died away "
                            "within the run, so the envelope is a sum of "
                            "modes.",
-                        100.0 * fabs(s->rate - dom->re) / fabs(dom->re));
+                        100.0 * fabs(s->rate - top) / fabs(top));
     }
     if (isfinite(s->t_fall)) {
         bike_doc_printf(p, " Roll passes 90 deg at t = %.2f s: the bicycle "
@@ -268,7 +318,23 @@ static void unstable_text(bike_doc_inline *p, const bike_analyze_mode *m,
     bike_doc_printf(p, "Unstable:");
     for (j = 0; j < 4; j++) {
         if ((m[j].re > 0.0) && !((j > 0) && (m[j].im < 0.0))) {
-            bike_doc_printf(p, " the %s mode ", bike_mode_name(m[j].mode));
+            /* Two real roots of one mode (the weave below its onset). */
+            size_t k, same = 0, before = 0;
+            for (k = 0; k < 4; k++) {
+                if ((m[k].mode == m[j].mode) && (m[k].im == 0.0) &&
+                    (m[k].re > 0.0)) {
+                    same++;
+                    before += (k < j);
+                }
+            }
+            if ((m[j].im == 0.0) && (same > 1)) {
+                bike_doc_printf(p, " %s real %s root ",
+                                (before == 0) ? "one" : "the other",
+                                bike_mode_name(m[j].mode));
+            } else {
+                bike_doc_printf(p, " the %s mode ",
+                                bike_mode_name(m[j].mode));
+            }
             rate_text(p, m[j].re);
             if (m[j].im != 0.0) {
                 bike_doc_printf(p, " and oscillates at %.3f Hz (",
@@ -291,7 +357,7 @@ static void regime(bike_doc *d, const bike_analysis *a, size_t i)
     const bike_analyze_mode *m = r->m;
     size_t dom = dominant(m);
     bike_doc_inline *h, *p;
-    char alt[64];
+    char alt[96];
 
     h = bike_doc_heading(d, 3, "%zu. ", i + 1);
     capitalized(h, r->label);
@@ -319,8 +385,17 @@ static void regime(bike_doc *d, const bike_analysis *a, size_t i)
     } else {
         unstable_text(p, m, dom);
     }
-    measured_text(d, &r->meas, &m[dom]);
-    (void)snprintf(alt, sizeof(alt), "simulation at %.3f m/s", r->v);
+    {
+        double re[4], im[4];
+        size_t j;
+        for (j = 0; j < 4; j++) {
+            re[j] = m[j].re;
+            im[j] = m[j].im;
+        }
+        measured_text(d, &r->meas, re, im);
+    }
+    (void)snprintf(alt, sizeof(alt), "Time response at %.3f m/s without "
+                                     "control", r->v);
     bike_doc_figure(d, r->plot, alt, NULL);
 }
 
@@ -355,14 +430,16 @@ static void gain_section(bike_doc *d, const bike_analyze_gain *ag)
     const char *fb = bike_rlocus_feedback_name(g->fb);
     bike_text set = BIKE_TEXT_INIT;
     bike_doc_inline *h;
+    char alt[128];
 
     h = bike_doc_heading(d, 3, "%s", "");
     capitalized(h, fb);
     bike_doc_printf(h, " feedback at %.3g m/s", g->speed);
     bike_text_gain_set(&set, &g->rl.exact, 6, " and ");
     bike_doc_printf(bike_doc_para(d),
-                    "Stabilizing gains (exact, Routh-Hurwitz in k): %s.",
-                    bike_text_str(&set));
+                    "Stabilizing gains (exact, Routh-Hurwitz in k): %s%s%s.",
+                    bike_text_str(&set), (g->rl.exact.n > 0) ? " " : "",
+                    (g->rl.exact.n > 0) ? bike_rlocus_gain_unit(g->fb) : "");
     bike_text_free(&set);
     if (g->outcome != BIKE_RLOCUS_CHOSEN) {
         bike_doc_printf(bike_doc_para(d), "No gain chosen: %s",
@@ -375,21 +452,17 @@ static void gain_section(bike_doc *d, const bike_analyze_gain *ag)
     } else {
         gain_choice(d, ag);
     }
-    bike_doc_figure(d, ag->locus_plot, "root locus", NULL);
+    (void)snprintf(alt, sizeof(alt), "Root locus of %s feedback at %.3g m/s",
+                   fb, g->speed);
+    bike_doc_figure(d, ag->locus_plot, alt, NULL);
     if (ag->meas.have) {
-        bike_analyze_mode dom;
-        size_t j, best = 0;
-        for (j = 1; j < 4; j++) {
-            if (g->rl.cl_re[j] > g->rl.cl_re[best]) {
-                best = j;
-            }
-        }
-        dom.re = g->rl.cl_re[best];
-        dom.im = g->rl.cl_im[best];
-        measured_text(d, &ag->meas, &dom);
+        measured_text(d, &ag->meas, g->rl.cl_re, g->rl.cl_im);
     }
     if (ag->sim_plot[0] != '\0') {
-        bike_doc_figure(d, ag->sim_plot, "closed-loop simulation", NULL);
+        (void)snprintf(alt, sizeof(alt), "Closed-loop time response at "
+                                         "k = %.4g %s",
+                       g->gain, bike_rlocus_gain_unit(g->fb));
+        bike_doc_figure(d, ag->sim_plot, alt, NULL);
     }
 }
 
@@ -404,25 +477,39 @@ static void speeds_section(bike_doc *d, const bike_analysis *a)
     bike_doc_row(t);
     bike_doc_cellf(t, "weave onset v_d");
     speed(bike_doc_cell(t), a->sp.onset);
-    bike_doc_cellf(t, "the two real weave roots meet and turn into an "
-                      "oscillatory pair");
+    bike_doc_cellf(t, "%s", isfinite(a->sp.onset)
+                              ? "the two real weave roots meet and turn "
+                                "into an oscillatory pair"
+                              : "the weave roots do not meet in the "
+                                "range");
     bike_doc_row(t);
     bike_doc_cellf(t, "weave speed v_w");
     speed(bike_doc_cell(t), a->sp.weave);
-    bike_doc_cellf(t, "the weave pair crosses into the left half plane "
-                      "(Hopf): the oscillation stops growing");
+    bike_doc_cellf(t, "%s", isfinite(a->sp.weave)
+                              ? "the weave pair crosses into the left half "
+                                "plane (Hopf): the oscillation stops growing"
+                              : ((a->sp.set.n == 0)
+                                     ? "not self-stable at any speed"
+                                     : "no weave speed: stable from the "
+                                       "lowest speed on"));
     bike_doc_row(t);
     bike_doc_cellf(t, "capsize speed v_c");
     speed(bike_doc_cell(t), a->sp.capsize);
-    bike_doc_cellf(t, "the real capsize root crosses zero: above it the "
-                      "bicycle slowly falls over");
+    bike_doc_cellf(t, "%s", isfinite(a->sp.capsize)
+                              ? "the real capsize root crosses zero: above "
+                                "it the bicycle slowly falls over"
+                              : ((a->sp.set.n == 0)
+                                     ? "not self-stable at any speed"
+                                     : "the capsize root stays negative: "
+                                       "stable at every higher speed (the "
+                                       "capsize condition never fails)"));
     bike_text_speed_set(&set, &a->sp.set, 6, ", ", " m/s");
     bike_doc_printf(bike_doc_para(d),
                     "Self-stable speeds (exact, within %g to %g m/s): %s.",
                     a->o.from, a->o.to, bike_text_str(&set));
     bike_text_free(&set);
     if (a->eig_plot[0] != '\0') {
-        bike_doc_figure(d, a->eig_plot, "eigenvalues vs speed",
+        bike_doc_figure(d, a->eig_plot, "Eigenvalues against speed",
                         "Real parts (top) and imaginary parts (bottom) of "
                         "the four eigenvalues; the green band is the "
                         "self-stable range.");
@@ -440,8 +527,13 @@ static void params_section(bike_doc *d, const bike_analysis *a)
                             "meaning", (const char *)NULL);
     for (i = 0; i < BIKE_NPARAMS; i++) {
         bike_doc_row(t);
+        double x = bike_params_get(&a->d.p, i);
         bike_doc_cellf(t, "%s", tab[i].name);
-        bike_doc_cellf(t, "%.6g", bike_params_get(&a->d.p, i));
+        if (strcmp(tab[i].unit, "rad") == 0) {
+            bike_doc_cellf(t, "%.6g (%.2f deg)", x, x * 180.0 / PI);
+        } else {
+            bike_doc_cellf(t, "%.6g", x);
+        }
         bike_doc_cellf(t, "%s", tab[i].unit);
         bike_doc_cellf(t, "%s", tab[i].description);
     }
@@ -451,12 +543,15 @@ static void params_section(bike_doc *d, const bike_analysis *a)
 
 static void intro(bike_doc *d, const bike_analysis *a)
 {
+    bike_text path = BIKE_TEXT_INIT;
     bike_doc_inline *p;
 
     bike_doc_heading(d, 1, "Analysis of %s", a->d.name);
     p = bike_doc_para(d);
     bike_doc_printf(p, "Design file ");
-    bike_doc_code(p, "%s", a->path);
+    bike_text_path(&path, a->path);
+    bike_doc_code(p, "%s", bike_text_str(&path));
+    bike_text_free(&path);
     bike_doc_printf(p, ".");
     if (a->d.description[0] != '\0') {
         bike_doc_printf(p, " %s.", a->d.description);
@@ -513,7 +608,9 @@ bike_doc *bike_report_analyze_doc(const bike_analysis *a)
     }
     bike_doc_heading(d, 2, "Geometry");
     if (a->geom_plot[0] != '\0') {
-        bike_doc_figure(d, a->geom_plot, "geometry", NULL);
+        char alt[192];
+        (void)snprintf(alt, sizeof(alt), "Geometry of %s", a->d.name);
+        bike_doc_figure(d, a->geom_plot, alt, NULL);
     } else {
         bike_doc_printf(bike_doc_para(d), "Not drawn.");
     }

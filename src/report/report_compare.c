@@ -9,8 +9,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static const double TWO_PI = 6.283185307179586476925286766559;
+static const double RAD2DEG = 57.295779513082320876798154814105;
 
 void bike_report_compare_figures(bike_out *out, const bike_compare *c,
                                  bike_compare_figures *f)
@@ -36,7 +38,7 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
             ser[i].set = it->sp.set;
         }
         if (bike_report_eig_overlay(out, "eigenvalues_overlay",
-                                    "Real parts of the eigenvalues vs speed",
+                                    "Eigenvalues vs speed",
                                     ser, c->n, &err) != BIKE_OK) {
             (void)snprintf(f->overlay_error, sizeof(f->overlay_error), "%s",
                            err.msg);
@@ -44,7 +46,8 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
         free(ser);
     }
     /* One figure per design: the multi-panel figure of the report module
-     * gets cramped beyond one panel; compare.md sets them side by side. */
+     * gets cramped beyond one panel; compare.md shows them one below the
+     * other. */
     for (i = 0; (i < c->n) && (f->geom_error[0] == '\0'); i++) {
         char name[32], title[192];
         (void)snprintf(name, sizeof(name), "geometry_%zu", i + 1);
@@ -61,16 +64,19 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
 static void main_table(bike_doc *d, const bike_compare *c)
 {
     bike_doc_table *t = bike_doc_table_head(
-        d, NULL, "design", "file", "self-stable [m/s]", "weave [m/s]",
-        "capsize [m/s]", "lowest [m/s]", "f_w [Hz]", "mass [kg]", "xT [m]",
-        "zT [m]", (const char *)NULL);
+        d, "---rrrrrrr", "design", "file", "self-stable [m/s]", "weave [m/s]",
+        "capsize [m/s]", "lowest [m/s]", "f_w [Hz]", "mass [kg]", "x_T [m]",
+        "z_T [m]", (const char *)NULL);
+    bike_text path = BIKE_TEXT_INIT;
     size_t i;
 
     for (i = 0; i < c->n; i++) {
         const bike_compare_item *it = &c->it[i];
         bike_doc_row(t);
+        bike_text_path(&path, it->path);
         bike_doc_cellf(t, "%s", it->d.name);
-        bike_doc_code(bike_doc_cell(t), "%s", it->path);
+        bike_doc_code(bike_doc_cell(t), "%s", bike_text_str(&path));
+        bike_text_free(&path);
         bike_text_cell_speed_set(t, &it->sp.set, 3);
         bike_text_cell_speed(t, it->sp.weave);
         bike_text_cell_speed(t, it->sp.capsize);
@@ -78,7 +84,7 @@ static void main_table(bike_doc *d, const bike_compare *c)
         if (isfinite(it->weave_im)) {
             bike_doc_cellf(t, "%.4f", it->weave_im / TWO_PI);
         } else {
-            bike_doc_cellf(t, "-");
+            bike_doc_cellf(t, "n/a");
         }
         bike_doc_cellf(t, "%.3f", it->mass);
         bike_doc_cellf(t, "%.4f", it->xT);
@@ -86,13 +92,38 @@ static void main_table(bike_doc *d, const bike_compare *c)
     }
 }
 
-/* Whether parameter k differs in some design from the first. */
+/* Parameter k of design i as shown: "%.6g", radians also in degrees. */
+static void param_text(char *buf, size_t cap, const bike_compare *c,
+                       size_t i, size_t k)
+{
+    double x = bike_params_get(&c->it[i].d.p, k);
+
+    if (strcmp(bike_params_table()[k].unit, "rad") == 0) {
+        (void)snprintf(buf, cap, "%.6g (%.2f deg)", x, x * RAD2DEG);
+    } else {
+        (void)snprintf(buf, cap, "%.6g", x);
+    }
+}
+
+/* Whether parameter k of design i differs from the first design's at the
+ * digits shown (a value at a search bound, -0.9000000000000046 against
+ * -0.9, is not marked). */
+static int shown_differs(const bike_compare *c, size_t i, size_t k)
+{
+    char a[64], b[64];
+
+    param_text(a, sizeof(a), c, 0, k);
+    param_text(b, sizeof(b), c, i, k);
+    return strcmp(a, b) != 0;
+}
+
+/* Whether parameter k differs visibly in some design from the first. */
 static int any_differs(const bike_compare *c, size_t k)
 {
     size_t i;
 
     for (i = 1; i < c->n; i++) {
-        if (bike_compare_differs(c, i, k)) {
+        if (shown_differs(c, i, k)) {
             return 1;
         }
     }
@@ -131,9 +162,10 @@ static void params_table(bike_doc *d, const bike_compare *c)
         bike_doc_cellf(t, "%s", tab[k].name);
         bike_doc_cellf(t, "%s", tab[k].unit);
         for (i = 0; i < c->n; i++) {
-            bike_doc_cellf(t, "%.6g%s", bike_params_get(&c->it[i].d.p, k),
-                           ((i > 0) && bike_compare_differs(c, i, k)) ? " *"
-                                                                      : "");
+            char v[64];
+            param_text(v, sizeof(v), c, i, k);
+            bike_doc_cellf(t, "%s%s", v,
+                           ((i > 0) && shown_differs(c, i, k)) ? " *" : "");
         }
     }
     if (t == NULL) {
@@ -142,23 +174,27 @@ static void params_table(bike_doc *d, const bike_compare *c)
     } else {
         p = bike_doc_para(d);
         bike_doc_code(p, "*");
-        bike_doc_printf(p, ": differs from %s.", c->it[0].d.name);
+        bike_doc_printf(p, ": differs from %s in the digits shown (the "
+                           "other parameters agree to 6 significant digits; "
+                           "compare.json lists every difference).",
+                        c->it[0].d.name);
     }
 }
 
 static void figures(bike_doc *d, const bike_compare *c,
                     const bike_compare_figures *f)
 {
-    bike_doc_table *t;
     size_t i;
 
     bike_doc_heading(d, 2, "Eigenvalues");
     if (f->overlay_error[0] == '\0') {
-        bike_doc_printf(bike_doc_para(d),
-                        "Real parts of the eigenvalues against speed, one "
-                        "colour per design; the bars under the axis mark "
-                        "each design's self-stable range.");
-        bike_doc_figure(d, "eigenvalues_overlay", "eigenvalues", NULL);
+        bike_doc_figure(d, "eigenvalues_overlay",
+                        "Eigenvalues against speed, every design",
+                        "Eigenvalues against speed, one colour per design, "
+                        "the line style naming the mode: real parts "
+                        "(middle) and imaginary parts (bottom); the bars on "
+                        "top mark each design's self-stable range, "
+                        "labelled with its ends.");
     } else {
         bike_doc_printf(bike_doc_para(d), "Figure not available: %s",
                         f->overlay_error);
@@ -171,19 +207,14 @@ static void figures(bike_doc *d, const bike_compare *c,
     }
     bike_doc_printf(bike_doc_para(d),
                     "Side views to scale: wheels, rear frame and fork, "
-                    "steer axis with the trail, mass centres with their "
-                    "masses.");
-    t = bike_doc_table_new(d, c->n, NULL);
-    bike_doc_row(t);
-    for (i = 0; i < c->n; i++) {
-        bike_doc_cellf(t, "%s", c->it[i].d.name);
-    }
-    bike_doc_row(t);
+                    "steer axis with the trail and the fork offset, mass "
+                    "centres with their masses, and the inertia ellipses "
+                    "of the rear and the front frame.");
     for (i = 0; i < c->n; i++) {
         char base[32], alt[160];
         (void)snprintf(base, sizeof(base), "geometry_%zu", i + 1);
-        (void)snprintf(alt, sizeof(alt), "geometry of %s", c->it[i].d.name);
-        bike_doc_image(bike_doc_cell(t), base, alt);
+        (void)snprintf(alt, sizeof(alt), "Geometry of %s", c->it[i].d.name);
+        bike_doc_figure(d, base, alt, NULL);
     }
 }
 
@@ -199,8 +230,9 @@ bike_doc *bike_report_compare_doc(const bike_compare *c,
                     "conditions of the characteristic polynomial), listed "
                     "where they meet %g to %g m/s. f_w is the weave "
                     "frequency |Im(lambda)|/(2 pi) at the lowest stable "
-                    "speed; the mass centre is in the benchmark frame (x "
-                    "forward from the rear contact, z down).",
+                    "speed (n/a: no stable speed); the total mass centre "
+                    "x_T, z_T is in the benchmark frame (x forward from the "
+                    "rear contact, z down).",
                     c->from, c->to);
     main_table(d, c);
     params_table(d, c);

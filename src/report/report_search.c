@@ -120,6 +120,22 @@ int bike_report_search_files(bike_out *out, const bike_winner *w,
 
 /* ---- report.md: the search ---------------------------------------------- */
 
+/* An angle cell: "0.314159 rad (18.00 deg)". */
+static void angle_cell(bike_doc_table *t, double rad)
+{
+    bike_doc_cellf(t, "%.6g rad (%.2f deg)", rad, rad * RAD2DEG);
+}
+
+/* A value of a variable of unit unit: radians also in degrees. */
+static void var_cell(bike_doc_table *t, const char *unit, double x)
+{
+    if (strcmp(unit, "rad") == 0) {
+        bike_doc_cellf(t, "%.6g (%.2f deg)", x, x * RAD2DEG);
+    } else {
+        bike_doc_cellf(t, "%.6g", x);
+    }
+}
+
 const char *bike_report_search_objective_text(const bike_search_config *c)
 {
     return (c->objective == BIKE_OBJ_CRUISE)
@@ -127,6 +143,16 @@ const char *bike_report_search_objective_text(const bike_search_config *c)
                  "the cruise speed"
                : "the lowest speed of a self-stable interval at least "
                  "min_width wide";
+}
+
+/* A file name as inline code, normalized (bike_text_path). */
+static void path_code(bike_doc_inline *p, const char *path)
+{
+    bike_text b = BIKE_TEXT_INIT;
+
+    bike_text_path(&b, path);
+    bike_doc_code(p, "%s", bike_text_str(&b));
+    bike_text_free(&b);
 }
 
 static void intro(bike_doc *d, const bike_winner *w)
@@ -141,9 +167,9 @@ static void intro(bike_doc *d, const bike_winner *w)
     }
     p = bike_doc_para(d);
     bike_doc_printf(p, "Config ");
-    bike_doc_code(p, "%s", w->cfg_path);
+    path_code(p, w->cfg_path);
     bike_doc_printf(p, ", base design ");
-    bike_doc_code(p, "%s", sf->base_path);
+    path_code(p, sf->base_path);
     bike_doc_printf(p, " (%s).  Objective: %s (cruise speed %g m/s",
                     sf->base.name, bike_report_search_objective_text(c),
                     c->cruise_speed);
@@ -153,23 +179,62 @@ static void intro(bike_doc *d, const bike_winner *w)
     bike_doc_printf(p, "), scored with the %s stable set.",
                     (c->scorer == BIKE_SCORER_EXACT) ? "exact (Routh-Hurwitz)"
                                                      : "swept");
-    bike_doc_printf(bike_doc_para(d),
-                    "NLopt %s then %s, %zu starts x %zu evaluations, seed "
-                    "%lu: %zu evaluations in %.2f s.",
-                    c->global_alg,
-                    (c->local_alg[0] != '\0') ? c->local_alg : "none",
-                    c->starts, c->max_evals, c->seed, w->r->evaluations,
-                    w->seconds);
+    bike_doc_printf(p, "  Constraints: the total mass centre strictly "
+                       "between the wheel contacts (0 < x_T < w)");
+    if (c->has_offset) {
+        bike_doc_printf(p, ", fork offset from %g to %g mm",
+                        1000.0 * c->offset_lo, 1000.0 * c->offset_hi);
+    }
+    if (c->sigma > 0.0) {
+        bike_doc_printf(p, ", a stability margin: stable means every real "
+                           "part <= -%g 1/s",
+                        c->sigma);
+    }
+    if (c->max_weave_freq > 0.0) {
+        bike_doc_printf(p, ", weave frequency at the lowest stable speed "
+                           "at most %g Hz",
+                        c->max_weave_freq);
+    }
+    bike_doc_printf(p, ".");
+    /* The run time is in summary.json: it changes from run to run. */
+    if (c->local_alg[0] != '\0') {
+        bike_doc_printf(bike_doc_para(d),
+                        "NLopt %s then %s, %zu starts of at most %zu "
+                        "evaluations each, seed %lu: %zu evaluations in "
+                        "all.",
+                        c->global_alg, c->local_alg, c->starts,
+                        c->max_evals, c->seed, w->r->evaluations);
+    } else {
+        bike_doc_printf(bike_doc_para(d),
+                        "NLopt %s, %zu starts of at most %zu evaluations "
+                        "each, seed %lu: %zu evaluations in all.",
+                        c->global_alg, c->starts, c->max_evals, c->seed,
+                        w->r->evaluations);
+    }
+}
+
+/* A cell of a number with fmt, or "n/a (why)" when it is not finite. */
+static void num_cell(bike_doc_table *t, const char *fmt, double x,
+                     const char *why)
+{
+    if (isfinite(x)) {
+        bike_doc_cellf(t, fmt, x);
+    } else {
+        bike_doc_cellf(t, "n/a (%s)", why);
+    }
 }
 
 static void result(bike_doc *d, const bike_winner *w)
 {
     const bike_search_candidate *c = &w->r->top[0];
+    const bike_search_eval *be = &w->base_ev;
+    bike_text set = BIKE_TEXT_INIT;
     bike_doc_inline *p;
     bike_doc_table *t;
 
     bike_doc_heading(d, 2, "Result");
     p = bike_doc_para(d);
+    bike_text_speed_set(&set, &w->base_set, 6, " and ", " m/s");
     if (c->ev.feasible) {
         bike_doc_printf(p, "The winner (");
         bike_doc_code(p, "best.json");
@@ -180,87 +245,131 @@ static void result(bike_doc *d, const bike_winner *w)
         } else {
             bike_doc_printf(p, " at every higher speed");
         }
-        bike_doc_printf(p, "; the base design from %s.",
-                        (w->base_set.n > 0) ? "the table below"
-                                            : "no speed");
+        bike_doc_printf(p, "; the base design (%s) is self-stable %s%s.",
+                        w->sf->base.name,
+                        (w->base_set.n > 0) ? "in " : "at no speed",
+                        (w->base_set.n > 0) ? bike_text_str(&set) : "");
     } else {
         bike_doc_strong(p, "No design met the objective and every "
                            "constraint.");
         bike_doc_printf(p, " The best candidate is shown (score %.6g).",
                         c->ev.score);
     }
-    t = bike_doc_table_head(d, NULL, "", "base", "winner",
+    bike_text_free(&set);
+    t = bike_doc_table_head(d, "-rr", "", "base", "winner",
                             (const char *)NULL);
     bike_doc_row(t);
     bike_doc_cellf(t, "self-stable speeds [m/s] (exact)");
     bike_text_cell_speed_set(t, &w->base_set, 6);
     bike_text_cell_speed_set(t, &w->best_set, 6);
     bike_doc_row(t);
-    bike_doc_cellf(t, "weave frequency at the lowest stable speed [Hz]");
-    bike_doc_cell(t);
-    bike_doc_cellf(t, "%.4f", c->ev.weave_freq);
+    bike_doc_cellf(t, "lowest speed of the objective [m/s]");
+    num_cell(t, "%.6f", be->lowest, "no stable interval that meets it");
+    num_cell(t, "%.6f", c->ev.lowest, "no stable interval that meets it");
     bike_doc_row(t);
-    bike_doc_cellf(t, "total mass centre x_T [m] (0 < x_T < w = %.4f)",
-                   c->p.w);
-    bike_doc_cell(t);
-    bike_doc_cellf(t, "%.4f", c->ev.xT);
+    bike_doc_cellf(t, "weave frequency at that speed [Hz]");
+    num_cell(t, "%.4f", be->weave_freq, "no such speed");
+    num_cell(t, "%.4f", c->ev.weave_freq, "no such speed");
     bike_doc_row(t);
-    bike_doc_cellf(t, "fork offset [m]");
-    bike_doc_cell(t);
-    bike_doc_cellf(t, "%.4f", c->ev.fork_offset);
+    bike_doc_cellf(t, "total mass centre x_T [m] (inside 0 < x_T < w)");
+    bike_doc_cellf(t, "%.4f (w = %.4f)", be->xT, w->sf->base.p.w);
+    bike_doc_cellf(t, "%.4f (w = %.4f)", c->ev.xT, c->p.w);
+    bike_doc_row(t);
+    bike_doc_cellf(t, "fork offset [mm]");
+    bike_doc_cellf(t, "%.1f", 1000.0 * be->fork_offset);
+    bike_doc_cellf(t, "%.1f", 1000.0 * c->ev.fork_offset);
+    bike_doc_row(t);
+    bike_doc_cellf(t, "steer axis tilt lambda");
+    angle_cell(t, w->sf->base.p.lambda);
+    angle_cell(t, c->p.lambda);
 }
 
 static void variables(bike_doc *d, const bike_winner *w)
 {
     const bike_search_config *c = &w->sf->cfg;
     const bike_search_result *r = w->r;
+    bike_doc_inline *p;
     bike_doc_table *t;
     size_t i;
 
     bike_doc_heading(d, 3, "Variables");
-    t = bike_doc_table_head(d, NULL, "variable", "unit", "lower", "upper",
-                            "base", "winner", "bound", (const char *)NULL);
+    t = bike_doc_table_head(d, "--rrrr-", "variable", "unit", "lower",
+                            "upper", "base", "winner", "at a bound",
+                            (const char *)NULL);
     for (i = 0; i < c->nvars; i++) {
+        const char *unit = bike_search_var_unit(&c->var[i]);
         bike_doc_row(t);
         bike_doc_cellf(t, "%s", c->var[i].name);
-        bike_doc_cellf(t, "%s", bike_search_var_unit(&c->var[i]));
-        bike_doc_cellf(t, "%.6g", c->var[i].lo);
-        bike_doc_cellf(t, "%.6g", c->var[i].hi);
-        bike_doc_cellf(t, "%.6g", w->base_x[i]);
-        bike_doc_cellf(t, "%.6g", r->top[0].x[i]);
+        bike_doc_cellf(t, "%s", (unit[0] != '\0') ? unit : "1");
+        var_cell(t, unit, c->var[i].lo);
+        var_cell(t, unit, c->var[i].hi);
+        var_cell(t, unit, w->base_x[i]);
+        var_cell(t, unit, r->top[0].x[i]);
         if (r->at_lower[i] || r->at_upper[i]) {
             bike_doc_strong(bike_doc_cell(t), "%s",
                             r->at_lower[i] ? "lower" : "upper");
+        } else {
+            bike_doc_cellf(t, "no");
         }
     }
+    p = NULL;
+    for (i = 0; i < c->nvars; i++) {
+        if ((w->base_x[i] < c->var[i].lo) || (w->base_x[i] > c->var[i].hi)) {
+            if (p == NULL) {
+                p = bike_doc_para(d);
+                bike_doc_printf(p, "The base design lies outside the bounds "
+                                   "of ");
+            } else {
+                bike_doc_printf(p, ", ");
+            }
+            bike_doc_code(p, "%s", c->var[i].name);
+        }
+    }
+    if (p != NULL) {
+        bike_doc_printf(p, ": the search looks only inside them.");
+    }
+    bike_doc_printf(bike_doc_para(d),
+                    "At a bound: within %g%% of the range from it.",
+                    100.0 * BIKE_SEARCH_BOUND_TOL);
 }
 
-static void candidates(bike_doc *d, const bike_search_result *r)
+static void candidates(bike_doc *d, const bike_winner *w)
 {
+    const bike_search_result *r = w->r;
     bike_doc_table *t;
     size_t i;
 
     bike_doc_heading(d, 3, "Top candidates");
-    t = bike_doc_table_head(d, NULL, "rank", "start",
+    t = bike_doc_table_head(d, "rrrr-", "rank", "start",
                             "lowest stable speed [m/s]", "upper end [m/s]",
                             "feasible", (const char *)NULL);
     for (i = 0; i < r->ntop; i++) {
+        const bike_search_eval *ev = &r->top[i].ev;
         bike_doc_row(t);
         bike_doc_cellf(t, "%zu", i + 1);
         bike_doc_cellf(t, "%zu", r->top[i].start);
-        bike_doc_cellf(t, "%.8f", r->top[i].ev.lowest);
-        bike_doc_cellf(t, "%.6g", r->top[i].ev.upper);
-        bike_doc_cellf(t, "%s", r->top[i].ev.feasible ? "yes" : "no");
+        num_cell(t, "%.6f", ev->lowest, "none");
+        if (isinf(ev->upper)) {
+            bike_doc_cellf(t, "inf (stable at every higher speed)");
+        } else {
+            num_cell(t, "%.6f", ev->upper, "none");
+        }
+        bike_doc_cellf(t, "%s", ev->feasible ? "yes" : "no");
     }
+    bike_doc_printf(bike_doc_para(d),
+                    "A candidate is listed when some variable differs from "
+                    "that of every better candidate by more than %g%% of "
+                    "its range.",
+                    100.0 * w->sf->cfg.distinct);
     bike_doc_heading(d, 3, "Starts");
-    t = bike_doc_table_head(d, NULL, "start", "seed", "evaluations",
+    t = bike_doc_table_head(d, "rrrr", "start", "seed", "evaluations",
                             "best score", (const char *)NULL);
     for (i = 0; i < r->nstarts; i++) {
         bike_doc_row(t);
         bike_doc_cellf(t, "%zu", i);
         bike_doc_cellf(t, "%lu", r->starts[i].seed);
         bike_doc_cellf(t, "%zu", r->starts[i].evals);
-        bike_doc_cellf(t, "%.10g", r->starts[i].best);
+        bike_doc_cellf(t, "%.6f", r->starts[i].best);
     }
 }
 
@@ -413,7 +522,7 @@ static void chosen_gain(bike_doc *d, const bike_verify_gain *g)
 
     bike_doc_printf(p, "Chosen gain ");
     bike_doc_strong(p, "k = %.4g %s", g->g.gain, unit);
-    bike_doc_printf(p, ": %s  Closed-loop eigenvalues [1/s]: ",
+    bike_doc_printf(p, ".  %s  Closed-loop eigenvalues [1/s]: ",
                     bike_rlocus_sign_meaning(g->fb, g->g.gain));
     eigs_text(p, r->cl_re, r->cl_im);
     bike_doc_printf(p, " (slowest decay rate %.4f 1/s, every |Im| <= %g "
@@ -498,7 +607,8 @@ static void verification(bike_doc *d, const bike_winner *w)
     bike_doc_code(p, "bikedesign eig best.json");
     bike_doc_printf(p, " reproduces the stable set above (best.json is a\n"
                        "plain design file).  Time responses start from the "
-                       "seed lab's x0 = [5 deg, -2 deg, 0, 0] and run for "
+                       "seed lab's x0 = [5 deg, -2 deg, 0 deg/s, 0 deg/s] "
+                       "and run for "
                        "%g s (ARKODE Dormand-Prince 5(4)); the measured "
                        "rate is the slope of a least-squares line through "
                        "the logarithms of the roll-angle peaks over the "
@@ -522,12 +632,14 @@ bike_doc *bike_report_search_doc(const bike_winner *w)
     intro(d, w);
     result(d, w);
     variables(d, w);
-    candidates(d, w->r);
+    candidates(d, w);
     bike_doc_heading(d, 2, "Figures");
     bike_doc_figure(d, "eigenvalues",
-                    "Real parts of the eigenvalues against speed, winner and "
-                    "base",
-                    NULL);
+                    "Eigenvalues against speed, winner and base design",
+                    "Eigenvalues of the winner and of the base design "
+                    "against speed: real parts (one colour per design, "
+                    "line style by mode) and imaginary parts; the bars "
+                    "mark each design's self-stable range.");
     bike_doc_figure(d, "geometry",
                     "Geometry of the base design and the winner", NULL);
     verification(d, w);

@@ -178,3 +178,70 @@ void bike_text_gain_set(bike_text *b, const bike_rlocus_set *s, int prec,
         }
     }
 }
+
+void bike_text_path(bike_text *b, const char *path)
+{
+    const char *s = path;
+    size_t *part, nparts = 0, k, nlen = strlen(path), cap = nlen / 2 + 2;
+    size_t *plen;
+    int absolute = (path[0] == '/'), shown = 0;
+
+    part = malloc(cap * sizeof(*part));
+    plen = malloc(cap * sizeof(*plen));
+    if ((part == NULL) || (plen == NULL)) {
+        free(part);
+        free(plen);
+        b->oom = 1;
+        return;
+    }
+    /* A stack of the parts kept (offset and length in path). */
+    while (*s != '\0') {
+        size_t n;
+        while (*s == '/') {
+            s++;
+        }
+        n = strcspn(s, "/");
+        if ((n == 0) || ((n == 1) && (s[0] == '.'))) {
+            /* empty or ".": nothing */
+        } else if ((n == 2) && (s[0] == '.') && (s[1] == '.')) {
+            if ((nparts > 0) && !((plen[nparts - 1] == 2) &&
+                                  (path[part[nparts - 1]] == '.') &&
+                                  (path[part[nparts - 1] + 1] == '.'))) {
+                nparts--;
+            } else if (!absolute) {
+                part[nparts] = (size_t)(s - path);
+                plen[nparts++] = n;
+            }
+        } else {
+            part[nparts] = (size_t)(s - path);
+            plen[nparts++] = n;
+        }
+        s += n;
+    }
+    if (absolute) {
+        bike_text_add(b, "/");
+        shown = 1;
+    }
+    for (k = 0; k < nparts; k++) {
+        if (k > 0) {
+            bike_text_add(b, "/");
+        }
+        bike_text_addn(b, path + part[k], plen[k]);
+        shown = 1;
+    }
+    if (!shown) {
+        bike_text_add(b, ".");
+    }
+    free(part);
+    free(plen);
+}
+
+const char *bike_text_sig3(char *buf, size_t cap, double x)
+{
+    (void)snprintf(buf, cap, "%.3g", x);
+    if ((strchr(buf, 'e') != NULL) && (fabs(x) >= 1000.0) &&
+        (fabs(x) < 1e6)) {
+        (void)snprintf(buf, cap, "%.0f", strtod(buf, NULL));
+    }
+    return buf;
+}
