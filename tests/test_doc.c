@@ -193,6 +193,38 @@ static void test_set_text(void **state)
     free(out);
 }
 
+/* Paths as a reader wants them (lexical normalization) and numbers to 3
+ * significant digits without an exponent below a million. */
+static void test_path_and_sig3(void **state)
+{
+    static const char *const CASES[][2] = {
+        {"designs/searches/../benchmark.json", "designs/benchmark.json"},
+        {"./a//b/./c.json", "a/b/c.json"},
+        {"../../x/../y.json", "../../y.json"},
+        {"a/../../b", "../b"},
+        {"/tmp/../x", "/x"},
+        {"/..", "/"},
+        {"a/..", "."},
+        {"", "."},
+        {"plain.json", "plain.json"}};
+    char buf[32];
+    size_t i;
+
+    (void)state;
+    for (i = 0; i < sizeof(CASES) / sizeof(CASES[0]); i++) {
+        bike_text b = BIKE_TEXT_INIT;
+        bike_text_path(&b, CASES[i][0]);
+        assert_string_equal(bike_text_str(&b), CASES[i][1]);
+        bike_text_free(&b);
+    }
+    assert_string_equal(bike_text_sig3(buf, sizeof(buf), 2095.3), "2100");
+    assert_string_equal(bike_text_sig3(buf, sizeof(buf), -758.4), "-758");
+    assert_string_equal(bike_text_sig3(buf, sizeof(buf), 0.93), "0.93");
+    assert_string_equal(bike_text_sig3(buf, sizeof(buf), 2.5e6), "2.5e+06");
+    assert_string_equal(bike_text_sig3(buf, sizeof(buf), 4.2e-5),
+                        "4.2e-05");
+}
+
 /* ---- HTML --------------------------------------------------------------- */
 
 /* Whether needle occurs in hay exactly n times. */
@@ -444,6 +476,7 @@ int main(void)
         cmocka_unit_test(test_no_truncation),
         cmocka_unit_test(test_failure_reported),
         cmocka_unit_test(test_set_text),
+        cmocka_unit_test(test_path_and_sig3),
         cmocka_unit_test(test_html_blocks),
         cmocka_unit_test(test_html_svg),
         cmocka_unit_test(test_html_png_pdf),
