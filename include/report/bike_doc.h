@@ -150,9 +150,19 @@ char *bike_doc_markdown(const bike_doc *d, bike_err *err);
 int bike_doc_html(const bike_doc *d, bike_out *out, char **page,
                   bike_err *err);
 
+/* Prints base.html of the staging folder of out into base.pdf there with
+ * a headless browser (Debian's /usr/bin/chromium, or $BIKE_CHROMIUM): its
+ * print style, A4; its own process group, a fresh profile, a time limit;
+ * the PDF's two dates set to 2000-01-01 so that the same page gives the
+ * same bytes.  BIKE_EFAIL (err says why) when there is no browser, it
+ * fails or takes too long; BIKE_EIO when a file cannot be read or
+ * written. */
+int bike_doc_pdf(bike_out *out, const char *base, bike_err *err);
+
 /* Writes the document into the result folder in every format: base.md
- * (Markdown) and base.html (bike_doc_html, its figures read from out).
- * Returns BIKE_OK, BIKE_ENOMEM or BIKE_EIO. */
+ * (Markdown), base.html (bike_doc_html, its figures read from out), and
+ * base.pdf (bike_doc_pdf) when the folder's figure formats include PDF.
+ * Returns BIKE_OK, BIKE_ENOMEM, BIKE_EIO or (the PDF) BIKE_EFAIL. */
 int bike_doc_write(bike_out *out, const char *base, const bike_doc *d,
                    bike_err *err);
 

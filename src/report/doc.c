@@ -7,6 +7,7 @@
  * return NULL and the adders do nothing. */
 #include "bike_doc.h"
 
+#include "bike_report.h"
 #include "bike_text.h"
 #include "doc_int.h"
 
@@ -697,6 +698,9 @@ int bike_doc_write(bike_out *out, const char *base, const bike_doc *d,
             st = bike_out_write(out, name, text, err);
         }
         free(text);
+    }
+    if ((st == BIKE_OK) && (bike_plot_formats(out) & BIKE_PLOT_PDF)) {
+        st = bike_doc_pdf(out, base, err);
     }
     return st;
 }

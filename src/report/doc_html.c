@@ -72,7 +72,7 @@ static const char CSS[] =
     "main{padding:.6rem .75rem 2rem}h1{font-size:1.45rem}"
     "h2{font-size:1.25rem}table{width:max-content}"
     "th,td{max-width:14em;padding:.25rem .4rem}}\n"
-    "@media print{@page{margin:14mm}"
+    "@media print{@page{size:A4;margin:14mm}"
     "body{font-size:10pt;color:#000}main{max-width:none;padding:0}"
     "a{color:inherit;text-decoration:none}"
     "nav.toc{background:none}"

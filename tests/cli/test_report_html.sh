@@ -1,8 +1,10 @@
 #!/bin/sh
 # test_report_html.sh: report.html beside every report.md (analyze,
 # search, compare: compare.html), self-contained (nothing to fetch: no
-# src= but data: URIs, no script, a Content-Security-Policy), the same
-# bytes on a second run, the PNG as a data: URI under --formats png; then
+# src= but data: URIs, no script, a Content-Security-Policy), the PNG as a
+# data: URI under --formats png; with pdf in --formats also report.pdf,
+# printed by the browser, its dates fixed; the page and the PDF the same
+# bytes on a second run; no browser: exit 1 naming it, nothing written; then
 # every page in headless Chromium (tests/report/page_check.py): no console
 # error, every figure drawn at its aspect, as many figures and tables as
 # the Markdown, no sideways scrolling on a phone.  Screenshots go to
@@ -29,8 +31,8 @@ expect_exit "search writes its report" 0 "$BIKE" search "$TMP/s/small.json" \
     --out "$TMP/search" --quiet
 expect_exit "compare writes its report" 0 "$BIKE" compare \
     designs/benchmark.json designs/tms.json --out "$TMP/compare"
-expect_exit "analyze --formats png" 0 "$BIKE" analyze designs/tms.json \
-    --formats png --out "$TMP/png"
+expect_exit "analyze --formats png,pdf" 0 "$BIKE" analyze designs/tms.json \
+    --formats png,pdf --out "$TMP/png"
 
 pages="$TMP/analyze/report.html $TMP/search/report.html
        $TMP/compare/compare.html $TMP/png/report.html"
@@ -71,14 +73,35 @@ else
     not_ok "--formats png: figures as PNG data: URIs" \
         "$(grep -c 'data:image/png' "$TMP/png/report.html")"
 fi
-# Deterministic: the same page on a second run.
-expect_exit "analyze again" 0 "$BIKE" analyze designs/benchmark.json \
-    --out "$TMP/analyze2"
-if cmp -s "$TMP/analyze/report.html" "$TMP/analyze2/report.html"; then
-    ok "report.html is the same on a second run"
+# The PDF: printed, several A4 pages, its dates fixed.
+pdf=$TMP/png/report.pdf
+if [ "$(head -c 5 "$pdf" 2>/dev/null)" = "%PDF-" ]; then
+    ok "report.pdf written"
 else
-    not_ok "report.html is the same on a second run" "differs"
+    not_ok "report.pdf written" "$(ls "$TMP/png")"
 fi
+npages=$(python3 -c "import re,sys; print(len(re.findall(rb'/Type\s*/Page\b(?!s)', open(sys.argv[1],'rb').read())))" "$pdf" 2>/dev/null)
+[ "${npages:-0}" -ge 4 ] && ok "report.pdf: $npages pages" ||
+    not_ok "report.pdf has pages" "${npages:-none}"
+dates=$(grep -ac "Date (D:20000101000000" "$pdf")
+[ "$dates" -ge 1 ] && ok "report.pdf: dates fixed" ||
+    not_ok "report.pdf: dates fixed" "$(grep -ao 'Date (D:[0-9]*' "$pdf")"
+# Deterministic: the same page and PDF on a second run.
+expect_exit "analyze again" 0 "$BIKE" analyze designs/tms.json \
+    --formats png,pdf --out "$TMP/png2"
+for f in report.html report.pdf; do
+    if cmp -s "$TMP/png/$f" "$TMP/png2/$f"; then
+        ok "$f is the same on a second run"
+    else
+        not_ok "$f is the same on a second run" "differs"
+    fi
+done
+# No browser: the work failed (exit 1), the message names it, no folder.
+BIKE_CHROMIUM=$TMP/no-such-browser expect_exit "no browser for the PDF" 1 \
+    "$BIKE" analyze designs/tms.json --formats svg,pdf --out "$TMP/nopdf"
+expect_err "no browser: the message names it" "no-such-browser"
+[ ! -e "$TMP/nopdf" ] && ok "no browser: nothing written" ||
+    not_ok "no browser: nothing written" "$(ls "$TMP/nopdf")"
 
 if [ ! -x /usr/bin/chromium ]; then
     not_ok "chromium" "not installed (make deps installs it)"
