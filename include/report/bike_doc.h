@@ -153,8 +153,8 @@ int bike_doc_html(const bike_doc *d, bike_out *out, char **page,
 /* Prints base.html of the staging folder of out into base.pdf there with
  * a headless browser (Debian's /usr/bin/chromium, or $BIKE_CHROMIUM): its
  * print style, A4; its own process group, a fresh profile, a time limit;
- * the PDF's two dates set to 2000-01-01 so that the same page gives the
- * same bytes.  BIKE_EFAIL (err says why) when there is no browser, it
+ * the PDF's two dates set as in the figures (bike_plot_pdf_fix_date) so
+ * that the same page gives the same bytes.  BIKE_EFAIL (err says why) when there is no browser, it
  * fails or takes too long; BIKE_EIO when a file cannot be read or
  * written. */
 int bike_doc_pdf(bike_out *out, const char *base, bike_err *err);

@@ -58,6 +58,13 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
                    int nx, int ny, bike_plot_draw_fn draw, void *ctx,
                    bike_err *err);
 
+/* Sets the dates of the PDF file at path ("/CreationDate (D:" and
+ * "/ModDate (D:", 14 digits each, in place) to SOURCE_DATE_EPOCH, or
+ * 2000-01-01 00:00:00 when it is not set, so that the same figure or page
+ * gives the same bytes (cairo and Chromium stamp the current time).
+ * BIKE_OK, BIKE_EIO or BIKE_ENOMEM. */
+int bike_plot_pdf_fix_date(const char *path);
+
 /* Palette (cmap0 indices) set up by bike_plot_save: colour-blind safe
  * (Okabe & Ito 2008) plus greys for shading. */
 enum {

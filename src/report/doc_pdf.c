@@ -15,6 +15,7 @@
 #define _XOPEN_SOURCE 700 /* nftw, realpath */
 #include "bike_doc.h"
 
+#include "bike_report.h"
 #include "bike_text.h"
 
 #include <errno.h>
@@ -39,8 +40,6 @@ static const char CHROMIUM[] = "/usr/bin/chromium";
 static const double PDF_TIMEOUT = 120.0;
 /* How often its end is polled [s]. */
 static const double PDF_POLL = 0.02;
-/* The date written into the PDF (cairo's). */
-static const char PDF_DATE[] = "20000101000000";
 
 static const char *const FLAGS[] = {
     "--headless",
@@ -90,54 +89,25 @@ static void file_url(bike_text *b, const char *p)
     }
 }
 
-/* Sets the digits of every "/KEY (D:" date of the PDF in buf to PDF_DATE;
- * returns how many were set. */
-static size_t fix_dates(char *buf, size_t n, const char *key)
-{
-    size_t k = strlen(key), i, fixed = 0, d = strlen(PDF_DATE);
-
-    for (i = 0; i + k + d <= n; i++) {
-        if (memcmp(buf + i, key, k) == 0) {
-            size_t j;
-            int digits = 1;
-            for (j = 0; j < d; j++) {
-                digits &= (buf[i + k + j] >= '0') && (buf[i + k + j] <= '9');
-            }
-            if (digits) {
-                memcpy(buf + i + k, PDF_DATE, d);
-                fixed++;
-            }
-        }
-    }
-    return fixed;
-}
-
-/* Reads the PDF at path, sets its dates, writes it back. */
+/* Checks that the browser wrote a PDF at path, then fixes its dates. */
 static int normalize(const char *path, bike_err *err)
 {
+    char head[5];
     FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    long n = 0;
-    int st = BIKE_OK;
+    int pdf = (f != NULL) && (fread(head, 1, 5, f) == 5) &&
+              (memcmp(head, "%PDF-", 5) == 0);
 
-    if ((f == NULL) || (fseek(f, 0, SEEK_END) != 0) ||
-        ((n = ftell(f)) < 5) || (fseek(f, 0, SEEK_SET) != 0) ||
-        ((buf = malloc((size_t)n)) == NULL) ||
-        (fread(buf, 1, (size_t)n, f) != (size_t)n) ||
-        (memcmp(buf, "%PDF-", 5) != 0)) {
-        st = bike_err_set(err, BIKE_EIO, "%s: the browser wrote no PDF",
-                          path);
-    }
     if (f != NULL) {
         (void)fclose(f);
     }
-    if (st == BIKE_OK) {
-        (void)fix_dates(buf, (size_t)n, "/CreationDate (D:");
-        (void)fix_dates(buf, (size_t)n, "/ModDate (D:");
-        st = bike_io_write_atomic(path, buf, (size_t)n, err);
+    if (!pdf) {
+        return bike_err_set(err, BIKE_EFAIL, "%s: the browser wrote no PDF",
+                            path);
     }
-    free(buf);
-    return st;
+    if (bike_plot_pdf_fix_date(path) != BIKE_OK) {
+        return bike_err_set(err, BIKE_EIO, "%s: cannot set its dates", path);
+    }
+    return BIKE_OK;
 }
 
 /* Runs argv as its own process group, with the environment but TZ=UTC

@@ -748,18 +748,20 @@ double bike_plot_legend(double x0, double ytop, const bike_legend_entry *e,
 }
 
 /* cairo 1.16 (Debian 12) stamps each PDF with the current time and ignores
- * SOURCE_DATE_EPOCH.  To keep results bit for bit reproducible, the
- * 14-digit date after "/CreationDate (D:" is overwritten in place (same
- * length, so the cross-reference offsets stay valid) with
- * SOURCE_DATE_EPOCH when it is set, else with 2000-01-01 00:00:00 UTC. */
-static int pdf_fix_date(const char *path)
+ * SOURCE_DATE_EPOCH (and so does Chromium's print).  To keep results bit
+ * for bit reproducible, the 14-digit date after "/CreationDate (D:" and
+ * after "/ModDate (D:" is overwritten in place (same length, so the
+ * cross-reference offsets stay valid) with SOURCE_DATE_EPOCH when it is
+ * set, else with 2000-01-01 00:00:00 UTC. */
+int bike_plot_pdf_fix_date(const char *path)
 {
-    static const char KEY[] = "/CreationDate (D:";
+    static const char *const KEYS[] = {"/CreationDate (D:", "/ModDate (D:"};
     char stamp[16] = "20000101000000";
     const char *sde = getenv("SOURCE_DATE_EPOCH");
     FILE *f = fopen(path, "r+b");
-    char *buf, *hit;
+    char *buf;
     long size;
+    size_t k;
     int st = BIKE_OK;
 
     if (f == NULL) {
@@ -786,20 +788,21 @@ static int pdf_fix_date(const char *path)
     }
     if (fread(buf, 1, (size_t)size, f) != (size_t)size) {
         st = BIKE_EIO;
-    } else {
-        buf[size] = '\0';
-        /* The info dictionary is plain text near the end of the file. */
-        hit = NULL;
-        {
-            long i;
-            for (i = size - (long)sizeof(KEY); i >= 0; i--) {
-                if (memcmp(buf + i, KEY, sizeof(KEY) - 1) == 0) {
-                    hit = buf + i + sizeof(KEY) - 1;
-                    break;
-                }
+    }
+    buf[(st == BIKE_OK) ? size : 0] = '\0';
+    /* The info dictionary is plain text near the end of the file. */
+    for (k = 0; (st == BIKE_OK) && (k < sizeof(KEYS) / sizeof(KEYS[0]));
+         k++) {
+        size_t n = strlen(KEYS[k]);
+        char *hit = NULL;
+        long i;
+        for (i = size - (long)n - 14; i >= 0; i--) {
+            if (memcmp(buf + i, KEYS[k], n) == 0) {
+                hit = buf + i + n;
+                break;
             }
         }
-        if ((hit != NULL) && (hit + 14 <= buf + size)) {
+        if (hit != NULL) {
             long off = (long)(hit - buf);
             if ((fseek(f, off, SEEK_SET) != 0) ||
                 (fwrite(stamp, 1, 14, f) != 14)) {
@@ -921,7 +924,7 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
                                 file);
         }
         if ((FORMAT[i].flag == BIKE_PLOT_PDF) &&
-            (pdf_fix_date(bike_out_path(out, file)) != BIKE_OK)) {
+            (bike_plot_pdf_fix_date(bike_out_path(out, file)) != BIKE_OK)) {
             return bike_err_set(err, BIKE_EIO, "%s: cannot write", file);
         }
     }
