@@ -466,6 +466,20 @@ static void gain_section(bike_doc *d, const bike_analyze_gain *ag)
     }
 }
 
+/* A row of the speeds table: what happens at v, or (v none) why there is
+ * none. */
+static void speed_row(bike_doc_table *t, const char *name, double v,
+                      const char *what, const char *none, int stable)
+{
+    bike_doc_row(t);
+    bike_doc_cellf(t, "%s", name);
+    speed(bike_doc_cell(t), v);
+    bike_doc_cellf(t, "%s", isfinite(v) ? what
+                                        : (stable ? none
+                                                  : "not self-stable at "
+                                                    "any speed"));
+}
+
 static void speeds_section(bike_doc *d, const bike_analysis *a)
 {
     bike_doc_table *t;
@@ -474,35 +488,21 @@ static void speeds_section(bike_doc *d, const bike_analysis *a)
     bike_doc_heading(d, 2, "Speeds of interest");
     t = bike_doc_table_head(d, "-r-", "speed", "value", "what happens",
                             (const char *)NULL);
-    bike_doc_row(t);
-    bike_doc_cellf(t, "weave onset v_d");
-    speed(bike_doc_cell(t), a->sp.onset);
-    bike_doc_cellf(t, "%s", isfinite(a->sp.onset)
-                              ? "the two real weave roots meet and turn "
-                                "into an oscillatory pair"
-                              : "the weave roots do not meet in the "
-                                "range");
-    bike_doc_row(t);
-    bike_doc_cellf(t, "weave speed v_w");
-    speed(bike_doc_cell(t), a->sp.weave);
-    bike_doc_cellf(t, "%s", isfinite(a->sp.weave)
-                              ? "the weave pair crosses into the left half "
-                                "plane (Hopf): the oscillation stops growing"
-                              : ((a->sp.set.n == 0)
-                                     ? "not self-stable at any speed"
-                                     : "no weave speed: stable from the "
-                                       "lowest speed on"));
-    bike_doc_row(t);
-    bike_doc_cellf(t, "capsize speed v_c");
-    speed(bike_doc_cell(t), a->sp.capsize);
-    bike_doc_cellf(t, "%s", isfinite(a->sp.capsize)
-                              ? "the real capsize root crosses zero: above "
-                                "it the bicycle slowly falls over"
-                              : ((a->sp.set.n == 0)
-                                     ? "not self-stable at any speed"
-                                     : "the capsize root stays negative: "
-                                       "stable at every higher speed (the "
-                                       "capsize condition never fails)"));
+    speed_row(t, "weave onset v_d", a->sp.onset,
+              "the two real weave roots meet and turn into an oscillatory "
+              "pair",
+              "the weave roots do not meet in the range", 1);
+    speed_row(t, "weave speed v_w", a->sp.weave,
+              "the weave pair crosses into the left half plane (Hopf): the "
+              "oscillation stops growing",
+              "no weave speed: stable from the lowest speed on",
+              a->sp.set.n > 0);
+    speed_row(t, "capsize speed v_c", a->sp.capsize,
+              "the real capsize root crosses zero: above it the bicycle "
+              "slowly falls over",
+              "the capsize root stays negative: stable at every higher "
+              "speed (the capsize condition never fails)",
+              a->sp.set.n > 0);
     bike_text_speed_set(&set, &a->sp.set, 6, ", ", " m/s");
     bike_doc_printf(bike_doc_para(d),
                     "Self-stable speeds (exact, within %g to %g m/s): %s.",

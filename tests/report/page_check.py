@@ -25,38 +25,20 @@ Prints "ok NAME" / "not ok NAME: why" lines (tests/cli/lib.sh style) and
 exits 1 on any failure.
 """
 
-import json
+import base64
 import os
 import re
 import sys
-import base64
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                 "..", "serve"))
 import cdp  # noqa: E402
+import page_test as pt  # noqa: E402  (its ok / not_ok / check lines)
 
-failures = 0
+check, not_ok = pt.check, pt.not_ok
 
 DESKTOP = (1280, 900)
 PHONE = (390, 844)
-
-
-def ok(name):
-    print("ok " + name, flush=True)
-
-
-def not_ok(name, why):
-    global failures
-    failures += 1
-    print("not ok %s: %s" % (name, why), flush=True)
-
-
-def check(name, cond, why=""):
-    if cond:
-        ok(name)
-    else:
-        not_ok(name, why)
-    return cond
 
 
 # What the page shows, measured by the browser.
@@ -228,7 +210,7 @@ def main():
         not_ok("browser", str(e))
     finally:
         b.close()
-    return 1 if failures else 0
+    return 1 if pt.failures else 0
 
 
 if __name__ == "__main__":
