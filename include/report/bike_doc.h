@@ -139,9 +139,9 @@ char *bike_doc_markdown(const bike_doc *d, bike_err *err);
 /* The document as one self-contained HTML5 page (UTF-8) in *page; the
  * caller frees it.  Nothing in it is loaded from elsewhere: the style
  * sheet is inline (responsive, with a print style), there is no script,
- * and a Content-Security-Policy allows data: images only.  Headings get ids and
- * a table of contents (two or more level-2 headings); figures are
- * numbered, with the caption (or the alt text) below.  The figures and
+ * and a Content-Security-Policy allows data: images only.  Headings get
+ * ids and a table of contents (two or more level-2 headings); figures
+ * are numbered, with the caption (or the alt text) below.  The figures and
  * images are read from the staging folder of out: NAME.svg inline when
  * the folder's figure formats (bike_plot_formats) include SVG, else
  * NAME.png as a data: URI, else a link to NAME.pdf; out NULL: an <img> of
@@ -153,10 +153,10 @@ int bike_doc_html(const bike_doc *d, bike_out *out, char **page,
 /* Prints base.html of the staging folder of out into base.pdf there with
  * a headless browser (Debian's /usr/bin/chromium, or $BIKE_CHROMIUM): its
  * print style, A4; its own process group, a fresh profile, a time limit;
- * the PDF's two dates set as in the figures (bike_plot_pdf_fix_date) so
- * that the same page gives the same bytes.  BIKE_EFAIL (err says why) when there is no browser, it
- * fails or takes too long; BIKE_EIO when a file cannot be read or
- * written. */
+ * untagged, the PDF's two dates set as in the figures
+ * (bike_plot_pdf_fix_date), so that the same page gives the same bytes.
+ * BIKE_EFAIL (err says why) when there is no browser, it fails or takes
+ * too long; BIKE_EIO when a file cannot be read or written. */
 int bike_doc_pdf(bike_out *out, const char *base, bike_err *err);
 
 /* Writes the document into the result folder in every format: base.md

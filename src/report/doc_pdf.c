@@ -5,13 +5,12 @@
  * The browser runs as its own process group with a fresh profile in a
  * temporary folder, no network services of its own, its output thrown
  * away, TZ=UTC, and a time limit; it is killed (the group) when the limit
- * passes.  Untagged (tagged, the structure names table cells by node ids
- * that change from run to run), its PDF differs from one run to the next
- * only in the two dates of the document information (/CreationDate, /ModDate: "D:" and
- * 14 digits, then the zone); those digits are set to 2000-01-01 00:00:00,
- * the date cairo's figures carry, in place (the same length, so that the
- * cross-reference offsets stay right), and the same page prints the same
- * bytes. */
+ * passes.  It prints untagged: the structure of a tagged PDF names
+ * table cells by node ids that change from run to run.  Its PDF then
+ * differs from one run to the next only in the two dates of the document
+ * information (/CreationDate, /ModDate), which are set as in the figures'
+ * PDFs (bike_plot_pdf_fix_date: SOURCE_DATE_EPOCH, else 2000-01-01), and
+ * the same page prints the same bytes. */
 #define _XOPEN_SOURCE 700 /* nftw, realpath */
 #include "bike_doc.h"
 

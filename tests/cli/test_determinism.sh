@@ -104,14 +104,16 @@ EOF
     once s3 search "$c" --threads 2 --quiet
     same "search-threads-1-vs-2" s1 s3
 fi
-# Every PDF carries the fixed date (SOURCE_DATE_EPOCH unset: 2000-01-01).
-# Figures are PNG and SVG unless PDF is asked for: the analyze run asks
-# (tests/test_report_plot.c checks the date of a PDF figure too).
+# Every PDF carries the fixed date (SOURCE_DATE_EPOCH unset: 2000-01-01;
+# cairo writes the zone as Z, Chromium's report.pdf as +00'00').  Figures
+# are PNG and SVG unless PDF is asked for: the analyze run asks, and gets
+# report.pdf too (tests/test_report_plot.c checks the date of a PDF figure
+# too).
 npdf=0
 for f in "$TMP"/r1/*.pdf; do
     [ -f "$f" ] || continue
     npdf=$((npdf + 1))
-    if grep -aq '/CreationDate (D:20000101000000Z)' "$f"; then
+    if grep -aqE "/CreationDate \(D:20000101000000(Z|\+00'00')\)" "$f"; then
         ok "pdf-fixed-date $(basename "$f")"
     else
         not_ok "pdf-fixed-date $(basename "$f")" "date is not the fixed one"

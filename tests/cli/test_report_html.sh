@@ -46,10 +46,10 @@ for p in $pages; do
     fi
     # Nothing to fetch: every src= is a data: URI, no script, no style
     # sheet or font from elsewhere.
-    if grep -Eq 'src="[^d]|src="d[^a]|<script|<link|@import|url\((https?:)?//' \
-        "$p"; then
+    bad='src="[^d]|src="d[^a]|<script|<link|@import|url\((https?:)?//'
+    if grep -Eq "$bad" "$p"; then
         not_ok "$name: self-contained" \
-            "$(grep -Eo '.{30}(src="[^d]|<script|<link|@import|url\(https?:).{30}' "$p" | head -3)"
+            "$(grep -Eo ".{30}($bad).{30}" "$p" | head -3)"
     else
         ok "$name: self-contained"
     fi
@@ -61,13 +61,14 @@ if grep -qF 'A small search &lt;with markup &amp; quotes "in" it&gt;.' \
     "$TMP/search/report.html"; then
     ok "text is escaped"
 else
-    not_ok "text is escaped" "$(grep -o 'A small search[^<]*' "$TMP/search/report.html")"
+    not_ok "text is escaped" \
+        "$(grep -o 'A small search[^<]*' "$TMP/search/report.html")"
 fi
 n=$(grep -c '<svg class="fig"' "$TMP/analyze/report.html")
 [ "$n" -ge 8 ] && ok "analyze: $n figures inline as SVG" ||
     not_ok "analyze: figures inline as SVG" "$n"
-if ! grep -q '<svg' "$TMP/png/report.html" &&
-    [ "$(grep -c 'src="data:image/png;base64,' "$TMP/png/report.html")" -ge 8 ]; then
+npng=$(grep -c 'src="data:image/png;base64,' "$TMP/png/report.html")
+if ! grep -q '<svg' "$TMP/png/report.html" && [ "$npng" -ge 8 ]; then
     ok "--formats png: figures as PNG data: URIs"
 else
     not_ok "--formats png: figures as PNG data: URIs" \
@@ -80,7 +81,9 @@ if [ "$(head -c 5 "$pdf" 2>/dev/null)" = "%PDF-" ]; then
 else
     not_ok "report.pdf written" "$(ls "$TMP/png")"
 fi
-npages=$(python3 -c "import re,sys; print(len(re.findall(rb'/Type\s*/Page\b(?!s)', open(sys.argv[1],'rb').read())))" "$pdf" 2>/dev/null)
+npages=$(python3 -c "import re, sys
+print(len(re.findall(rb'/Type\s*/Page\b(?!s)', open(sys.argv[1], 'rb').read())))
+" "$pdf" 2>/dev/null)
 [ "${npages:-0}" -ge 4 ] && ok "report.pdf: $npages pages" ||
     not_ok "report.pdf has pages" "${npages:-none}"
 dates=$(grep -ac "Date (D:20000101000000" "$pdf")

@@ -94,8 +94,9 @@ while IFS= read -r f; do
     cmp -s "$TMP/a/$f" "$TMP/b/$f" || changed=$((changed + 1))
 done < "$TMP/full"
 [ "$changed" -gt 0 ] &&
-    ok "another BLAS kernel changed the last bits of $changed untracked files" ||
-    not_ok "the BLAS kernel changes the last bits" "no file differs: the test proves nothing"
+    ok "another BLAS kernel changed the last bits of $changed files" ||
+    not_ok "the BLAS kernel changes the last bits" \
+        "no file differs: the test proves nothing"
 
 # The analyses and the comparison (fixed inputs) also with another libm.
 scratch c
@@ -114,7 +115,7 @@ while IFS= read -r f; do
     cmp -s "$TMP/a/$f" "$TMP/c/$f" || changed=$((changed + 1))
 done < "$TMP/full"
 [ "$changed" -gt 0 ] &&
-    ok "libm without FMA changed the last bits of $changed untracked files" ||
+    ok "libm without FMA changed the last bits of $changed files" ||
     not_ok "libm without FMA changes the last bits" "no file differs"
 echo "summary: $n tracked files under results/, $bytes bytes"
 finish
