@@ -4,6 +4,7 @@
 #include "bike_test.h"
 
 #include <complex.h>
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -650,41 +651,86 @@ static void test_two_intervals(void **state)
     bike_eig_ws_free(ws);
 }
 
-/* Issue 10: no fixed cap drops or fails a sweep.  Over 0 to 1e9 m/s the
- * benchmark's capsize root tends to 0+ and the sweep's max Re flips sign
- * at rounding level many times: the list holds every interval the sweep
- * found (more than a bike_stable_set's 16), in order; the fixed-set call
- * says how many it found instead of dropping any; the list grows past its
- * first allocation. */
-static void test_sweep_no_cap(void **state)
+/* Issue 16, case 15: the sweep at high speed.  The benchmark's capsize
+ * root tends to 0+ as 1/v (about 2.4e-8 1/s at 1e8 m/s) while the other
+ * roots grow as v.  The fast path used to take the second factor's
+ * constant term from the s^2 coefficient, where every digit cancels at
+ * such speeds: the root came out as a multiple of 1.8e-8, max Re flipped
+ * sign at rounding level and the sweep reported spurious stable
+ * intervals near 9.8e7 m/s (and more than 16 to 1e9 m/s).  Now (a) the
+ * fast path's capsize root equals dgeev's (balanced, backward stable) to
+ * 1e-9 relative from 1e3 to 1e9 m/s; (b) the benchmark has no stable
+ * speed in [10, 1e9] or [10, 1e12] m/s, exactly, and the sweep (fast and
+ * dgeev) finds none; (c) the two-mass-skate, stable at every speed above
+ * 2.84 m/s (exact), is one interval [10, 1e12] m/s by the sweep, although
+ * from about 1e9 m/s on its two slowest roots are below the sign floor
+ * (bike_eig_sign_floor): those points keep the last resolved sign.
+ * (d) A list grows past its first allocation (no cap on the intervals of
+ * a sweep: a10-core). */
+static void test_sweep_high_speed(void **state)
 {
-    bike_model m;
+    static const double TO[2] = {1e9, 1e12};
+    bike_model m, tms;
+    bike_params p;
     bike_eig_ws *ws = bike_eig_ws_alloc();
     bike_stable_list l = {0, 0, NULL};
     bike_interval iv = {1.0, 2.0, BIKE_BOUND_WEAVE, BIKE_BOUND_CAPSIZE};
-    bike_stable_set s;
+    bike_stable_set ex;
     bike_sweep_opts o;
     bike_err err;
+    double worst = 0.0, v;
     size_t i;
+    int k, j;
 
     (void)state;
     benchmark_model(&m);
-    bike_eig_sweep_defaults(&o);
-    assert_int_equal(bike_eig_stable_sweep_list(ws, &m, 0.0, 1e9, &o, &l,
-                                                &err),
-                     BIKE_OK);
-    print_message("sweep to 1e9 m/s: %zu intervals\n", l.n);
-    assert_true(l.n > BIKE_MAX_INTERVALS);
-    for (i = 0; i < l.n; i++) {
-        assert_true(l.iv[i].lo <= l.iv[i].hi);
-        if (i > 0) {
-            assert_true(l.iv[i].lo > l.iv[i - 1].hi);
+    bike_params_tms(&p);
+    assert_int_equal(bike_model_from_params(&p, &tms, &err), BIKE_OK);
+    for (v = 1e3; v <= 1e9; v *= 1.9) {
+        double re[4], im[4], rd[4], id[4], A[16], fast = -HUGE_VAL;
+        double dg = -HUGE_VAL, vv[3] = {v, 1.001 * v, 1.002 * v};
+        double rr[12], ii[12];
+        /* Three speeds so that the third is done from a warm start. */
+        assert_int_equal(bike_eig_sweep_fast(ws, &m, vv, 3, rr, ii, NULL,
+                                             NULL),
+                         BIKE_OK);
+        memcpy(re, rr + 8, sizeof(re));
+        memcpy(im, ii + 8, sizeof(im));
+        bike_model_A(&m, vv[2], A);
+        assert_int_equal(bike_eig_values(ws, A, rd, id), BIKE_OK);
+        for (j = 0; j < 4; j++) {
+            fast = (re[j] > fast) ? re[j] : fast;
+            dg = (rd[j] > dg) ? rd[j] : dg;
+        }
+        assert_true(fast > 0.0);
+        worst = fmax(worst, fabs(fast - dg) / dg);
+    }
+    print_message("capsize root 1e3..1e9 m/s: fast vs dgeev max relative "
+                  "difference %.2g\n", worst);
+    assert_true(worst < 1e-9);
+    for (i = 0; i < 2; i++) {
+        assert_int_equal(bike_eig_stable_exact(&m, 10.0, TO[i], &ex, &err),
+                         BIKE_OK);
+        assert_int_equal(ex.n, 0);
+        for (k = 0; k < 2; k++) {
+            bike_eig_sweep_defaults(&o);
+            o.use_dgeev = k;
+            assert_int_equal(bike_eig_stable_sweep_list(ws, &m, 10.0, TO[i],
+                                                        &o, &l, &err),
+                             BIKE_OK);
+            print_message("benchmark 10..%g m/s (%s): %zu intervals\n",
+                          TO[i], k ? "dgeev" : "fast", l.n);
+            assert_int_equal(l.n, 0);
+            assert_int_equal(bike_eig_stable_sweep_list(ws, &tms, 10.0,
+                                                        TO[i], &o, &l, &err),
+                             BIKE_OK);
+            print_message("two-mass-skate 10..%g m/s (%s): %zu intervals\n",
+                          TO[i], k ? "dgeev" : "fast", l.n);
+            assert_int_equal(l.n, 1);
+            assert_close(l.iv[0].lo, 10.0, 0.0, 0.0);
+            assert_close(l.iv[0].hi, TO[i], 0.0, 0.0);
         }
     }
-    assert_int_equal(bike_eig_stable_sweep(ws, &m, 0.0, 1e9, &o, &s, &err),
-                     BIKE_EFAIL);
-    assert_non_null(strstr(err.msg, "stable intervals"));
-    assert_int_equal(s.n, BIKE_MAX_INTERVALS);
     bike_stable_list_free(&l);
     for (i = 0; i < 100; i++) {
         assert_int_equal(bike_stable_list_push(&l, &iv), BIKE_OK);
@@ -694,6 +740,17 @@ static void test_sweep_no_cap(void **state)
     bike_stable_list_free(&l);
     assert_null(l.iv);
     bike_eig_ws_free(ws);
+}
+
+/* bike_eig_sign_floor: BIKE_EIG_SIGN_ULPS rounding errors of the largest
+ * modulus (here |3 + 4i| = 5). */
+static void test_sign_floor(void **state)
+{
+    const double re[4] = {1.0, 3.0, 3.0, -2.0}, im[4] = {0.0, 4.0, -4.0, 0.0};
+
+    (void)state;
+    assert_close(bike_eig_sign_floor(re, im),
+                 BIKE_EIG_SIGN_ULPS * DBL_EPSILON * 5.0, 1e-15, 0.0);
 }
 
 /* The sigma margin set (bike_eig_stable_margin_each): with sigma = 0 it is
@@ -765,7 +822,8 @@ int main(void)
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_random_designs),
         cmocka_unit_test(test_two_intervals),
-        cmocka_unit_test(test_sweep_no_cap),
+        cmocka_unit_test(test_sweep_high_speed),
+        cmocka_unit_test(test_sign_floor),
         cmocka_unit_test(test_margin_set),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

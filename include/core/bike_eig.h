@@ -75,6 +75,16 @@ int bike_eig_sweep_dgeev(bike_eig_ws *ws, const bike_model *m,
                          const double *v, size_t n, double *re, double *im,
                          bike_mode *mode);
 
+/* The sign floor of a real part: BIKE_EIG_SIGN_ULPS rounding errors of
+ * the largest eigenvalue modulus.  Eigenvalues computed in double
+ * (dgeev is backward stable: the exact eigenvalues of A + E with |E| of
+ * order eps |A|) carry an absolute error of that order, so a real part
+ * within the floor of zero has no reliable sign.  At high speed a root
+ * of a stable or unstable bicycle tends to zero as 1/v while the others
+ * grow as v: past about 1e8 m/s (the benchmark) its sign is rounding. */
+#define BIKE_EIG_SIGN_ULPS 64.0
+double bike_eig_sign_floor(const double re[4], const double im[4]);
+
 /* Largest real part of the eigenvalues of A(v). */
 int bike_eig_max_real(bike_eig_ws *ws, const bike_model *m, double v,
                       double *maxre);
@@ -157,7 +167,11 @@ void bike_eig_sweep_defaults(bike_sweep_opts *o);
  * golden-section search around each grid point where max Re has a local
  * extremum close to zero; it can still be missed when max Re has several
  * extrema within two grid cells, or when it lies inside the first or the
- * last cell.  Every interval goes to out as soon as it is complete; there
+ * last cell.  A grid point whose max Re lies within the sign floor
+ * (bike_eig_sign_floor) keeps the state of the point before it, and the
+ * golden-section search counts only a sign beyond the floor, so rounding
+ * never opens or closes an interval (the first point takes its sign as
+ * it is).  Every interval goes to out as soon as it is complete; there
  * is no limit on their number. */
 int bike_eig_stable_sweep_each(bike_eig_ws *ws, const bike_model *m,
                                double vmin, double vmax,

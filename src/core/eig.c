@@ -558,6 +558,27 @@ static int fast_dgeev(fast_track *t, bike_eig_ws *ws, const bike_model *m,
     return st;
 }
 
+/* The constant term e0 of the second factor s^2 + e1 s + e0, given the
+ * first (p, q) and e1 = b3 - p.  Matching the s^2 coefficient gives
+ * e0 = b2 - q - p e1, whose absolute rounding error is about
+ * eps (|b2| + |q| + |p e1|); at high speed the three terms grow as v^2
+ * while e0 (capsize times caster) stays of order one, so all its digits
+ * cancel and the capsize root e0 / caster came out as a multiple of
+ * ~1.8e-8 1/s near 1e8 m/s, flipping the sign of max Re at random.
+ * Matching the s^0 coefficient, e0 = b0 / q, is accurate to a few
+ * rounding errors relative to e0 whenever q is; that form is taken when
+ * the first would lose more than two bits. */
+static double fast_e0(double b2, double b0, double p, double q, double e1)
+{
+    double e0 = b2 - q - p * e1;
+    double size = fabs(b2) + fabs(q) + fabs(p * e1);
+
+    if ((q != 0.0) && (4.0 * fabs(e0) < size)) {
+        return b0 / q;
+    }
+    return e0;
+}
+
 /* Eigenvalues at speed v, sorted as bike_eig_sort.  With update, v
  * becomes the newest history point of t. */
 static int fast_roots(fast_track *t, bike_eig_ws *ws, const bike_model *m,
@@ -616,7 +637,7 @@ static int fast_roots(fast_track *t, bike_eig_ws *ws, const bike_model *m,
         return fast_dgeev(t, ws, m, v, re, im, update);
     }
     e1 = b3 - p;
-    e0 = b2 - q - p * e1;
+    e0 = fast_e0(b2, b0, p, q, e1);
     quad_roots(p, q, r1, i1);
     quad_roots(e1, e0, r2, i2);
     sc = p * p + e1 * e1 + fabs(q) + fabs(e0);
@@ -721,27 +742,66 @@ int bike_eig_sweep(bike_eig_ws *ws, const bike_model *m, const double *v,
     return bike_eig_sweep_fast(ws, m, v, n, re, im, mode, NULL);
 }
 
+double bike_eig_sign_floor(const double re[4], const double im[4])
+{
+    double big = 0.0;
+    size_t j;
+
+    for (j = 0; j < 4; j++) {
+        double r = hypot(re[j], im[j]);
+        big = (r > big) ? r : big;
+    }
+    return BIKE_EIG_SIGN_ULPS * DBL_EPSILON * big;
+}
+
+/* The fast path is accurate to rounding when its warm start is close (a
+ * fine grid), but not always from a far one: with a coarse grid at high
+ * speed Newton may settle on a factor holding two nearly equal small
+ * roots, whose real parts then carry errors beyond the sign floor (1.8
+ * floors for the two-mass-skate at 1.8e8 m/s from a start at 10 m/s).
+ * A grid point or golden-section probe whose max Re is within CONFIRM
+ * floors of zero, where its sign decides something, is therefore done
+ * again by dgeev (backward stable); elsewhere the sign is far from in
+ * doubt.  At ordinary speeds this is a rare speed next to a crossing. */
+static const double CONFIRM = 1024.0;
+
+/* Eigenvalues of A(v) by dgeev. */
+static int dgeev_at(bike_eig_ws *ws, const bike_model *m, double v,
+                    double re[4], double im[4])
+{
+    double A[16];
+
+    bike_model_A(m, v, A);
+    return bike_eig_values(ws, A, re, im);
+}
+
 /* Largest real part at v, by the fast path (a copy of t, warm start from
- * its history) or by dgeev. */
+ * its history) or by dgeev, and its sign floor (bike_eig_sign_floor;
+ * NULL: not wanted, and no confirmation by dgeev either). */
 static int sweep_max_real(const fast_track *t, bike_eig_ws *ws,
                           const bike_model *m, double v, int use_dgeev,
-                          double *maxre, bike_bound *kind)
+                          double *maxre, double *floor_, bike_bound *kind)
 {
     double re[4], im[4];
     fast_track c = *t;
     int st;
 
     if (use_dgeev) {
-        double A[16];
-        bike_model_A(m, v, A);
-        st = bike_eig_values(ws, A, re, im);
+        st = dgeev_at(ws, m, v, re, im);
     } else {
         st = fast_roots(&c, ws, m, v, re, im, 0);
+        if ((st == BIKE_OK) && (floor_ != NULL) &&
+            (fabs(max4(re)) <= CONFIRM * bike_eig_sign_floor(re, im))) {
+            st = dgeev_at(ws, m, v, re, im);
+        }
     }
     if (st != BIKE_OK) {
         return st;
     }
     *maxre = max4(re);
+    if (floor_ != NULL) {
+        *floor_ = bike_eig_sign_floor(re, im);
+    }
     if (kind != NULL) {
         size_t j, best = 0;
         for (j = 1; j < 4; j++) {
@@ -769,7 +829,8 @@ static int probe_side(double v, void *ctx, int *side)
 {
     const sweep_probe *p = ctx;
     double mr;
-    int st = sweep_max_real(p->t, p->ws, p->m, v, p->use_dgeev, &mr, NULL);
+    int st = sweep_max_real(p->t, p->ws, p->m, v, p->use_dgeev, &mr, NULL,
+                            NULL);
 
     *side = (mr < 0.0);
     return st;
@@ -790,7 +851,7 @@ static int refine(const fast_track *t, bike_eig_ws *ws, const bike_model *m,
         return st;
     }
     *root = bike_num_mid(lo, hi);
-    return sweep_max_real(t, ws, m, *root, use_dgeev, &mr, kind);
+    return sweep_max_real(t, ws, m, *root, use_dgeev, &mr, NULL, kind);
 }
 
 /* Narrow intervals.  A stable interval narrower than the grid spacing has
@@ -879,14 +940,16 @@ static int sweep_cross(sweep_state *S, double root, bike_bound kind,
 static int probe_golden(double v, void *ctx, double *f)
 {
     const sweep_probe *p = ctx;
-    double mr;
-    int st = sweep_max_real(p->t, p->ws, p->m, v, p->use_dgeev, &mr, NULL);
+    double mr, fl;
+    int st = sweep_max_real(p->t, p->ws, p->m, v, p->use_dgeev, &mr, &fl,
+                            NULL);
 
     if (st != BIKE_OK) {
         return st;
     }
     *f = p->want_stable ? mr : -mr;
-    return ((mr < 0.0) == p->want_stable) ? BIKE_NUM_FOUND : BIKE_OK;
+    /* Only a sign above the floor counts as found. */
+    return (*f < -fl) ? BIKE_NUM_FOUND : BIKE_OK;
 }
 
 /* Golden-section search over [a, b] for a speed where max Re has the sign
@@ -911,10 +974,10 @@ static int golden(const fast_track *t, bike_eig_ws *ws, const bike_model *m,
  * [v0, v2] and records its two crossings. */
 static int sweep_extremum(sweep_state *S, const fast_track *t,
                           bike_eig_ws *ws, const bike_model *m, double v0,
-                          double f0, double f1, double v2, double f2,
-                          const bike_sweep_opts *o)
+                          double f0, double f1, int stable1, double v2,
+                          double f2, const bike_sweep_opts *o)
 {
-    int unstable = !(f1 < 0.0), found, st;
+    int unstable = !stable1, found, st;
     double vx, r1, r2;
     bike_bound k1, k2;
 
@@ -954,6 +1017,7 @@ int bike_eig_stable_sweep_each(bike_eig_ws *ws, const bike_model *m,
 {
     size_t n = opts->points, i;
     double vq[3] = {0.0, 0.0, 0.0}, fq[3] = {0.0, 0.0, 0.0};
+    int sq[3] = {0, 0, 0}; /* stable (1) or not at the last three points */
     fast_track t, tq[3];
     sweep_state S;
     int st;
@@ -976,41 +1040,60 @@ int bike_eig_stable_sweep_each(bike_eig_ws *ws, const bike_model *m,
      * tq[k] is the warm start for speeds after vq[k - 1]. */
     for (i = 0; i < n; i++) {
         double v = bike_num_grid(vmin, vmax, i, n);
-        double mr, re[4], im[4];
+        double mr, fl, re[4], im[4];
+        int stable;
         tq[0] = tq[1];
         tq[1] = tq[2];
         tq[2] = t;
         if (opts->use_dgeev) {
-            st = sweep_max_real(&t, ws, m, v, 1, &mr, NULL);
+            st = sweep_max_real(&t, ws, m, v, 1, &mr, &fl, NULL);
         } else {
             st = fast_roots(&t, ws, m, v, re, im, 1);
             mr = max4(re);
+            fl = bike_eig_sign_floor(re, im);
+            if ((st == BIKE_OK) && (fabs(mr) <= CONFIRM * fl)) {
+                st = dgeev_at(ws, m, v, re, im);
+                mr = max4(re);
+                fl = bike_eig_sign_floor(re, im);
+            }
         }
         if (st != BIKE_OK) {
             return bike_err_set(err, st, "LAPACK dgeev failed at %g m/s", v);
         }
+        /* A sign below the floor is rounding: the point keeps the state
+         * of the one before (the first point takes the sign as it is). */
+        if (mr < -fl) {
+            stable = 1;
+        } else if (mr > fl) {
+            stable = 0;
+        } else {
+            stable = (i == 0) ? (mr < 0.0) : sq[2];
+        }
         vq[0] = vq[1];
         fq[0] = fq[1];
+        sq[0] = sq[1];
         vq[1] = vq[2];
         fq[1] = fq[2];
+        sq[1] = sq[2];
         vq[2] = v;
         fq[2] = mr;
+        sq[2] = stable;
         if (i == 0) {
-            S.in = (mr < 0.0);
+            S.in = stable;
             continue;
         }
-        if ((mr < 0.0) != (fq[1] < 0.0)) {
+        if (stable != sq[1]) {
             double root;
             bike_bound kind;
-            st = refine(&tq[2], ws, m, vq[1], v, fq[1] < 0.0,
-                        opts->use_dgeev, opts->vtol, &root, &kind);
+            st = refine(&tq[2], ws, m, vq[1], v, sq[1], opts->use_dgeev,
+                        opts->vtol, &root, &kind);
             if (st != BIKE_OK) {
                 return bike_err_set(err, st, "LAPACK dgeev failed");
             }
-            st = sweep_cross(&S, root, kind, mr < 0.0);
-        } else if ((i >= 2) && ((fq[0] < 0.0) == (mr < 0.0))) {
-            st = sweep_extremum(&S, &tq[1], ws, m, vq[0], fq[0], fq[1], v,
-                                mr, opts);
+            st = sweep_cross(&S, root, kind, stable);
+        } else if ((i >= 2) && (sq[0] == stable)) {
+            st = sweep_extremum(&S, &tq[1], ws, m, vq[0], fq[0], fq[1],
+                                sq[1], v, mr, opts);
         }
         if (st != BIKE_OK) {
             return st;
