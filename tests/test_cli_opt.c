@@ -14,7 +14,7 @@
 
 typedef struct args {
     const char *path, *out;
-    double from, to, x[2];
+    double from, to, x[2], tol;
     size_t points;
     int json, have_points;
 } args;
@@ -24,7 +24,7 @@ static int parse_two(const char *s, void *target)
     return bike_cli_parse_list(s, (double *)target, 2);
 }
 
-#define NOPTS 6
+#define NOPTS 7
 
 static void table(args *a, bike_opt opts[NOPTS])
 {
@@ -34,7 +34,11 @@ static void table(args *a, bike_opt opts[NOPTS])
          .range = BIKE_RANGE_GE0, .what = "speed", .unit = "m/s"},
         {.name = "--to", .kind = BIKE_OPT_DOUBLE, .arg = "V", .def = "10",
          .help = "highest speed [m/s]", .target = &a->to,
-         .range = BIKE_RANGE_GT0, .what = "speed", .unit = "m/s"},
+         .range = BIKE_RANGE_GT0, .max = 1e9, .what = "speed",
+         .unit = "m/s"},
+        {.name = "--tol", .kind = BIKE_OPT_DOUBLE, .arg = "R", .def = "1e-8",
+         .help = "a tolerance", .target = &a->tol, .range = BIKE_RANGE_IN,
+         .min = 1e-14, .max = 0.1, .what = "tolerance"},
         {.name = "--points", .kind = BIKE_OPT_SIZE, .arg = "N",
          .def = "20", .target = &a->points, .given = &a->have_points,
          .lo = 2, .hi = 100,
@@ -106,6 +110,10 @@ static void test_defaults_and_values(void **state)
     const char *w2[] = {"--from=2", "--to", "7.5", "d.json", "--points=50",
                         "-o", "r", "--pair", "1,2", "--json", NULL};
     const char *w3[] = {"--out=x", "d.json", NULL};
+    /* The ends of a range are allowed; ".5" and "+5." are decimal. */
+    const char *w4[] = {"--to", "1e9", "--tol", "1e-14", "--from", ".5",
+                        "d.json", NULL};
+    const char *w5[] = {"--to", "+5.", "--tol=0.1", "d.json", NULL};
     char err[1024];
     args a;
 
@@ -128,6 +136,13 @@ static void test_defaults_and_values(void **state)
     assert_true(a.json);
     assert_int_equal(run(&a, w3, err, sizeof(err)), BIKE_CLI_RUN);
     assert_string_equal(a.out, "x"); /* the alias */
+    assert_int_equal(run(&a, w4, err, sizeof(err)), BIKE_CLI_RUN);
+    assert_close(a.to, 1e9, 0.0, 0.0);
+    assert_close(a.tol, 1e-14, 0.0, 0.0);
+    assert_close(a.from, 0.5, 0.0, 0.0);
+    assert_int_equal(run(&a, w5, err, sizeof(err)), BIKE_CLI_RUN);
+    assert_close(a.to, 5.0, 0.0, 0.0);
+    assert_close(a.tol, 0.1, 0.0, 0.0);
     assert_string_equal(err, "");
 }
 
@@ -138,13 +153,27 @@ static void test_rules(void **state)
         const char *w[3];
         const char *msg;
     } CASES[] = {
-        {{"--from", "-1", NULL}, "t: --from: needs a finite speed >= 0 [m/s]"},
-        {{"--to=0", NULL, NULL}, "--to: needs a finite speed > 0 [m/s]"},
-        {{"--to=nan", NULL, NULL}, "--to: needs a finite speed > 0"},
+        {{"--from", "-1", NULL}, "t: --from: needs a decimal speed >= 0 "
+                                 "[m/s]"},
+        {{"--to=0", NULL, NULL}, "--to: needs a decimal speed > 0 and <= 1e9 "
+                                 "[m/s]"},
+        {{"--to=nan", NULL, NULL}, "--to: needs a decimal speed > 0"},
+        /* Issue 16, case 23: only decimal numbers, within the range. */
+        {{"--to", "0x10", NULL}, "--to: needs a decimal speed > 0 and <= "
+                                 "1e9 [m/s]"},
+        {{"--to", "1.5e9", NULL}, "--to: needs a decimal speed > 0 and <= "
+                                  "1e9"},
+        {{"--to", " 5", NULL}, "--to: needs a decimal speed"},
+        {{"--to", "5e", NULL}, "--to: needs a decimal speed"},
+        {{"--to", "infinity", NULL}, "--to: needs a decimal speed"},
+        {{"--tol", "1e-300", NULL}, "--tol: needs a decimal tolerance from "
+                                    "1e-14 to 0.1"},
+        {{"--tol", "0.5", NULL}, "--tol: needs a decimal tolerance from "
+                                 "1e-14 to 0.1"},
         {{"--points=1", NULL, NULL}, "--points: needs an integer from 2 to "
                                      "100"},
         {{"--points", "+5", NULL}, "--points: needs an integer"},
-        {{"--from", NULL, NULL}, "--from: needs a finite speed"},
+        {{"--from", NULL, NULL}, "--from: needs a decimal speed"},
         {{"--out=", NULL, NULL}, "-o: needs a folder"},
         {{"--pair", "1", NULL}, "--pair: needs two numbers"},
         {{"--bogus", NULL, NULL}, "unknown option '--bogus'"},

@@ -54,4 +54,36 @@ int bike_speeds_grid_run(const bike_model *m, double from, double to,
 
 void bike_speeds_grid_free(bike_speeds_grid *g);
 
+/* The eigenvalue sweep's stable set against the exact one over [from,
+ * to] (issue 16: eig said nothing when they disagreed).  The exact
+ * intervals are clipped to the range (and dropped when that leaves at
+ * most BIKE_SPEEDS_CHECK_TOL of them); a sweep interval matches the exact
+ * interval it overlaps when both ends agree within BIKE_SPEEDS_CHECK_TOL
+ * relative (1 m/s scale).  The exact set is exact up to rounding: it
+ * solves the Routh-Hurwitz conditions of the characteristic polynomial in
+ * closed form.  The sweep samples max Re on a grid: it can miss an
+ * interval narrower than the grid or inside its first or last cell, and
+ * where max Re is below the rounding level of the eigenvalues
+ * (bike_eig_sign_floor) it cannot tell the sign at all. */
+#define BIKE_SPEEDS_CHECK_TOL 1e-9
+
+typedef struct bike_speeds_check {
+    size_t missed;     /* exact intervals no sweep interval overlaps */
+    size_t extra;      /* sweep intervals no exact interval overlaps */
+    size_t moved;      /* overlapping pairs whose ends differ */
+    double worst;      /* largest end difference of an overlapping pair
+                          [m/s] (0 when none) */
+    double spacing;    /* the sweep's grid spacing [m/s] */
+    double floor_from; /* the grid speed from which on every max Re is
+                          within the sign floor (the grid's eigenvalues),
+                          NAN: none */
+} bike_speeds_check;
+
+/* Fills c; returns 1 when the two sets agree (nothing missed, extra or
+ * moved), else 0.  g is the eigenvalue grid over the same range (or NULL:
+ * floor_from is NAN). */
+int bike_speeds_check_sweep(const bike_speeds *sp, const bike_interval *sw,
+                            size_t n, size_t points,
+                            const bike_speeds_grid *g, bike_speeds_check *c);
+
 #endif

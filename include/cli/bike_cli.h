@@ -40,6 +40,14 @@ void bike_cli_error(const char *cmd, const char *fmt, ...)
 #endif
     ;
 
+/* Prints "bikedesign: CMD: MSG" to stderr as a warning: the command goes
+ * on, and MSG is not the error that --json reports. */
+void bike_cli_warn(const char *cmd, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
 /* Prints a misuse message and the hint to stderr; returns BIKE_EXIT_USAGE. */
 int bike_cli_usage_error(const char *cmd, const char *usage, const char *fmt,
                          ...)

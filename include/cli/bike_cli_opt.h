@@ -31,12 +31,33 @@ typedef enum bike_opt_kind {
     BIKE_OPT_CALL    /* parse(value, target) == 0 */
 } bike_opt_kind;
 
-/* The range of a BIKE_OPT_DOUBLE. */
+/* The range of a BIKE_OPT_DOUBLE.  A value is a decimal number (an
+ * optional sign, digits with an optional point, an optional exponent):
+ * no hexadecimal ("0x10"), no "inf" or "nan", no spaces; and finite. */
 typedef enum bike_opt_range {
     BIKE_RANGE_ANY, /* every finite number */
-    BIKE_RANGE_GE0, /* >= 0 */
-    BIKE_RANGE_GT0  /* > 0 */
+    BIKE_RANGE_GE0, /* >= 0 (and <= max when max > 0) */
+    BIKE_RANGE_GT0, /* > 0 (and <= max when max > 0) */
+    BIKE_RANGE_IN   /* min <= x <= max */
 } bike_opt_range;
+
+/* The fastest speed any option takes [m/s].  Far past any use: from about
+ * 1e7 m/s on a bicycle's max Re lies below the rounding level of its
+ * eigenvalues (eig warns), and near 1e150 m/s v^2 K2 overflows and LAPACK
+ * fails; 1e9 keeps the high-speed checks of the sweep (issue 16) and
+ * refuses a mistyped exponent. */
+#define BIKE_CLI_SPEED_MAX 1e9
+
+/* The integrator's tolerances (sim --rtol, --atol) that can mean what a
+ * user wants: a relative tolerance from about 50 rounding errors (below
+ * it the error test asks for digits a double does not hold) to 10 %, an
+ * absolute one [rad, rad/s] from 1e-16 (rounding of a state of 1 rad; at
+ * 1e-300 the error weights overflow and the run fails) to 0.01 (0.57
+ * deg: more allows errors the size of the initial state). */
+#define BIKE_CLI_RTOL_MIN 1e-14
+#define BIKE_CLI_RTOL_MAX 0.1
+#define BIKE_CLI_ATOL_MIN 1e-16
+#define BIKE_CLI_ATOL_MAX 0.01
 
 typedef struct bike_opt {
     const char *name;      /* "--from" */
@@ -50,11 +71,17 @@ typedef struct bike_opt {
     void *target;          /* where the value goes */
     int *given;            /* set to 1 when the option is given (or NULL) */
     bike_opt_range range;  /* BIKE_OPT_DOUBLE */
+    double min, max;       /* BIKE_OPT_DOUBLE: see bike_opt_range */
     const char *what;      /* BIKE_OPT_DOUBLE: "speed", "time", "number" */
     const char *unit;      /* BIKE_OPT_DOUBLE: "m/s" (or NULL) */
     size_t lo, hi;         /* BIKE_OPT_SIZE bounds (inclusive) */
     size_t n;              /* BIKE_OPT_LIST length */
     int (*parse)(const char *value, void *target); /* BIKE_OPT_CALL */
+    /* BIKE_OPT_CALL, instead of parse: 0, or non-zero with the broken rule
+     * in msg (cap bytes), which then replaces rule in the message (so it
+     * can name the word that was wrong). */
+    int (*parse_why)(const char *value, void *target, char *msg,
+                     size_t cap);
     const char *rule;      /* the message after "--opt: " (generated for
                               DOUBLE and SIZE when NULL) */
 } bike_opt;
@@ -74,7 +101,8 @@ typedef struct bike_cli_spec {
 
 /* Rows that several commands share. */
 
-/* A speed [m/s] option ("--from", "--speed", ...) with value name V. */
+/* A speed [m/s] option ("--from", "--speed", ...) with value name V, at
+ * most BIKE_CLI_SPEED_MAX. */
 bike_opt bike_cli_opt_speed(const char *name, const char *def,
                             const char *help, bike_opt_range range,
                             double *target);

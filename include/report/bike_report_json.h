@@ -30,6 +30,12 @@ bike_json *bike_report_json_eig(const bike_design *d, const char *path,
                                 const bike_modes_info *modes,
                                 const char *outdir);
 
+/* `eig --eigenvalues`: adds the eigenvalues of g to o, in the layout of
+ * the serve API's eig answer: "speeds" [n], "real" and "imag" (4 arrays
+ * of n, named as g->mode), "modes" (4 arrays of indices into
+ * "mode_names"), "mode_names". */
+void bike_report_json_eig_grid(bike_json *o, const bike_speeds_grid *g);
+
 /* `sim`: the options of the run (o) and what it showed (s). */
 bike_json *bike_report_json_sim(const bike_design *d, const char *path,
                                 const bike_sim_opts *o,

@@ -44,8 +44,21 @@ const char *bike_text_str(const bike_text *b);
 
 void bike_text_free(bike_text *b);
 
+/* x, but +0 for -0: nothing prints "-0" (x + 0.0 is +0 for x = -0 and x
+ * otherwise, in IEEE round-to-nearest; compilers keep it without
+ * -ffast-math).  For the CSV tables and the commands' text. */
+static inline double bike_text_nz(double x)
+{
+    return x + 0.0;
+}
+
+/* Drops the sign of a printed number whose digits are all zero ("-0",
+ * "-0.000", "-0e+00"), in place; returns s. */
+char *bike_text_unsign_zero(char *s);
+
 /* x with the printf format fmt (one double), or the word none when x is
- * not finite ("n/a", "none"), into buf; returns buf. */
+ * not finite ("n/a", "none"), into buf; returns buf.  A negative number
+ * that prints as zero prints without its sign. */
 const char *bike_text_num(char *buf, size_t cap, const char *fmt, double x,
                           const char *none);
 

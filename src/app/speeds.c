@@ -92,3 +92,74 @@ void bike_speeds_grid_free(bike_speeds_grid *g)
         memset(g, 0, sizeof(*g));
     }
 }
+
+/* Do [a, b] and [c, d] share more than a point? */
+static int overlap(double a, double b, double c, double d)
+{
+    return (a < d) && (c < b);
+}
+
+static int close_to(double a, double b)
+{
+    return fabs(a - b) <= BIKE_SPEEDS_CHECK_TOL * fmax(1.0, fabs(b));
+}
+
+int bike_speeds_check_sweep(const bike_speeds *sp, const bike_interval *sw,
+                            size_t n, size_t points,
+                            const bike_speeds_grid *g, bike_speeds_check *c)
+{
+    int used[BIKE_MAX_INTERVALS] = {0};
+    size_t i, j;
+
+    memset(c, 0, sizeof(*c));
+    c->spacing = (points > 1) ? (sp->to - sp->from) / (double)(points - 1)
+                              : nan("");
+    c->floor_from = nan("");
+    for (i = 0; i < sp->set.n; i++) {
+        double lo = fmax(sp->set.iv[i].lo, sp->from);
+        double hi = fmin(sp->set.iv[i].hi, sp->to);
+        if (!(hi > lo) || close_to(hi, lo)) {
+            used[i] = 2; /* only touches the range */
+        }
+    }
+    for (j = 0; j < n; j++) {
+        int hit = 0;
+        for (i = 0; i < sp->set.n; i++) {
+            double lo = fmax(sp->set.iv[i].lo, sp->from);
+            double hi = fmin(sp->set.iv[i].hi, sp->to);
+            if ((used[i] == 2) || !overlap(lo, hi, sw[j].lo, sw[j].hi)) {
+                continue;
+            }
+            hit = 1;
+            if (used[i]) {
+                c->extra++; /* a second piece of one exact interval */
+                break;
+            }
+            used[i] = 1;
+            if (!close_to(sw[j].lo, lo) || !close_to(sw[j].hi, hi)) {
+                c->moved++;
+            }
+            c->worst = fmax(c->worst, fmax(fabs(sw[j].lo - lo),
+                                           fabs(sw[j].hi - hi)));
+            break;
+        }
+        if (!hit) {
+            c->extra++;
+        }
+    }
+    for (i = 0; i < sp->set.n; i++) {
+        if (used[i] == 0) {
+            c->missed++;
+        }
+    }
+    /* From the end back to the last grid speed whose sign is resolved. */
+    for (i = (g != NULL) ? g->n : 0; i-- > 0;) {
+        const double *re = g->re + 4 * i, *im = g->im + 4 * i;
+        double mr = fmax(fmax(re[0], re[1]), fmax(re[2], re[3]));
+        if (fabs(mr) > bike_eig_sign_floor(re, im)) {
+            break;
+        }
+        c->floor_from = g->v[i];
+    }
+    return (c->missed == 0) && (c->extra == 0) && (c->moved == 0);
+}

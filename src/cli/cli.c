@@ -84,6 +84,17 @@ void bike_cli_error(const char *cmd, const char *fmt, ...)
     fputc('\n', stderr);
 }
 
+void bike_cli_warn(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+
+    fprintf(stderr, "bikedesign: %s: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
 int bike_cli_usage_error(const char *cmd, const char *usage_text,
                          const char *fmt, ...)
 {
@@ -111,12 +122,48 @@ int bike_cli_exit_code(int status)
     }
 }
 
+/* Is s a decimal number: [+-] digits [. digits] [(e|E) [+-] digits], at
+ * least one digit in the mantissa?  strtod alone also takes hexadecimal
+ * ("0x10" is 16), "inf", "nan" and leading spaces. */
+static int decimal(const char *s)
+{
+    size_t digits = 0;
+
+    if ((*s == '+') || (*s == '-')) {
+        s++;
+    }
+    for (; (*s >= '0') && (*s <= '9'); s++) {
+        digits++;
+    }
+    if (*s == '.') {
+        for (s++; (*s >= '0') && (*s <= '9'); s++) {
+            digits++;
+        }
+    }
+    if (digits == 0) {
+        return 0;
+    }
+    if ((*s == 'e') || (*s == 'E')) {
+        s++;
+        if ((*s == '+') || (*s == '-')) {
+            s++;
+        }
+        if ((*s < '0') || (*s > '9')) {
+            return 0;
+        }
+        while ((*s >= '0') && (*s <= '9')) {
+            s++;
+        }
+    }
+    return *s == '\0';
+}
+
 int bike_cli_parse_double(const char *s, double *out)
 {
     char *end;
     double v;
 
-    if ((s == NULL) || (*s == '\0')) {
+    if ((s == NULL) || !decimal(s)) {
         return -1;
     }
     errno = 0;
@@ -262,8 +309,8 @@ void bike_cli_warn_violations(const char *cmd, const char *path,
 
     for (i = 0; i < n; i++) {
         char buf[512];
-        bike_cli_error(cmd, "%s: warning: %s", path,
-                       bike_params_violation_text(buf, sizeof(buf), &v[i]));
+        bike_cli_warn(cmd, "%s: warning: %s", path,
+                      bike_params_violation_text(buf, sizeof(buf), &v[i]));
     }
 }
 

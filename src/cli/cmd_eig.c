@@ -12,10 +12,12 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 static const char USAGE[] =
     "bikedesign eig DESIGN.json [--from 0] [--to 10] [--points 1001]\n"
-    "                     [--out DIR] [--json]";
+    "                     [--eigenvalues] [--out DIR] [--json]";
 
 static const char ABOUT[] =
     "Eigenvalues of the linearized benchmark bicycle (Meijaard et al. "
@@ -30,14 +32,18 @@ static const char EPILOGUE[] =
     "upper end is null when the\nbicycle stays stable at every "
     "higher speed (the capsize condition never\nfails).  Exit: 0 "
     "ok (also when no speed is stable), 1 the computation\nfailed, "
-    "2 bad usage or input.";
+    "2 bad usage or input.  When the sweep and the exact set disagree "
+    "(the sweep\nmisses an interval narrower than its grid, or meets "
+    "speeds where max Re is\nbelow the rounding level of the "
+    "eigenvalues), a warning says so and why;\nthe exact set is the "
+    "result.";
 
 typedef struct eig_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     double from, to;
     size_t points;
-    int json;
+    int json, eigenvalues;
 } eig_args;
 
 static int parse(int argc, char **argv, eig_args *a)
@@ -49,8 +55,14 @@ static int parse(int argc, char **argv, eig_args *a)
          .def = BIKE_STR(BIKE_SWEEP_POINTS),
          .help = "speeds in the sweep and the table", .target = &a->points,
          .lo = 2, .hi = 1000000},
-        bike_cli_opt_out("write eigenvalues.csv and "
-                         "eigenvalues.png/.svg/.pdf",
+        {.name = "--eigenvalues", .kind = BIKE_OPT_FLAG,
+         .help = "also print the eigenvalues at every speed (with --json: "
+                 "\"speeds\", \"real\", \"imag\", \"modes\", "
+                 "\"mode_names\", about 200 bytes a speed)",
+         .target = &a->eigenvalues},
+        bike_cli_opt_out("write eigenvalues.csv, "
+                         "eigenvalues.png/.svg/.pdf and summary.json (the "
+                         "--json object)",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the result as one JSON object on stdout",
@@ -81,10 +93,22 @@ static void print_set(FILE *f, const char *label, const bike_interval *iv,
     bike_text_free(&b);
 }
 
+/* One eigenvalue as "re+imi" (never "-0"). */
+static void print_root(FILE *f, double re, double im)
+{
+    char a[40], b[40];
+
+    (void)bike_text_num(a, sizeof(a), "%.6g", re, "nan");
+    (void)bike_text_num(b, sizeof(b), "%+.6g", im, "nan");
+    fprintf(f, " %s%si", a, (strcmp(b, "0") == 0) ? "+0" : b);
+}
+
 static void print_human(FILE *f, const bike_design *d, const char *path,
                         const bike_speeds *sp, const bike_stable_list *sweep,
-                        const bike_modes_info *modes)
+                        const bike_speeds_grid *g, int eigenvalues)
 {
+    size_t i, j;
+
     fprintf(f, "design: %s (%s)\n", d->name, path);
     print_set(f, "self-stable speeds [m/s] (exact):", sp->set.iv, sp->set.n);
     print_set(f, "self-stable speeds [m/s] (sweep):", sweep->iv, sweep->n);
@@ -95,16 +119,79 @@ static void print_human(FILE *f, const bike_design *d, const char *path,
     }
     if (isfinite(sp->capsize)) {
         fprintf(f, "capsize speed: %.14g m/s\n", sp->capsize);
+    } else if ((sp->set.n == 0) || isfinite(sp->set.iv[sp->set.n - 1].hi)) {
+        fprintf(f, "capsize speed: none in range\n");
     } else {
         fprintf(f, "capsize speed: none (stable at every higher speed)\n");
     }
     if (isfinite(sp->onset)) {
         fprintf(f, "weave turns oscillatory at %.8g m/s\n", sp->onset);
     }
-    if (modes->ambiguous) {
+    if (g->modes.ambiguous) {
         fprintf(f, "mode names: ambiguous from %.6g m/s: %s\n",
-                modes->ambiguous_from, modes->reason);
+                g->modes.ambiguous_from, g->modes.reason);
     }
+    if (!eigenvalues) {
+        return;
+    }
+    fprintf(f, "eigenvalues [1/s] (speed [m/s]: roots named as the "
+               "columns of eigenvalues.csv):\n");
+    for (i = 0; i < g->n; i++) {
+        fprintf(f, "  %.10g:", g->v[i]);
+        for (j = 0; j < 4; j++) {
+            print_root(f, g->re[4 * i + j], g->im[4 * i + j]);
+        }
+        fputc('\n', f);
+    }
+}
+
+/* The warning when the sweep and the exact set disagree (c), into b. */
+static void sweep_warning(bike_text *b, const bike_speeds *sp,
+                          const bike_stable_list *sweep, size_t points,
+                          const bike_speeds_check *c)
+{
+    bike_text ex = BIKE_TEXT_INIT, sw = BIKE_TEXT_INIT;
+
+    bike_text_speed_intervals(&ex, sp->set.iv, sp->set.n, 6, " ", NULL);
+    bike_text_speed_intervals(&sw, sweep->iv, sweep->n, 6, " ", NULL);
+    bike_text_add(b, "the eigenvalue sweep (%zu points, one every %.6g m/s) "
+                     "finds %s, but the exact set is %s (",
+                  points, c->spacing,
+                  (sweep->n == 0) ? "no stable speed" : bike_text_str(&sw),
+                  (sp->set.n == 0) ? "empty" : bike_text_str(&ex));
+    bike_text_free(&ex);
+    bike_text_free(&sw);
+    if (c->missed > 0) {
+        bike_text_add(b, "%zu interval%s missed", c->missed,
+                      (c->missed == 1) ? "" : "s");
+    }
+    if (c->extra > 0) {
+        bike_text_add(b, "%s%zu interval%s not in the exact set",
+                      (c->missed > 0) ? ", " : "", c->extra,
+                      (c->extra == 1) ? "" : "s");
+    }
+    if (c->moved > 0) {
+        bike_text_add(b, "%s%zu with ends %.3g m/s apart",
+                      ((c->missed > 0) || (c->extra > 0)) ? ", " : "",
+                      c->moved, c->worst);
+    }
+    bike_text_add(b, ").  Trust the exact set: it solves the Routh-Hurwitz "
+                     "conditions of the characteristic polynomial in closed "
+                     "form, exact up to rounding.  The sweep only samples "
+                     "the largest real part on its grid: it misses an "
+                     "interval narrower than about two grid cells or inside "
+                     "the first or last cell%s",
+                  (c->extra > 0) ? ", and can take a sign change of "
+                                   "rounding size for a crossing" : "");
+    if (isfinite(c->floor_from)) {
+        bike_text_add(b, ", and from %.6g m/s on the largest real part is "
+                         "below the rounding level of the eigenvalues "
+                         "(%g ulps of the largest), where no eigenvalue "
+                         "method can tell its sign",
+                      c->floor_from, BIKE_EIG_SIGN_ULPS);
+    }
+    bike_text_add(b, ".  More --points or a narrower --from/--to range "
+                     "lets the sweep resolve it.");
 }
 
 /* The exact speeds, the eigenvalue table and the swept set. */
@@ -135,7 +222,7 @@ static int run(const bike_model *m, const eig_args *a, bike_speeds *sp,
 
 static int write_files(bike_out *out, const bike_design *d,
                        const bike_speeds *sp, const bike_speeds_grid *g,
-                       bike_err *err)
+                       const char *summary, bike_err *err)
 {
     bike_eig_table t;
     int st;
@@ -150,7 +237,32 @@ static int write_files(bike_out *out, const bike_design *d,
         st = bike_report_eig_plot(out, "eigenvalues", d->name, &t, &sp->set,
                                   sp->weave, sp->capsize, err);
     }
+    if (st == BIKE_OK) {
+        st = bike_out_write(out, "summary.json", summary, err);
+    }
     return st;
+}
+
+/* The --json object (and summary.json): the result, the cross-check and
+ * its warnings, the eigenvalues when asked for. */
+static char *summary_text(const eig_args *a, const bike_design *d,
+                          const bike_speeds *sp, const bike_stable_list *sw,
+                          const bike_speeds_grid *g, int agree,
+                          const char *warning)
+{
+    bike_json *o = bike_report_json_eig(d, a->path, sp, a->points, sw,
+                                        &g->modes, a->outdir);
+    bike_json *w = bike_json_array();
+
+    bike_json_put_bool(o, "sweep_agrees", agree);
+    if (warning != NULL) {
+        bike_json_push(w, bike_json_str(warning));
+    }
+    bike_json_put(o, "warnings", w);
+    if (a->eigenvalues) {
+        bike_report_json_eig_grid(o, g);
+    }
+    return bike_json_finish(o);
 }
 
 int bike_cmd_eig(int argc, char **argv)
@@ -162,23 +274,38 @@ int bike_cmd_eig(int argc, char **argv)
     bike_speeds sp;
     bike_speeds_grid g = {0};
     bike_stable_list sweep = {0, 0, NULL};
-    bike_modes_info modes;
+    bike_speeds_check chk;
+    bike_text warn = BIKE_TEXT_INIT;
     bike_err err;
-    int code = parse(argc, argv, &a), st;
+    char *text = NULL;
+    int code = parse(argc, argv, &a), st, agree = 1;
 
     if (code != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("eig", a.path, a.outdir, a.formats, &d, &m, &out)) !=
-        BIKE_EXIT_OK) {
+    if ((code = bike_cli_start("eig", a.path, a.outdir, a.formats, &d, &m,
+                               &out)) != BIKE_EXIT_OK) {
         return code;
     }
     st = run(&m, &a, &sp, &g, &sweep, &err);
+    if (st == BIKE_OK) {
+        agree = bike_speeds_check_sweep(&sp, sweep.iv, sweep.n, a.points, &g,
+                                        &chk);
+        if (!agree) {
+            sweep_warning(&warn, &sp, &sweep, a.points, &chk);
+        }
+        text = summary_text(&a, &d, &sp, &sweep, &g, agree,
+                            agree ? NULL : bike_text_str(&warn));
+        if ((text == NULL) || warn.oom) {
+            st = bike_err_set(&err, BIKE_ENOMEM, "out of memory");
+        }
+    }
     if (st != BIKE_OK) {
         bike_cli_error("eig", "%s: %s", a.path, err.msg);
         code = BIKE_EXIT_FAIL;
     } else if ((out != NULL) &&
-               ((st = write_files(out, &d, &sp, &g, &err)) != BIKE_OK)) {
+               ((st = write_files(out, &d, &sp, &g, text, &err)) !=
+                BIKE_OK)) {
         bike_cli_error("eig", "%s", err.msg);
         code = bike_cli_exit_code(st);
     } else {
@@ -186,17 +313,20 @@ int bike_cmd_eig(int argc, char **argv)
         out = NULL;
     }
     bike_out_abort(out);
-    modes = g.modes;
-    bike_speeds_grid_free(&g);
     if (code == BIKE_EXIT_OK) {
-        print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep,
-                    &modes);
+        print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep, &g,
+                    a.eigenvalues && !a.json);
+        if (!agree) {
+            bike_cli_warn("eig", "%s: warning: %s", a.path,
+                          bike_text_str(&warn));
+        }
         if (a.json) {
-            code = bike_cli_print_json(
-                "eig", bike_report_json_eig(&d, a.path, &sp, a.points,
-                                            &sweep, &modes, a.outdir));
+            bike_cli_print_text(text);
         }
     }
+    free(text);
+    bike_text_free(&warn);
+    bike_speeds_grid_free(&g);
     bike_stable_list_free(&sweep);
     return code;
 }

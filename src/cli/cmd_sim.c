@@ -111,12 +111,19 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
          .rule = "needs 4 finite numbers (deg, deg, deg/s, deg/s)"},
         {.name = "--rtol", .kind = BIKE_OPT_DOUBLE, .arg = "R",
          .def = BIKE_STR(BIKE_SIM_RTOL),
-         .help = "relative tolerance of the integrator, > 0",
-         .target = &o->rtol, .range = BIKE_RANGE_GT0},
+         .help = "relative tolerance of the integrator, from "
+                 BIKE_STR(BIKE_CLI_RTOL_MIN) " (a few rounding errors) to "
+                 BIKE_STR(BIKE_CLI_RTOL_MAX),
+         .target = &o->rtol, .range = BIKE_RANGE_IN,
+         .min = BIKE_CLI_RTOL_MIN, .max = BIKE_CLI_RTOL_MAX,
+         .what = "relative tolerance"},
         {.name = "--atol", .kind = BIKE_OPT_DOUBLE, .arg = "A",
          .def = BIKE_STR(BIKE_SIM_ATOL),
-         .help = "absolute tolerance of the integrator, > 0",
-         .target = &o->atol, .range = BIKE_RANGE_GT0},
+         .help = "absolute tolerance of the integrator [rad, rad/s], from "
+                 BIKE_STR(BIKE_CLI_ATOL_MIN) " to " BIKE_STR(BIKE_CLI_ATOL_MAX),
+         .target = &o->atol, .range = BIKE_RANGE_IN,
+         .min = BIKE_CLI_ATOL_MIN, .max = BIKE_CLI_ATOL_MAX,
+         .what = "absolute tolerance", .unit = "rad, rad/s"},
         bike_cli_opt_out("write simulation.csv (SI units), "
                          "simulation.png/.svg/.pdf and summary.json",
                          &a->outdir),

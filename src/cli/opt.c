@@ -10,6 +10,27 @@
 /* Help lines are wrapped to this width. */
 #define HELP_WIDTH 79
 
+/* x as %g without the exponent's "+" and leading zeros ("1e9", "1e-14"). */
+static const char *compact(char *buf, size_t cap, double x)
+{
+    char *e, *d;
+
+    (void)snprintf(buf, cap, "%g", x);
+    e = strchr(buf, 'e');
+    if (e != NULL) {
+        d = e + 1;
+        if (*d == '+') {
+            memmove(d, d + 1, strlen(d));
+        } else if (*d == '-') {
+            d++;
+        }
+        while ((d[0] == '0') && (d[1] != '\0')) {
+            memmove(d, d + 1, strlen(d));
+        }
+    }
+    return buf;
+}
+
 /* The rule of o after "--opt: ", generated for numbers. */
 static const char *rule_text(const bike_opt *o, char *buf, size_t cap)
 {
@@ -20,10 +41,22 @@ static const char *rule_text(const bike_opt *o, char *buf, size_t cap)
         (void)snprintf(buf, cap, "needs an integer from %zu to %zu", o->lo,
                        o->hi);
     } else if (o->kind == BIKE_OPT_DOUBLE) {
-        const char *r = (o->range == BIKE_RANGE_GE0)   ? " >= 0"
-                        : (o->range == BIKE_RANGE_GT0) ? " > 0"
-                                                       : "";
-        (void)snprintf(buf, cap, "needs a finite %s%s%s%s%s",
+        char r[96], a[32], b[32];
+        if (o->range == BIKE_RANGE_IN) {
+            (void)snprintf(r, sizeof(r), " from %s to %s",
+                           compact(a, sizeof(a), o->min),
+                           compact(b, sizeof(b), o->max));
+        } else if ((o->range != BIKE_RANGE_ANY) && (o->max > 0.0)) {
+            (void)snprintf(r, sizeof(r), " %s 0 and <= %s",
+                           (o->range == BIKE_RANGE_GE0) ? ">=" : ">",
+                           compact(a, sizeof(a), o->max));
+        } else {
+            (void)snprintf(r, sizeof(r), "%s",
+                           (o->range == BIKE_RANGE_GE0)   ? " >= 0"
+                           : (o->range == BIKE_RANGE_GT0) ? " > 0"
+                                                          : "");
+        }
+        (void)snprintf(buf, cap, "needs a decimal %s%s%s%s%s",
                        (o->what != NULL) ? o->what : "number", r,
                        (o->unit != NULL) ? " [" : "",
                        (o->unit != NULL) ? o->unit : "",
@@ -47,7 +80,11 @@ static int set_value(const bike_opt *o, const char *val)
     case BIKE_OPT_DOUBLE:
         if ((bike_cli_parse_double(val, &x) != 0) ||
             ((o->range == BIKE_RANGE_GE0) && !(x >= 0.0)) ||
-            ((o->range == BIKE_RANGE_GT0) && !(x > 0.0))) {
+            ((o->range == BIKE_RANGE_GT0) && !(x > 0.0)) ||
+            ((o->range == BIKE_RANGE_IN) && !((x >= o->min) &&
+                                              (x <= o->max))) ||
+            ((o->range != BIKE_RANGE_ANY) && (o->range != BIKE_RANGE_IN) &&
+             (o->max > 0.0) && !(x <= o->max))) {
             return -1;
         }
         *(double *)o->target = x;
@@ -68,9 +105,40 @@ static int set_value(const bike_opt *o, const char *val)
     case BIKE_OPT_LIST:
         return bike_cli_parse_list(val, (double *)o->target, o->n);
     case BIKE_OPT_CALL:
-        return o->parse(val, o->target);
+        return (o->parse != NULL) ? o->parse(val, o->target) : -1;
     }
     return -1;
+}
+
+/* The rule of o, into buf. */
+static void why_rule(const bike_opt *o, char *buf, size_t cap)
+{
+    char tmp[256];
+    const char *r = rule_text(o, tmp, sizeof(tmp));
+
+    (void)snprintf(buf, cap, "%s", r);
+}
+
+/* Parses val into o's target; on failure the rule broken goes to buf. */
+static int set_or_why(const bike_opt *o, const char *val, char *buf,
+                      size_t cap)
+{
+    if ((o->kind == BIKE_OPT_CALL) && (o->parse_why != NULL) &&
+        (val != NULL)) {
+        buf[0] = '\0';
+        if (o->parse_why(val, o->target, buf, cap) == 0) {
+            return 0;
+        }
+        if (buf[0] == '\0') {
+            why_rule(o, buf, cap);
+        }
+        return -1;
+    }
+    if (set_value(o, val) != 0) {
+        why_rule(o, buf, cap);
+        return -1;
+    }
+    return 0;
 }
 
 /* Matches argv[*i] against o (by name or alias): 1 with *val set (NULL
@@ -174,12 +242,17 @@ int bike_cli_parse(const bike_cli_spec *s, int argc, char **argv)
             continue;
         }
         k--;
-        if ((r < 0) || (set_value(&s->opts[k], val) != 0)) {
-            char buf[160];
-            return bike_cli_usage_error(s->cmd, s->usage, "%s: %s",
-                                        s->opts[k].name,
-                                        rule_text(&s->opts[k], buf,
-                                                  sizeof(buf)));
+        {
+            char buf[256];
+            const char *why = buf;
+            if (r < 0) {
+                why = rule_text(&s->opts[k], buf, sizeof(buf));
+            }
+            if ((r < 0) ||
+                (set_or_why(&s->opts[k], val, buf, sizeof(buf)) != 0)) {
+                return bike_cli_usage_error(s->cmd, s->usage, "%s: %s",
+                                            s->opts[k].name, why);
+            }
         }
         if (s->opts[k].given != NULL) {
             *s->opts[k].given = 1;
@@ -207,6 +280,7 @@ bike_opt bike_cli_opt_speed(const char *name, const char *def,
     o.help = help;
     o.target = target;
     o.range = range;
+    o.max = BIKE_CLI_SPEED_MAX;
     o.what = "speed";
     o.unit = "m/s";
     return o;
@@ -246,6 +320,27 @@ static int parse_formats(const char *value, void *target)
             BIKE_OK) ? 0 : -1;
 }
 
+/* The same, naming the bad word: "unknown format "jpg" (known: png, svg,
+ * pdf)". */
+static int parse_formats_why(const char *value, void *target, char *msg,
+                             size_t cap)
+{
+    static const char PREFIX[] = "formats: ";
+    bike_err err;
+    const char *m;
+
+    if (bike_plot_formats_parse(value, (unsigned *)target, &err) ==
+        BIKE_OK) {
+        return 0;
+    }
+    m = err.msg;
+    if (strncmp(m, PREFIX, sizeof(PREFIX) - 1) == 0) {
+        m += sizeof(PREFIX) - 1;
+    }
+    (void)snprintf(msg, cap, "%s", m);
+    return -1;
+}
+
 bike_opt bike_cli_opt_formats(unsigned *target)
 {
     bike_opt o;
@@ -258,6 +353,7 @@ bike_opt bike_cli_opt_formats(unsigned *target)
     o.help = "figure formats, comma-separated: png, svg, pdf";
     o.target = target;
     o.parse = parse_formats;
+    o.parse_why = parse_formats_why;
     o.rule = "a comma-separated list of png, svg and pdf";
     return o;
 }

@@ -4,6 +4,7 @@
  * order) is one branch, broken where its mode changes or where it leaves
  * the panel, decimated to the figure's resolution (bike_plot_line). */
 #include "bike_report.h"
+#include "bike_text.h"
 
 #include <math.h>
 #include <plplot.h>
@@ -27,9 +28,10 @@ int bike_report_eig_csv(bike_out *out, const char *name,
     }
     fprintf(f, "\n");
     for (i = 0; i < t->n; i++) {
-        fprintf(f, "%.17g", t->v[i]);
+        fprintf(f, "%.17g", bike_text_nz(t->v[i]));
         for (j = 0; j < 4; j++) {
-            fprintf(f, ",%.17g,%.17g,%s", t->re[4 * i + j], t->im[4 * i + j],
+            fprintf(f, ",%.17g,%.17g,%s", bike_text_nz(t->re[4 * i + j]),
+                    bike_text_nz(t->im[4 * i + j]),
                     bike_mode_name(t->mode[4 * i + j]));
         }
         fprintf(f, "\n");

@@ -238,3 +238,40 @@ bike_json *bike_report_json_export(const bike_design *d, const char *path,
     bike_json_put_str(j, "text", text);
     return j;
 }
+
+/* Column j of a [4 n] row-major table. */
+static bike_json *column(const double *x, size_t n, size_t j)
+{
+    bike_json *a = bike_json_array();
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        bike_json_push(a, bike_json_num(x[4 * i + j]));
+    }
+    return a;
+}
+
+void bike_report_json_eig_grid(bike_json *o, const bike_speeds_grid *g)
+{
+    bike_json *re = bike_json_array(), *im = bike_json_array();
+    bike_json *modes = bike_json_array(), *names = bike_json_array();
+    size_t i, j;
+
+    bike_json_put(o, "speeds", bike_json_nums(g->v, g->n));
+    for (j = 0; j < 4; j++) {
+        bike_json *mj = bike_json_array();
+        bike_json_push(re, column(g->re, g->n, j));
+        bike_json_push(im, column(g->im, g->n, j));
+        for (i = 0; i < g->n; i++) {
+            bike_json_push(mj, bike_json_num((double)g->mode[4 * i + j]));
+        }
+        bike_json_push(modes, mj);
+    }
+    bike_json_put(o, "real", re);
+    bike_json_put(o, "imag", im);
+    bike_json_put(o, "modes", modes);
+    for (j = BIKE_MODE_WEAVE; j <= BIKE_MODE_OTHER; j++) {
+        bike_json_push(names, bike_json_str(bike_mode_name((bike_mode)j)));
+    }
+    bike_json_put(o, "mode_names", names);
+}

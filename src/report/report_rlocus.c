@@ -5,6 +5,7 @@
  * chosen gain's eigenvalues.  What the window leaves out (far zeros,
  * branches beyond it) and a missing gain are said in words. */
 #include "bike_report_rlocus.h"
+#include "bike_text.h"
 
 #include "bike_report.h"
 
@@ -31,11 +32,12 @@ int bike_report_rlocus_csv(bike_out *out, const char *name,
     }
     fprintf(f, ",max_re_per_s\n");
     for (i = 0; i < L->n; i++) {
-        fprintf(f, "%.17g", L->k[i]);
+        fprintf(f, "%.17g", bike_text_nz(L->k[i]));
         for (j = 0; j < 4; j++) {
-            fprintf(f, ",%.17g,%.17g", L->re[4 * i + j], L->im[4 * i + j]);
+            fprintf(f, ",%.17g,%.17g", bike_text_nz(L->re[4 * i + j]),
+                    bike_text_nz(L->im[4 * i + j]));
         }
-        fprintf(f, ",%.17g\n", L->maxre[i]);
+        fprintf(f, ",%.17g\n", bike_text_nz(L->maxre[i]));
     }
     return bike_out_fclose(out, f, name, err);
 }

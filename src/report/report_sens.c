@@ -1,6 +1,7 @@
 /* report_sens.c: the sensitivity table (CSV), its bar figure and the
  * strongest levers in words (see bike_report_sens.h). */
 #include "bike_report_sens.h"
+#include "bike_text.h"
 
 #include "bike_report.h"
 
@@ -58,7 +59,7 @@ void bike_report_sens_end_name(const bike_sens *s, size_t k, char *buf,
 static void csv_num(FILE *f, double x)
 {
     if (isfinite(x)) {
-        fprintf(f, ",%.17g", x);
+        fprintf(f, ",%.17g", bike_text_nz(x));
     } else {
         fprintf(f, ",");
     }

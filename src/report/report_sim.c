@@ -6,6 +6,7 @@
  * instead of rescaling the axis to the blown-up values.
  */
 #include "bike_report_sim.h"
+#include "bike_text.h"
 #include "bike_report.h"
 #include "bike_numeric.h"
 
@@ -35,10 +36,12 @@ int bike_report_sim_csv(bike_out *out, const char *name,
     fprintf(f, "\n");
     for (i = 0; i < r->n; i++) {
         const double *x = &r->x[4 * i], *u = &r->u[2 * i];
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", r->t[i],
-                x[0], x[1], x[2], x[3], u[1], u[0]);
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
+                bike_text_nz(r->t[i]), bike_text_nz(x[0]), bike_text_nz(x[1]),
+                bike_text_nz(x[2]), bike_text_nz(x[3]), bike_text_nz(u[1]),
+                bike_text_nz(u[0]));
         for (k = 0; k < r->nout; k++) {
-            fprintf(f, ",%.17g", r->y[r->nout * i + k]);
+            fprintf(f, ",%.17g", bike_text_nz(r->y[r->nout * i + k]));
         }
         fprintf(f, "\n");
     }

@@ -104,11 +104,31 @@ void bike_text_free(bike_text *b)
     b->cap = 0;
 }
 
+char *bike_text_unsign_zero(char *s)
+{
+    const char *p;
+
+    if (s[0] != '-') {
+        return s;
+    }
+    for (p = s + 1; (*p != '\0') && (*p != 'e') && (*p != 'E'); p++) {
+        if ((*p != '0') && (*p != '.')) {
+            return s; /* a non-zero digit, or not a number */
+        }
+    }
+    if (p == s + 1) {
+        return s;
+    }
+    memmove(s, s + 1, strlen(s));
+    return s;
+}
+
 const char *bike_text_num(char *buf, size_t cap, const char *fmt, double x,
                           const char *none)
 {
     if (isfinite(x)) {
         (void)snprintf(buf, cap, fmt, x);
+        (void)bike_text_unsign_zero(buf);
     } else {
         (void)snprintf(buf, cap, "%s", none);
     }
