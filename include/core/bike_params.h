@@ -82,7 +82,9 @@ void bike_params_tms(bike_params *p);
 #define BIKE_INERTIA_RTOL 1e-9
 
 /* Checks that p describes bodies that can exist: every value finite, w > 0,
- * g > 0, |lambda| < pi/2, radii >= 0, masses >= 0 with a positive total,
+ * g > 0, |lambda| < pi/2 (with a hint when the value reads as degrees),
+ * the frames' mass centres not below the ground (zB, zH <= 0 for a body
+ * with mass: z points down), radii >= 0, masses >= 0 with a positive total,
  * each body's inertia tensor positive semi-definite with its principal
  * moments obeying the triangle inequality (within BIKE_INERTIA_RTOL), a
  * massless body without inertia, and a zero-radius wheel (a skate) without

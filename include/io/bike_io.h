@@ -57,6 +57,16 @@ typedef struct bike_design {
  * a negative or non-finite sigma is an error naming the key). */
 int bike_io_parse_design(const char *text, size_t len, const char *path,
                          bike_design *d, bike_err *err);
+
+/* The same with flags: BIKE_IO_NO_LINES for a text that is not the user's
+ * (the serve API prints a request's design object again before loading
+ * it), whose lines would mislead.  Otherwise a syntax error says "line L,
+ * column C" and a message about a key that is in the text says "line N:"
+ * (bike_io_where.h). */
+#define BIKE_IO_NO_LINES 1u
+int bike_io_parse_design_opts(const char *text, size_t len,
+                              const char *path, unsigned flags,
+                              bike_design *d, bike_err *err);
 int bike_io_load_design(const char *path, bike_design *d, bike_err *err);
 
 /* The JSON text of a design (keys in table order, the shortest digits that

@@ -313,9 +313,38 @@ static int check(const bike_params *p, const measured_rule *rule,
                             "\"g\": gravity must be > 0 m/s^2");
     }
     if (!(fabs(p->lambda) < HALF_PI)) {
+        /* Beyond pi most often degrees by mistake: 18 for 0.314 rad. */
+        if ((fabs(p->lambda) > BIKE_PI) && (fabs(p->lambda) < 90.0)) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "\"lambda\": steer axis tilt must be "
+                                "strictly between -pi/2 and pi/2 rad; files "
+                                "use radians: %g rad is %g degrees (did you "
+                                "mean %g degrees = %.6g rad?)",
+                                p->lambda, p->lambda * 180.0 / BIKE_PI,
+                                p->lambda, p->lambda * BIKE_PI / 180.0);
+        }
         return bike_err_set(err, BIKE_EINVAL,
                             "\"lambda\": steer axis tilt must be strictly "
-                            "between -pi/2 and pi/2 rad");
+                            "between -pi/2 and pi/2 rad (files use radians: "
+                            "%g rad is %g degrees)",
+                            p->lambda, p->lambda * 180.0 / BIKE_PI);
+    }
+    /* z points down (Meijaard et al. 2007, Section 2: the rear contact
+     * point is the origin, z downward), so a mass centre above the ground
+     * has z < 0; z > 0 puts it under the road, which no bicycle has. */
+    if ((p->mB > 0.0) && (p->zB > 0.0)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "\"zB\": the rear frame mass centre would be "
+                            "%g m below the ground; z points down, so "
+                            "heights are negative (did you mean %g?)",
+                            p->zB, -p->zB);
+    }
+    if ((p->mH > 0.0) && (p->zH > 0.0)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "\"zH\": the front frame mass centre would be "
+                            "%g m below the ground; z points down, so "
+                            "heights are negative (did you mean %g?)",
+                            p->zH, -p->zH);
     }
     if (p->rR < 0.0) {
         return bike_err_set(err, BIKE_EINVAL, "\"rR\": radius must be >= 0");

@@ -2,6 +2,7 @@
  * result folders. */
 #define _GNU_SOURCE
 #include "bike_io.h"
+#include "bike_io_where.h"
 
 #include <cjson/cJSON.h>
 #include <dirent.h>
@@ -165,6 +166,30 @@ static int parse_uncertainty(const cJSON *obj, const char *path,
 int bike_io_parse_design(const char *text, size_t len, const char *path,
                          bike_design *d, bike_err *err)
 {
+    return bike_io_parse_design_opts(text, len, path, 0, d, err);
+}
+
+/* The design parser proper; with lines, a message that names a key says
+ * on which line of text it is (bike_io_json_locate). */
+static int parse_design(const char *text, size_t len, const char *path,
+                        int lines, bike_design *d, bike_err *err);
+
+int bike_io_parse_design_opts(const char *text, size_t len,
+                              const char *path, unsigned flags,
+                              bike_design *d, bike_err *err)
+{
+    int lines = !(flags & BIKE_IO_NO_LINES);
+    int st = parse_design(text, len, path, lines, d, err);
+
+    if ((st != BIKE_OK) && lines) {
+        bike_io_json_locate(err, path, text, len);
+    }
+    return st;
+}
+
+static int parse_design(const char *text, size_t len, const char *path,
+                        int lines, bike_design *d, bike_err *err)
+{
     const bike_param_info *tab = bike_params_table();
     int seen[BIKE_NPARAMS] = {0};
     const char *end = NULL;
@@ -183,9 +208,12 @@ int bike_io_parse_design(const char *text, size_t len, const char *path,
     root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
     if (root == NULL) {
         size_t off = (end != NULL) ? (size_t)(end - text) : 0;
-        return bike_err_set(err, BIKE_EINVAL,
-                            "%s: not valid JSON (error near byte %zu)", path,
-                            off);
+        if (!lines) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: not valid JSON (error near byte %zu)",
+                                path, off);
+        }
+        return bike_io_json_syntax_error(err, path, text, len, off);
     }
     if (!cJSON_IsObject(root)) {
         cJSON_Delete(root);

@@ -243,7 +243,8 @@ static int get_design(const cJSON *root, const char *key, const char *label,
     if (text == NULL) {
         return bike_err_set(err, BIKE_ENOMEM, "out of memory");
     }
-    st = bike_io_parse_design(text, strlen(text), label, d, err);
+    st = bike_io_parse_design_opts(text, strlen(text), label,
+                                   BIKE_IO_NO_LINES, d, err);
     free(text);
     return st;
 }

@@ -7,6 +7,7 @@
  * needs nothing here.  Messages read "FILE: "section.key": rule".
  */
 #include "bike_io_search.h"
+#include "bike_io_where.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -363,9 +364,8 @@ int bike_io_parse_search(const char *text, size_t len, const char *path,
     }
     root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 1);
     if (root == NULL) {
-        return bike_err_set(err, BIKE_EINVAL,
-                            "%s: not valid JSON (error near byte %zu)", path,
-                            (end != NULL) ? (size_t)(end - text) : 0);
+        return bike_io_json_syntax_error(
+            err, path, text, len, (end != NULL) ? (size_t)(end - text) : 0);
     }
     st = check_keys(&ps, root, "", TOP_KEYS);
 #define TRY(x)                                                              \
@@ -511,6 +511,9 @@ int bike_io_parse_search(const char *text, size_t len, const char *path,
 #undef TRY
 done:
     cJSON_Delete(root);
+    if (st != BIKE_OK) {
+        bike_io_json_locate(err, path, text, len);
+    }
     return st;
 }
 

@@ -389,6 +389,50 @@ addi("raw_rider_only", "lcs = 0.46\nhbb = 0.315\nlsp = 0.2\n", 2,
 
 addc("ok_small", cgood, 0, "")  # valid: used for the --out cases
 
+# ---- where a message points, and the conventions it states (issue 16) ----
+# Case 18: a steer-axis tilt in degrees by mistake gets the hint that files
+# use radians; a mass centre below the ground (z points down) is refused.
+add("lambda_18_degrees", text(with_(**{"lambda": 18})), 2,
+    "line 5: \"lambda\": steer axis tilt must be strictly between -pi/2 "
+    "and pi/2 rad; files use radians: 18 rad is 1031.32 degrees (did you "
+    "mean 18 degrees = 0.314159 rad?)")
+add("zB_below_ground", text(with_(zB=0.9)), 2,
+    "line 14: \"zB\": the rear frame mass centre would be 0.9 m below the "
+    "ground; z points down, so heights are negative (did you mean -0.9?)")
+add("zH_below_ground", text(with_(zH=0.7)), 2,
+    "line 16: \"zH\": the front frame mass centre would be 0.7 m below "
+    "the ground; z points down")
+add("ok_zH_massless_below_ground", text(with_(zH=0.7, mH=0, IHxx=0, IHyy=0,
+                                             IHzz=0, IHxz=0)), 0, "")
+add("bad_number_line_15", text(with_(xH=Raw("0.9.1"))), 2,
+    "line 15, column 12: not valid JSON (at '.')")
+# Case 18: syntax errors and keys of files above, with line and column.
+where = [
+    ("design_trailing_comma.json", "eig", "line 29, column 1: not valid "
+     "JSON (at '}')"),
+    ("design_truncated_one_brace.json", "eig", "line 29, column 1: not "
+     "valid JSON (the text ends too early)"),
+    ("design_comment.json", "eig", "line 1, column 1: not valid JSON (at "
+     "'/')"),
+    ("design_w_zero.json", "eig", "line 3: \"w\": wheelbase must be > 0"),
+    ("design_dup_w.json", "eig", "line 29: \"w\": duplicate key"),
+    ("design_dup_escaped.json", "eig", "line 4: \"w\": duplicate key"),
+    ("design_IBxz_not_psd.json", "eig", "line 22: \"IBxz\""),
+    ("design_uncertainty_negative.json", "eig", "line 29: \"uncertainty\": "
+     "\"w\": must be"),
+    ("design_missing_w.json", "eig", ": \"w\": missing key"),
+    ("config_truncated.json", "search", "line 3, column 36: not valid JSON "
+     "(the text ends too early)"),
+    ("config_bounds_reversed.json", "search", "line 3: \"variables.w\": "
+     "lower bound > upper bound"),
+    ("config_dup_base.json", "search", "line 5: \"base\": duplicate key"),
+    ("config_optimizer_starts_zero.json", "search", "line 4: "
+     "\"optimizer.starts\""),
+    ("config_base_bad_design.json", "search", "line 2: \"base\": "),
+    ("config_base_bad_design.json", "search", "design_w_zero.json: line 3: "
+     "\"w\": wheelbase must be > 0"),
+]
+
 for f, content, code, msg in cases:
     with open(f, "w", encoding="utf-8", newline="") as h:
         h.write(content)
@@ -403,3 +447,6 @@ for f, content, code, msg in icases:
     with open(f, "w", encoding="utf-8", newline="", errors="surrogateescape") as h:
         h.write(content)
     print("%s | import FILE -o OUT | %d | %s" % (f, code, msg))
+print("# Issue 16, case 18: where the message points (line, column).")
+for f, cmd, msg in where:
+    print("%s | %s FILE | 2 | %s" % (f, cmd, msg))
