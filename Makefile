@@ -118,6 +118,21 @@ $(BUILD)/gen/serve_assets.c: $(BUILD)/tools/embed $(WEB_FILES)
 $(GEN_OBJ): $(BUILD)/gen/serve_assets.c
 	$(CC) $(CFLAGS_BASE) $(INC_cli) -c -o $@ $<
 
+# The version: VERSION (the one place it is written) and, in a git
+# checkout, git describe.  version.h is rewritten only when the text
+# changes, so only src/cli/version.c is rebuilt.
+VERSION_TEXT = bikedesign $(shell cat VERSION 2>/dev/null || echo unknown)$(shell \
+  d=$$(git describe --always --dirty 2>/dev/null) && [ -n "$$d" ] && \
+  echo " (git $$d)")
+$(BUILD)/gen/version.h: FORCE
+	@mkdir -p $(@D)
+	@printf '#define BIKE_VERSION_TEXT "%s"\n' "$(VERSION_TEXT)" > $@.tmp
+	@cmp -s $@.tmp $@ || mv $@.tmp $@; rm -f $@.tmp
+$(BUILD)/cli/version.o: $(BUILD)/gen/version.h
+$(BUILD)/cli/version.o: INC_cli += -I$(BUILD)/gen
+.PHONY: FORCE
+FORCE:
+
 $(BUILD)/libbike.a: $(LIB_OBJ)
 	rm -f $@
 	ar rcs $@ $^

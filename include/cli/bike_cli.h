@@ -33,7 +33,13 @@ int bike_cmd_export(int argc, char **argv);
 int bike_cmd_gallery(int argc, char **argv);
 int bike_cmd_sensitivity(int argc, char **argv);
 
-/* Prints "bikedesign: CMD: MSG" to stderr. */
+/* "bikedesign 0.1.0" or "bikedesign 0.1.0 (git e98a2c1-dirty)": the
+ * VERSION file and, when the build ran in a git checkout, git describe.
+ * `bikedesign --version` and `bikedesign CMD --version` print it. */
+const char *bike_cli_version(void);
+
+/* Prints "bikedesign: CMD: MSG" to stderr; the first such message is the
+ * error --json reports (bike_cli_print_error). */
 void bike_cli_error(const char *cmd, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
@@ -47,6 +53,27 @@ void bike_cli_warn(const char *cmd, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+
+/* The parts of an error message "[FILE: ][line L[, column C]: ]["K1":
+ * "K2": | --option: ]RULE" (FILE one of the command's words), as --json
+ * reports them.  Empty strings and 0 for parts that are not there. */
+typedef struct bike_cli_error_info {
+    char file[1024];
+    char option[64];
+    char key[256];  /* "K1.K2" */
+    size_t line, column;
+    char rule[1024];
+} bike_cli_error_info;
+
+void bike_cli_error_fields(const char *msg, bike_cli_error_info *e);
+
+/* With --json, a command that fails (exit code != 0) before printing its
+ * result prints one JSON object on stdout instead (bike_cli_main calls
+ * this): {"command", "error" (the message after "bikedesign: CMD: "),
+ * "file", "option", "key", "line", "column" (null when not known),
+ * "rule", "exit_code"}.  The first error message of the run is the one
+ * reported; the human message stays on stderr. */
+void bike_cli_print_error(int code);
 
 /* Prints a misuse message and the hint to stderr; returns BIKE_EXIT_USAGE. */
 int bike_cli_usage_error(const char *cmd, const char *usage, const char *fmt,

@@ -16,6 +16,31 @@
 
 int bike_cli_main(int argc, char **argv);
 
+/* What --json reports when a command fails before printing its result:
+ * the first error message (bike_cli_error, bike_cli_usage_error), and
+ * whether stdout already holds the result.  One process runs one
+ * command, so this is the process's state (set up by bike_cli_main). */
+static struct {
+    int json;             /* --json among the words */
+    int printed;          /* bike_cli_print_text wrote the result */
+    const char *cmd;      /* the command word (or NULL) */
+    int argc;
+    char **argv;
+    int have;             /* msg holds the first error */
+    char msg[2 * BIKE_ERR_MSG];
+} g_cli;
+
+/* Keeps the first error message of the command (after "bikedesign: CMD:
+ * "). */
+static void record(const char *fmt, va_list ap)
+{
+    if (g_cli.have) {
+        return;
+    }
+    (void)vsnprintf(g_cli.msg, sizeof(g_cli.msg), fmt, ap);
+    g_cli.have = 1;
+}
+
 static const bike_cmd COMMANDS[] = {
     {"eig", bike_cmd_eig, "eigenvalues over speed and the self-stable speeds"},
     {"sim", bike_cmd_sim, "time response with no control or with feedback"},
@@ -44,12 +69,16 @@ static void usage(FILE *f)
     for (i = 0; i < NCOMMANDS; i++) {
         fprintf(f, "  %-11s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
     }
-    fprintf(f, "\nEvery command takes --help and --json.  Exit status: 0 ok, "
-               "1 the work\nfailed (e.g. no stable design), 2 bad usage or "
-               "bad input.\n");
+    fprintf(f, "\nEvery command takes --help, --version and --json.  Exit "
+               "status: 0 ok,\n1 the work failed (e.g. no stable design), 2 "
+               "bad usage or bad input.\n"
+               "bikedesign --version prints the version.  Designs not found "
+               "as given are\nlooked up in $BIKEDESIGN_DATA/designs, then in "
+               "the installed data\n(bikedesign(1), FILES).\n");
 }
 
-int bike_cli_main(int argc, char **argv)
+/* The command's words up to the chosen one. */
+static int dispatch(int argc, char **argv)
 {
     size_t i;
 
@@ -62,15 +91,162 @@ int bike_cli_main(int argc, char **argv)
         usage(stdout);
         return BIKE_EXIT_OK;
     }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("%s\n", bike_cli_version());
+        return BIKE_EXIT_OK;
+    }
     for (i = 0; i < NCOMMANDS; i++) {
         if (strcmp(argv[1], COMMANDS[i].name) == 0) {
+            g_cli.cmd = COMMANDS[i].name;
             return COMMANDS[i].fn(argc - 1, argv + 1);
         }
     }
+    (void)snprintf(g_cli.msg, sizeof(g_cli.msg), "unknown command '%s'",
+                   argv[1]);
+    g_cli.have = 1;
     fprintf(stderr, "bikedesign: unknown command '%s'\n"
                     "Try 'bikedesign --help'.\n",
             argv[1]);
     return BIKE_EXIT_USAGE;
+}
+
+int bike_cli_main(int argc, char **argv)
+{
+    int code, i;
+
+    memset(&g_cli, 0, sizeof(g_cli));
+    g_cli.argc = argc;
+    g_cli.argv = argv;
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--json") == 0) {
+            g_cli.json = 1;
+        }
+    }
+    code = dispatch(argc, argv);
+    if (g_cli.json && (code != BIKE_EXIT_OK) && !g_cli.printed) {
+        bike_cli_print_error(code);
+    }
+    return code;
+}
+
+/* The file the message begins with, followed by ": ": one of the
+ * command's words (the design, the config, the --out folder) or a folder
+ * on the way to one ("a/b: not a folder" for --out a/b/c).  Its length
+ * goes to *n; NULL when there is none. */
+static const char *message_file(const char *msg, size_t *n)
+{
+    size_t best = 0;
+    const char *file = NULL;
+    int i;
+
+    for (i = 2; i < g_cli.argc; i++) {
+        const char *w = g_cli.argv[i];
+        const char *eq = strchr(w, '=');
+        size_t k, len;
+        if (w[0] == '-') {
+            if ((eq == NULL) || (w[1] != '-')) {
+                continue; /* an option, not a file */
+            }
+            w = eq + 1; /* --out=DIR */
+        }
+        len = strlen(w);
+        for (k = 1; k <= len; k++) {
+            if (((k == len) || (w[k] == '/')) && (k > best) &&
+                (strncmp(msg, w, k) == 0) &&
+                (strncmp(msg + k, ": ", 2) == 0)) {
+                best = k;
+                file = msg;
+            }
+        }
+    }
+    *n = best;
+    return file;
+}
+
+void bike_cli_error_fields(const char *msg, bike_cli_error_info *e)
+{
+    const char *p = msg, *f;
+    size_t n = 0;
+    char *q;
+
+    memset(e, 0, sizeof(*e));
+    f = message_file(p, &n);
+    if ((f != NULL) && (n < sizeof(e->file))) {
+        memcpy(e->file, f, n);
+        e->file[n] = '\0';
+        p += n + 2;
+    }
+    if (strncmp(p, "line ", 5) == 0) {
+        char *end;
+        unsigned long v = strtoul(p + 5, &end, 10);
+        if ((end != p + 5) && ((*end == ':') || (*end == ','))) {
+            e->line = (size_t)v;
+            p = end;
+            if (strncmp(p, ", column ", 9) == 0) {
+                v = strtoul(p + 9, &end, 10);
+                if (end != p + 9) {
+                    e->column = (size_t)v;
+                    p = end;
+                }
+            }
+            if (strncmp(p, ": ", 2) == 0) {
+                p += 2;
+            }
+        }
+    }
+    /* "KEY": "KEY": rule, or --option: rule. */
+    while ((*p == '"') && ((q = strstr(p + 1, "\": ")) != NULL)) {
+        size_t k = strlen(e->key), kl = (size_t)(q - p - 1);
+        if (k + kl + 2 >= sizeof(e->key)) {
+            break;
+        }
+        if (k > 0) {
+            e->key[k++] = '.';
+        }
+        memcpy(e->key + k, p + 1, kl);
+        e->key[k + kl] = '\0';
+        p = q + 3;
+    }
+    /* "--to: rule" (the rule follows) or "--speed is required". */
+    if ((e->key[0] == '\0') && (p[0] == '-') && (p[1] == '-')) {
+        size_t k = strcspn(p, ": ");
+        if (k < sizeof(e->option)) {
+            memcpy(e->option, p, k);
+            e->option[k] = '\0';
+            if (strncmp(p + k, ": ", 2) == 0) {
+                p += k + 2;
+            }
+        }
+    }
+    (void)snprintf(e->rule, sizeof(e->rule), "%s", p);
+}
+
+void bike_cli_print_error(int code)
+{
+    bike_cli_error_info e;
+    bike_json *o = bike_json_object();
+    char *s;
+
+    if (!g_cli.have) {
+        (void)snprintf(g_cli.msg, sizeof(g_cli.msg),
+                       "failed with exit code %d", code);
+    }
+    bike_cli_error_fields(g_cli.msg, &e);
+    bike_json_put_str(o, "command", g_cli.cmd);
+    bike_json_put_str(o, "error", g_cli.msg);
+    bike_json_put_str(o, "file", (e.file[0] != '\0') ? e.file : NULL);
+    bike_json_put_str(o, "option", (e.option[0] != '\0') ? e.option : NULL);
+    bike_json_put_str(o, "key", (e.key[0] != '\0') ? e.key : NULL);
+    bike_json_put_num(o, "line", (e.line > 0) ? (double)e.line : nan(""));
+    bike_json_put_num(o, "column",
+                      (e.column > 0) ? (double)e.column : nan(""));
+    bike_json_put_str(o, "rule", e.rule);
+    bike_json_put_num(o, "exit_code", (double)code);
+    s = bike_json_finish(o);
+    if (s != NULL) {
+        printf("%s\n", s);
+        free(s);
+    }
 }
 
 void bike_cli_error(const char *cmd, const char *fmt, ...)
@@ -82,6 +258,9 @@ void bike_cli_error(const char *cmd, const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
+    va_start(ap, fmt);
+    record(fmt, ap);
+    va_end(ap);
 }
 
 void bike_cli_warn(const char *cmd, const char *fmt, ...)
@@ -106,6 +285,9 @@ int bike_cli_usage_error(const char *cmd, const char *usage_text,
     va_end(ap);
     fprintf(stderr, "\nUsage: %s\nTry 'bikedesign %s --help'.\n", usage_text,
             cmd);
+    va_start(ap, fmt);
+    record(fmt, ap);
+    va_end(ap);
     return BIKE_EXIT_USAGE;
 }
 
@@ -265,6 +447,7 @@ int bike_cli_print_json(const char *cmd, bike_json *o)
 void bike_cli_print_text(const char *text)
 {
     printf("%s\n", text);
+    g_cli.printed = 1;
 }
 
 int bike_cli_open_out(const char *cmd, const char *dir, unsigned formats,

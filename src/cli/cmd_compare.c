@@ -51,7 +51,7 @@ static int parse(int argc, char **argv, compare_args *a)
          .def = BIKE_STR(BIKE_SWEEP_POINTS),
          .help = "speeds of the eigenvalue plot", .target = &a->points,
          .lo = 2, .hi = 100000},
-        bike_cli_opt_out("write compare.md, compare.json, "
+        bike_cli_opt_out("write compare.md, compare.json, summary.json, "
                          "eigenvalues_overlay.png and geometry_N.png, one "
                          "per design (also .svg, .pdf)",
                          &a->outdir),
@@ -127,33 +127,40 @@ static void print_table(FILE *f, const bike_compare *c)
 }
 
 /* The figures (a failed figure is a warning), compare.md, compare.json
- * (--json without "out"). */
-static int write_all(bike_out *out, const bike_compare *c, bike_err *err)
+ * (--json without "out") and summary.json (the --json object, as every
+ * result folder has). */
+static int write_all(bike_out *out, const bike_compare *c,
+                     const char *outdir, bike_err *err)
 {
     bike_compare_figures f;
     bike_doc *doc;
-    char *js;
+    char *js, *sum;
     int st;
 
     bike_report_compare_figures(out, c, &f);
     if (f.overlay_error[0] != '\0') {
-        bike_cli_error("compare", "warning: overlay plot: %s",
-                       f.overlay_error);
+        bike_cli_warn("compare", "warning: overlay plot: %s",
+                      f.overlay_error);
     }
     if (f.geom_error[0] != '\0') {
-        bike_cli_error("compare", "warning: geometry drawing: %s",
-                       f.geom_error);
+        bike_cli_warn("compare", "warning: geometry drawing: %s",
+                      f.geom_error);
     }
     doc = bike_report_compare_doc(c, &f);
     js = bike_json_finish(bike_report_compare_json(c, NULL));
-    st = ((doc == NULL) || (js == NULL))
+    sum = bike_json_finish(bike_report_compare_json(c, outdir));
+    st = ((doc == NULL) || (js == NULL) || (sum == NULL))
              ? bike_err_set(err, BIKE_ENOMEM, "out of memory")
              : bike_doc_write(out, "compare", doc, err);
     if (st == BIKE_OK) {
         st = bike_out_write(out, "compare.json", js, err);
     }
+    if (st == BIKE_OK) {
+        st = bike_out_write(out, "summary.json", sum, err);
+    }
     bike_doc_free(doc);
     free(js);
+    free(sum);
     return st;
 }
 
@@ -180,7 +187,7 @@ static int run(const compare_args *a, bike_compare *c, bike_out **out)
         return BIKE_EXIT_FAIL;
     }
     if ((*out != NULL) &&
-        ((st = write_all(*out, c, &err)) != BIKE_OK)) {
+        ((st = write_all(*out, c, a->outdir, &err)) != BIKE_OK)) {
         bike_cli_error("compare", "%s", err.msg);
         return bike_cli_exit_code(st);
     }

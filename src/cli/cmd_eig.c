@@ -30,13 +30,13 @@ static const char EPILOGUE[] =
     "The intervals are those of the exact stable set that meet the "
     "range, with\ntheir true ends (which may lie outside it); an "
     "upper end is null when the\nbicycle stays stable at every "
-    "higher speed (the capsize condition never\nfails).  Exit: 0 "
-    "ok (also when no speed is stable), 1 the computation\nfailed, "
-    "2 bad usage or input.  When the sweep and the exact set disagree "
-    "(the sweep\nmisses an interval narrower than its grid, or meets "
-    "speeds where max Re is\nbelow the rounding level of the "
-    "eigenvalues), a warning says so and why;\nthe exact set is the "
-    "result.";
+    "higher speed (the capsize condition never\nfails).  When the "
+    "sweep disagrees with the exact set (it misses an interval\n"
+    "narrower than its grid, or meets speeds where max Re is below "
+    "the rounding\nlevel of the eigenvalues), a warning says so and "
+    "why; the exact set is the\nresult.  Exit: 0 ok (also when no "
+    "speed is stable), 1 the computation\nfailed, 2 bad usage or "
+    "input.";
 
 typedef struct eig_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */

@@ -5,6 +5,7 @@
 #include "bike_cli_opt.h"
 #include "bike_gain.h"
 #include "bike_io.h"
+#include "bike_io_json.h"
 #include "bike_model.h"
 #include "bike_report_json.h"
 #include "bike_report_response.h"
@@ -14,6 +15,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char USAGE[] =
@@ -83,7 +85,8 @@ static int parse(int argc, char **argv, gains_args *a)
          .target = a->krange, .given = &a->have_range, .parse = parse_range,
          .rule = "needs two finite gains LO,HI with LO < HI"},
         bike_cli_opt_out("write rootlocus.csv, rootlocus.png/.svg/.pdf, "
-                         "gains.png/.svg/.pdf and, at the chosen gain, "
+                         "gains.png/.svg/.pdf, summary.json (the --json "
+                         "object) and, at the chosen gain, "
                          "simulation.csv and simulation.png/.svg/.pdf",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
@@ -129,7 +132,7 @@ static void print_poly(FILE *f, const char *label, const double *c,
 
     fprintf(f, "%s", label);
     for (i = deg + 1; i-- > 0;) {
-        fprintf(f, " %+.10g", c[i]);
+        fprintf(f, " %+.10g", bike_text_nz(c[i]));
         if (i > 1) {
             fprintf(f, " s^%zu", i);
         } else if (i == 1) {
@@ -150,11 +153,13 @@ static void print_tf(FILE *f, const bike_gain *g)
     print_poly(f, "  denominator:", tf->den, 4);
     fprintf(f, "  poles:");
     for (i = 0; i < 4; i++) {
-        fprintf(f, " %.6g%+.6gi", tf->pole_re[i], tf->pole_im[i]);
+        fprintf(f, " %.6g%+.6gi", bike_text_nz(tf->pole_re[i]),
+                bike_text_nz(tf->pole_im[i]));
     }
     fprintf(f, "\n  zeros:");
     for (i = 0; i < tf->nzeros; i++) {
-        fprintf(f, " %.6g%+.6gi", tf->zero_re[i], tf->zero_im[i]);
+        fprintf(f, " %.6g%+.6gi", bike_text_nz(tf->zero_re[i]),
+                bike_text_nz(tf->zero_im[i]));
     }
     fprintf(f, "\n");
 }
@@ -172,7 +177,8 @@ static void print_choice(FILE *f, const bike_gain *g)
                "frequency):\n");
     for (i = 0; i < 4; i++) {
         fprintf(f, "    %10.6f %+10.6fi  (zeta %.4f, wn %.4f rad/s)\n",
-                r->cl_re[i], r->cl_im[i], r->damping[i], r->freq[i]);
+                bike_text_nz(r->cl_re[i]), bike_text_nz(r->cl_im[i]),
+                r->damping[i], r->freq[i]);
     }
     if (g->have_sim) {
         fprintf(f, "  simulation from x0 = [5 deg, -2 deg, 0, 0] over %g s: "
@@ -229,6 +235,7 @@ int bike_cmd_gains(int argc, char **argv)
     bike_out *out = NULL;
     bike_gain g;
     bike_err err;
+    char *text = NULL;
     int code, st;
 
     memset(&a, 0, sizeof(a));
@@ -243,8 +250,19 @@ int bike_cmd_gains(int argc, char **argv)
     /* The gain, the closed loop from the seed lab's x0 = [5 deg, -2 deg,
      * 0, 0] at the chosen gain, and the files. */
     st = bike_gain_run(&m, a.speed, a.fb, &a.o, BIKE_SIM_DURATION, &g, &err);
+    if (st == BIKE_OK) {
+        /* The --json object, also summary.json. */
+        text = bike_json_finish(
+            bike_report_json_gains(&d, a.path, &g, a.outdir));
+        if (text == NULL) {
+            st = bike_err_set(&err, BIKE_ENOMEM, "out of memory");
+        }
+    }
     if ((st == BIKE_OK) && (out != NULL)) {
         st = bike_report_gain_files(out, "", d.name, &g, &err);
+    }
+    if ((st == BIKE_OK) && (out != NULL)) {
+        st = bike_out_write(out, "summary.json", text, &err);
     }
     if (st != BIKE_OK) {
         bike_cli_error("gains", "%s: %s", a.path, err.msg);
@@ -265,16 +283,14 @@ int bike_cmd_gains(int argc, char **argv)
         if (g.outcome != BIKE_RLOCUS_CHOSEN) {
             code = BIKE_EXIT_FAIL;
         }
-        if (a.json && (bike_cli_print_json("gains",
-                                           bike_report_json_gains(
-                                               &d, a.path, &g, a.outdir)) !=
-                       BIKE_EXIT_OK)) {
-            code = BIKE_EXIT_FAIL;
+        if (a.json) {
+            bike_cli_print_text(text);
         }
         if (g.outcome != BIKE_RLOCUS_CHOSEN) {
             no_gain(a.path, &g);
         }
     }
     bike_gain_free(&g);
+    free(text);
     return code;
 }

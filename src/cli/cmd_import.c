@@ -208,7 +208,7 @@ static int write_out(const import_args *a, const bike_io_bp_result *r,
         }
     }
     for (k = 0; k < r->nnotes; k++) {
-        bike_cli_error("import", "%s: note: %s", a->path, r->notes[k]);
+        bike_cli_warn("import", "%s: note: %s", a->path, r->notes[k]);
     }
     bike_cli_warn_violations("import", a->path, r->viol, r->nviol);
     if (a->outpath != NULL) {

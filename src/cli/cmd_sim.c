@@ -11,6 +11,7 @@
 #include "bike_report_response.h"
 #include "bike_response.h"
 #include "bike_sim.h"
+#include "bike_text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -166,9 +167,13 @@ static void print_human(FILE *f, const bike_design *d, const sim_args *a,
     fprintf(f, "design: %s (%s)\n", d->name, a->path);
     fprintf(f, "speed: %.6g m/s, control: %s\n", a->o.speed,
             bike_report_law_text(ctl, sizeof(ctl), s));
-    fprintf(f, "closed-loop eigenvalues [1/s]:");
+    /* "closed-loop" only when there is a loop to close. */
+    fprintf(f, "%s [1/s]:", (a->o.control == BIKE_CONTROL_NONE)
+                                ? "eigenvalues"
+                                : "closed-loop eigenvalues");
     for (j = 0; j < 4; j++) {
-        fprintf(f, " %.6g%+.6gi", s->re[j], s->im[j]);
+        fprintf(f, " %.6g%+.6gi", bike_text_nz(s->re[j]),
+                bike_text_nz(s->im[j]));
     }
     fprintf(f, "\n%s; slowest mode: max Re = %.6g 1/s, time constant "
                "%.6g s\n",

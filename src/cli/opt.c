@@ -232,6 +232,10 @@ int bike_cli_parse(const bike_cli_spec *s, int argc, char **argv)
             bike_cli_help(s, stdout);
             return BIKE_EXIT_OK;
         }
+        if (strcmp(argv[i], "--version") == 0) {
+            printf("%s\n", bike_cli_version());
+            return BIKE_EXIT_OK;
+        }
         for (k = 0; (k < s->nopts) && (r == 0); k++) {
             r = match(&s->opts[k], argc, argv, &i, &val);
         }
@@ -427,7 +431,7 @@ static void help_line(FILE *f, const char *label, const char *help,
 void bike_cli_help(const bike_cli_spec *s, FILE *f)
 {
     char label[128];
-    size_t k, col = strlen("--help");
+    size_t k, col = strlen("--version");
 
     for (k = 0; k < s->nopts; k++) {
         size_t n = opt_label(&s->opts[k], label, sizeof(label));
@@ -441,6 +445,7 @@ void bike_cli_help(const bike_cli_spec *s, FILE *f)
         help_line(f, label, o->help, (o->def != NULL) ? o->def : o->show,
                   col);
     }
+    help_line(f, "--version", "print the version and exit", NULL, col);
     help_line(f, "--help", "this text", NULL, col);
     if (s->epilogue != NULL) {
         fprintf(f, "\n%s\n", s->epilogue);

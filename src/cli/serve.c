@@ -12,6 +12,7 @@
  * daemon and the search. */
 #define _POSIX_C_SOURCE 200809L
 #include "bike_cli.h"
+#include "bike_cli_opt.h"
 #include "bike_io_api.h"
 #include "bike_io_folder.h"
 #include "bike_serve.h"
@@ -45,30 +46,26 @@ static const char CSP[] =
     "img-src 'self' data:; connect-src 'self'; frame-ancestors 'none'; "
     "base-uri 'none'; form-action 'none'";
 
-static void help(void)
+static const char ABOUT[] =
+    "Serves the design page and its JSON API: edit a design in the "
+    "browser and\nsee its eigenvalues over speed, its stable speeds "
+    "and its drawing change\nas you type; simulate it, choose a "
+    "feedback gain, run a design search\nand compare designs.  "
+    "README.md (\"serve\") documents the API.";
+
+static const char EPILOGUE[] =
+    "The first line on stdout is the page's address.  Stop with "
+    "Ctrl-C.  Exit:\n0 stopped by a signal, 1 the server could not "
+    "start, 2 bad usage.";
+
+/* --host H: an address of at most 255 characters. */
+static int parse_host(const char *s, void *target)
 {
-    printf("Usage: %s\n\n"
-           "Serves the design page and its JSON API: edit a design in the "
-           "browser and\nsee its eigenvalues over speed, its stable speeds "
-           "and its drawing change\nas you type; simulate it, choose a "
-           "feedback gain, run a design search\nand compare designs.  "
-           "README.md (\"serve\") documents the API.\n\n"
-           "  --port N       TCP port (default %d; 0 picks a free one)\n"
-           "  --host H       address to listen on (default %s, this "
-           "machine only;\n"
-           "                 another address makes the page reachable from "
-           "the\n"
-           "                 network, with no login: take care)\n"
-           "  --designs DIR  the folder the page reads and writes designs "
-           "in (default\n"
-           "                 designs); nothing outside it is read or "
-           "written\n"
-           "  --log          one line per request on stderr\n"
-           "  --help         this text\n\n"
-           "The first line on stdout is the page's address.  Stop with "
-           "Ctrl-C.  Exit:\n0 stopped by a signal, 1 the server could not "
-           "start, 2 bad usage.\n",
-           USAGE, BIKE_SERVE_PORT, BIKE_SERVE_HOST);
+    if ((s[0] == '\0') || (strlen(s) > 255)) {
+        return -1;
+    }
+    *(const char **)target = s;
+    return 0;
 }
 
 /* The signal handler writes the signal number here; the main thread
@@ -324,7 +321,7 @@ static int listen_on(const char *host, unsigned port, unsigned *bound,
 
 int bike_cmd_serve(int argc, char **argv)
 {
-    const char *host = BIKE_SERVE_HOST, *dir = "designs", *val;
+    const char *host = BIKE_SERVE_HOST, *dir = "designs";
     unsigned port = BIKE_SERVE_PORT;
     struct MHD_Daemon *d = NULL;
     bike_folder *folder = NULL;
@@ -334,41 +331,39 @@ int bike_cmd_serve(int argc, char **argv)
     unsigned char sigbyte = 0;
     bike_err err;
     char url[128];
-    int i, r, fd, v6 = 0, sig = 0, code = BIKE_EXIT_OK;
+    int fd, v6 = 0, sig = 0, code = BIKE_EXIT_OK;
 
     memset(&ctx, 0, sizeof(ctx));
-    for (i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0) {
-            help();
-            return BIKE_EXIT_OK;
-        } else if (strcmp(argv[i], "--log") == 0) {
-            ctx.log = 1;
-        } else if ((r = bike_cli_opt(argc, argv, &i, "--port", &val)) != 0) {
-            size_t p;
-            if ((r < 0) || (bike_cli_parse_size(val, &p) != 0) ||
-                (p > 65535)) {
-                return bike_cli_usage_error("serve", USAGE,
-                                            "--port: needs a port from 0 "
-                                            "to 65535");
-            }
-            port = (unsigned)p;
-        } else if ((r = bike_cli_opt(argc, argv, &i, "--host", &val)) != 0) {
-            if ((r < 0) || (val[0] == '\0') || (strlen(val) > 255)) {
-                return bike_cli_usage_error("serve", USAGE,
-                                            "--host: needs an address");
-            }
-            host = val;
-        } else if ((r = bike_cli_opt(argc, argv, &i, "--designs", &val)) !=
-                   0) {
-            if ((r < 0) || (val[0] == '\0')) {
-                return bike_cli_usage_error("serve", USAGE,
-                                            "--designs: needs a folder");
-            }
-            dir = val;
-        } else {
-            return bike_cli_usage_error("serve", USAGE,
-                                        "unknown option '%s'", argv[i]);
+    {
+        size_t p = BIKE_SERVE_PORT;
+        const bike_opt opts[] = {
+            {.name = "--port", .kind = BIKE_OPT_SIZE, .arg = "N",
+             .def = BIKE_STR(BIKE_SERVE_PORT),
+             .help = "TCP port (0 picks a free one)", .target = &p,
+             .lo = 0, .hi = 65535, .rule = "needs a port from 0 to 65535"},
+            {.name = "--host", .kind = BIKE_OPT_CALL, .arg = "H",
+             .show = BIKE_SERVE_HOST,
+             .help = "address to listen on (this machine only by default; "
+                     "another address makes the page reachable from the "
+                     "network, with no login: take care)",
+             .target = &host, .parse = parse_host,
+             .rule = "needs an address"},
+            {.name = "--designs", .kind = BIKE_OPT_STRING, .arg = "DIR",
+             .show = "designs",
+             .help = "the folder the page reads and writes designs in; "
+                     "nothing outside it is read or written",
+             .target = &dir, .rule = "needs a folder"},
+            {.name = "--log", .kind = BIKE_OPT_FLAG,
+             .help = "one line per request on stderr", .target = &ctx.log},
+        };
+        const bike_cli_spec spec = {"serve", USAGE, ABOUT, EPILOGUE, opts,
+                                    sizeof(opts) / sizeof(opts[0]), NULL,
+                                    0, NULL, NULL};
+        int code0 = bike_cli_parse(&spec, argc, argv);
+        if (code0 != BIKE_CLI_RUN) {
+            return code0;
         }
+        port = (unsigned)p;
     }
     if (bike_folder_open(dir, &folder, &err) != BIKE_OK) {
         bike_cli_error("serve", "%s", err.msg);
