@@ -9,7 +9,9 @@
 #   make golden   regenerates tests/golden/ on purpose (prints the diff)
 #   make screenshots SHOTS=DIR  the design page (bikedesign serve) in
 #                 headless Chromium, one PNG per stage, into DIR
-#   make install  PREFIX=/usr/local DESTDIR=  (never runs apt)
+#   make install  PREFIX=/usr/local DESTDIR=  (never runs apt): the binary,
+#                 the designs in PREFIX/share/bikedesign, bikedesign(1),
+#                 the README in PREFIX/share/doc/bikedesign
 #
 # The sources are in layers (ARCHITECTURE.md): core < io < app < report <
 # cli.  Each layer is compiled with the include paths of its own and the
@@ -101,7 +103,13 @@ deps:
 	      apt-get install -y -qq $(DEBS) >/dev/null || exit 1; \
 	fi
 
-build: $(BIN)
+build: $(BIN) $(BUILD)/bikedesign.1
+
+# The man page, made from the binary's --help texts (themselves made from
+# the option tables), so that the two cannot disagree.
+$(BUILD)/bikedesign.1: $(BIN) tools/mkman.sh
+	@mkdir -p $(@D)
+	@sh tools/mkman.sh ./$(BIN) > $@.tmp && mv $@.tmp $@
 
 $(BIN): $(BUILD)/libbike.a $(BUILD)/cli/main.o
 	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/libbike.a $(LIBS) \
@@ -221,10 +229,18 @@ run: deps
 	@$(MAKE) --no-print-directory build
 	@sh designs/run.sh ./$(BIN)
 
+# The binary, its data (the designs folder, found by the binary from its
+# own location: PREFIX/bin/../share/bikedesign), the man page and the
+# README.
 install: build
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/bikedesign
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/bikedesign \
+	  $(DESTDIR)$(PREFIX)/share/man/man1 \
+	  $(DESTDIR)$(PREFIX)/share/doc/bikedesign
 	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/bikedesign
 	cp -r designs $(DESTDIR)$(PREFIX)/share/bikedesign/
+	install -m 644 $(BUILD)/bikedesign.1 \
+	  $(DESTDIR)$(PREFIX)/share/man/man1/bikedesign.1
+	install -m 644 README.md $(DESTDIR)$(PREFIX)/share/doc/bikedesign/README.md
 
 clean:
 	rm -rf build $(BIN)

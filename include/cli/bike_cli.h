@@ -38,6 +38,23 @@ int bike_cmd_sensitivity(int argc, char **argv);
  * `bikedesign --version` and `bikedesign CMD --version` print it. */
 const char *bike_cli_version(void);
 
+/* The installed data (issue 16): `make install` puts the designs folder
+ * in PREFIX/share/bikedesign beside PREFIX/bin/bikedesign.  An input file
+ * or folder named by a relative path that does not exist from the current
+ * folder (and holds no "..") is looked up, in this order, as ROOT/PATH and
+ * ROOT/designs/PATH for ROOT = $BIKEDESIGN_DATA (when set), then the
+ * binary's own ../share/bikedesign (found from /proc/self/exe, so a
+ * staged install under DESTDIR works too).  Returns the first that
+ * exists (kept for the life of the process), else path itself, so that
+ * the message names what the user typed. */
+#define BIKE_DATA_ENV "BIKEDESIGN_DATA"
+const char *bike_cli_data_path(const char *path);
+
+/* The roots searched, in order (at most 2, each up to BIKE_CLI_PATH
+ * bytes); their number. */
+#define BIKE_CLI_PATH 4096
+size_t bike_cli_data_roots(char roots[2][BIKE_CLI_PATH]);
+
 /* Prints "bikedesign: CMD: MSG" to stderr; the first such message is the
  * error --json reports (bike_cli_print_error). */
 void bike_cli_error(const char *cmd, const char *fmt, ...)

@@ -27,7 +27,8 @@ bike_eig_ws *bike_eig_ws_alloc(void);
 void bike_eig_ws_free(bike_eig_ws *ws);
 
 /* Eigenvalues of a 4x4 row-major matrix with LAPACKE_dgeev, sorted by
- * bike_eig_sort.  Returns BIKE_EFAIL if LAPACK does not converge. */
+ * bike_eig_sort.  Returns BIKE_EFAIL if LAPACK does not converge or an
+ * entry of A is not finite (then LAPACK is not called). */
 int bike_eig_values(bike_eig_ws *ws, const double A[16], double re[4],
                     double im[4]);
 

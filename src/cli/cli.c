@@ -69,12 +69,13 @@ static void usage(FILE *f)
     for (i = 0; i < NCOMMANDS; i++) {
         fprintf(f, "  %-11s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
     }
-    fprintf(f, "\nEvery command takes --help, --version and --json.  Exit "
-               "status: 0 ok,\n1 the work failed (e.g. no stable design), 2 "
-               "bad usage or bad input.\n"
-               "bikedesign --version prints the version.  Designs not found "
-               "as given are\nlooked up in $BIKEDESIGN_DATA/designs, then in "
-               "the installed data\n(bikedesign(1), FILES).\n");
+    fprintf(f, "\nEvery command takes --help and --version, every one but "
+               "serve --json.\nExit status: 0 ok, 1 the work failed (e.g. no "
+               "stable design), 2 bad\nusage or bad input.  A file or folder "
+               "named by a relative path that does\nnot exist here is looked "
+               "up in $BIKEDESIGN_DATA, then in the installed\ndata "
+               "PREFIX/share/bikedesign, as PATH and as designs/PATH "
+               "(bikedesign(1)).\n");
 }
 
 /* The command's words up to the chosen one. */

@@ -267,6 +267,13 @@ int bike_cli_parse(const bike_cli_spec *s, int argc, char **argv)
         return bike_cli_usage_error(s->cmd, s->usage, "no %s file%s given",
                                     s->what, (s->max_files == 1) ? "" : "s");
     }
+    /* Files not found from here may be installed data. */
+    if (s->what != NULL) {
+        size_t n = (s->max_files == 1) ? 1 : *s->nfiles, k;
+        for (k = 0; k < n; k++) {
+            s->files[k] = bike_cli_data_path(s->files[k]);
+        }
+    }
     return BIKE_CLI_RUN;
 }
 

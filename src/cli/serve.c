@@ -364,6 +364,7 @@ int bike_cmd_serve(int argc, char **argv)
             return code0;
         }
         port = (unsigned)p;
+        dir = bike_cli_data_path(dir); /* the installed designs */
     }
     if (bike_folder_open(dir, &folder, &err) != BIKE_OK) {
         bike_cli_error("serve", "%s", err.msg);

@@ -154,11 +154,29 @@ void bike_eig_sort(double re[4], double im[4], bike_mode mode[4])
     }
 }
 
+/* LAPACK's error handler prints to stderr on an infinite or NaN entry
+ * ("On entry to DGEBAL parameter number 3 had an illegal value") before
+ * dgeev fails: such a matrix fails here, quietly. */
+static int finite16(const double A[16])
+{
+    size_t i;
+
+    for (i = 0; i < 16; i++) {
+        if (!isfinite(A[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
 int bike_eig_values(bike_eig_ws *ws, const double A[16], double re[4],
                     double im[4])
 {
     lapack_int info;
 
+    if (!finite16(A)) {
+        return BIKE_EFAIL;
+    }
     memcpy(ws->a, A, sizeof(ws->a));
     info = LAPACKE_dgeev_work(LAPACK_ROW_MAJOR, 'N', 'N', 4, ws->a, 4, re,
                               im, NULL, 4, NULL, 4, ws->work, ws->lwork);
@@ -177,6 +195,9 @@ int bike_eig_vectors(bike_eig_ws *ws, const double A[16], double re[4],
     size_t j, k, r;
     int used[4] = {0, 0, 0, 0};
 
+    if (!finite16(A)) {
+        return BIKE_EFAIL;
+    }
     memcpy(ws->a, A, sizeof(ws->a));
     info = LAPACKE_dgeev_work(LAPACK_ROW_MAJOR, 'N', 'V', 4, ws->a, 4, wr,
                               wi, NULL, 4, ws->vr, 4, ws->work, ws->lwork);

@@ -65,6 +65,38 @@ int bike_model_from_params(const bike_params *p, bike_model *m,
     m->Minv[1] = -m->M[1] / det;
     m->Minv[2] = -m->M[2] / det;
     m->Minv[3] = m->M[0] / det;
+    {
+        /* Values so large that the characteristic polynomial overflows
+         * (g = 1e300: its v = 0 term is g^2 det K0) cannot be computed
+         * with; LAPACK would fail later on infinities, far from the
+         * cause.  The largest parameter is named as the likely one. */
+        double P[BIKE_CHARPOLY_NCOEF], big = 0.0;
+        size_t i, at = 0;
+        int bad = 0;
+        bike_model_charpoly_v(m, P);
+        for (i = 0; i < BIKE_CHARPOLY_NCOEF; i++) {
+            bad = bad || !isfinite(P[i]);
+        }
+        for (i = 0; i < 4; i++) {
+            bad = bad || !isfinite(m->Minv[i]) || !isfinite(m->g * m->K0[i]);
+        }
+        if (bad) {
+            for (i = 0; i < BIKE_NPARAMS; i++) {
+                double a = fabs(bike_params_get(p, i));
+                if (a > big) {
+                    big = a;
+                    at = i;
+                }
+            }
+            return bike_err_set(err, BIKE_EINVAL,
+                                "\"%s\": %g is beyond the range the model "
+                                "can compute with (the characteristic "
+                                "polynomial overflows a double); check its "
+                                "unit (%s)",
+                                bike_params_table()[at].name, big,
+                                bike_params_table()[at].unit);
+        }
+    }
     return BIKE_OK;
 }
 

@@ -3,6 +3,7 @@
 #define _GNU_SOURCE
 #include "bike_io.h"
 #include "bike_io_where.h"
+#include "bike_model.h"
 
 #include <cjson/cJSON.h>
 #include <dirent.h>
@@ -295,6 +296,13 @@ static int parse_design(const char *text, size_t len, const char *path,
                                         &d->nviol, err);
     } else {
         st = bike_params_check(&d->p, err);
+    }
+    if (st == BIKE_OK) {
+        /* A design the model cannot be built from (a singular mass
+         * matrix, values that overflow) is refused here, where the
+         * message can say on which line the key is. */
+        bike_model m;
+        st = bike_model_from_params(&d->p, &m, err);
     }
     if (st != BIKE_OK) {
         bike_err_prefix(err, path);

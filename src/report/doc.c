@@ -536,14 +536,17 @@ void bike_doc_image(bike_doc_inline *t, const char *base, const char *alt)
  * heading, a list item, alt text) or a table cell. */
 typedef enum md_ctx { MD_BLOCK, MD_LINE, MD_CELL } md_ctx;
 
-/* Appends s, escaping what ctx needs; in_label also escapes ']'. */
+/* Appends s, escaping what ctx needs; in_label also escapes ']'.  A
+ * newline becomes a space in every context: inside a paragraph it is only
+ * a soft break in Markdown, and one that comes from data (a design name
+ * "x\n# y") would start a heading or a table (issue 16, case 23). */
 static void md_escaped(bike_text *b, const char *s, md_ctx ctx, int in_label)
 {
     const char *p = s;
 
     for (; *s != '\0'; s++) {
         const char *rep = NULL;
-        if ((ctx != MD_BLOCK) && ((*s == '\n') || (*s == '\r'))) {
+        if ((*s == '\n') || (*s == '\r')) {
             rep = " ";
         } else if ((ctx == MD_CELL) && (*s == '|')) {
             rep = "\\|";

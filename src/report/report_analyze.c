@@ -219,18 +219,30 @@ static void measured_text(bike_doc *d, const bike_analyze_measured *s,
     } else if (s->freq_hz == 0.0) {
         bike_doc_printf(p, ", no oscillation");
     }
-    bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s", dom->re);
+    /* A rate that prints as zero prints as +0.000, not -0.000. */
+    bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s",
+                    (fabs(dom->re) < 5e-4) ? 0.0 : dom->re);
     if (fabs(dom->im) >= IM_PRINT_ZERO) {
         bike_doc_printf(p, ", %.4f Hz", fabs(dom->im) / (2.0 * BIKE_PI));
     }
     bike_doc_printf(p, ").");
     if (isfinite(s->rate) &&
         (fabs(s->rate - dom->re) > MEASURE_RTOL * fabs(dom->re))) {
+        /* Relative to a rate that prints as zero, a percentage says
+         * nothing (g = 1e-300 gave "inf%"): the difference in 1/s then. */
+        double diff = fabs(s->rate - dom->re);
+        char by[48];
+        if (fabs(dom->re) >= 5e-4) {
+            (void)snprintf(by, sizeof(by), "%.0f%%",
+                           100.0 * diff / fabs(dom->re));
+        } else {
+            (void)snprintf(by, sizeof(by), "%.3g 1/s", diff);
+        }
         bike_doc_printf(p, " The reading differs from the dominant rate by "
-                           "%.0f%%: the other modes have not died away "
+                           "%s: the other modes have not died away "
                            "within the run, so the envelope is a sum of "
                            "modes.",
-                        100.0 * fabs(s->rate - dom->re) / fabs(dom->re));
+                        by);
     }
     if (isfinite(s->t_fall)) {
         bike_doc_printf(p, " Roll passes 90 deg at t = %.2f s: the bicycle "

@@ -1,0 +1,107 @@
+/* data.c: finding the data that `make install` puts beside the binary
+ * (PREFIX/share/bikedesign: the designs folder), so that a command run
+ * from another folder still finds designs/benchmark.json. */
+#define _POSIX_C_SOURCE 200809L
+#include "bike_cli.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* Paths found by bike_cli_data_path, kept for the life of the process
+ * (they replace argv words). */
+#define MAX_FOUND 64
+static char *found[MAX_FOUND];
+static size_t nfound;
+
+static int exists(const char *p)
+{
+    struct stat sb;
+
+    return stat(p, &sb) == 0;
+}
+
+/* Does path hold a ".." component?  Such a path is never looked up
+ * elsewhere (it would leave the data folder). */
+static int has_dotdot(const char *p)
+{
+    while (*p != '\0') {
+        size_t n = strcspn(p, "/");
+        if ((n == 2) && (p[0] == '.') && (p[1] == '.')) {
+            return 1;
+        }
+        p += n;
+        while (*p == '/') {
+            p++;
+        }
+    }
+    return 0;
+}
+
+size_t bike_cli_data_roots(char roots[2][BIKE_CLI_PATH])
+{
+    const char *env = getenv(BIKE_DATA_ENV);
+    char exe[BIKE_CLI_PATH];
+    ssize_t n;
+    size_t k = 0;
+
+    if ((env != NULL) && (env[0] != '\0') &&
+        (strlen(env) < BIKE_CLI_PATH)) {
+        (void)snprintf(roots[k++], BIKE_CLI_PATH, "%s", env);
+    }
+    n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+    if (n > 0) {
+        char *slash;
+        exe[n] = '\0';
+        slash = strrchr(exe, '/');
+        if (slash != NULL) {
+            size_t m;
+            *slash = '\0'; /* PREFIX/bin */
+            m = strlen(exe);
+            /* PREFIX/bin -> PREFIX/share (without a "bin/.." in messages). */
+            if ((m >= 4) && (strcmp(exe + m - 4, "/bin") == 0)) {
+                exe[m - 4] = '\0';
+                m = (size_t)snprintf(roots[k], BIKE_CLI_PATH,
+                                     "%s/share/bikedesign", exe);
+            } else {
+                m = (size_t)snprintf(roots[k], BIKE_CLI_PATH,
+                                     "%s/../share/bikedesign", exe);
+            }
+            if (m < BIKE_CLI_PATH) {
+                k++;
+            }
+        }
+    }
+    return k;
+}
+
+const char *bike_cli_data_path(const char *path)
+{
+    char roots[2][BIKE_CLI_PATH], cand[BIKE_CLI_PATH];
+    size_t nr, i, j;
+
+    if ((path == NULL) || (path[0] == '\0') || (path[0] == '/') ||
+        exists(path) || has_dotdot(path) || (nfound == MAX_FOUND)) {
+        return path;
+    }
+    nr = bike_cli_data_roots(roots);
+    for (i = 0; i < nr; i++) {
+        /* ROOT/designs/x.json for designs/x.json, and for x.json. */
+        static const char *const FORMS[2] = {"%s/%s", "%s/designs/%s"};
+        for (j = 0; j < 2; j++) {
+            int m = snprintf(cand, sizeof(cand), FORMS[j], roots[i], path);
+            if ((m > 0) && ((size_t)m < sizeof(cand)) && exists(cand)) {
+                char *p = malloc((size_t)m + 1);
+                if (p == NULL) {
+                    return path;
+                }
+                memcpy(p, cand, (size_t)m + 1);
+                found[nfound++] = p;
+                return p;
+            }
+        }
+    }
+    return path;
+}
