@@ -11,6 +11,8 @@ set -u
 root=${1:-.}
 cd "$root" || exit 2
 layers="core io app report cli"
+# The headers the Makefile writes into $(BUILD)/gen/.
+generated="version.h"
 rank() {
     i=0
     for l in $layers; do
@@ -38,6 +40,9 @@ for l in $layers; do
             if [ -z "$hl" ]; then
                 # A private header beside the source file is fine.
                 [ -f "$(dirname "$f")/$h" ] && continue
+                # Headers the Makefile generates (build/gen/) belong to the
+                # one file that includes them.
+                case " $generated " in *" $h "*) continue ;; esac
                 echo "$f:$n: \"$h\" is in no layer (include/<layer>/)"
                 echo x
                 continue

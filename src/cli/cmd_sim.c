@@ -11,6 +11,7 @@
 #include "bike_report_response.h"
 #include "bike_response.h"
 #include "bike_sim.h"
+#include "bike_text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -111,12 +112,19 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
          .rule = "needs 4 finite numbers (deg, deg, deg/s, deg/s)"},
         {.name = "--rtol", .kind = BIKE_OPT_DOUBLE, .arg = "R",
          .def = BIKE_STR(BIKE_SIM_RTOL),
-         .help = "relative tolerance of the integrator, > 0",
-         .target = &o->rtol, .range = BIKE_RANGE_GT0},
+         .help = "relative tolerance of the integrator, from "
+                 BIKE_STR(BIKE_CLI_RTOL_MIN) " (a few rounding errors) to "
+                 BIKE_STR(BIKE_CLI_RTOL_MAX),
+         .target = &o->rtol, .range = BIKE_RANGE_IN,
+         .min = BIKE_CLI_RTOL_MIN, .max = BIKE_CLI_RTOL_MAX,
+         .what = "relative tolerance"},
         {.name = "--atol", .kind = BIKE_OPT_DOUBLE, .arg = "A",
          .def = BIKE_STR(BIKE_SIM_ATOL),
-         .help = "absolute tolerance of the integrator, > 0",
-         .target = &o->atol, .range = BIKE_RANGE_GT0},
+         .help = "absolute tolerance of the integrator [rad, rad/s], from "
+                 BIKE_STR(BIKE_CLI_ATOL_MIN) " to " BIKE_STR(BIKE_CLI_ATOL_MAX),
+         .target = &o->atol, .range = BIKE_RANGE_IN,
+         .min = BIKE_CLI_ATOL_MIN, .max = BIKE_CLI_ATOL_MAX,
+         .what = "absolute tolerance", .unit = "rad, rad/s"},
         bike_cli_opt_out("write simulation.csv (SI units), "
                          "simulation.png/.svg/.pdf and summary.json",
                          &a->outdir),
@@ -159,9 +167,13 @@ static void print_human(FILE *f, const bike_design *d, const sim_args *a,
     fprintf(f, "design: %s (%s)\n", d->name, a->path);
     fprintf(f, "speed: %.6g m/s, control: %s\n", a->o.speed,
             bike_report_law_text(ctl, sizeof(ctl), s));
-    fprintf(f, "closed-loop eigenvalues [1/s]:");
+    /* "closed-loop" only when there is a loop to close. */
+    fprintf(f, "%s [1/s]:", (a->o.control == BIKE_CONTROL_NONE)
+                                ? "eigenvalues"
+                                : "closed-loop eigenvalues");
     for (j = 0; j < 4; j++) {
-        fprintf(f, " %.6g%+.6gi", s->re[j], s->im[j]);
+        fprintf(f, " %.6g%+.6gi", bike_text_nz(s->re[j]),
+                bike_text_nz(s->im[j]));
     }
     fprintf(f, "\n%s; slowest mode: max Re = %.6g 1/s, time constant "
                "%.6g s\n",

@@ -213,7 +213,7 @@ static size_t dominant(const bike_analyze_mode *m)
 static double dominant_text(bike_doc_inline *p, const double *re,
                            const double *im)
 {
-    double top = re[0], f[4];
+    double top = re[0], shown, f[4];
     size_t j, nreal = 0, npair = 0;
 
     for (j = 1; j < 4; j++) {
@@ -229,15 +229,17 @@ static double dominant_text(bike_doc_inline *p, const double *re,
             f[npair++] = im[j] / (2.0 * BIKE_PI);
         }
     }
+    /* A rate that prints as zero prints as +0.000, not -0.000. */
+    shown = (fabs(top) < 5e-4) ? 0.0 : top;
     if (nreal + npair <= 1) {
-        bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s", top);
+        bike_doc_printf(p, " (dominant eigenvalue: rate %+.3f 1/s", shown);
         if (npair == 1) {
             bike_doc_printf(p, ", %.4f Hz", f[0]);
         }
         bike_doc_printf(p, ")");
         return top;
     }
-    bike_doc_printf(p, " (dominant eigenvalues: rate %+.3f 1/s,", top);
+    bike_doc_printf(p, " (dominant eigenvalues: rate %+.3f 1/s,", shown);
     if (nreal > 0) {
         bike_doc_printf(p, " %s", (nreal == 1) ? "a real root" : "real roots");
     }
@@ -276,11 +278,20 @@ static void measured_text(bike_doc *d, const bike_analyze_measured *s,
     bike_doc_printf(p, ".");
     if (isfinite(s->rate) &&
         (fabs(s->rate - top) > MEASURE_RTOL * fabs(top))) {
+        /* Relative to a rate that prints as zero, a percentage says
+         * nothing (g = 1e-300 gave "inf%"): the difference in 1/s then. */
+        double diff = fabs(s->rate - top);
+        char by[48];
+        if (fabs(top) >= 5e-4) {
+            (void)snprintf(by, sizeof(by), "%.0f%%", 100.0 * diff / fabs(top));
+        } else {
+            (void)snprintf(by, sizeof(by), "%.3g 1/s", diff);
+        }
         bike_doc_printf(p, " The reading differs from the dominant rate by "
-                           "%.0f%%: the other modes have not died away "
+                           "%s: the other modes have not died away "
                            "within the run, so the envelope is a sum of "
                            "modes.",
-                        100.0 * fabs(s->rate - top) / fabs(top));
+                        by);
     }
     if (isfinite(s->t_fall)) {
         bike_doc_printf(p, " Roll passes 90 deg at t = %.2f s: the bicycle "

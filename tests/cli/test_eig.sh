@@ -87,7 +87,12 @@ for case in unknown:wheelbase missing:IHxz type:mB dup:c huge:IByy \
     expect_exit "$f.json exit 2" 2 "$BIKE" eig "$TMP/$f.json" --out "$TMP/bad_out"
     expect_err "$f.json names \"$key\"" "\"$key\""
     expect_err "$f.json names the file" "$f.json"
-    expect_err "$f.json message format" "bikedesign: eig: $TMP/$f.json: \"$key\": "
+    # "bikedesign: eig: FILE: line N: "KEY": RULE" (issue 16 case 18)
+    if grep -qE "^bikedesign: eig: $TMP/$f.json: (line [0-9]+: )?\"$key\": " "$TMP/err"; then
+        ok "$f.json message format"
+    else
+        not_ok "$f.json message format" "stderr: $(head -c 400 "$TMP/err")"
+    fi
     if [ -e "$TMP/bad_out" ]; then not_ok "$f.json writes nothing" "$TMP/bad_out exists"; else
         ok "$f.json writes nothing"; fi
     if [ -s "$TMP/out" ]; then not_ok "$f.json stdout empty" "$(head -c 200 "$TMP/out")"; else

@@ -136,11 +136,19 @@ for case in unknown:wheelbase negmass:mF; do
     f=${case%%:*}; key=${case#*:}
     rm -rf "$TMP/bad_out"
     expect_exit "$f.json exit 2" 2 "$BIKE" sensitivity "$TMP/$f.json" --out "$TMP/bad_out" --json
-    expect_err "$f.json message names file and key" "bikedesign: sensitivity: $TMP/$f.json: \"$key\": "
+    if grep -qE "^bikedesign: sensitivity: $TMP/$f.json: (line [0-9]+: )?\"$key\": " "$TMP/err"; then
+        ok "$f.json message names file and key"
+    else
+        not_ok "$f.json message names file and key" "stderr: $(head -c 300 "$TMP/err")"
+    fi
     if [ -e "$TMP/bad_out" ]; then not_ok "$f.json: nothing written" "bad_out exists"; else
         ok "$f.json: nothing written"; fi
-    if [ -s "$TMP/out" ]; then not_ok "$f.json: no stdout" "$(head -c 100 "$TMP/out")"; else
-        ok "$f.json: no stdout"; fi
+    # With --json, stdout is one JSON error object (issue 16 case 19).
+    if python3 -c "import json,sys; e=json.load(open(sys.argv[1])); sys.exit(0 if e.get('exit_code') == 2 and e.get('key') == sys.argv[2] else 1)" "$TMP/out" "$key"; then
+        ok "$f.json: stdout is the JSON error object"
+    else
+        not_ok "$f.json: stdout is the JSON error object" "$(head -c 300 "$TMP/out")"
+    fi
 done
 expect_exit "missing file exit 2" 2 "$BIKE" sensitivity "$TMP/nonexistent.json"
 expect_err "missing file named" "nonexistent.json"

@@ -220,7 +220,7 @@ for f in "$D"/bad_design_*.json; do
 done
 py "$nbad bad designs of tests/bad: the API's message is the CLI's" "all(l.split('\t')[1].rstrip('\n') != '' and [e['error'] for e in b['invalid'] if e['file'] == l.split('\t')[0]] == [l.split('\t')[1].rstrip('\n')] for l in open(T + '/cli_msgs'))"
 req "loading one gives it with HTTP 400" 400 GET "/api/design?file=bad_design_w_negative.json"
-has "... the message" 'bad_design_w_negative.json: \"w\": wheelbase must be > 0'
+has "... the message" 'bad_design_w_negative.json: line 3: \"w\": wheelbase must be > 0'
 echo "summary: bad corpus $(($(date +%s) - t0)) s"
 
 # ---- eig -----------------------------------------------------------------
