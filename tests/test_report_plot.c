@@ -135,7 +135,7 @@ static bike_out *tmp_out(char *dir, size_t cap)
 
     assert_non_null(mkdtemp(tmpl));
     (void)snprintf(dir, cap, "%s/fig", tmpl);
-    assert_int_equal(bike_out_open(dir, &out, &err), BIKE_OK);
+    assert_int_equal(bike_out_open(dir, "test", 0, &out, &err), BIKE_OK);
     return out;
 }
 

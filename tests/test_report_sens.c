@@ -193,7 +193,7 @@ static void test_files(void **state)
     benchmark(&p, &s);
     assert_non_null(mkdtemp(tmpl));
     (void)snprintf(dir, sizeof(dir), "%s/res", tmpl);
-    assert_int_equal(bike_out_open(dir, &out, &err), BIKE_OK);
+    assert_int_equal(bike_out_open(dir, "test", 0, &out, &err), BIKE_OK);
     assert_int_equal(bike_report_sens_csv(out, "sensitivity.csv", &p, &s,
                                           &err),
                      BIKE_OK);

@@ -48,9 +48,10 @@ int bike_cli_usage_error(const char *cmd, const char *usage, const char *fmt,
 #endif
     ;
 
-/* Maps a status to an exit code: BIKE_EINVAL/BIKE_ENOTFOUND -> 2, an output
- * folder that cannot be written (BIKE_EIO) -> 2, BIKE_EFAIL and
- * BIKE_ENOMEM (the work failed) -> 1. */
+/* Maps a status to an exit code: BIKE_EINVAL/BIKE_ENOTFOUND (bad usage or
+ * input) -> 2; BIKE_EFAIL, BIKE_ENOMEM (the work failed) and BIKE_EIO (a
+ * file could not be written) -> 1.  A command that reads its input maps
+ * a failure to read it to 2 itself (the input is bad). */
 int bike_cli_exit_code(int status);
 
 /* Strict number parsing: the whole string, finite.  Return 0 on success. */
@@ -74,14 +75,16 @@ int bike_cli_print_json(const char *cmd, struct bike_json *o);
 /* Prints text (the JSON of a result) and a newline on stdout. */
 void bike_cli_print_text(const char *text);
 
-/* Opens the result folder dir (bike_out_open) before any work is done, so
- * that a destination that cannot be written is found at once, and sets
- * its figure formats (BIKE_PLOT_* bits, bike_cli_opt_formats); NULL dir:
- * *out = NULL.  On failure prints "bikedesign: CMD: MSG" and returns the
- * exit code; BIKE_EXIT_OK otherwise. */
+/* Opens the result folder dir for command cmd (bike_out_open: force
+ * replaces another command's folder) before any work is done, so that a
+ * destination that cannot be written is found at once, sets its figure
+ * formats (BIKE_PLOT_* bits, bike_cli_opt_formats) and catches SIGINT,
+ * SIGTERM and SIGHUP to remove the staging folder; NULL dir: *out = NULL.
+ * On failure prints "bikedesign: CMD: MSG" and returns the exit code;
+ * BIKE_EXIT_OK otherwise. */
 struct bike_out;
 int bike_cli_open_out(const char *cmd, const char *dir, unsigned formats,
-                      struct bike_out **out);
+                      int force, struct bike_out **out);
 
 /* Publishes out (bike_out_commit; nothing when out is NULL).  Returns the
  * exit code after printing the message of a failure. */
@@ -106,8 +109,8 @@ void bike_cli_warn_violations(const char *cmd, const char *path,
  * bike_cli_open_out) before any work.  Returns the exit code of a failure
  * (its message printed) or BIKE_EXIT_OK. */
 int bike_cli_start(const char *cmd, const char *path, const char *outdir,
-                   unsigned formats, struct bike_design *d, struct bike_model *m,
-                   struct bike_out **out);
+                   unsigned formats, int force, struct bike_design *d,
+                   struct bike_model *m, struct bike_out **out);
 
 /* A command-line word that is not a known option: an unknown option
  * ("-x", "--x") is a usage error; otherwise it becomes *path, unless a

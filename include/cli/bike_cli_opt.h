@@ -90,6 +90,14 @@ bike_opt bike_cli_opt_out(const char *help, const char **target);
  * pdf), into a bit mask of the report layer's BIKE_PLOT_*. */
 bike_opt bike_cli_opt_formats(unsigned *target);
 
+/* --force: replace a result folder (or output file) that another command
+ * wrote, and allow work beyond the bounds that guard against a mistyped
+ * option (help names them; help_bounds is that text). */
+bike_opt bike_cli_opt_force(const char *help_bounds, int *target);
+#define BIKE_CLI_FORCE_OUT \
+    "replace a result folder that another bikedesign command wrote (a " \
+    "folder bikedesign did not write is never replaced)"
+
 /* --json. */
 bike_opt bike_cli_opt_json(const char *help, int *target);
 

@@ -31,9 +31,23 @@ void bike_eig_ws_free(bike_eig_ws *ws);
 int bike_eig_values(bike_eig_ws *ws, const double A[16], double re[4],
                     double im[4]);
 
+/* The work buffer OpenBLAS 0.3.21 allocates at its first level-3 call
+ * (128 MiB and its alignment, measured: blas_memory_alloc), with a
+ * margin. */
+#define BIKE_EIG_BLAS_MEMORY ((size_t)136 << 20)
+
+/* Runs the linear algebra (OpenBLAS) on the calling thread only: its
+ * matrices are 4 x 4, bikedesign parallelizes itself, and OpenBLAS's own
+ * threads each take a work buffer, so that under a memory limit they loop
+ * on allocations that fail (and exit() waits for them).  Called once at
+ * the start of the program. */
+void bike_eig_serial(void);
+
 /* Eigenvalues and right eigenvectors (column j of vre + i vim is the
  * eigenvector of eigenvalue j, unit 2-norm), in the order of
- * bike_eig_values. */
+ * bike_eig_values.  BIKE_ENOMEM when the first call of the process cannot
+ * have the BIKE_EIG_BLAS_MEMORY bytes of address space that OpenBLAS
+ * takes for its work buffer then (bike_mem.h). */
 int bike_eig_vectors(bike_eig_ws *ws, const double A[16], double re[4],
                      double im[4], double vre[16], double vim[16]);
 

@@ -347,6 +347,10 @@ typedef void (*bike_search_progress_fn)(void *ctx, size_t evals,
                                         size_t budget, double best);
 #define BIKE_SEARCH_PROGRESS_EVERY 512
 
+/* Scores kept per start at first; the history then doubles as it fills
+ * (up to max_evals and NLopt's overrun). */
+#define BIKE_SEARCH_HISTORY_CHUNK 4096
+
 /* Stop hook: called before every evaluation, from worker threads, maybe
  * concurrently (it must be thread-safe, e.g. read an atomic flag).  When
  * it returns nonzero the search stops (nlopt_force_stop; the calls NLopt

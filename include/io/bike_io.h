@@ -5,13 +5,8 @@
  * missing key, a wrong type or a non-finite or unphysical value is an
  * error whose message names the file, the key and the rule.
  *
- * Output is atomic.  A bike_out stages every file of a result folder in a
- * hidden sibling folder; bike_out_commit publishes them: a folder that does
- * not exist yet, or that bikedesign made before (it holds the marker file
- * .bikedesign), is swapped in whole with renameat2(RENAME_EXCHANGE), so a
- * reader sees either the old or the new complete set; into any other
- * existing folder each file is renamed on its own (each file atomic).  On
- * an error or a kill before the commit, nothing is published.
+ * Output is atomic: a result folder is published whole (bike_out, below);
+ * a single file is written to a temporary sibling, flushed and renamed.
  */
 #ifndef BIKE_IO_H
 #define BIKE_IO_H
@@ -65,40 +60,108 @@ int bike_io_load_design(const char *path, bike_design *d, bike_err *err);
 char *bike_io_design_json(const bike_design *d);
 
 /* Writes text to path atomically (temporary file in the same folder, fsync,
- * rename). */
+ * rename), replacing what is there. */
 int bike_io_write_atomic(const char *path, const char *text, size_t len,
                          bike_err *err);
 
-/* ---- result folders ---------------------------------------------------- */
+/* The output file of a command (import -o, export -o), checked before the
+ * command works: refused (BIKE_EINVAL) when it is a folder, the same file
+ * as input (st_dev and st_ino; input may be NULL), not a regular file, or
+ * exists and force is 0; when its folder does not exist; BIKE_EIO when
+ * the folder cannot be written. */
+int bike_io_check_output(const char *path, const char *input, int force,
+                         bike_err *err);
+
+/* Checks path (bike_io_check_output) and writes text there atomically;
+ * without force an existing file is never replaced, even one created
+ * while this writes (renameat2 RENAME_NOREPLACE). */
+int bike_io_write_output(const char *path, const char *input,
+                         const char *text, size_t len, int force,
+                         bike_err *err);
+
+/* ---- result folders ----------------------------------------------------
+ *
+ * A result folder is published whole, and bikedesign never overwrites,
+ * deletes or mixes with a file it did not write.  --out DIR may be
+ *   - a path that does not exist (its parents are created), or an empty
+ *     folder;
+ *   - a folder bikedesign wrote for the same command: replaced whole;
+ *   - a folder bikedesign wrote for another command: refused unless
+ *     force (--force), then replaced whole.
+ * Refused before any work (BIKE_EINVAL, the message says why and what to
+ * do): any other folder that holds something (no marker, or a file or
+ * folder its marker does not list, whatever force says), a file, a
+ * symbolic link, ".", "..", "/", a name longer than NAME_MAX (255) bytes
+ * or a path longer than BIKE_OUT_PATH_MAX bytes.
+ *
+ * The folder is written by bikedesign when it holds the marker .bikedesign:
+ * a header line, "command: CMD", "file: NAME" for each file, "end" (the
+ * same text for the same command and files).
+ *
+ * What a reader sees.  Each file is complete, old or new.  A reader that
+ * opens the folder first (cd into it, or openat relative to an O_DIRECTORY
+ * descriptor) reads the files of one run; when a newer run replaces the
+ * folder meanwhile, a file it has not opened yet is gone (ENOENT): it
+ * starts again.  A reader that opens files one by one by path may read
+ * some from the previous run and some from the next.
+ *
+ * Staging, publishing, killed runs and signals: io_out.c.  A kill before
+ * the publish leaves the destination as it was; SIGINT, SIGTERM and
+ * SIGHUP remove the staging folder when the program's handler calls
+ * bike_out_signal_cleanup.
+ */
 
 typedef struct bike_out bike_out;
 
-/* Starts a result folder that will become `dir`.  Creates the staging
- * folder; fails (BIKE_EIO) if the parent of dir cannot be written or dir
- * exists and is not a folder, so that commands open their folder before
- * they compute. */
-int bike_out_open(const char *dir, bike_out **out, bike_err *err);
+/* The longest file name in a result folder, and the longest --out path
+ * (so that every file's path stays below PATH_MAX, 4096). */
+#define BIKE_OUT_NAME_MAX 64
+#define BIKE_OUT_PATH_MAX (4096 - 2 - BIKE_OUT_NAME_MAX)
 
-/* Path of a file called name inside the staging folder (valid until the
- * out is closed).  Writers write there directly. */
-const char *bike_out_path(bike_out *out, const char *name);
+/* Starts the result folder dir for command (a word: "eig"), checked as
+ * above: BIKE_EINVAL for a destination that cannot be used, BIKE_EIO when
+ * the file system fails (the parent cannot be created or written, too
+ * many open files).  Creates the staging folder. */
+int bike_out_open(const char *dir, const char *command, int force,
+                  bike_out **out, bike_err *err);
 
-/* Opens name in the staging folder for writing text. */
+/* Opens name (a plain name of at most BIKE_OUT_NAME_MAX bytes, not
+ * starting with '.') in the staging folder for writing.  A write or close
+ * error on the stream is recorded with its errno, even when a library
+ * writes through it and ignores the error (cairo through PLplot). */
 FILE *bike_out_fopen(bike_out *out, const char *name, bike_err *err);
 
-/* Closes a file opened with bike_out_fopen; a write error on the stream
- * (ferror) or at the close is BIKE_EIO naming DIR/name. */
+/* Closes a file opened with bike_out_fopen: BIKE_EIO naming DIR/name and
+ * the system's reason (e.g. "No space left on device") on a failure. */
 int bike_out_fclose(bike_out *out, FILE *f, const char *name, bike_err *err);
+
+/* The recorded status of name when someone else closed its stream
+ * (PLplot closes the stream it was given). */
+int bike_out_file_status(bike_out *out, const char *name, bike_err *err);
+
+/* Opens a staged file again for reading and writing ("r+b"). */
+FILE *bike_out_reopen(bike_out *out, const char *name, bike_err *err);
 
 /* Writes a whole text file into the staging folder. */
 int bike_out_write(bike_out *out, const char *name, const char *text,
                    bike_err *err);
 
-/* Publishes the staged files (see above) and frees out. */
+/* Writes the marker, flushes every file to the disk (a late write error
+ * names its file) and publishes the folder (see above), then frees out.
+ * A destination that changed meanwhile is checked again; a publish racing
+ * other processes is retried as a replace, and gives up (BIKE_EIO: another
+ * process kept writing it) only after many tries. */
 int bike_out_commit(bike_out *out, bike_err *err);
 
 /* Removes the staging folder and frees out; nothing is published. */
 void bike_out_abort(bike_out *out);
+
+/* For a handler of SIGINT, SIGTERM, SIGHUP (async-signal-safe): removes
+ * the staging folders of the open result folders and returns 0, after
+ * which the handler ends the process; or returns 1 when a publish is in
+ * progress: the handler returns, and bike_out_commit raises sig again
+ * when the publish is complete. */
+int bike_out_signal_cleanup(int sig);
 
 /* Final folder name given at open. */
 const char *bike_out_dir(const bike_out *out);

@@ -51,6 +51,14 @@ unsigned bike_plot_formats(const bike_out *out);
 #define BIKE_PLOT_WIDTH 1200
 #define BIKE_PLOT_HEIGHT 800
 
+/* What drawing a figure needs besides its own file, checked before PLplot
+ * starts (bike_plot_save): free file descriptors (PLplot's driver folder
+ * and files, fontconfig's configuration and fonts) and address space
+ * (fontconfig, pango and its thread, cairo's surfaces), both measured on
+ * Debian 12 (tests/cli/test_limits.sh). */
+#define BIKE_PLOT_FDS 8
+#define BIKE_PLOT_MEMORY ((size_t)96 << 20)
+
 /* Renders draw(ctx) into NAME.png / .svg / .pdf (the formats of out)
  * inside out's staging folder, width x height px; nx x ny subpages for
  * plssub (1 x 1 usually). */

@@ -180,7 +180,14 @@ static int regimes(bike_analysis *a, const bike_model *m, bike_err *err)
     choose_regimes(a);
     for (i = 0; (i < a->nreg) && (st == BIKE_OK); i++) {
         bike_analyze_regime *r = &a->reg[i];
-        if (eig_at(ws, m, r->v, r->m) != BIKE_OK) {
+        int es = eig_at(ws, m, r->v, r->m);
+        if (es == BIKE_ENOMEM) {
+            st = bike_err_set(err, BIKE_ENOMEM,
+                              "out of memory: the eigenvectors (OpenBLAS) "
+                              "need about %d MB of address space (see "
+                              "ulimit -v)",
+                              (int)(BIKE_EIG_BLAS_MEMORY >> 20));
+        } else if (es != BIKE_OK) {
             st = bike_err_set(err, BIKE_EFAIL,
                               "eigenvectors at %g m/s failed", r->v);
         }

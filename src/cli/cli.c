@@ -1,13 +1,18 @@
 /* cli.c: the subcommand table, top-level usage and shared CLI helpers. */
+#define _GNU_SOURCE
 #include "bike_cli.h"
+#include "bike_eig.h"
 #include "bike_io.h"
 #include "bike_io_json.h"
+#include "bike_mem.h"
 #include "bike_model.h"
 #include "bike_report.h"
 #include "bike_serve.h"
 
 #include <errno.h>
+#include <malloc.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -45,14 +50,29 @@ static void usage(FILE *f)
         fprintf(f, "  %-11s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
     }
     fprintf(f, "\nEvery command takes --help and --json.  Exit status: 0 ok, "
-               "1 the work\nfailed (e.g. no stable design), 2 bad usage or "
-               "bad input.\n");
+               "1 the work\nfailed (e.g. no stable design) or a file could "
+               "not be written, 2 bad\nusage or bad input.\n");
+}
+
+/* The process, before any command: OpenBLAS on the calling thread only;
+ * under an address-space limit one malloc arena for every thread (glibc
+ * reserves 64 MB of address space for each thread's arena); a file-size
+ * limit (ulimit -f) makes a write fail with EFBIG, reported with its
+ * file, instead of killing the process (SIGXFSZ). */
+static void process_init(void)
+{
+    bike_eig_serial();
+    if (bike_mem_limited()) {
+        (void)mallopt(M_ARENA_MAX, 1);
+    }
+    (void)signal(SIGXFSZ, SIG_IGN);
 }
 
 int bike_cli_main(int argc, char **argv)
 {
     size_t i;
 
+    process_init();
     if (argc < 2) {
         usage(stderr);
         return BIKE_EXIT_USAGE;
@@ -105,6 +125,7 @@ int bike_cli_exit_code(int status)
         return BIKE_EXIT_OK;
     case BIKE_EFAIL:
     case BIKE_ENOMEM:
+    case BIKE_EIO:
         return BIKE_EXIT_FAIL;
     default:
         return BIKE_EXIT_USAGE;
@@ -220,8 +241,45 @@ void bike_cli_print_text(const char *text)
     printf("%s\n", text);
 }
 
+/* SIGINT, SIGTERM, SIGHUP while a result folder is open: its staging
+ * folder is removed, then the process ends by the signal (the shell's
+ * status 130, 143, 129); during the publish the signal waits for its end
+ * (bike_out_signal_cleanup). */
+static void on_signal(int sig)
+{
+    if (bike_out_signal_cleanup(sig) != 0) {
+        return;
+    }
+    (void)signal(sig, SIG_DFL);
+    (void)raise(sig);
+}
+
+static void catch_signals(void)
+{
+    static const int SIGS[] = {SIGINT, SIGTERM, SIGHUP};
+    static int done = 0;
+    size_t i;
+
+    if (done) {
+        return;
+    }
+    done = 1;
+    for (i = 0; i < sizeof(SIGS) / sizeof(SIGS[0]); i++) {
+        struct sigaction sa, old;
+        if ((sigaction(SIGS[i], NULL, &old) == 0) &&
+            (old.sa_handler == SIG_IGN)) {
+            continue; /* ignored by the parent (nohup): keep it so */
+        }
+        memset(&sa, 0, sizeof(sa));
+        sa.sa_handler = on_signal;
+        sa.sa_flags = SA_RESTART;
+        sigemptyset(&sa.sa_mask);
+        (void)sigaction(SIGS[i], &sa, NULL);
+    }
+}
+
 int bike_cli_open_out(const char *cmd, const char *dir, unsigned formats,
-                      bike_out **out)
+                      int force, bike_out **out)
 {
     bike_err err;
     int st;
@@ -230,7 +288,8 @@ int bike_cli_open_out(const char *cmd, const char *dir, unsigned formats,
     if (dir == NULL) {
         return BIKE_EXIT_OK;
     }
-    st = bike_out_open(dir, out, &err);
+    catch_signals();
+    st = bike_out_open(dir, cmd, force, out, &err);
     if (st != BIKE_OK) {
         bike_cli_error(cmd, "%s", err.msg);
         return bike_cli_exit_code(st);
@@ -291,13 +350,14 @@ int bike_cli_load_design(const char *cmd, const char *path,
 }
 
 int bike_cli_start(const char *cmd, const char *path, const char *outdir,
-                   unsigned formats, bike_design *d, bike_model *m, bike_out **out)
+                   unsigned formats, int force, bike_design *d, bike_model *m,
+                   bike_out **out)
 {
     *out = NULL;
     if (bike_cli_load_design(cmd, path, d, m) != BIKE_EXIT_OK) {
         return BIKE_EXIT_USAGE;
     }
-    return bike_cli_open_out(cmd, outdir, formats, out);
+    return bike_cli_open_out(cmd, outdir, formats, force, out);
 }
 
 int bike_cli_positional(const char *cmd, const char *usage, const char *arg,

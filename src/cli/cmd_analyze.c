@@ -38,7 +38,7 @@ typedef struct analyze_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     bike_analyze_opts o;
-    int json;
+    int json, force;
 } analyze_args;
 
 static int parse(int argc, char **argv, analyze_args *a)
@@ -46,6 +46,7 @@ static int parse(int argc, char **argv, analyze_args *a)
     const bike_opt opts[] = {
         bike_cli_opt_out("the report folder (required)", &a->outdir),
         bike_cli_opt_formats(&a->formats),
+        bike_cli_opt_force(BIKE_CLI_FORCE_OUT, &a->force),
         bike_cli_opt_from(&a->o.from),
         bike_cli_opt_to(&a->o.to),
         bike_cli_opt_speed("--rate-speed", BIKE_STR(BIKE_ANALYZE_RATE_SPEED),
@@ -142,7 +143,8 @@ int bike_cmd_analyze(int argc, char **argv)
     if ((code = parse(argc, argv, &args)) != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("analyze", args.path, args.outdir, args.formats, &d, &m,
+    if ((code = bike_cli_start("analyze", args.path, args.outdir, args.formats,
+                               args.force, &d, &m,
                                &out)) != BIKE_EXIT_OK) {
         return code;
     }

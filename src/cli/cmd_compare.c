@@ -39,7 +39,7 @@ typedef struct compare_args {
     const char **paths, *outdir;
     size_t n, points;
     double from, to;
-    int json;
+    int json, force;
 } compare_args;
 
 static int parse(int argc, char **argv, compare_args *a)
@@ -56,6 +56,7 @@ static int parse(int argc, char **argv, compare_args *a)
                          "per design (also .svg, .pdf)",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
+        bike_cli_opt_force(BIKE_CLI_FORCE_OUT, &a->force),
         bike_cli_opt_json("print the result as one JSON object on stdout",
                           &a->json),
     };
@@ -171,7 +172,8 @@ static int run(const compare_args *a, bike_compare *c, bike_out **out)
             return (st == BIKE_ENOMEM) ? BIKE_EXIT_FAIL : BIKE_EXIT_USAGE;
         }
     }
-    if ((code = bike_cli_open_out("compare", a->outdir, a->formats, out)) !=
+    if ((code = bike_cli_open_out("compare", a->outdir, a->formats,
+                                  a->force, out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

@@ -32,12 +32,20 @@ static const char EPILOGUE[] =
     "ok (also when no speed is stable), 1 the computation\nfailed, "
     "2 bad usage or input.";
 
+/* A bound against a mistyped --points, and what a point costs (measured
+ * on the benchmark bicycle: 10^6 points take 132 MB, write 166 MB of
+ * eigenvalues.csv and run 15 s on one core of the test machine). */
+#define EIG_POINTS_BOUND 100000
+#define EIG_BYTES_MEMORY 132.0
+#define EIG_BYTES_CSV 166.0
+#define EIG_SECONDS 15e-6
+
 typedef struct eig_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     double from, to;
     size_t points;
-    int json;
+    int json, force;
 } eig_args;
 
 static int parse(int argc, char **argv, eig_args *a)
@@ -53,6 +61,9 @@ static int parse(int argc, char **argv, eig_args *a)
                          "eigenvalues.png/.svg/.pdf",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
+        bike_cli_opt_force(BIKE_CLI_FORCE_OUT "; and allow more than "
+                           BIKE_STR(EIG_POINTS_BOUND) " --points",
+                           &a->force),
         bike_cli_opt_json("print the result as one JSON object on stdout",
                           &a->json),
     };
@@ -67,6 +78,15 @@ static int parse(int argc, char **argv, eig_args *a)
     if (!(a->to > a->from)) {
         return bike_cli_usage_error("eig", USAGE,
                                     "--to must be greater than --from");
+    }
+    if ((a->points > EIG_POINTS_BOUND) && !a->force) {
+        return bike_cli_usage_error(
+            "eig", USAGE,
+            "--points %zu: about %.0f MB of memory and %.0f MB in "
+            "eigenvalues.csv, %.0f s; more than %d points needs --force",
+            a->points, (double)a->points * EIG_BYTES_MEMORY / 1e6,
+            (double)a->points * EIG_BYTES_CSV / 1e6,
+            (double)a->points * EIG_SECONDS, EIG_POINTS_BOUND);
     }
     return BIKE_CLI_RUN;
 }
@@ -169,7 +189,8 @@ int bike_cmd_eig(int argc, char **argv)
     if (code != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("eig", a.path, a.outdir, a.formats, &d, &m, &out)) !=
+    if ((code = bike_cli_start("eig", a.path, a.outdir, a.formats, a.force, &d,
+                               &m, &out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

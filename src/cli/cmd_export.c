@@ -20,11 +20,14 @@ static const char ABOUT[] =
     "form that reads back\nexactly, so that import -> export -> "
     "import gives the same design.";
 
-static const char EPILOGUE[] = "Exit: 0 ok, 2 bad usage or input.";
+static const char EPILOGUE[] =
+    "An existing OUT.txt is replaced only with --force, and never when it "
+    "is the\ninput file.  Exit: 0 ok, 1 the output could not be written, "
+    "2 bad usage or\ninput (nothing is written).";
 
 typedef struct export_args {
     const char *path, *outpath;
-    int json;
+    int json, force;
 } export_args;
 
 static int parse(int argc, char **argv, export_args *a)
@@ -34,6 +37,9 @@ static int parse(int argc, char **argv, export_args *a)
          .arg = "OUT.txt", .show = "stdout", .target = &a->outpath,
          .help = "write the text there (atomically)",
          .rule = "needs a file name"},
+        bike_cli_opt_force("replace an existing OUT.txt (never the input "
+                           "itself)",
+                           &a->force),
         {.name = "--json", .kind = BIKE_OPT_FLAG,
          .help = "print a summary (with the text) as one JSON object",
          .target = &a->json},
@@ -51,7 +57,7 @@ static int parse(int argc, char **argv, export_args *a)
 
 int bike_cmd_export(int argc, char **argv)
 {
-    export_args a = {NULL, NULL, 0};
+    export_args a = {NULL, NULL, 0, 0};
     bike_design d;
     bike_err err;
     char *text, comment[sizeof(d.name) + 64];
@@ -59,6 +65,14 @@ int bike_cmd_export(int argc, char **argv)
 
     if ((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) {
         return code;
+    }
+    /* The output is checked before the work: not the input, not a folder,
+     * not an existing file without --force. */
+    if ((a.outpath != NULL) &&
+        ((st = bike_io_check_output(a.outpath, a.path, a.force, &err)) !=
+         BIKE_OK)) {
+        bike_cli_error("export", "%s", err.msg);
+        return bike_cli_exit_code(st);
     }
     if (bike_io_load_design(a.path, &d, &err) != BIKE_OK) {
         bike_cli_error("export", "%s", err.msg);
@@ -77,7 +91,8 @@ int bike_cmd_export(int argc, char **argv)
         return BIKE_EXIT_FAIL;
     }
     if (a.outpath != NULL) {
-        st = bike_io_write_atomic(a.outpath, text, strlen(text), &err);
+        st = bike_io_write_output(a.outpath, a.path, text, strlen(text),
+                                  a.force, &err);
         if (st != BIKE_OK) {
             free(text);
             bike_cli_error("export", "%s", err.msg);

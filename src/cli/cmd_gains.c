@@ -46,7 +46,7 @@ typedef struct gains_args {
     double speed, krange[2];
     bike_rlocus_feedback fb;
     bike_rlocus_opts o;
-    int json, have_speed, have_fb, have_range;
+    int json, force, have_speed, have_fb, have_range;
 } gains_args;
 
 static int parse_feedback(const char *s, void *target)
@@ -87,6 +87,7 @@ static int parse(int argc, char **argv, gains_args *a)
                          "simulation.csv and simulation.png/.svg/.pdf",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
+        bike_cli_opt_force(BIKE_CLI_FORCE_OUT, &a->force),
         bike_cli_opt_json("print the result as one JSON object on stdout",
                           &a->json),
     };
@@ -236,7 +237,8 @@ int bike_cmd_gains(int argc, char **argv)
     if ((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("gains", a.path, a.outdir, a.formats, &d, &m, &out)) !=
+    if ((code = bike_cli_start("gains", a.path, a.outdir, a.formats, a.force,
+                               &d, &m, &out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

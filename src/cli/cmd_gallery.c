@@ -80,9 +80,14 @@ int bike_cmd_gallery(int argc, char **argv)
         return BIKE_EXIT_USAGE;
     }
     st = bike_gallery_run(a.dir, &g, &err);
-    if (st == BIKE_OK) {
-        st = write_readme(a.dir, path, &g, &err);
+    if (st != BIKE_OK) {
+        /* The folder or a design in it cannot be read: bad input. */
+        bike_cli_error("gallery", "%s", err.msg);
+        bike_gallery_free(&g);
+        return ((st == BIKE_ENOMEM) || (st == BIKE_EFAIL)) ? BIKE_EXIT_FAIL
+                                                           : BIKE_EXIT_USAGE;
     }
+    st = write_readme(a.dir, path, &g, &err);
     if (st != BIKE_OK) {
         bike_cli_error("gallery", "%s", err.msg);
         bike_gallery_free(&g);

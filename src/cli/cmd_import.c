@@ -35,8 +35,10 @@ static const char ABOUT[] =
     "Notes on what was checked, combined or dropped go\nto stderr.";
 
 static const char EPILOGUE[] =
-    "Exit: 0 ok, 1 the output could not be written, 2 bad usage or input "
-    "(the\nmessage names the line and the key).";
+    "An existing OUT.json is replaced only with --force, and never when it "
+    "is the\ninput file.  Exit: 0 ok, 1 the output could not be written, "
+    "2 bad usage or\ninput (the message names the line and the key; "
+    "nothing is written).";
 
 /* The longest design name and source (bike_design holds them and a
  * NUL). */
@@ -45,7 +47,7 @@ static const char EPILOGUE[] =
 
 typedef struct import_args {
     const char *path, *outpath, *name, *source;
-    int json, allow_unphysical;
+    int json, allow_unphysical, force;
 } import_args;
 
 static int parse_name(const char *s, void *target)
@@ -91,6 +93,9 @@ static int parse(int argc, char **argv, import_args *a)
          .help = "accept a triangle-inequality violation beyond the "
                  "tolerance (the design records \"allow_unphysical\")",
          .target = &a->allow_unphysical},
+        bike_cli_opt_force("replace an existing OUT.json (never the input "
+                           "itself)",
+                           &a->force),
         {.name = "--json", .kind = BIKE_OPT_FLAG,
          .help = "print a summary as one JSON object on stdout",
          .target = &a->json},
@@ -201,7 +206,8 @@ static int write_out(const import_args *a, const bike_io_bp_result *r,
     int st;
 
     if (a->outpath != NULL) {
-        st = bike_io_write_atomic(a->outpath, text, strlen(text), &err);
+        st = bike_io_write_output(a->outpath, a->path, text, strlen(text),
+                                  a->force, &err);
         if (st != BIKE_OK) {
             bike_cli_error("import", "%s", err.msg);
             return bike_cli_exit_code(st);
@@ -223,7 +229,7 @@ static int write_out(const import_args *a, const bike_io_bp_result *r,
 
 int bike_cmd_import(int argc, char **argv)
 {
-    import_args a = {NULL, NULL, NULL, NULL, 0, 0};
+    import_args a = {NULL, NULL, NULL, NULL, 0, 0, 0};
     bike_io_bp_result *r = NULL;
     bike_design *d = NULL;
     char *text = NULL;
@@ -231,6 +237,16 @@ int bike_cmd_import(int argc, char **argv)
 
     if ((code = parse(argc, argv, &a)) != BIKE_CLI_RUN) {
         return code;
+    }
+    /* The output is checked before the work: not the input, not a folder,
+     * not an existing file without --force. */
+    if (a.outpath != NULL) {
+        bike_err err;
+        int st = bike_io_check_output(a.outpath, a.path, a.force, &err);
+        if (st != BIKE_OK) {
+            bike_cli_error("import", "%s", err.msg);
+            return bike_cli_exit_code(st);
+        }
     }
     r = malloc(sizeof(*r));
     d = malloc(sizeof(*d));

@@ -52,9 +52,16 @@ typedef struct search_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     size_t seed, starts, evals, threads;
-    int json, quiet, have_seed, have_starts, have_evals, have_threads;
+    int json, quiet, force, have_seed, have_starts, have_evals,
+        have_threads;
     char defout[256];
 } search_args;
+
+/* A bound against a mistyped budget: evaluations in all (starts x
+ * max_evals) beyond it need --force.  Each evaluation keeps its score (8
+ * bytes) in memory; the exact scorer makes about 10^6 a second on one
+ * core (bench/). */
+#define SEARCH_EVALS_BOUND 20000000.0
 
 static int parse(int argc, char **argv, search_args *a)
 {
@@ -63,6 +70,9 @@ static int parse(int argc, char **argv, search_args *a)
          .show = "results/<config name>", .help = "result folder",
          .target = &a->outdir, .rule = "needs a folder"},
         bike_cli_opt_formats(&a->formats),
+        bike_cli_opt_force(BIKE_CLI_FORCE_OUT "; and allow more than "
+                           "2e7 evaluations in all (starts x max_evals)",
+                           &a->force),
         {.name = "--seed", .kind = BIKE_OPT_SIZE, .arg = "N",
          .help = "seed of the search (overrides the config)",
          .target = &a->seed, .given = &a->have_seed, .lo = 0,
@@ -114,6 +124,21 @@ static int load(search_args *a, bike_search_file *sf)
     }
     if (a->have_threads) {
         sf->threads = a->threads;
+    }
+    {
+        double total = (double)sf->cfg.starts * (double)sf->cfg.max_evals;
+        if ((total > SEARCH_EVALS_BOUND) && !a->force) {
+            bike_cli_error("search",
+                           "%s: %zu starts x %zu evaluations = %.3g "
+                           "evaluations: up to %.3g GB of memory for their "
+                           "scores and about %.3g s at 10^6 a second; more "
+                           "than %.0e in all needs --force (or lower "
+                           "optimizer.starts or optimizer.max_evals)",
+                           a->path, sf->cfg.starts, sf->cfg.max_evals, total,
+                           total * 8.0 / 1e9, total / 1e6,
+                           SEARCH_EVALS_BOUND);
+            return BIKE_EXIT_USAGE;
+        }
     }
     if (a->outdir == NULL) {
         int k = snprintf(a->defout, sizeof(a->defout), "results/%s",
@@ -270,7 +295,8 @@ int bike_cmd_search(int argc, char **argv)
         return BIKE_EXIT_FAIL;
     }
     if (((code = load(&a, sf)) == BIKE_EXIT_OK) &&
-        ((code = bike_cli_open_out("search", a.outdir, a.formats, &out)) ==
+        ((code = bike_cli_open_out("search", a.outdir, a.formats, a.force,
+                                   &out)) ==
          BIKE_EXIT_OK)) {
         code = run_search(&a, sf, &res, &seconds);
         if (code == BIKE_EXIT_OK) {

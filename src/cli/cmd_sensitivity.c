@@ -39,7 +39,7 @@ static const char EPILOGUE[] =
 typedef struct sens_args {
     const char *path, *outdir;
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
-    int json;
+    int json, force;
 } sens_args;
 
 static int parse(int argc, char **argv, sens_args *a)
@@ -49,6 +49,7 @@ static int parse(int argc, char **argv, sens_args *a)
                          "object) and the bar figure sensitivity.*",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
+        bike_cli_opt_force(BIKE_CLI_FORCE_OUT, &a->force),
         bike_cli_opt_json("print the result as one JSON object on stdout",
                           &a->json),
     };
@@ -162,6 +163,7 @@ int bike_cmd_sensitivity(int argc, char **argv)
 
     if ((code != BIKE_CLI_RUN) ||
         ((code = bike_cli_start("sensitivity", a.path, a.outdir, a.formats,
+                                a.force,
                                 &d, &m, &out)) != BIKE_EXIT_OK)) {
         return code;
     }

@@ -49,8 +49,14 @@ typedef struct sim_args {
     const char *path, *outdir;
     bike_sim_opts o;
     double x0deg[4];
-    int json, have_speed, have_x0;
+    int json, force, have_speed, have_x0;
 } sim_args;
+
+/* A bound against a mistyped --duration or --step: more rows need
+ * --force.  A row takes about 56 bytes of memory and 114 bytes of
+ * simulation.csv; 10^6 rows take about 4 s (benchmark bicycle, linear
+ * model, measured). */
+#define SIM_ROWS_BOUND 1000000.0
 
 /* none | roll-rate:K | roll-angle:K into o->control and o->gain. */
 static int parse_control(const char *s, void *target)
@@ -121,6 +127,9 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
                          "simulation.png/.svg/.pdf and summary.json",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
+        bike_cli_opt_force(BIKE_CLI_FORCE_OUT "; and allow more than 10^6 "
+                           "rows (--duration / --step)",
+                           &a->force),
         bike_cli_opt_json("print the summary as one JSON object on stdout",
                           &a->json),
     };
@@ -142,6 +151,17 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
                                     "--step (%g s) must not exceed "
                                     "--duration (%g s)",
                                     o->step, o->duration);
+    }
+    if ((o->duration / o->step + 1.0 > SIM_ROWS_BOUND) && !a->force) {
+        double rows = floor(o->duration / o->step) + 1.0;
+        return bike_cli_usage_error("sim", USAGE,
+                                    "--duration %g / --step %g: %.3g rows, "
+                                    "about %.0f MB of memory and %.0f MB in "
+                                    "simulation.csv; more than %.0e rows "
+                                    "needs --force",
+                                    o->duration, o->step, rows,
+                                    rows * 56.0 / 1e6, rows * 114.0 / 1e6,
+                                    SIM_ROWS_BOUND);
     }
     for (j = 0; a->have_x0 && (j < 4); j++) {
         o->x0[j] = a->x0deg[j] * DEG;
@@ -213,7 +233,8 @@ int bike_cmd_sim(int argc, char **argv)
     if ((code = parse(argc, argv, &a, epi, sizeof(epi))) != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("sim", a.path, a.outdir, a.formats, &d, &m, &out)) !=
+    if ((code = bike_cli_start("sim", a.path, a.outdir, a.formats, a.force, &d,
+                               &m, &out)) !=
         BIKE_EXIT_OK) {
         return code;
     }

@@ -262,6 +262,18 @@ bike_opt bike_cli_opt_formats(unsigned *target)
     return o;
 }
 
+bike_opt bike_cli_opt_force(const char *help, int *target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = "--force";
+    o.kind = BIKE_OPT_FLAG;
+    o.help = help;
+    o.target = target;
+    return o;
+}
+
 bike_opt bike_cli_opt_json(const char *help, int *target)
 {
     bike_opt o;

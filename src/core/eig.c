@@ -17,10 +17,13 @@
  */
 #include "bike_eig.h"
 
+#include "bike_mem.h"
 #include "bike_numeric.h"
 
+#include <cblas.h>
 #include <float.h>
 #include <lapacke.h>
+#include <stdatomic.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -169,6 +172,17 @@ int bike_eig_values(bike_eig_ws *ws, const double A[16], double re[4],
     return BIKE_OK;
 }
 
+void bike_eig_serial(void)
+{
+    openblas_set_num_threads(1);
+}
+
+/* OpenBLAS takes its work buffer (BIKE_EIG_BLAS_MEMORY) at the first
+ * eigenvector computation of the process and keeps it; an allocation that
+ * fails there is retried forever (OpenBLAS 0.3.21, blas_memory_alloc).  So
+ * the space is checked before that first call. */
+static atomic_int blas_buffer_taken;
+
 int bike_eig_vectors(bike_eig_ws *ws, const double A[16], double re[4],
                      double im[4], double vre[16], double vim[16])
 {
@@ -177,9 +191,14 @@ int bike_eig_vectors(bike_eig_ws *ws, const double A[16], double re[4],
     size_t j, k, r;
     int used[4] = {0, 0, 0, 0};
 
+    if (!atomic_load(&blas_buffer_taken) &&
+        !bike_mem_headroom(BIKE_EIG_BLAS_MEMORY)) {
+        return BIKE_ENOMEM;
+    }
     memcpy(ws->a, A, sizeof(ws->a));
     info = LAPACKE_dgeev_work(LAPACK_ROW_MAJOR, 'N', 'V', 4, ws->a, 4, wr,
                               wi, NULL, 4, ws->vr, 4, ws->work, ws->lwork);
+    atomic_store(&blas_buffer_taken, 1);
     if (info != 0) {
         return BIKE_EFAIL;
     }

@@ -1026,7 +1026,9 @@ typedef struct start_ctx {
     shared *sh;
     bike_eig_ws *ws;
     bike_search_start *st;
-    size_t cap;           /* history capacity */
+    size_t cap;           /* history capacity (grows as it fills) */
+    size_t cap_max;       /* max_evals and NLopt's overrun */
+    int oom;              /* the history could not grow */
     double best_u[BIKE_SEARCH_MAX_VARS];
     double best;
     size_t ntop;
@@ -1127,6 +1129,19 @@ static double objective(unsigned n, const double *u, double *grad,
     }
     to_x(cfg, u, x);
     bike_search_score(cfg, c->ws, x, &ev);
+    if ((c->st->evals >= c->cap) && (c->cap < c->cap_max)) {
+        /* Grown as it fills, so that memory follows the evaluations made,
+         * not the budget asked for. */
+        size_t cap = (2 * c->cap < c->cap_max) ? 2 * c->cap : c->cap_max;
+        double *h = realloc(c->st->history, cap * sizeof(*h));
+        if (h == NULL) {
+            c->oom = 1;
+            nlopt_force_stop(c->opt);
+            return HUGE_VAL;
+        }
+        c->st->history = h;
+        c->cap = cap;
+    }
     if (c->st->evals < c->cap) {
         c->st->history[c->st->evals] = ev.score;
     }
@@ -1252,6 +1267,9 @@ static int run_start(start_ctx *c, size_t s)
     }
     c->st->best = c->best;
     report_progress(c, 1);
+    if (c->oom) {
+        return BIKE_ENOMEM;
+    }
     return c->stopped ? BIKE_EFAIL : BIKE_OK;
 }
 
@@ -1363,7 +1381,10 @@ int bike_search_run(const bike_search_config *cfg,
     pthread_mutex_init(&sh.lock, NULL);
     for (i = 0; i < cfg->starts; i++) {
         /* NLopt may overrun maxeval by a few (initial simplex, MLSL). */
-        ctx[i].cap = cfg->max_evals + 64;
+        ctx[i].cap_max = cfg->max_evals + 64;
+        ctx[i].cap = (ctx[i].cap_max < BIKE_SEARCH_HISTORY_CHUNK)
+                         ? ctx[i].cap_max
+                         : BIKE_SEARCH_HISTORY_CHUNK;
         res->starts[i].history = malloc(ctx[i].cap * sizeof(double));
         if (res->starts[i].history == NULL) {
             st = bike_err_set(err, BIKE_ENOMEM, "out of memory");

@@ -3,15 +3,19 @@
  * formats setting; lines decimated to the figure's resolution; text
  * widths and legends sized from their text. */
 #define _POSIX_C_SOURCE 200809L
+#include "bike_mem.h"
 #include "bike_numeric.h"
 #include "bike_report.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <plplot.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 /* Okabe & Ito (2008) colour-blind safe palette, and shading greys. */
 static const PLINT RED[BIKE_NCOLORS] = {255, 0, 230, 86, 0, 240, 0,
@@ -753,12 +757,11 @@ double bike_plot_legend(double x0, double ytop, const bike_legend_entry *e,
  * 14-digit date after "/CreationDate (D:" is overwritten in place (same
  * length, so the cross-reference offsets stay valid) with
  * SOURCE_DATE_EPOCH when it is set, else with 2000-01-01 00:00:00 UTC. */
-static int pdf_fix_date(const char *path)
+static int pdf_fix_date(FILE *f)
 {
     static const char KEY[] = "/CreationDate (D:";
     char stamp[16] = "20000101000000";
     const char *sde = getenv("SOURCE_DATE_EPOCH");
-    FILE *f = fopen(path, "r+b");
     char *buf, *hit;
     long size;
     int st = BIKE_OK;
@@ -836,6 +839,49 @@ static int plot_exit_handler(const char *msg)
     return 1; /* exit status: the work failed */
 }
 
+/* 0 when n more files can be opened now; else the errno (EMFILE: the
+ * limit of open files, ulimit -n). */
+static int free_fds(int n)
+{
+    int fds[16], i, k, e = 0;
+
+    for (k = 0; (k < n) && (k < 16); k++) {
+        fds[k] = open("/dev/null", O_RDONLY | O_CLOEXEC);
+        if (fds[k] < 0) {
+            e = errno;
+            break;
+        }
+    }
+    for (i = 0; i < k; i++) {
+        close(fds[i]);
+    }
+    return e;
+}
+
+/* What drawing a figure needs beyond the file itself, checked before
+ * PLplot starts: cairo, pango and fontconfig crash or abort when an
+ * allocation fails, and PLplot reports a driver it cannot open (for lack
+ * of a file descriptor) as a driver that is not installed. */
+static int plot_resources(const char *file, bike_err *err)
+{
+    int e = free_fds(BIKE_PLOT_FDS);
+
+    if (e != 0) {
+        return bike_err_set(err, BIKE_EIO,
+                            "%s: cannot draw the figure: %s (PLplot, cairo "
+                            "and fontconfig need %d more open files; see "
+                            "ulimit -n)",
+                            file, strerror(e), BIKE_PLOT_FDS);
+    }
+    if (!bike_mem_headroom(BIKE_PLOT_MEMORY)) {
+        return bike_err_set(err, BIKE_ENOMEM,
+                            "%s: out of memory: drawing a figure needs "
+                            "about %d MB of address space (see ulimit -v)",
+                            file, (int)(BIKE_PLOT_MEMORY >> 20));
+    }
+    return BIKE_OK;
+}
+
 /* 1 if PLplot has the output device dev (its cairo driver is installed). */
 static int have_device(const char *dev)
 {
@@ -863,27 +909,47 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
     for (i = 0; i < NFORMAT; i++) {
         char file[256];
         PLINT strm;
+        FILE *f;
         int st;
         if ((formats & FORMAT[i].flag) == 0) {
             continue;
         }
         (void)snprintf(file, sizeof(file), "%s.%s", name, FORMAT[i].name);
+        if ((st = plot_resources(file, err)) != BIKE_OK) {
+            return st;
+        }
         plot_out = out;
         plot_file = file;
         plsexit(plot_exit_handler);
         if (!have_device(FORMAT[i].dev)) {
+            int e = free_fds(1);
             plot_out = NULL;
+            if (e != 0) {
+                return bike_err_set(err, BIKE_EIO,
+                                    "%s: cannot load PLplot's %s driver: %s",
+                                    file, FORMAT[i].dev, strerror(e));
+            }
             return bike_err_set(err, BIKE_EFAIL,
                                 "%s: PLplot has no %s device (is "
                                 "plplot-driver-cairo installed?)",
                                 file, FORMAT[i].dev);
         }
+        /* PLplot writes through our stream (plsfile) and closes it at
+         * plend1; the stream records what cairo does not report (a full
+         * disk, a file-size limit). */
+        f = bike_out_fopen(out, file, err);
+        if (f == NULL) {
+            plot_out = NULL;
+            return BIKE_EIO;
+        }
         plmkstrm(&strm);
         if (strm < 0) {
+            fclose(f);
+            plot_out = NULL;
             return bike_err_set(err, BIKE_EIO, "PLplot: no free stream");
         }
         plsdev(FORMAT[i].dev);
-        plsfnam(bike_out_path(out, file));
+        plsfile(f);
         plscmap0(RED, GRN, BLU, BIKE_NCOLORS);
         if (FORMAT[i].flag == BIKE_PLOT_PNG) {
             plspage(0.0, 0.0, width, height, 0, 0);
@@ -921,9 +987,22 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
             return bike_err_set(err, st, "%s: figure could not be drawn",
                                 file);
         }
-        if ((FORMAT[i].flag == BIKE_PLOT_PDF) &&
-            (pdf_fix_date(bike_out_path(out, file)) != BIKE_OK)) {
-            return bike_err_set(err, BIKE_EIO, "%s: cannot write", file);
+        if ((st = bike_out_file_status(out, file, err)) != BIKE_OK) {
+            return st;
+        }
+        if (FORMAT[i].flag == BIKE_PLOT_PDF) {
+            FILE *pf = bike_out_reopen(out, file, err);
+            if (pf == NULL) {
+                return BIKE_EIO;
+            }
+            errno = 0;
+            st = pdf_fix_date(pf);
+            if (st != BIKE_OK) {
+                return bike_err_set(err, st, "%s/%s: cannot write%s%s",
+                                    bike_out_dir(out), file,
+                                    (errno != 0) ? ": " : "",
+                                    (errno != 0) ? strerror(errno) : "");
+            }
         }
     }
     return BIKE_OK;
