@@ -1427,11 +1427,12 @@ int bike_io_check_output(const char *path, const char *input, int force,
         }
     } else if (errno != ENOENT) {
         return bike_err_set(err, (errno == ENOTDIR) ? BIKE_EINVAL : BIKE_EIO,
-                            "%s: %s", show(path, sb, sizeof(sb)),
-                            strerror(errno));
+                            "%s: cannot write: %s",
+                            show(path, sb, sizeof(sb)), strerror(errno));
     }
     if ((stat(parent, &ps) != 0) || !S_ISDIR(ps.st_mode)) {
-        return bike_err_set(err, BIKE_EINVAL, "%s: %s is not a folder",
+        return bike_err_set(err, BIKE_EINVAL,
+                            "%s: cannot write: %s is not a folder",
                             show(path, sb, sizeof(sb)), parent);
     }
     if (access(parent, W_OK) != 0) {
