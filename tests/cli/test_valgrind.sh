@@ -79,16 +79,16 @@ vg gains 0 0 gains "$d1" --speed 5 --feedback roll-rate --json
 vg compare 0 0 compare "$d1" "$d2" --json
 vg sensitivity 0 0 sensitivity "$d1" --json
 vg sensitivity-tms 0 0 sensitivity "$d2" --json
-vg export 0 0 export "$d1" -o "$TMP/vg.txt"
+vg export 0 0 export "$d1" -o "$TMP/vg.txt" --force
 mkdir -p "$TMP/gal" && cp "$d1" "$d2" "$TMP/gal/"
 vg gallery 0 0 gallery --designs "$TMP/gal"
 if [ -f "$here/data/benchmark_bp.txt" ]; then
-    vg import 0 0 import "$here/data/benchmark_bp.txt" -o "$TMP/vg.json"
+    vg import 0 0 import "$here/data/benchmark_bp.txt" -o "$TMP/vg.json" --force
 else
     not_ok import "no tests/cli/data/benchmark_bp.txt to import"
 fi
 vg import-bad 0 2 import "$root/tests/bad/import_duplicate.txt" -o "$TMP/vg.json"
-vg import-raw 0 0 import "$root/tests/data/bp/bicycles/Rigid/RawData/RigidMeasured.txt" -o "$TMP/vg-raw.json"
+vg import-raw 0 0 import "$root/tests/data/bp/bicycles/Rigid/RawData/RigidMeasured.txt" -o "$TMP/vg-raw.json" --force
 vg eig-measured 0 0 eig "$root/designs/measured/browser.json" --json
 vg search-bad 0 2 search "$root/tests/bad/config_bounds_reversed.json"
 wait
