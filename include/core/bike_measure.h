@@ -90,6 +90,12 @@ typedef enum bike_lam_sigma {
 typedef struct bike_measure_result {
     bike_params p;              /* the 26 benchmark parameters */
     double sigma[BIKE_NPARAMS]; /* their standard deviations */
+    /* Their covariance to first order, sum_j (dp_a/dx_j)(dp_b/dx_j)
+     * sigma_j^2 over the raw inputs x_j (the diagonal is sigma^2 bit for
+     * bit): parameters computed from the same measurements are correlated
+     * (e.g. every torsional-pendulum inertia shares the calibration rod's
+     * period). [SI units squared] */
+    double cov[BIKE_NPARAMS][BIKE_NPARAMS];
     int geometry_hd;            /* 0: w, gamma, f given; 1: h, d offsets */
     int split;                  /* 1: front frame combined from G and S */
     bike_body G, S;             /* handlebar and fork (when split) */

@@ -40,6 +40,17 @@ typedef struct bike_design {
     int has_uncertainty;                    /* the object is present */
     double sigma[BIKE_NPARAMS];             /* 0 where not given */
     unsigned char has_sigma[BIKE_NPARAMS];  /* 1: the key is given */
+    /* Optional "correlation": {"KEY": {"KEY2": r, ...}, ...}: correlation
+     * coefficients of pairs of parameters that both have sigma > 0 in
+     * "uncertainty" (import of raw measurements fills it: parameters
+     * computed from the same measurements are correlated).  Each pair at
+     * most once (either order), never a key with itself, |r| <= 1, and
+     * the whole matrix positive semi-definite (bike_stat_cholesky_psd);
+     * pairs not given are uncorrelated.  corr is the full symmetric
+     * matrix with 1 on the diagonal (table order), valid when
+     * has_correlation is set. */
+    int has_correlation;
+    double corr[BIKE_NPARAMS][BIKE_NPARAMS];
     /* Optional "measured": true: measured data, checked with the
      * measured-data rule (bike_params_check_measured) instead of
      * bike_params_check; "allow_unphysical": true also accepts a
@@ -54,14 +65,17 @@ typedef struct bike_design {
 /* Parses and checks a design from JSON text (text[len] must be NUL); `path`
  * is used in messages.  "uncertainty" must be an object of benchmark
  * parameter names with finite numbers >= 0 (an unknown or duplicate key,
- * a negative or non-finite sigma is an error naming the key). */
+ * a negative or non-finite sigma is an error naming the key);
+ * "correlation" follows the rules above (the message names both keys). */
 int bike_io_parse_design(const char *text, size_t len, const char *path,
                          bike_design *d, bike_err *err);
 int bike_io_load_design(const char *path, bike_design *d, bike_err *err);
 
 /* The JSON text of a design (keys in table order, the shortest digits that
  * round-trip exactly; "measured" and "allow_unphysical" when set, then
- * "uncertainty" when present).  The caller frees the string. */
+ * "uncertainty" when present, then "correlation" when set: for each key in
+ * table order its nonzero coefficients with the keys after it).  The
+ * caller frees the string. */
 char *bike_io_design_json(const bike_design *d);
 
 /* Writes text to path atomically (temporary file in the same folder, fsync,

@@ -30,7 +30,9 @@
  *
  * Raw measurement files (the keys of bike_raw_table(), plus the rider's
  * dimensions and a few other keys that are noted and not used): the 26
- * parameters and their uncertainties are computed by bike_measure_compute.
+ * parameters and their uncertainties are computed by bike_measure_compute,
+ * with the correlations of parameters that share measurements (a
+ * parameter file keeps only a standard deviation per parameter).
  * A file is a raw one when it holds a key that only raw files have.
  *
  * Both kinds are then checked with the measured-data rule
@@ -49,6 +51,11 @@
 /* Agreement of redundant values (see above). */
 #define BIKE_IO_BP_AGREE_NSIGMA 3.0
 #define BIKE_IO_BP_AGREE_RTOL 1e-9
+
+/* Raw files: a correlation coefficient smaller than this is rounding in
+ * the complex-step derivatives of quantities that share no measurement
+ * (such terms come out as a few 1e-17) and is set to 0. */
+#define BIKE_IO_BP_CORR_ZERO 1e-12
 
 /* Room for notes; a last note says how many more there were. */
 #define BIKE_IO_BP_MAX_NOTES 16
@@ -79,6 +86,12 @@ typedef struct bike_io_bp_result {
     unsigned char has_sigma[BIKE_NPARAMS]; /* 1: a standard deviation was
                                               given or computed */
     size_t n_uncertain;                   /* parameters with has_sigma */
+    int has_corr;                         /* raw files: corr is set */
+    double corr[BIKE_NPARAMS][BIKE_NPARAMS]; /* correlation coefficients of
+                                             the parameters computed from
+                                             raw data (first order; 1 on
+                                             the diagonal, 0 where a sigma
+                                             is 0) */
     size_t nnotes;                        /* what was checked, dropped,
                                              combined or not used */
     char notes[BIKE_IO_BP_MAX_NOTES][BIKE_IO_BP_NOTE_LEN];

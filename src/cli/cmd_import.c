@@ -163,6 +163,10 @@ static void fill_design(const bike_io_bp_result *r, const import_args *a,
         d->sigma[k] = r->sigma[k];
         d->has_sigma[k] = r->has_sigma[k];
     }
+    d->has_correlation = r->has_corr;
+    if (r->has_corr) {
+        memcpy(d->corr, r->corr, sizeof(d->corr));
+    }
     for (k = 0; k < r->nviol; k++) {
         if (r->viol[k].beyond) {
             d->allow_unphysical = 1;

@@ -750,16 +750,24 @@ static void outputs(const pass *ps, cx out[NOUT])
     out[BIKE_NPARAMS + 16] = ps->IDyy;
 }
 
-/* Adds (d out / d x_j * sigma_j)^2 of a perturbed pass to var. */
-static void accumulate(const pass *ps, double sigma, double var[NOUT])
+/* Adds (d out / d x_j * sigma_j)^2 of a perturbed pass to var, and the
+ * products of the 26 parameters' terms to their covariance cov. */
+static void accumulate(const pass *ps, double sigma, double var[NOUT],
+                       double cov[BIKE_NPARAMS][BIKE_NPARAMS])
 {
     cx out[NOUT];
-    size_t i;
+    double d[NOUT];
+    size_t i, k;
 
     outputs(ps, out);
     for (i = 0; i < NOUT; i++) {
-        double d = cimag(out[i]) / CSTEP * sigma;
-        var[i] += d * d;
+        d[i] = cimag(out[i]) / CSTEP * sigma;
+        var[i] += d[i] * d[i];
+    }
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        for (k = 0; k < BIKE_NPARAMS; k++) {
+            cov[i][k] += d[i] * d[k];
+        }
     }
 }
 
@@ -849,7 +857,7 @@ int bike_measure_compute(const bike_raw *raw, bike_lam_sigma lam_sigma,
         if (st != BIKE_OK) {
             return st; /* cannot happen: the real pass succeeded */
         }
-        accumulate(&ps, s, var);
+        accumulate(&ps, s, var, r->cov);
         if (hd) {
             double d = cimag(ps.lam_guess) / CSTEP * s;
             guess_var += d * d;
@@ -866,7 +874,7 @@ int bike_measure_compute(const bike_raw *raw, bike_lam_sigma lam_sigma,
         if (st != BIKE_OK) {
             return st;
         }
-        accumulate(&ps, s, var);
+        accumulate(&ps, s, var, r->cov);
     }
     for (i = 0; i < BIKE_NPARAMS; i++) {
         *bike_params_at(&r->p, i) = val[i];

@@ -3,6 +3,8 @@
 #define _GNU_SOURCE
 #include "bike_io.h"
 
+#include "bike_stat.h"
+
 #include <cjson/cJSON.h>
 #include <dirent.h>
 #include <errno.h>
@@ -160,6 +162,113 @@ static int parse_uncertainty(const cJSON *obj, const char *path,
     return BIKE_OK;
 }
 
+/* "correlation": {"KEY": {"KEY2": r, ...}, ...} (see bike_io.h); parsed
+ * after "uncertainty", whose sigmas it needs. */
+static int parse_correlation(const cJSON *obj, const char *path,
+                             bike_design *d, bike_err *err)
+{
+    double L[BIKE_NPARAMS * BIKE_NPARAMS];
+    const bike_param_info *tab = bike_params_table();
+    unsigned char given[BIKE_NPARAMS][BIKE_NPARAMS];
+    const cJSON *row, *item;
+    const char *dup;
+    size_t i, bad = 0;
+
+    if (!cJSON_IsObject(obj)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "%s: \"correlation\": must be an object of "
+                            "objects of correlation coefficients by "
+                            "parameter name",
+                            path);
+    }
+    if ((dup = duplicate_key(obj)) != NULL) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "%s: \"correlation\": " KEY_FMT
+                            ": duplicate key",
+                            path, KEY_ARG(dup));
+    }
+    memset(given, 0, sizeof(given));
+    memset(d->corr, 0, sizeof(d->corr));
+    for (row = obj->child; row != NULL; row = row->next) {
+        int a = bike_params_find(row->string);
+        if (a < 0) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"correlation\": " KEY_FMT
+                                ": unknown key (correlations are given by "
+                                "the 26 benchmark parameter names)",
+                                path, KEY_ARG(row->string));
+        }
+        if (!cJSON_IsObject(row)) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"correlation\": \"%s\": must be an "
+                                "object of coefficients by parameter name",
+                                path, row->string);
+        }
+        if ((dup = duplicate_key(row)) != NULL) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"correlation\": \"%s\": " KEY_FMT
+                                ": duplicate key",
+                                path, row->string, KEY_ARG(dup));
+        }
+        for (item = row->child; item != NULL; item = item->next) {
+            int b = bike_params_find(item->string);
+            double r;
+            if (b < 0) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: \"correlation\": \"%s\": " KEY_FMT
+                                    ": unknown key",
+                                    path, row->string, KEY_ARG(item->string));
+            }
+            if (a == b) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: \"correlation\": \"%s\": \"%s\": "
+                                    "a parameter's correlation with itself "
+                                    "is 1 and is not given",
+                                    path, row->string, item->string);
+            }
+            if (given[a][b]) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: \"correlation\": \"%s\": \"%s\": "
+                                    "the pair is given twice (also as "
+                                    "\"%s\": \"%s\")",
+                                    path, row->string, item->string,
+                                    item->string, row->string);
+            }
+            if (!cJSON_IsNumber(item) || !isfinite(item->valuedouble) ||
+                (fabs(item->valuedouble) > 1.0)) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: \"correlation\": \"%s\": \"%s\": "
+                                    "must be a number in [-1, 1]",
+                                    path, row->string, item->string);
+            }
+            if (!(d->sigma[a] > 0.0) || !(d->sigma[b] > 0.0)) {
+                return bike_err_set(err, BIKE_EINVAL,
+                                    "%s: \"correlation\": \"%s\": \"%s\": "
+                                    "both parameters need a standard "
+                                    "deviation > 0 in \"uncertainty\"",
+                                    path, row->string, item->string);
+            }
+            r = item->valuedouble;
+            given[a][b] = given[b][a] = 1;
+            d->corr[a][b] = d->corr[b][a] = r;
+        }
+    }
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        d->corr[i][i] = 1.0;
+    }
+    if (bike_stat_cholesky_psd(BIKE_NPARAMS, &d->corr[0][0], L, &bad) !=
+        BIKE_OK) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "%s: \"correlation\": \"%s\": the correlation "
+                            "matrix is not positive semi-definite (no joint "
+                            "distribution has these coefficients; found at "
+                            "this parameter's row, in table order)",
+                            path, tab[bad].name);
+    }
+    d->has_correlation = 1;
+    return BIKE_OK;
+}
+
 /* cJSON parses 1e400 as inf and accepts NaN-free text only; values it
  * cannot represent come back non-finite, which we reject here. */
 int bike_io_parse_design(const char *text, size_t len, const char *path,
@@ -170,6 +279,7 @@ int bike_io_parse_design(const char *text, size_t len, const char *path,
     const char *end = NULL;
     const char *dup;
     cJSON *root, *item;
+    const cJSON *corr = NULL;
     size_t i;
     int st = BIKE_OK;
 
@@ -239,18 +349,24 @@ int bike_io_parse_design(const char *text, size_t len, const char *path,
             }
         } else if (strcmp(key, "uncertainty") == 0) {
             st = parse_uncertainty(item, path, d, err);
+        } else if (strcmp(key, "correlation") == 0) {
+            corr = item;
         } else {
             st = bike_err_set(err, BIKE_EINVAL,
                               "%s: " KEY_FMT ": unknown key (a design has "
                               "the 26 benchmark parameters and optional "
                               "\"name\", \"description\", \"source\", "
                               "\"measured\", \"allow_unphysical\", "
-                              "\"uncertainty\")",
+                              "\"uncertainty\", \"correlation\")",
                               path, KEY_ARG(key));
         }
         if (st != BIKE_OK) {
             goto fail;
         }
+    }
+    if ((corr != NULL) &&
+        ((st = parse_correlation(corr, path, d, err)) != BIKE_OK)) {
+        goto fail;
     }
     for (i = 0; i < BIKE_NPARAMS; i++) {
         if (!seen[i]) {
@@ -349,6 +465,10 @@ char *bike_io_design_json(const bike_design *d)
         }
     }
     cap += 2 * BIKE_NPARAMS * 48 + 128;
+    if (d->has_correlation) {
+        /* A row per key, a pair at most 8 + 24 + 6 characters. */
+        cap += BIKE_NPARAMS * (16 + BIKE_NPARAMS * 40);
+    }
     buf = malloc(cap);
     if (buf == NULL) {
         goto done;
@@ -373,7 +493,7 @@ char *bike_io_design_json(const bike_design *d)
         pos += (size_t)snprintf(buf + pos, cap - pos, "  \"%s\": %s%s\n",
                                 tab[i].name, num,
                                 ((i + 1 < BIKE_NPARAMS) ||
-                                 d->has_uncertainty)
+                                 d->has_uncertainty || d->has_correlation)
                                     ? ","
                                     : "");
     }
@@ -390,8 +510,38 @@ char *bike_io_design_json(const bike_design *d)
                                     sep, tab[i].name, num);
             sep = ",";
         }
+        pos += (size_t)snprintf(buf + pos, cap - pos, "%s}%s\n",
+                                (sep[0] != '\0') ? "\n  " : "",
+                                d->has_correlation ? "," : "");
+    }
+    if (d->has_correlation) {
+        const char *rsep = "";
+        size_t j;
+        pos += (size_t)snprintf(buf + pos, cap - pos, "  \"correlation\": {");
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            const char *sep = "";
+            for (j = i + 1; j < BIKE_NPARAMS; j++) {
+                char num[32];
+                if (d->corr[i][j] == 0.0) {
+                    continue;
+                }
+                if (sep[0] == '\0') {
+                    pos += (size_t)snprintf(buf + pos, cap - pos,
+                                            "%s\n    \"%s\": {", rsep,
+                                            tab[i].name);
+                }
+                json_number(num, sizeof(num), d->corr[i][j]);
+                pos += (size_t)snprintf(buf + pos, cap - pos, "%s\"%s\": %s",
+                                        sep, tab[j].name, num);
+                sep = ", ";
+            }
+            if (sep[0] != '\0') {
+                pos += (size_t)snprintf(buf + pos, cap - pos, "}");
+                rsep = ",";
+            }
+        }
         pos += (size_t)snprintf(buf + pos, cap - pos, "%s}\n",
-                                (sep[0] != '\0') ? "\n  " : "");
+                                (rsep[0] != '\0') ? "\n  " : "");
     }
     (void)snprintf(buf + pos, cap - pos, "}\n");
 done:

@@ -792,6 +792,22 @@ static int read_raw(const bp_file *f, const bike_io_bp_opts *o,
         r->sigma[i] = mr->sigma[i];
         r->has_sigma[i] = 1;
     }
+    /* The correlations of parameters that share measurements. */
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        size_t j;
+        for (j = 0; j < BIKE_NPARAMS; j++) {
+            double c = 0.0;
+            if ((i != j) && (mr->sigma[i] > 0.0) && (mr->sigma[j] > 0.0)) {
+                c = mr->cov[i][j] / (mr->sigma[i] * mr->sigma[j]);
+                c = fmin(fmax(c, -1.0), 1.0);
+                if (fabs(c) < BIKE_IO_BP_CORR_ZERO) {
+                    c = 0.0;
+                }
+            }
+            r->corr[i][j] = (i == j) ? 1.0 : c;
+        }
+    }
+    r->has_corr = 1;
     for (i = 0; i < f->n; i++) {
         const entry *e = &f->e[i];
         int k = bike_raw_find(e->name);
