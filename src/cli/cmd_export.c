@@ -88,6 +88,12 @@ int bike_cmd_export(int argc, char **argv)
     } else if (!a.json) {
         fputs(text, stdout);
     }
+    if (d.has_correlation) {
+        bike_cli_error("export", "%s: note: the correlations of the "
+                                 "parameters are not written (a parameter "
+                                 "file holds standard deviations only)",
+                       a.path);
+    }
     code = a.json ? bike_cli_print_json(
                         "export", bike_report_json_export(&d, a.path,
                                                           a.outpath, text))

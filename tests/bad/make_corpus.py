@@ -318,6 +318,35 @@ add("measured_beyond_tolerance",
                                       IBzz=0.756786895402,
                                       IBxz=-0.116285607878)),
     2, "\"IByy\": the rear frame principal moments")
+# "correlation" (src/io/io.c parse_correlation): pairs of parameters that
+# both have a standard deviation, each pair once, |r| <= 1, the matrix
+# positive semi-definite.
+SIG3 = ("uncertainty", {"w": 0.002, "c": 0.001, "lambda": 0.003})
+add("correlation_not_object", text(BENCH + [SIG3, ("correlation", [1])]),
+    2, "\"correlation\": must be an object")
+add("correlation_unknown_key",
+    text(BENCH + [SIG3, ("correlation", {"wheelbase": {"c": 0.1}})]), 2,
+    "\"correlation\": \"wheelbase\": unknown key")
+add("correlation_out_of_range",
+    text(BENCH + [SIG3, ("correlation", {"w": {"c": 1.5}})]), 2,
+    "\"correlation\": \"w\": \"c\": must be a number in [-1, 1]")
+add("correlation_twice",
+    text(BENCH + [SIG3, ("correlation", {"w": {"c": 0.1}, "c": {"w": 0.1}})]),
+    2, "\"correlation\": \"c\": \"w\": the pair is given twice")
+add("correlation_self",
+    text(BENCH + [SIG3, ("correlation", {"w": {"w": 1}})]), 2,
+    "\"correlation\": \"w\": \"w\": a parameter's correlation with itself")
+add("correlation_no_sigma",
+    text(BENCH + [SIG3, ("correlation", {"w": {"rR": 0.5}})]), 2,
+    "\"correlation\": \"w\": \"rR\": both parameters need a standard "
+    "deviation > 0")
+# r(w, c) = r(w, lambda) = 0.9 and r(c, lambda) = -0.9: determinant
+# 1 - 3 (0.81) - 2 (0.729) < 0, no joint distribution.
+add("correlation_not_psd",
+    text(BENCH + [SIG3, ("correlation", {"w": {"c": 0.9, "lambda": 0.9},
+                                         "c": {"lambda": -0.9}})]), 2,
+    "\"correlation\": \"lambda\": the correlation matrix is not positive "
+    "semi-definite")
 
 addi("redundant_contradiction", bp(extra=["IRzz = 0.0604+/-0.0"]), 2,
      "line 28: \"IRzz\" = 0.0604 contradicts \"IRxx\" = 0.0603 (line 8)")

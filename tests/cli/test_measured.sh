@@ -93,11 +93,25 @@ expect_exit import_raw_Silver 2 "$BIKE" import "$BP/Silver/RawData/SilverMeasure
 expect_err silver_raw_msg 'line 1: "lcs": no bicycle measurements'
 [ ! -e "$TMP/silver_raw.json" ] && ok silver_raw_nothing || not_ok silver_raw_nothing "file written"
 
-# Raw -> design -> export (value+/-sigma) -> import: the same design.
+# Raw -> design -> export (value+/-sigma) -> import: the same design but
+# for the correlations, which a parameter file cannot hold (said so).
 expect_exit raw_export 0 "$BIKE" export "$TMP/raw_Rigid.json" -o "$TMP/rigid.txt"
+expect_err raw_export_note 'note: the correlations of the parameters are not written'
 expect_exit raw_reimport 0 "$BIKE" import "$TMP/rigid.txt" -o "$TMP/rigid2.json" --name Rigid
-grep -v '"source"' "$TMP/raw_Rigid.json" > "$TMP/r1"; grep -v '"source"' "$TMP/rigid2.json" > "$TMP/r2"
-cmp -s "$TMP/r1" "$TMP/r2" && ok raw_round_trip || not_ok raw_round_trip "$(diff "$TMP/r1" "$TMP/r2" | head -4)"
+grep -q '"correlation"' "$TMP/raw_Rigid.json" && ok raw_has_correlation || not_ok raw_has_correlation "no correlation"
+grep -q '"correlation"' "$TMP/rigid2.json" && not_ok raw_reimport_no_corr "a correlation from a parameter file" || ok raw_reimport_no_corr
+python3 - "$TMP" <<'END' && ok raw_round_trip || not_ok raw_round_trip "see above"
+import json, sys
+t = sys.argv[1]
+a = json.load(open(t + "/raw_Rigid.json"))
+b = json.load(open(t + "/rigid2.json"))
+a.pop("correlation")
+a.pop("source")
+b.pop("source")
+if a != b:
+    print(sorted(k for k in a if a.get(k) != b.get(k)))
+sys.exit(a != b)
+END
 
 # Modes named by continuity: Browserins' capsize and caster form a complex
 # pair at 0.5-1.2 m/s while the weave's roots are still real and positive.
