@@ -65,6 +65,15 @@
 /* Agreement of the Monte Carlo std with the first-order sigma, in
  * standard errors of the std. */
 #define BIKE_UNCERT_AGREE_NSE 3.0
+/* The automatic probability grid: BIKE_UNCERT_GRID speeds over the ends of
+ * the stable intervals within the range, widened by BIKE_UNCERT_WINDOW_NSIGMA
+ * times the largest first-order sigma (at least BIKE_UNCERT_WINDOW_FRAC of
+ * the range) and clipped to the range. */
+#define BIKE_UNCERT_GRID 401
+#define BIKE_UNCERT_WINDOW_NSIGMA 4.0
+#define BIKE_UNCERT_WINDOW_FRAC 0.02
+/* Most speeds asked about (bike_uncert_opts.at). */
+#define BIKE_UNCERT_MAX_AT 64
 
 /* Which realizability rule the samples must pass. */
 typedef enum bike_uncert_rule {
@@ -83,12 +92,16 @@ typedef struct bike_uncert_opts {
     uint64_t seed;
     bike_uncert_rule rule;
     const double *grid;  /* speeds of the probability curve, ascending
-                            (may be NULL) [m/s] */
+                            [m/s]; NULL with ngrid > 0: ngrid speeds over
+                            the automatic window (above) */
     size_t ngrid;
+    const double *at;    /* further speeds whose probability is asked
+                            (any order, at most BIKE_UNCERT_MAX_AT) */
+    size_t nat;
 } bike_uncert_opts;
 
-/* from 0, to 10, BIKE_UNCERT_SAMPLES, BIKE_UNCERT_SEED, strict, no
- * grid. */
+/* from 0, to 10, BIKE_UNCERT_SAMPLES, BIKE_UNCERT_SEED, strict, the
+ * automatic grid of BIKE_UNCERT_GRID speeds, no speeds asked about. */
 void bike_uncert_defaults(bike_uncert_opts *o);
 
 /* The Monte Carlo statistics of one speed. */
@@ -134,12 +147,15 @@ typedef struct bike_uncert {
     char reject_msg[BIKE_ERR_MSG]; /* its reason ("" when none) */
     size_t reshaped;           /* accepted samples whose set has another
                                   number or kind of ends than the nominal */
-    /* The probability of self-stability on o.grid (ngrid values each). */
-    double *grid;              /* owned copy of o.grid */
+    /* The probability of self-stability on the grid (o.ngrid values
+     * each) and at the speeds asked about (o.nat values each). */
+    double *grid;              /* the grid's speeds (owned) [m/s] */
     double *p_mc;              /* fraction of accepted samples [0, 1];
-                                  NAN when none was accepted */
+                                  NAN when none was accepted (or no MC) */
     double *p_fo;              /* first order; NAN when an end's sigma is
                                   undefined */
+    double at[BIKE_UNCERT_MAX_AT];
+    double at_mc[BIKE_UNCERT_MAX_AT], at_fo[BIKE_UNCERT_MAX_AT];
 } bike_uncert;
 
 /* Runs the analysis of parameters p with standard deviations sigma (table

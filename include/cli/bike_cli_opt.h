@@ -18,6 +18,8 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "bike_uncert.h"
+
 /* A macro's value as a string: BIKE_STR(BIKE_SWEEP_POINTS) is "1001". */
 #define BIKE_STR_(x) #x
 #define BIKE_STR(x) BIKE_STR_(x)
@@ -92,6 +94,23 @@ bike_opt bike_cli_opt_formats(unsigned *target);
 
 /* --json. */
 bike_opt bike_cli_opt_json(const char *help, int *target);
+
+/* The uncertainty options of eig, analyze and compare (bike_uncert.h):
+ * --samples N (Monte Carlo samples, default 2000, 0: first order only;
+ * at most 10^7), --seed N (default 1) and --stable-at LIST (speeds whose
+ * probability of self-stability is printed, comma-separated, at most
+ * 64, each finite and >= 0). */
+typedef struct bike_cli_uncert {
+    size_t samples;
+    size_t seed;
+    double at[BIKE_UNCERT_MAX_AT];
+    size_t nat;
+    int given;       /* one of them was given */
+} bike_cli_uncert;
+
+bike_opt bike_cli_opt_samples(bike_cli_uncert *target);
+bike_opt bike_cli_opt_seed(bike_cli_uncert *target);
+bike_opt bike_cli_opt_stable_at(bike_cli_uncert *target);
 
 /* Go on: bike_cli_parse read every word. */
 #define BIKE_CLI_RUN (-1)

@@ -211,6 +211,19 @@ int bike_report_eig_plot(bike_out *out, const char *name,
                          const bike_stable_set *set, double weave_speed,
                          double capsize_speed, bike_err *err);
 
+/* The same with the uncertainty of the stable range (u may be NULL, or
+ * have no uncertain parameter: then exactly the figure above): the ends
+ * shaded +/- 1 and 2 sigma (first order) and, on a third panel, the
+ * probability of self-stability against speed, Monte Carlo and first
+ * order (bike_report_uncert.h); the page is taller. */
+struct bike_uncert;
+int bike_report_eig_plot_uncert(bike_out *out, const char *name,
+                                const char *design_name,
+                                const bike_eig_table *t,
+                                const bike_stable_set *set,
+                                double weave_speed, double capsize_speed,
+                                const struct bike_uncert *u, bike_err *err);
+
 /* Branch j (a column of the table) of mode `mode` for the real-part
  * (imag = 0) or imaginary-part panel: y[i] (room for t->n) holds the value
  * where sample i is on the branch or next to a sample that is, NAN

@@ -66,6 +66,7 @@ void bike_uncert_defaults(bike_uncert_opts *o)
     o->samples = BIKE_UNCERT_SAMPLES;
     o->seed = BIKE_UNCERT_SEED;
     o->rule = BIKE_UNCERT_STRICT;
+    o->ngrid = BIKE_UNCERT_GRID;
 }
 
 /* ---- readings ------------------------------------------------------------- */
@@ -102,6 +103,19 @@ static double end_value(const bike_stable_set *set, int k)
     const bike_interval *iv = &set->iv[k / 2];
 
     return (k % 2) ? iv->hi : iv->lo;
+}
+
+/* Whether lo < v < hi for an interval of set. */
+static int in_set(const bike_stable_set *set, double v)
+{
+    size_t i;
+
+    for (i = 0; i < set->n; i++) {
+        if ((set->iv[i].lo < v) && (v < set->iv[i].hi)) {
+            return 1;
+        }
+    }
+    return 0;
 }
 
 static int same_shape(const bike_stable_set *a, const bike_stable_set *b)
@@ -343,6 +357,7 @@ static int monte_carlo(bike_uncert *u, bike_err *err)
     double *scratch = malloc(n * sizeof(*scratch));
     long *diff = calloc(u->o.ngrid + 1, sizeof(*diff));
     bike_uncert_value *tgt[BIKE_SENS_MAX_ENDS + R_N];
+    size_t atc[BIKE_UNCERT_MAX_AT] = {0};
     size_t i, j;
 
     if ((val == NULL) || (scratch == NULL) || (diff == NULL)) {
@@ -381,6 +396,9 @@ static int monte_carlo(bike_uncert *u, bike_err *err)
                 val[(nend + k) * n + i] = end_value(&set, idx[k]);
             }
         }
+        for (j = 0; j < u->o.nat; j++) {
+            atc[j] += (size_t)in_set(&set, u->at[j]);
+        }
         for (k = 0; k < set.n; k++) {
             size_t a = first_above(u->grid, u->o.ngrid, set.iv[k].lo, 0);
             size_t b = isinf(set.iv[k].hi)
@@ -414,10 +432,51 @@ static int monte_carlo(bike_uncert *u, bike_err *err)
                              : nan("");
         }
     }
+    for (j = 0; j < u->o.nat; j++) {
+        u->at_mc[j] = (u->accepted > 0)
+                          ? (double)atc[j] / (double)u->accepted
+                          : nan("");
+    }
     free(val);
     free(scratch);
     free(diff);
     return BIKE_OK;
+}
+
+/* The automatic grid (see bike_uncert.h): o.ngrid speeds over the ends
+ * of the intervals that meet the range, widened and clipped to it. */
+static void auto_grid(bike_uncert *u)
+{
+    const bike_stable_set *set = &u->sens.set;
+    const double from = u->o.from, to = u->o.to;
+    double lo = HUGE_VAL, hi = -HUGE_VAL, smax = 0.0, margin;
+    size_t k, n = u->o.ngrid;
+
+    for (k = 0; k < u->sens.n; k++) {
+        const bike_interval *iv = &set->iv[k / 2];
+        double v = u->end[k].v;
+        if (!((iv->hi > from) && (iv->lo < to)) || !isfinite(v)) {
+            continue;
+        }
+        lo = fmin(lo, v);
+        hi = fmax(hi, v);
+        if (isfinite(u->end[k].sigma)) {
+            smax = fmax(smax, u->end[k].sigma);
+        }
+    }
+    if (!(lo <= hi)) {
+        lo = from;
+        hi = to;
+    }
+    margin = fmax(BIKE_UNCERT_WINDOW_NSIGMA * smax,
+                  BIKE_UNCERT_WINDOW_FRAC * (to - from));
+    lo = fmax(lo - margin, from);
+    hi = fmin(hi + margin, to);
+    for (k = 0; k < n; k++) {
+        u->grid[k] = (k + 1 == n) ? hi
+                                  : lo + (hi - lo) * (double)k /
+                                             (double)(n - 1);
+    }
 }
 
 /* ---- the run ------------------------------------------------------------------ */
@@ -435,10 +494,23 @@ static int check_opts(const bike_uncert_opts *o, bike_err *err)
                             "at most %d Monte Carlo samples",
                             BIKE_UNCERT_MAX_SAMPLES);
     }
-    if ((o->ngrid > 0) && (o->grid == NULL)) {
-        return bike_err_set(err, BIKE_EINVAL, "no grid given");
+    if ((o->ngrid == 1) && (o->grid == NULL)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "an automatic grid needs 2 speeds");
     }
-    for (i = 0; i < o->ngrid; i++) {
+    if ((o->nat > BIKE_UNCERT_MAX_AT) || ((o->nat > 0) && (o->at == NULL))) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "at most %d speeds can be asked about",
+                            BIKE_UNCERT_MAX_AT);
+    }
+    for (i = 0; i < o->nat; i++) {
+        if (!isfinite(o->at[i]) || (o->at[i] < 0.0)) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "a speed asked about must be finite and "
+                                ">= 0");
+        }
+    }
+    for (i = 0; (o->grid != NULL) && (i < o->ngrid); i++) {
         if (!isfinite(o->grid[i]) || ((i > 0) && !(o->grid[i] > o->grid[i - 1]))) {
             return bike_err_set(err, BIKE_EINVAL,
                                 "the probability grid must be finite and "
@@ -523,9 +595,15 @@ int bike_uncert_run(const bike_params *p, const double sigma[BIKE_NPARAMS],
         if ((u->grid == NULL) || (u->p_mc == NULL) || (u->p_fo == NULL)) {
             return bike_err_set(err, BIKE_ENOMEM, "out of memory");
         }
-        memcpy(u->grid, o->grid, o->ngrid * sizeof(*u->grid));
+        if (o->grid != NULL) {
+            memcpy(u->grid, o->grid, o->ngrid * sizeof(*u->grid));
+        }
     }
     u->o.grid = u->grid;
+    u->o.at = u->at;
+    for (i = 0; i < o->nat; i++) {
+        u->at[i] = o->at[i];
+    }
     st = bike_sens_design(p, 0.0, HUGE_VAL, &u->sens, err);
     if (st != BIKE_OK) {
         return st;
@@ -539,9 +617,16 @@ int bike_uncert_run(const bike_params *p, const double sigma[BIKE_NPARAMS],
     u->weave = (idx[R_WEAVE] >= 0) ? u->end[idx[R_WEAVE]] : u->weave;
     u->capsize = (idx[R_CAPSIZE] >= 0) ? u->end[idx[R_CAPSIZE]] : u->capsize;
     u->lowest = (idx[R_LOWEST] >= 0) ? u->end[idx[R_LOWEST]] : u->lowest;
+    if ((o->grid == NULL) && (o->ngrid > 0)) {
+        auto_grid(u);
+    }
     for (i = 0; i < o->ngrid; i++) {
         u->p_fo[i] = bike_uncert_prob_first_order(u, u->grid[i]);
         u->p_mc[i] = nan("");
+    }
+    for (i = 0; i < o->nat; i++) {
+        u->at_fo[i] = bike_uncert_prob_first_order(u, u->at[i]);
+        u->at_mc[i] = nan("");
     }
     /* Without an uncertain parameter every sample would be the design. */
     u->samples = (u->nuncertain > 0) ? o->samples : 0;

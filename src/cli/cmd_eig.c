@@ -7,14 +7,18 @@
 #include "bike_model.h"
 #include "bike_report.h"
 #include "bike_report_json.h"
+#include "bike_report_uncert.h"
 #include "bike_speeds.h"
 #include "bike_text.h"
+#include "bike_uncert.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 static const char USAGE[] =
     "bikedesign eig DESIGN.json [--from 0] [--to 10] [--points 1001]\n"
+    "                     [--samples 2000] [--seed 1] [--stable-at V,...]\n"
     "                     [--out DIR] [--json]";
 
 static const char ABOUT[] =
@@ -22,7 +26,11 @@ static const char ABOUT[] =
     "2007)\nover a speed range, and the self-stable speed intervals.  "
     "The intervals\nare exact (Routh-Hurwitz conditions of the "
     "characteristic polynomial)\nand checked against an eigenvalue "
-    "sweep refined by bisection.";
+    "sweep refined by bisection.  For a design\nwith an \"uncertainty\" "
+    "(standard deviations of its parameters, and\ntheir \"correlation\" "
+    "when given), the weave and capsize speeds come as\nvalue +/- sigma "
+    "(first order, from the exact derivatives of the ends),\nchecked by a "
+    "Monte Carlo run, with the probability that a speed is\nself-stable.";
 
 static const char EPILOGUE[] =
     "The intervals are those of the exact stable set that meet the "
@@ -37,6 +45,7 @@ typedef struct eig_args {
     const char *path, *outdir;
     double from, to;
     size_t points;
+    bike_cli_uncert unc;
     int json;
 } eig_args;
 
@@ -49,8 +58,12 @@ static int parse(int argc, char **argv, eig_args *a)
          .def = BIKE_STR(BIKE_SWEEP_POINTS),
          .help = "speeds in the sweep and the table", .target = &a->points,
          .lo = 2, .hi = 1000000},
+        bike_cli_opt_samples(&a->unc),
+        bike_cli_opt_seed(&a->unc),
+        bike_cli_opt_stable_at(&a->unc),
         bike_cli_opt_out("write eigenvalues.csv and "
-                         "eigenvalues.png/.svg/.pdf",
+                         "eigenvalues.png/.svg/.pdf (and, with an "
+                         "uncertainty, stable_probability.csv)",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the result as one JSON object on stdout",
@@ -82,17 +95,32 @@ static void print_set(FILE *f, const char *label, const bike_stable_set *s)
 
 static void print_human(FILE *f, const bike_design *d, const char *path,
                         const bike_speeds *sp, const bike_stable_set *sweep,
-                        const bike_modes_info *modes)
+                        const bike_modes_info *modes, const bike_uncert *u)
 {
+    char buf[512];
+
     fprintf(f, "design: %s (%s)\n", d->name, path);
     print_set(f, "self-stable speeds [m/s] (exact):", &sp->set);
     print_set(f, "self-stable speeds [m/s] (sweep):", sweep);
-    if (isfinite(sp->weave)) {
+    if (bike_report_uncert_any(u)) {
+        bike_text t = BIKE_TEXT_INIT;
+        fprintf(f, "weave speed:   %s\n",
+                bike_report_uncert_value_text(buf, sizeof(buf), u,
+                                              &u->weave));
+        fprintf(f, "capsize speed: %s\n",
+                bike_report_uncert_value_text(buf, sizeof(buf), u,
+                                              &u->capsize));
+        bike_report_uncert_lines(&t, u);
+        fputs(bike_text_str(&t), f);
+        bike_text_free(&t);
+    } else if (isfinite(sp->weave)) {
         fprintf(f, "weave speed:   %.14g m/s\n", sp->weave);
     } else {
         fprintf(f, "weave speed:   none in range\n");
     }
-    if (isfinite(sp->capsize)) {
+    if (bike_report_uncert_any(u)) {
+        /* printed above */
+    } else if (isfinite(sp->capsize)) {
         fprintf(f, "capsize speed: %.14g m/s\n", sp->capsize);
     } else {
         fprintf(f, "capsize speed: none (stable at every higher speed)\n");
@@ -134,7 +162,7 @@ static int run(const bike_model *m, const eig_args *a, bike_speeds *sp,
 
 static int write_files(bike_out *out, const bike_design *d,
                        const bike_speeds *sp, const bike_speeds_grid *g,
-                       bike_err *err)
+                       const bike_uncert *u, bike_err *err)
 {
     bike_eig_table t;
     int st;
@@ -146,9 +174,45 @@ static int write_files(bike_out *out, const bike_design *d,
     t.mode = g->mode;
     st = bike_report_eig_csv(out, "eigenvalues.csv", &t, err);
     if (st == BIKE_OK) {
-        st = bike_report_eig_plot(out, "eigenvalues", d->name, &t, &sp->set,
-                                  sp->weave, sp->capsize, err);
+        st = bike_report_eig_plot_uncert(out, "eigenvalues", d->name, &t,
+                                         &sp->set, sp->weave, sp->capsize, u,
+                                         err);
     }
+    if ((st == BIKE_OK) && bike_report_uncert_any(u)) {
+        st = bike_report_uncert_csv(out, "stable_probability.csv", u, err);
+    }
+    return st;
+}
+
+/* The uncertainty of a design that has one (*u NULL otherwise). */
+static int run_uncert(const bike_design *d, const eig_args *a,
+                      bike_uncert **u, bike_err *err)
+{
+    bike_uncert_opts o;
+    int st;
+
+    *u = NULL;
+    if (!d->has_uncertainty) {
+        if (a->unc.given) {
+            bike_cli_error("eig", "%s: note: the design has no "
+                                  "\"uncertainty\": --samples, --seed and "
+                                  "--stable-at do nothing",
+                           a->path);
+        }
+        return BIKE_OK;
+    }
+    bike_uncert_defaults(&o);
+    o.from = a->from;
+    o.to = a->to;
+    o.samples = a->unc.samples;
+    o.seed = a->unc.seed;
+    o.at = a->unc.at;
+    o.nat = a->unc.nat;
+    *u = malloc(sizeof(**u));
+    if (*u == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    st = bike_uncert_design(d, &o, *u, err);
     return st;
 }
 
@@ -162,6 +226,7 @@ int bike_cmd_eig(int argc, char **argv)
     bike_speeds_grid g = {0};
     bike_stable_set sweep;
     bike_modes_info modes;
+    bike_uncert *u = NULL;
     bike_err err;
     int code = parse(argc, argv, &a), st;
 
@@ -173,11 +238,14 @@ int bike_cmd_eig(int argc, char **argv)
         return code;
     }
     st = run(&m, &a, &sp, &g, &sweep, &err);
+    if (st == BIKE_OK) {
+        st = run_uncert(&d, &a, &u, &err);
+    }
     if (st != BIKE_OK) {
         bike_cli_error("eig", "%s: %s", a.path, err.msg);
         code = BIKE_EXIT_FAIL;
     } else if ((out != NULL) &&
-               ((st = write_files(out, &d, &sp, &g, &err)) != BIKE_OK)) {
+               ((st = write_files(out, &d, &sp, &g, u, &err)) != BIKE_OK)) {
         bike_cli_error("eig", "%s", err.msg);
         code = bike_cli_exit_code(st);
     } else {
@@ -187,13 +255,17 @@ int bike_cmd_eig(int argc, char **argv)
     bike_out_abort(out);
     modes = g.modes;
     bike_speeds_grid_free(&g);
-    if (code != BIKE_EXIT_OK) {
-        return code;
+    if (code == BIKE_EXIT_OK) {
+        print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep, &modes,
+                    u);
     }
-    print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep, &modes);
-    return a.json ? bike_cli_print_json(
-                        "eig", bike_report_json_eig(&d, a.path, &sp, a.points,
-                                                    &sweep, &modes,
-                                                    a.outdir))
-                  : BIKE_EXIT_OK;
+    if ((code == BIKE_EXIT_OK) && a.json) {
+        bike_json *o = bike_report_json_eig(&d, a.path, &sp, a.points, &sweep,
+                                            &modes, a.outdir);
+        bike_report_json_uncert(o, u);
+        code = bike_cli_print_json("eig", o);
+    }
+    bike_uncert_free(u);
+    free(u);
+    return code;
 }

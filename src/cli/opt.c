@@ -2,6 +2,7 @@
 #include "bike_cli.h"
 #include "bike_cli_opt.h"
 #include "bike_report.h"
+#include "bike_uncert.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -271,6 +272,87 @@ bike_opt bike_cli_opt_json(const char *help, int *target)
     o.kind = BIKE_OPT_FLAG;
     o.help = help;
     o.target = target;
+    return o;
+}
+
+bike_opt bike_cli_opt_samples(bike_cli_uncert *target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = "--samples";
+    o.kind = BIKE_OPT_SIZE;
+    o.arg = "N";
+    o.def = BIKE_STR(BIKE_UNCERT_SAMPLES);
+    o.help = "Monte Carlo samples of a design with an \"uncertainty\" "
+             "(0: first order only)";
+    o.target = &target->samples;
+    o.given = &target->given;
+    o.lo = 0;
+    o.hi = BIKE_UNCERT_MAX_SAMPLES;
+    return o;
+}
+
+bike_opt bike_cli_opt_seed(bike_cli_uncert *target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = "--seed";
+    o.kind = BIKE_OPT_SIZE;
+    o.arg = "N";
+    o.def = BIKE_STR(BIKE_UNCERT_SEED);
+    o.help = "seed of the Monte Carlo samples (the same seed gives the same "
+             "numbers)";
+    o.target = &target->seed;
+    o.given = &target->given;
+    o.lo = 0;
+    o.hi = 4294967295u;
+    return o;
+}
+
+static int parse_stable_at(const char *value, void *target)
+{
+    bike_cli_uncert *u = target;
+    const char *p = value;
+    size_t n = 0;
+
+    while (1) {
+        char buf[64];
+        size_t w = strcspn(p, ",");
+        double x;
+        if ((w == 0) || (w >= sizeof(buf)) ||
+            (n >= sizeof(u->at) / sizeof(u->at[0]))) {
+            return -1;
+        }
+        memcpy(buf, p, w);
+        buf[w] = '\0';
+        if ((bike_cli_parse_double(buf, &x) != 0) || !(x >= 0.0)) {
+            return -1;
+        }
+        u->at[n++] = x;
+        if (p[w] == '\0') {
+            break;
+        }
+        p += w + 1;
+    }
+    u->nat = n;
+    return 0;
+}
+
+bike_opt bike_cli_opt_stable_at(bike_cli_uncert *target)
+{
+    bike_opt o;
+
+    memset(&o, 0, sizeof(o));
+    o.name = "--stable-at";
+    o.kind = BIKE_OPT_CALL;
+    o.arg = "V,...";
+    o.help = "speeds [m/s] whose probability of self-stability is printed";
+    o.target = target;
+    o.given = &target->given;
+    o.parse = parse_stable_at;
+    o.rule = "a comma-separated list of at most 64 speeds >= 0 [m/s]";
     return o;
 }
 

@@ -4,6 +4,7 @@
  * order) is one branch, broken where its mode changes or where it leaves
  * the panel, decimated to the figure's resolution (bike_plot_line). */
 #include "bike_report.h"
+#include "bike_report_uncert.h"
 
 #include <math.h>
 #include <plplot.h>
@@ -37,11 +38,20 @@ int bike_report_eig_csv(bike_out *out, const char *name,
     return bike_out_fclose(out, f, name, err);
 }
 
+/* Where the panels go (normalized page coordinates). */
+typedef struct eig_layout {
+    double left;         /* the panels' left edge */
+    double re_bot, re_top, im_bot, im_top;
+    double p_bot, p_top; /* the probability panel (0, 0: none) */
+} eig_layout;
+
 typedef struct eig_ctx {
     const char *design;
     const bike_eig_table *t;
     const bike_stable_set *set;
     double weave, capsize;
+    const bike_uncert *u; /* uncertainty to show, or NULL */
+    eig_layout lay;
     double *buf; /* [t->n] scratch for one branch */
 } eig_ctx;
 
@@ -54,7 +64,11 @@ static const char *const MODE_LABEL[4] = {"weave", "capsize", "caster",
  * vertical extents; the legend sits right of the panels at LEG_TOP. */
 static const double EIG_LEFT = 0.085, EIG_RE_BOT = 0.53, EIG_RE_TOP = 0.89;
 static const double EIG_IM_BOT = 0.10, EIG_IM_TOP = 0.42;
-static const double EIG_LEG_TOP = 0.89, EIG_MARGIN = 0.012;
+static const double EIG_MARGIN = 0.012;
+/* With the uncertainty: a taller page, the probability panel below. */
+static const int EIG_UNC_HEIGHT = 1100;
+static const eig_layout EIG_UNC_LAYOUT = {0.10, 0.64, 0.93, 0.35, 0.56,
+                                          0.07, 0.25};
 
 static void range_of(const bike_eig_table *t, const double *vals,
                      double *lo, double *hi)
@@ -123,6 +137,9 @@ static void shade_stable(const eig_ctx *c, double xmin, double xmax,
         if (b > a) {
             bike_plot_shade(a, b, ylo, yhi, BIKE_COL_SHADE);
         }
+    }
+    if (c->u != NULL) {
+        bike_report_uncert_shade_ends(c->u, xmin, xmax, ylo, yhi);
     }
 }
 
@@ -257,9 +274,9 @@ static void panel(const eig_ctx *c, int imag, double right)
         (void)bike_report_eig_re_axis(ylo, yhi, &ylo, &yhi);
     }
     if (imag) {
-        plvpor(EIG_LEFT, right, EIG_IM_BOT, EIG_IM_TOP);
+        plvpor(c->lay.left, right, c->lay.im_bot, c->lay.im_top);
     } else {
-        plvpor(EIG_LEFT, right, EIG_RE_BOT, EIG_RE_TOP);
+        plvpor(c->lay.left, right, c->lay.re_bot, c->lay.re_top);
     }
     plwind(xmin, xmax, ylo, yhi);
     shade_stable(c, xmin, xmax, ylo, yhi);
@@ -289,13 +306,16 @@ static void panel(const eig_ctx *c, int imag, double right)
 static int draw_eig(void *ctx)
 {
     const eig_ctx *c = ctx;
-    bike_legend_entry e[10];
-    char vw[48], vc[48], cl1[96], cl2[64];
-    double right;
+    bike_legend_entry e[12];
+    char vw[64], vc[64], cl1[96], cl2[64];
+    double right, lw;
     size_t n = 0;
     int k;
 
     pladv(0);
+    if (c->u != NULL) {
+        bike_report_uncert_colors();
+    }
     for (k = 0; k < 4; k++) {
         size_t q, seen = 0;
         for (q = 0; q < 4 * c->t->n; q++) {
@@ -312,14 +332,40 @@ static int draw_eig(void *ctx)
     e[n].col = BIKE_COL_SHADE;
     e[n].label = "self-stable";
     n++;
-    if (isfinite(c->weave)) {
+    if (c->u != NULL) {
+        e[n].kind = BIKE_LEGEND_BOX;
+        e[n].col = BIKE_COL_SIGMA1;
+        e[n].label = "its ends ± 1#gs";
+        n++;
+        e[n].kind = BIKE_LEGEND_BOX;
+        e[n].col = BIKE_COL_SIGMA2;
+        e[n].label = "its ends ± 2#gs";
+        n++;
+    }
+    if (isfinite(c->weave) && (c->u != NULL) &&
+        isfinite(c->u->weave.sigma)) {
+        (void)snprintf(vw, sizeof(vw), "v#dw#u = %.3f ± %.3f m/s", c->weave,
+                       c->u->weave.sigma);
+        e[n].kind = BIKE_LEGEND_DASH;
+        e[n].col = BIKE_COL_GREY;
+        e[n].label = vw;
+        n++;
+    } else if (isfinite(c->weave)) {
         (void)snprintf(vw, sizeof(vw), "v#dw#u = %.3f m/s", c->weave);
         e[n].kind = BIKE_LEGEND_DASH;
         e[n].col = BIKE_COL_GREY;
         e[n].label = vw;
         n++;
     }
-    if (isfinite(c->capsize)) {
+    if (isfinite(c->capsize) && (c->u != NULL) &&
+        isfinite(c->u->capsize.sigma)) {
+        (void)snprintf(vc, sizeof(vc), "v#dc#u = %.3f ± %.3f m/s",
+                       c->capsize, c->u->capsize.sigma);
+        e[n].kind = BIKE_LEGEND_DASH;
+        e[n].col = BIKE_COL_GREY;
+        e[n].label = vc;
+        n++;
+    } else if (isfinite(c->capsize)) {
         (void)snprintf(vc, sizeof(vc), "v#dc#u = %.3f m/s", c->capsize);
         e[n].kind = BIKE_LEGEND_DASH;
         e[n].col = BIKE_COL_GREY;
@@ -344,12 +390,19 @@ static int draw_eig(void *ctx)
             n++;
         }
     }
-    right = 1.0 - EIG_MARGIN - bike_plot_legend_width(e, n) - 0.02;
+    lw = bike_plot_legend_width(e, n);
+    if (c->u != NULL) {
+        lw = fmax(lw, bike_report_uncert_legend_width(c->u));
+    }
+    right = 1.0 - EIG_MARGIN - lw - 0.02;
     panel(c, 0, right);
     panel(c, 1, right);
     plvpor(0.0, 1.0, 0.0, 1.0);
-    (void)bike_plot_legend(1.0 - EIG_MARGIN - bike_plot_legend_width(e, n),
-                           EIG_LEG_TOP, e, n);
+    (void)bike_plot_legend(1.0 - EIG_MARGIN - lw, c->lay.re_top, e, n);
+    if (c->u != NULL) {
+        bike_report_uncert_panel(c->u, c->lay.left, right, c->lay.p_bot,
+                                 c->lay.p_top, 1.0 - EIG_MARGIN - lw);
+    }
     return BIKE_OK;
 }
 
@@ -358,6 +411,20 @@ int bike_report_eig_plot(bike_out *out, const char *name,
                          const bike_stable_set *set, double weave_speed,
                          double capsize_speed, bike_err *err)
 {
+    return bike_report_eig_plot_uncert(out, name, design_name, t, set,
+                                       weave_speed, capsize_speed, NULL,
+                                       err);
+}
+
+int bike_report_eig_plot_uncert(bike_out *out, const char *name,
+                                const char *design_name,
+                                const bike_eig_table *t,
+                                const bike_stable_set *set,
+                                double weave_speed, double capsize_speed,
+                                const bike_uncert *u, bike_err *err)
+{
+    const eig_layout plain = {EIG_LEFT, EIG_RE_BOT, EIG_RE_TOP, EIG_IM_BOT,
+                              EIG_IM_TOP, 0.0, 0.0};
     eig_ctx c;
     int st;
 
@@ -369,12 +436,15 @@ int bike_report_eig_plot(bike_out *out, const char *name,
     c.set = set;
     c.weave = weave_speed;
     c.capsize = capsize_speed;
+    c.u = (bike_report_uncert_any(u) && (u->o.ngrid >= 2)) ? u : NULL;
+    c.lay = (c.u != NULL) ? EIG_UNC_LAYOUT : plain;
     c.buf = malloc(t->n * sizeof(double));
     if (c.buf == NULL) {
         return bike_err_set(err, BIKE_ENOMEM, "%s: out of memory", name);
     }
-    st = bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                        draw_eig, &c, err);
+    st = bike_plot_save(out, name, BIKE_PLOT_WIDTH,
+                        (c.u != NULL) ? EIG_UNC_HEIGHT : BIKE_PLOT_HEIGHT, 1,
+                        1, draw_eig, &c, err);
     free(c.buf);
     return st;
 }
