@@ -14,6 +14,7 @@
 #define BIKE_ANALYZE_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "bike_eig.h"
 #include "bike_err.h"
@@ -21,10 +22,13 @@
 #include "bike_io.h"
 #include "bike_response.h"
 #include "bike_speeds.h"
+#include "bike_uncert.h"
 
 /* The seed lab's choices: eigenvalues over 0-10 m/s at 1001 speeds,
  * roll-rate feedback at 2 m/s and roll-angle feedback at 8 m/s, 5 s
- * simulations from x0 = [5 deg, -2 deg, 0, 0]. */
+ * simulations from x0 = [5 deg, -2 deg, 0, 0]; for a design with an
+ * "uncertainty", BIKE_UNCERT_SAMPLES Monte Carlo samples, seed
+ * BIKE_UNCERT_SEED. */
 #define BIKE_ANALYZE_FROM 0.0
 #define BIKE_ANALYZE_TO 10.0
 #define BIKE_ANALYZE_POINTS 1001
@@ -38,6 +42,9 @@ typedef struct bike_analyze_opts {
     double rate_speed;   /* roll-rate feedback speed [m/s] */
     double angle_speed;  /* roll-angle feedback speed [m/s] */
     double duration;     /* of every simulation [s] */
+    size_t samples;      /* Monte Carlo samples of a design with an
+                            "uncertainty" (bike_uncert.h), 0: none */
+    uint64_t seed;       /* their seed */
 } bike_analyze_opts;
 
 void bike_analyze_defaults(bike_analyze_opts *o);
@@ -99,6 +106,8 @@ typedef struct bike_analysis {
     bike_analyze_regime reg[BIKE_ANALYZE_MAX_REGIMES];
     size_t ngain;
     bike_analyze_gain gain[BIKE_ANALYZE_NGAINS];
+    bike_uncert *unc;        /* the speeds' uncertainty (owned), NULL when
+                                the design has no "uncertainty" */
     /* Set by the report layer when it writes the figures: */
     char eig_plot[64];       /* "" when not drawn */
     char geom_plot[64];      /* "" when not drawn */

@@ -20,6 +20,28 @@ void bike_analyze_defaults(bike_analyze_opts *o)
     o->rate_speed = BIKE_ANALYZE_RATE_SPEED;
     o->angle_speed = BIKE_ANALYZE_ANGLE_SPEED;
     o->duration = BIKE_ANALYZE_DURATION;
+    o->samples = BIKE_UNCERT_SAMPLES;
+    o->seed = BIKE_UNCERT_SEED;
+}
+
+/* The uncertainty of the speeds, for a design that has one. */
+static int uncertainty(bike_analysis *a, bike_err *err)
+{
+    bike_uncert_opts uo;
+
+    if (!a->d.has_uncertainty) {
+        return BIKE_OK;
+    }
+    bike_uncert_defaults(&uo);
+    uo.from = a->o.from;
+    uo.to = a->o.to;
+    uo.samples = a->o.samples;
+    uo.seed = a->o.seed;
+    a->unc = malloc(sizeof(*a->unc));
+    if (a->unc == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    return bike_uncert_design(&a->d, &uo, a->unc, err);
 }
 
 static void add_regime(bike_analysis *a, const char *label, const char *slug,
@@ -212,6 +234,9 @@ int bike_analyze_run(const bike_design *d, const char *path,
     memcpy(a->path, path, n + 1);
     st = bike_speeds_run(m, o->from, o->to, &a->sp, err);
     if (st == BIKE_OK) {
+        st = uncertainty(a, err);
+    }
+    if (st == BIKE_OK) {
         st = regimes(a, m, err);
     }
     if (st == BIKE_OK) {
@@ -242,6 +267,9 @@ void bike_analyze_free(bike_analysis *a)
     }
     free(a->path);
     a->path = NULL;
+    bike_uncert_free(a->unc);
+    free(a->unc);
+    a->unc = NULL;
     bike_speeds_grid_free(&a->grid);
     for (i = 0; i < a->nreg; i++) {
         bike_response_free(&a->reg[i].sim);

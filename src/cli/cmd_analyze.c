@@ -9,6 +9,7 @@
 #include "bike_io_json.h"
 #include "bike_model.h"
 #include "bike_report_analyze.h"
+#include "bike_report_uncert.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -17,8 +18,8 @@
 
 static const char USAGE[] =
     "bikedesign analyze DESIGN.json --out DIR [--from 0] [--to 10]\n"
-    "                          [--rate-speed 2] [--angle-speed 8] "
-    "[--json]";
+    "                          [--rate-speed 2] [--angle-speed 8]\n"
+    "                          [--samples 2000] [--seed 1] [--json]";
 
 static const char ABOUT[] =
     "Analyzes one design with the linearized benchmark model "
@@ -29,7 +30,10 @@ static const char ABOUT[] =
     "roll-steer phase read from the eigenvalues and\neigenvectors, "
     "steer-torque feedback gains from the root locus\n(roll rate at "
     "--rate-speed, roll angle at --angle-speed) with\nclosed-loop "
-    "simulations, the geometry drawing, and report.md.";
+    "simulations, the geometry drawing, and report.md.  For a design "
+    "with an\n\"uncertainty\", the weave and capsize speeds with their "
+    "uncertainty (first\norder and Monte Carlo, as `bikedesign eig`) and "
+    "the probability of\nself-stability.";
 
 static const char EPILOGUE[] =
     "Exit: 0 ok, 1 the work failed, 2 bad usage or input.";
@@ -38,6 +42,7 @@ typedef struct analyze_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
     const char *path, *outdir;
     bike_analyze_opts o;
+    bike_cli_uncert unc;
     int json;
 } analyze_args;
 
@@ -55,6 +60,8 @@ static int parse(int argc, char **argv, analyze_args *a)
                            BIKE_STR(BIKE_ANALYZE_ANGLE_SPEED),
                            "roll-angle feedback speed [m/s]", BIKE_RANGE_GT0,
                            &a->o.angle_speed),
+        bike_cli_opt_samples(&a->unc),
+        bike_cli_opt_seed(&a->unc),
         bike_cli_opt_json("print the summary as one JSON object", &a->json),
     };
     const bike_cli_spec spec = {"analyze", USAGE, ABOUT, EPILOGUE, opts,
@@ -73,6 +80,8 @@ static int parse(int argc, char **argv, analyze_args *a)
         return bike_cli_usage_error("analyze", USAGE,
                                     "--to must be greater than --from");
     }
+    a->o.samples = a->unc.samples;
+    a->o.seed = a->unc.seed;
     return BIKE_CLI_RUN;
 }
 
@@ -85,7 +94,13 @@ static void print_human(FILE *h, const bike_analysis *a, const char *outdir)
 
     fprintf(h, "design: %s (%s)\n", a->d.name, a->path);
     for (k = 0; k < 3; k++) {
-        if (isfinite(sp[k])) {
+        char buf[512];
+        if ((k > 0) && bike_report_uncert_any(a->unc)) {
+            fprintf(h, "%s: %s\n", SPN[k],
+                    bike_report_uncert_value_text(
+                        buf, sizeof(buf), a->unc,
+                        (k == 1) ? &a->unc->weave : &a->unc->capsize));
+        } else if (isfinite(sp[k])) {
             fprintf(h, "%s: %.6g m/s\n", SPN[k], sp[k]);
         } else {
             fprintf(h, "%s: none in range\n", SPN[k]);

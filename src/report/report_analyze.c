@@ -7,6 +7,7 @@
 #include "bike_report.h"
 #include "bike_report_response.h"
 #include "bike_report_rlocus.h"
+#include "bike_report_uncert.h"
 #include "bike_text.h"
 
 #include <math.h>
@@ -41,9 +42,13 @@ static int eig_files(bike_out *out, bike_analysis *a, bike_err *err)
     t.mode = a->grid.mode;
     st = bike_report_eig_csv(out, "eigenvalues.csv", &t, err);
     if (st == BIKE_OK) {
-        st = bike_report_eig_plot(out, "eigenvalues", a->d.name, &t,
-                                  &a->sp.set, a->sp.weave, a->sp.capsize,
-                                  err);
+        st = bike_report_eig_plot_uncert(out, "eigenvalues", a->d.name, &t,
+                                         &a->sp.set, a->sp.weave,
+                                         a->sp.capsize, a->unc, err);
+    }
+    if ((st == BIKE_OK) && bike_report_uncert_any(a->unc)) {
+        st = bike_report_uncert_csv(out, "stable_probability.csv", a->unc,
+                                    err);
     }
     if (st == BIKE_OK) {
         (void)snprintf(a->eig_plot, sizeof(a->eig_plot), "eigenvalues");
@@ -480,6 +485,9 @@ bike_doc *bike_report_analyze_doc(const bike_analysis *a)
 
     intro(d, a);
     speeds_section(d, a);
+    bike_report_uncert_section(d, 2, a->unc,
+                               (a->eig_plot[0] != '\0') ? a->eig_plot
+                                                        : NULL);
     bike_doc_heading(d, 2, "Simulations in each regime");
     bike_doc_printf(bike_doc_para(d),
                     "Uncontrolled, %g s from x0 = [%.3g deg, %.3g deg, "
@@ -631,6 +639,7 @@ bike_json *bike_report_analyze_json(const bike_analysis *a,
         bike_json_put(r, "simulation", measured_json(&g->meas));
         bike_json_put_str(r, "plot", g->plot);
     }
+    bike_report_json_uncert(o, a->unc);
     bike_json_put(o, "gains", gains_json(a));
     if (a->geom_error[0] != '\0') {
         char msg[BIKE_ERR_MSG + 32];
