@@ -2,7 +2,8 @@
 # designs/run.sh BIKEDESIGN: the default runs (`make run`).  Runs every
 # search config of designs/searches/ into results/<name>/ and copies each
 # winner to designs/<name>_best.json; then analyzes the benchmark and the
-# two-mass-skate and compares them with the lowspeed winner.  A search that finds no stable design
+# two-mass-skate and compares them with the lowspeed winner, and compares
+# the measured bicycles.  A search that finds no stable design
 # (exit 1) is reported and the others still run; bad input (exit 2) stops.
 set -u
 bin=${1:-./bikedesign}
@@ -32,6 +33,11 @@ done
 echo "== compare"
 "$bin" compare designs/benchmark.json designs/lowspeed_best.json \
     designs/tms.json --out results/compare > /dev/null || exit $?
+# The measured bicycles (designs/measured/), ranked by their lowest
+# self-stable speed, each speed with its uncertainty.
+echo "== compare measured"
+"$bin" compare designs/measured/*.json --rank lowest \
+    --out results/measured > /dev/null || exit $?
 # designs/README.md: the gallery of every design, generated.
 "$bin" gallery --designs designs || exit $?
 exit "$status"

@@ -10,11 +10,13 @@
 #define BIKE_COMPARE_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "bike_err.h"
 #include "bike_io.h"
 #include "bike_model.h"
 #include "bike_speeds.h"
+#include "bike_uncert.h"
 
 typedef struct bike_compare_item {
     char *path;          /* design file (owned copy) */
@@ -26,13 +28,39 @@ typedef struct bike_compare_item {
     double mass;         /* total [kg] */
     double xT, zT;       /* total mass centre [m] (z down) */
     bike_speeds_grid grid; /* eigenvalues over [from, to] (points > 0) */
+    bike_uncert *unc;    /* the speeds' uncertainty (owned; NULL when the
+                            design has no "uncertainty") */
 } bike_compare_item;
+
+/* How the designs are ranked (bike_compare_run fills order). */
+typedef enum bike_compare_rank {
+    BIKE_RANK_NONE,    /* in the order given */
+    BIKE_RANK_LOWEST,  /* lowest stable speed, ascending */
+    BIKE_RANK_WEAVE,   /* weave speed, ascending */
+    BIKE_RANK_CAPSIZE, /* capsize speed, descending (none: first) */
+    BIKE_RANK_WIDTH    /* width of the first stable interval, descending */
+} bike_compare_rank;
+
+/* "none", "lowest", "weave", "capsize", "width"; and back (-1: unknown). */
+const char *bike_compare_rank_name(bike_compare_rank r);
+int bike_compare_rank_find(const char *name);
+
+/* What the rank orders by, in words ("lowest stable speed"). */
+const char *bike_compare_rank_words(bike_compare_rank r);
 
 typedef struct bike_compare {
     double from, to;     /* [m/s] */
     size_t points;       /* speeds of the grids; 0: no grids */
     size_t n, cap;
     bike_compare_item *it;
+    /* Uncertainty of designs that have one (bike_uncert.h), set after
+     * init (defaults BIKE_UNCERT_SAMPLES, BIKE_UNCERT_SEED). */
+    size_t samples;
+    uint64_t seed;
+    bike_compare_rank rank;
+    size_t *order;       /* [n] design indices by rank, after run (stable:
+                            equal keys and designs without the speed keep
+                            the order given; those without it come last) */
 } bike_compare;
 
 /* An empty comparison over [from, to] with grids of points speeds (0:
@@ -44,11 +72,15 @@ int bike_compare_init(bike_compare *c, double from, double to,
  * file, the key and the rule (BIKE_EINVAL, BIKE_EIO, ...). */
 int bike_compare_add(bike_compare *c, const char *path, bike_err *err);
 
-/* Computes every design's readings (and grids); the message names the
- * file of a design that fails. */
+/* Computes every design's readings (and grids), the uncertainty of those
+ * with an "uncertainty", and the ranking; the message names the file of a
+ * design that fails. */
 int bike_compare_run(bike_compare *c, bike_err *err);
 
 void bike_compare_free(bike_compare *c);
+
+/* Whether some design has an uncertain parameter. */
+int bike_compare_any_uncert(const bike_compare *c);
 
 /* Whether parameter k of design i differs from the first design's. */
 int bike_compare_differs(const bike_compare *c, size_t i, size_t k);

@@ -16,10 +16,17 @@
 typedef struct bike_compare_figures {
     char overlay_error[BIKE_ERR_MSG]; /* "" when drawn */
     char geom_error[BIKE_ERR_MSG];    /* "" when every drawing was made */
+    int ranges;                       /* stable_ranges.* was asked for */
+    char ranges_error[BIKE_ERR_MSG];  /* "" when drawn (or not asked) */
 } bike_compare_figures;
 
-/* eigenvalues_overlay.* and geometry_N.* (N from 1) into out; never
- * fails: what could not be drawn goes to *f. */
+/* Whether compare ranks the designs or shows their uncertainty: a rank
+ * was asked for, or a design has an "uncertainty". */
+int bike_report_compare_ranked(const bike_compare *c);
+
+/* eigenvalues_overlay.*, geometry_N.* (N from 1) and, when
+ * bike_report_compare_ranked, stable_ranges.* into out; never fails:
+ * what could not be drawn goes to *f. */
 void bike_report_compare_figures(bike_out *out, const bike_compare *c,
                                  bike_compare_figures *f);
 
@@ -28,7 +35,27 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
 bike_doc *bike_report_compare_doc(const bike_compare *c,
                                   const bike_compare_figures *f);
 
-/* compare.json and --json; outdir recorded as "out" when not NULL. */
+/* stable_ranges.*: one row per design in rank order, its self-stable
+ * range as a bar, each end with its first-order +/- 1 and 2 sigma and the
+ * Monte Carlo 2.5 % to 97.5 % of samples (report_ranges.c). */
+int bike_report_stable_ranges(bike_out *out, const char *name,
+                              const bike_compare *c, bike_err *err);
+
+/* The section "Self-stable ranges, ranked by ...": the designs in rank
+ * order with their speeds +/- sigma, the Monte Carlo mean +/- std, whether
+ * they agree, the largest probability of self-stability, the rejected
+ * samples, and the figure (NULL: none). */
+void bike_report_compare_rank_section(bike_doc *d, const bike_compare *c,
+                                      const char *figure);
+
+/* "rank", "ranking" (the design names in rank order), "samples", "seed"
+ * into o. */
+void bike_report_compare_rank_json(bike_json *o, const bike_compare *c);
+
+/* compare.json and --json; outdir recorded as "out" when not NULL.  Each
+ * design also carries its speeds' uncertainty
+ * (bike_report_json_uncert_brief), and with a rank or an uncertainty the
+ * keys of bike_report_compare_rank_json are added. */
 bike_json *bike_report_compare_json(const bike_compare *c,
                                     const char *outdir);
 

@@ -49,6 +49,13 @@ void bike_report_uncert_lines(bike_text *b, const bike_uncert *u);
  * probabilities, and the speeds asked about).  u NULL: every key null. */
 void bike_report_json_uncert(bike_json *o, const bike_uncert *u);
 
+/* The short form for a design among others (compare): the three sigmas,
+ * "correlated", and "monte_carlo" with samples, seed, accepted, rejected
+ * and the statistics of weave_speed and capsize_speed, and
+ * "stable_probability_max" (first order, its speed, the Monte Carlo
+ * fraction there); u NULL: the keys null. */
+void bike_report_json_uncert_brief(bike_json *o, const bike_uncert *u);
+
 /* stable_probability.csv: v_m_per_s, p_first_order, p_monte_carlo,
  * p_monte_carlo_se (the binomial standard error). */
 int bike_report_uncert_csv(bike_out *out, const char *name,

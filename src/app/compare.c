@@ -16,11 +16,44 @@ int bike_compare_init(bike_compare *c, double from, double to,
     c->to = to;
     c->points = points;
     c->it = calloc((cap > 0) ? cap : 1, sizeof(*c->it));
-    if (c->it == NULL) {
+    c->order = calloc((cap > 0) ? cap : 1, sizeof(*c->order));
+    if ((c->it == NULL) || (c->order == NULL)) {
         return bike_err_set(err, BIKE_ENOMEM, "out of memory");
     }
     c->cap = cap;
+    c->samples = BIKE_UNCERT_SAMPLES;
+    c->seed = BIKE_UNCERT_SEED;
+    c->rank = BIKE_RANK_NONE;
     return BIKE_OK;
+}
+
+static const char *const RANK_NAME[] = {"none", "lowest", "weave",
+                                        "capsize", "width"};
+static const char *const RANK_WORDS[] = {
+    "the order given", "lowest stable speed", "weave speed",
+    "capsize speed (highest first)",
+    "width of the self-stable range (widest first)"};
+
+const char *bike_compare_rank_name(bike_compare_rank r)
+{
+    return ((unsigned)r < 5u) ? RANK_NAME[r] : "?";
+}
+
+const char *bike_compare_rank_words(bike_compare_rank r)
+{
+    return ((unsigned)r < 5u) ? RANK_WORDS[r] : "?";
+}
+
+int bike_compare_rank_find(const char *name)
+{
+    int k;
+
+    for (k = 0; k < 5; k++) {
+        if (strcmp(name, RANK_NAME[k]) == 0) {
+            return k;
+        }
+    }
+    return -1;
 }
 
 int bike_compare_add(bike_compare *c, const char *path, bike_err *err)
@@ -89,7 +122,81 @@ static int analyse(const bike_compare *c, bike_compare_item *it,
         st = bike_speeds_grid_run(&it->m, c->from, c->to, c->points,
                                   &it->grid, err);
     }
+    if ((st == BIKE_OK) && it->d.has_uncertainty) {
+        bike_uncert_opts uo;
+        bike_uncert_defaults(&uo);
+        uo.from = c->from;
+        uo.to = c->to;
+        uo.samples = c->samples;
+        uo.seed = c->seed;
+        it->unc = malloc(sizeof(*it->unc));
+        st = (it->unc == NULL)
+                 ? bike_err_set(err, BIKE_ENOMEM, "out of memory")
+                 : bike_uncert_design(&it->d, &uo, it->unc, err);
+    }
     return st;
+}
+
+/* The key of design it for rank r (smaller first); NAN: without it. */
+static double rank_key(const bike_compare_item *it, bike_compare_rank r)
+{
+    const bike_stable_set *s = &it->sp.set;
+
+    switch (r) {
+    case BIKE_RANK_LOWEST:
+        return it->sp.lowest;
+    case BIKE_RANK_WEAVE:
+        return it->sp.weave;
+    case BIKE_RANK_CAPSIZE:
+        /* No capsize speed (stable at every higher speed) ranks first. */
+        if (isfinite(it->sp.lowest) && !isfinite(it->sp.capsize)) {
+            return -HUGE_VAL;
+        }
+        return -it->sp.capsize;
+    case BIKE_RANK_WIDTH:
+        return (s->n > 0) ? -(s->iv[0].hi - s->iv[0].lo) : nan("");
+    case BIKE_RANK_NONE:
+        break;
+    }
+    return 0.0;
+}
+
+/* A stable insertion sort of the indices by key, NANs last. */
+static void rank_order(bike_compare *c)
+{
+    size_t i, j;
+
+    for (i = 0; i < c->n; i++) {
+        c->order[i] = i;
+    }
+    if (c->rank == BIKE_RANK_NONE) {
+        return;
+    }
+    for (i = 1; i < c->n; i++) {
+        size_t x = c->order[i];
+        double kx = rank_key(&c->it[x], c->rank);
+        for (j = i; j > 0; j--) {
+            double kp = rank_key(&c->it[c->order[j - 1]], c->rank);
+            int before = !isnan(kx) && (isnan(kp) || (kx < kp));
+            if (!before) {
+                break;
+            }
+            c->order[j] = c->order[j - 1];
+        }
+        c->order[j] = x;
+    }
+}
+
+int bike_compare_any_uncert(const bike_compare *c)
+{
+    size_t i;
+
+    for (i = 0; i < c->n; i++) {
+        if ((c->it[i].unc != NULL) && (c->it[i].unc->nuncertain > 0)) {
+            return 1;
+        }
+    }
+    return 0;
 }
 
 int bike_compare_run(bike_compare *c, bike_err *err)
@@ -108,6 +215,9 @@ int bike_compare_run(bike_compare *c, bike_err *err)
         }
     }
     bike_eig_ws_free(ws);
+    if (st == BIKE_OK) {
+        rank_order(c);
+    }
     return st;
 }
 
@@ -121,8 +231,11 @@ void bike_compare_free(bike_compare *c)
     for (i = 0; i < c->n; i++) {
         free(c->it[i].path);
         bike_speeds_grid_free(&c->it[i].grid);
+        bike_uncert_free(c->it[i].unc);
+        free(c->it[i].unc);
     }
     free(c->it);
+    free(c->order);
     memset(c, 0, sizeof(*c));
 }
 

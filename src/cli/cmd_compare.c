@@ -11,6 +11,7 @@
 #include "bike_io_json.h"
 #include "bike_params.h"
 #include "bike_report_compare.h"
+#include "bike_report_uncert.h"
 #include "bike_text.h"
 
 #include <math.h>
@@ -20,14 +21,21 @@
 
 static const char USAGE[] =
     "bikedesign compare A.json B.json... [--from 0] [--to 10]\n"
-    "                         [--points 1001] [--out DIR] [--json]";
+    "                         [--points 1001] [--rank KEY] [--samples 2000]\n"
+    "                         [--seed 1] [--out DIR] [--json]";
 
 static const char ABOUT[] =
     "Compares designs: for each one the exact self-stable speed "
     "intervals\n(as `bikedesign eig`), weave and capsize speeds, the "
     "weave frequency at\nthe lowest stable speed, total mass and mass "
     "centre (xT, zT; z down),\nand the parameters that differ from "
-    "the first design.";
+    "the first design.  With --rank, or\nwhen a design has an "
+    "\"uncertainty\", also the designs ranked, each speed\nas value "
+    "+/- sigma with its Monte Carlo check (as `bikedesign eig`), and\n"
+    "with --out the figure stable_ranges.png: each range with its ends' "
+    "error\nbars.  For example, the measured bicycles:\n"
+    "  bikedesign compare designs/measured/*.json --rank lowest --out "
+    "results/measured";
 
 static const char EPILOGUE[] = "Exit: 0 ok, 2 bad usage or input.";
 
@@ -38,8 +46,21 @@ typedef struct compare_args {
     const char **paths, *outdir;
     size_t n, points;
     double from, to;
+    int rank;
+    bike_cli_uncert unc;
     int json;
 } compare_args;
+
+static int parse_rank(const char *value, void *target)
+{
+    int r = bike_compare_rank_find(value);
+
+    if (r < 0) {
+        return -1;
+    }
+    *(int *)target = r;
+    return 0;
+}
 
 static int parse(int argc, char **argv, compare_args *a)
 {
@@ -50,9 +71,19 @@ static int parse(int argc, char **argv, compare_args *a)
          .def = BIKE_STR(BIKE_SWEEP_POINTS),
          .help = "speeds of the eigenvalue plot", .target = &a->points,
          .lo = 2, .hi = 100000},
+        {.name = "--rank", .kind = BIKE_OPT_CALL, .arg = "KEY",
+         .show = "none",
+         .help = "rank the designs by lowest (stable speed), weave, "
+                 "capsize (highest first) or width (of the stable range, "
+                 "widest first); none: as given",
+         .target = &a->rank, .parse = parse_rank,
+         .rule = "one of none, lowest, weave, capsize, width"},
+        bike_cli_opt_samples(&a->unc),
+        bike_cli_opt_seed(&a->unc),
         bike_cli_opt_out("write compare.md, compare.json, "
                          "eigenvalues_overlay.png and geometry_N.png, one "
-                         "per design (also .svg, .pdf)",
+                         "per design (also .svg, .pdf), and "
+                         "stable_ranges.png when ranked",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the result as one JSON object on stdout",
@@ -123,6 +154,26 @@ static void print_table(FILE *f, const bike_compare *c)
     for (i = 1; i < c->n; i++) {
         print_differs(f, c, i);
     }
+    if (bike_report_compare_ranked(c)) {
+        fprintf(f, "ranked by %s:\n", bike_compare_rank_words(c->rank));
+        for (i = 0; i < c->n; i++) {
+            const bike_compare_item *it = &c->it[c->order[i]];
+            char w[512], k[512];
+            if (it->unc != NULL) {
+                (void)bike_report_uncert_value_text(w, sizeof(w), it->unc,
+                                                    &it->unc->weave);
+                (void)bike_report_uncert_value_text(k, sizeof(k), it->unc,
+                                                    &it->unc->capsize);
+            } else {
+                (void)snprintf(w, sizeof(w), "%s m/s",
+                               fmt_speed(b2, sizeof(b2), it->sp.weave));
+                (void)snprintf(k, sizeof(k), "%s m/s",
+                               fmt_speed(b3, sizeof(b3), it->sp.capsize));
+            }
+            fprintf(f, "%3zu. %-16s weave %s; capsize %s\n", i + 1,
+                    it->d.name, w, k);
+        }
+    }
 }
 
 /* The figures (a failed figure is a warning), compare.md, compare.json
@@ -164,6 +215,9 @@ static int run(const compare_args *a, bike_compare *c, bike_out **out)
 
     st = bike_compare_init(c, a->from, a->to,
                            (a->outdir != NULL) ? a->points : 0, a->n, &err);
+    c->samples = a->unc.samples;
+    c->seed = a->unc.seed;
+    c->rank = (bike_compare_rank)a->rank;
     for (i = 0; (i < a->n) && (st == BIKE_OK); i++) {
         if ((st = bike_compare_add(c, a->paths[i], &err)) != BIKE_OK) {
             bike_cli_error("compare", "%s", err.msg);

@@ -4,6 +4,7 @@
 
 #include "bike_params.h"
 #include "bike_report.h"
+#include "bike_report_uncert.h"
 #include "bike_text.h"
 
 #include <math.h>
@@ -11,6 +12,11 @@
 #include <stdlib.h>
 
 static const double TWO_PI = 6.283185307179586476925286766559;
+
+int bike_report_compare_ranked(const bike_compare *c)
+{
+    return (c->rank != BIKE_RANK_NONE) || bike_compare_any_uncert(c);
+}
 
 void bike_report_compare_figures(bike_out *out, const bike_compare *c,
                                  bike_compare_figures *f)
@@ -21,6 +27,14 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
 
     f->overlay_error[0] = '\0';
     f->geom_error[0] = '\0';
+    f->ranges_error[0] = '\0';
+    f->ranges = bike_report_compare_ranked(c);
+    if (f->ranges &&
+        (bike_report_stable_ranges(out, "stable_ranges", c, &err) !=
+         BIKE_OK)) {
+        (void)snprintf(f->ranges_error, sizeof(f->ranges_error), "%s",
+                       err.msg);
+    }
     if (ser == NULL) {
         (void)snprintf(f->overlay_error, sizeof(f->overlay_error),
                        "out of memory");
@@ -203,6 +217,15 @@ bike_doc *bike_report_compare_doc(const bike_compare *c,
                     "forward from the rear contact, z down).",
                     c->from, c->to);
     main_table(d, c);
+    if (bike_report_compare_ranked(c)) {
+        int drawn = (f != NULL) && f->ranges && (f->ranges_error[0] == '\0');
+        bike_report_compare_rank_section(d, c,
+                                         drawn ? "stable_ranges" : NULL);
+        if ((f != NULL) && (f->ranges_error[0] != '\0')) {
+            bike_doc_printf(bike_doc_para(d), "Figure not available: %s",
+                            f->ranges_error);
+        }
+    }
     params_table(d, c);
     if (f != NULL) {
         figures(d, c, f);
@@ -239,6 +262,7 @@ bike_json *bike_report_compare_json(const bike_compare *c, const char *outdir)
         bike_json_put_num(d, "total_mass", it->mass);
         bike_json_put_num(d, "xT", it->xT);
         bike_json_put_num(d, "zT", it->zT);
+        bike_report_json_uncert_brief(d, it->unc);
         diff = bike_json_put(d, "differs_from_first", bike_json_object());
         for (k = 0; k < BIKE_NPARAMS; k++) {
             if (bike_compare_differs(c, i, k)) {
@@ -246,6 +270,9 @@ bike_json *bike_report_compare_json(const bike_compare *c, const char *outdir)
                                   bike_params_get(&it->d.p, k));
             }
         }
+    }
+    if (bike_report_compare_ranked(c)) {
+        bike_report_compare_rank_json(o, c);
     }
     if (outdir != NULL) {
         bike_json_put_str(o, "out", outdir);

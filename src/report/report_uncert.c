@@ -46,7 +46,13 @@ const char *bike_report_uncert_value_text(char *buf, size_t cap,
     if ((u == NULL) || (u->samples == 0) || (n + 1 >= cap)) {
         return buf;
     }
-    if (v->mc.n >= 2) {
+    if (!isfinite(v->v) && (v->mc.n > 0)) {
+        /* The speed exists in some samples only. */
+        (void)snprintf(buf + n, cap - n,
+                       " (Monte Carlo: %zu of %zu samples have one, 95 %% "
+                       "of those within %.4g to %.4g m/s)",
+                       v->mc.n, u->accepted, v->mc.q025, v->mc.q975);
+    } else if (v->mc.n >= 2) {
         (void)snprintf(buf + n, cap - n,
                        " (Monte Carlo: %.5g +/- %.3g, %zu samples)",
                        v->mc.mean, v->mc.std, v->mc.n);
@@ -265,6 +271,45 @@ void bike_report_json_uncert(bike_json *o, const bike_uncert *u)
         bike_json_put(m, "lowest_stable_speed", stat_json(&u->lowest));
     }
     bike_json_put(o, "stable_probability", prob_json(u));
+}
+
+void bike_report_json_uncert_brief(bike_json *o, const bike_uncert *u)
+{
+    bike_json *m, *pm;
+
+    if (!bike_report_uncert_any(u)) {
+        bike_json_put_null(o, "weave_speed_sigma");
+        bike_json_put_null(o, "capsize_speed_sigma");
+        bike_json_put_null(o, "lowest_stable_speed_sigma");
+        bike_json_put_null(o, "monte_carlo");
+        bike_json_put_null(o, "stable_probability_max");
+        return;
+    }
+    bike_json_put_num(o, "weave_speed_sigma", u->weave.sigma);
+    bike_json_put_num(o, "capsize_speed_sigma", u->capsize.sigma);
+    bike_json_put_num(o, "lowest_stable_speed_sigma", u->lowest.sigma);
+    bike_json_put_bool(o, "correlated", u->correlated);
+    if (u->samples == 0) {
+        bike_json_put_null(o, "monte_carlo");
+    } else {
+        m = bike_json_put(o, "monte_carlo", bike_json_object());
+        bike_json_put_size(m, "samples", u->samples);
+        bike_json_put_num(m, "seed", (double)u->o.seed);
+        bike_json_put_size(m, "accepted", u->accepted);
+        bike_json_put_size(m, "rejected", u->rejected);
+        bike_json_put_size(m, "other_shape", u->reshaped);
+        bike_json_put(m, "weave_speed", stat_json(&u->weave));
+        bike_json_put(m, "capsize_speed", stat_json(&u->capsize));
+    }
+    if (u->o.ngrid > 0) {
+        size_t k = prob_peak(u);
+        pm = bike_json_put(o, "stable_probability_max", bike_json_object());
+        bike_json_put_num(pm, "first_order", u->p_fo[k]);
+        bike_json_put_num(pm, "speed", u->grid[k]);
+        bike_json_put_num(pm, "monte_carlo", u->p_mc[k]);
+    } else {
+        bike_json_put_null(o, "stable_probability_max");
+    }
 }
 
 int bike_report_uncert_csv(bike_out *out, const char *name,
