@@ -311,6 +311,83 @@ static void test_uncertainty_errors(void **state)
     }
 }
 
+/* bike_io.h: "correlation" round-trips exactly (17 digits, both halves of
+ * the matrix, 1 on the diagonal; zero coefficients not written), and is
+ * checked after "uncertainty" whatever the key order. */
+static void test_correlation_round_trip(void **state)
+{
+    bike_design a, b;
+    bike_err err;
+    char *text;
+    size_t i;
+
+    (void)state;
+    memset(&a, 0, sizeof(a));
+    bike_params_benchmark(&a.p);
+    a.has_uncertainty = 1;
+    for (i = 0; i < 3; i++) {
+        a.has_sigma[i] = 1;
+        a.sigma[i] = 0.001 * (double)(i + 1);
+    }
+    a.has_correlation = 1;
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        a.corr[i][i] = 1.0;
+    }
+    a.corr[0][2] = a.corr[2][0] = 0.1 / 3.0;
+    a.corr[1][2] = a.corr[2][1] = -0.7071067811865476;
+    text = bike_io_design_json(&a);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "\"correlation\": {"));
+    assert_null(strstr(text, "\"c\": {\"w\""));
+    assert_int_equal(bike_io_parse_design(text, strlen(text), "t.json", &b,
+                                          &err),
+                     BIKE_OK);
+    assert_int_equal(b.has_correlation, 1);
+    assert_memory_equal(b.corr, a.corr, sizeof(a.corr));
+    free(text);
+}
+
+/* bike_io.h: the rules of "correlation", each named with its keys. */
+static void test_correlation_errors(void **state)
+{
+    static const struct {
+        const char *add, *want1, *want2;
+    } CASES[] = {
+        {"\"correlation\": {\"w\": {\"c\": 0.5}}, ", "\"w\": \"c\"",
+         "standard deviation > 0"},
+        {"\"uncertainty\": {\"w\": 0.1, \"c\": 0.1}, \"correlation\": "
+         "{\"w\": {\"c\": -1.5}}, ",
+         "\"w\": \"c\"", "[-1, 1]"},
+        {"\"uncertainty\": {\"w\": 0.1, \"c\": 0.1}, \"correlation\": "
+         "{\"w\": {\"c\": 0.5}, \"c\": {\"w\": 0.5}}, ",
+         "\"c\": \"w\"", "given twice"},
+        {"\"uncertainty\": {\"w\": 0.1}, \"correlation\": {\"w\": "
+         "{\"w\": 1}}, ",
+         "\"w\": \"w\"", "itself"},
+        {"\"uncertainty\": {\"w\": 0.1}, \"correlation\": {\"x\": "
+         "{}}, ",
+         "\"x\"", "unknown key"},
+        {"\"uncertainty\": {\"w\": 0.1}, \"correlation\": {\"w\": "
+         "0.5}, ",
+         "\"w\"", "must be an object"},
+        {"\"uncertainty\": {\"w\": 0.1, \"c\": 0.1, \"lambda\": 0.1}, "
+         "\"correlation\": {\"w\": {\"c\": 0.9, \"lambda\": 0.9}, "
+         "\"c\": {\"lambda\": -0.9}}, ",
+         "\"lambda\"", "not positive semi-definite"},
+    };
+    size_t i;
+
+    (void)state;
+    for (i = 0; i < sizeof(CASES) / sizeof(CASES[0]); i++) {
+        char with[512];
+        char *t;
+        (void)snprintf(with, sizeof(with), "{%s", CASES[i].add);
+        t = edited("{", with);
+        expect_parse_error(t, CASES[i].want1, CASES[i].want2);
+        free(t);
+    }
+}
+
 /* bike_params.h, measured data: the loader applies the measured-data rule
  * to a design marked "measured".  Browser's rear frame (BicycleParameters
  * BrowserBenchmark.txt) breaks the triangle inequality by 2.3 %: refused as
@@ -373,6 +450,8 @@ int main(void)
         cmocka_unit_test(test_long_escaped_strings),
         cmocka_unit_test(test_uncertainty_round_trip),
         cmocka_unit_test(test_uncertainty_errors),
+        cmocka_unit_test(test_correlation_round_trip),
+        cmocka_unit_test(test_correlation_errors),
         cmocka_unit_test(test_measured_designs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -270,6 +270,69 @@ static void test_derivatives(void **state)
     check_derivatives(BALANCE, N_OF(BALANCE));
 }
 
+/* Property: the covariance of the parameters is J diag(sigma_x^2) J^T,
+ * J = dp/dx the Jacobian of the computation over the raw inputs (central
+ * differences here, as above), exactly symmetric, with sqrt of its
+ * diagonal equal to sigma bit for bit; parameters that share measurements
+ * are correlated (Browser: the trail and the steer axis tilt share the
+ * head tube angle). */
+static void check_covariance(const rawval *rv, size_t n)
+{
+    static double J[BIKE_NPARAMS][BIKE_RAW_NKEYS];
+    bike_raw raw, lo, hi;
+    bike_measure_result r, rl, rh;
+    bike_err err;
+    size_t i, j, k;
+    int lam = bike_params_find("lambda"), c = bike_params_find("c");
+
+    fill(&raw, rv, n);
+    assert_int_equal(bike_measure_compute(&raw, BIKE_LAM_SIGMA_EXACT, &r,
+                                          &err),
+                     BIKE_OK);
+    memset(J, 0, sizeof(J));
+    for (j = 0; j < BIKE_RAW_NKEYS; j++) {
+        double x = raw.x[j], d = 1e-5 * fmax(fabs(x), 1e-2);
+        if (!raw.have[j] || !(raw.sigma[j] > 0.0) || !r.used[j]) {
+            continue;
+        }
+        memcpy(&lo, &raw, sizeof(raw));
+        memcpy(&hi, &raw, sizeof(raw));
+        lo.x[j] = x - d;
+        hi.x[j] = x + d;
+        assert_int_equal(bike_measure_compute(&lo, BIKE_LAM_SIGMA_EXACT, &rl,
+                                              &err),
+                         BIKE_OK);
+        assert_int_equal(bike_measure_compute(&hi, BIKE_LAM_SIGMA_EXACT, &rh,
+                                              &err),
+                         BIKE_OK);
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            J[i][j] = (bike_params_get(&rh.p, i) - bike_params_get(&rl.p, i)) /
+                      (2.0 * d);
+        }
+    }
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        assert_true(sqrt(r.cov[i][i]) == r.sigma[i]);
+        for (k = 0; k < BIKE_NPARAMS; k++) {
+            double fd = 0.0;
+            assert_true(r.cov[i][k] == r.cov[k][i]);
+            for (j = 0; j < BIKE_RAW_NKEYS; j++) {
+                fd += J[i][j] * J[k][j] * raw.sigma[j] * raw.sigma[j];
+            }
+            assert_close(r.cov[i][k], fd, 0.0,
+                         1e-6 * r.sigma[i] * r.sigma[k] + 1e-30);
+        }
+    }
+    /* c and lambda both follow the head tube angle. */
+    assert_true(fabs(r.cov[c][lam]) > 0.1 * r.sigma[c] * r.sigma[lam]);
+}
+
+static void test_covariance(void **state)
+{
+    (void)state;
+    check_covariance(BROWSER, N_OF(BROWSER));
+    check_covariance(BALANCE, N_OF(BALANCE));
+}
+
 /* bike_measure.h: the package's rule for lambda (the first guess's sigma,
  * as a new independent variable) changes only uncertainties; with the
  * w, gamma, f geometry it changes nothing. */
@@ -472,6 +535,7 @@ int main(void)
         cmocka_unit_test(test_table),
         cmocka_unit_test(test_wheels_by_hand),
         cmocka_unit_test(test_derivatives),
+        cmocka_unit_test(test_covariance),
         cmocka_unit_test(test_lam_rules),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_combine),
