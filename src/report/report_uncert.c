@@ -223,22 +223,58 @@ static bike_json *prob_json(const bike_uncert *u)
     return o;
 }
 
+/* The Monte Carlo run (u->samples > 0) or null. */
+static bike_json *mc_json(const bike_uncert *u)
+{
+    bike_json *m;
+
+    if (u->samples == 0) {
+        return bike_json_null();
+    }
+    m = bike_json_object();
+    bike_json_put_size(m, "samples", u->samples);
+    bike_json_put_num(m, "seed", (double)u->o.seed);
+    bike_json_put_str(m, "rule", bike_uncert_rule_name(u->o.rule));
+    bike_json_put_size(m, "accepted", u->accepted);
+    bike_json_put_size(m, "rejected", u->rejected);
+    if (u->rejected > 0) {
+        bike_json *r = bike_json_put(m, "first_rejected", bike_json_object());
+        bike_json_put_size(r, "sample", u->reject_first);
+        bike_json_put_str(r, "reason", u->reject_msg);
+    } else {
+        bike_json_put_null(m, "first_rejected");
+    }
+    bike_json_put_size(m, "other_shape", u->reshaped);
+    bike_json_put_num(m, "agree_within_se", BIKE_UNCERT_AGREE_NSE);
+    bike_json_put(m, "weave_speed", stat_json(&u->weave));
+    bike_json_put(m, "capsize_speed", stat_json(&u->capsize));
+    bike_json_put(m, "lowest_stable_speed", stat_json(&u->lowest));
+    return m;
+}
+
+/* The first-order sigmas of the three readings (null without any). */
+static void put_sigmas(bike_json *o, const bike_uncert *u)
+{
+    int any = bike_report_uncert_any(u);
+
+    bike_json_put_num(o, "weave_speed_sigma", any ? u->weave.sigma : nan(""));
+    bike_json_put_num(o, "capsize_speed_sigma",
+                      any ? u->capsize.sigma : nan(""));
+    bike_json_put_num(o, "lowest_stable_speed_sigma",
+                      any ? u->lowest.sigma : nan(""));
+}
+
 void bike_report_json_uncert(bike_json *o, const bike_uncert *u)
 {
-    bike_json *m, *unc;
+    bike_json *unc;
 
+    put_sigmas(o, u);
     if (!bike_report_uncert_any(u)) {
-        bike_json_put_null(o, "weave_speed_sigma");
-        bike_json_put_null(o, "capsize_speed_sigma");
-        bike_json_put_null(o, "lowest_stable_speed_sigma");
         bike_json_put_null(o, "uncertainty");
         bike_json_put_null(o, "monte_carlo");
         bike_json_put_null(o, "stable_probability");
         return;
     }
-    bike_json_put_num(o, "weave_speed_sigma", u->weave.sigma);
-    bike_json_put_num(o, "capsize_speed_sigma", u->capsize.sigma);
-    bike_json_put_num(o, "lowest_stable_speed_sigma", u->lowest.sigma);
     unc = bike_json_put(o, "uncertainty", bike_json_object());
     bike_json_put_str(unc, "method",
                       "first order: sigma_v^2 = g^T S g, g the exact "
@@ -247,60 +283,22 @@ void bike_report_json_uncert(bike_json *o, const bike_uncert *u)
     bike_json_put_size(unc, "uncertain_parameters", u->nuncertain);
     bike_json_put_bool(unc, "correlated", u->correlated);
     bike_json_put(unc, "ends", ends_json(u));
-    if (u->samples == 0) {
-        bike_json_put_null(o, "monte_carlo");
-    } else {
-        m = bike_json_put(o, "monte_carlo", bike_json_object());
-        bike_json_put_size(m, "samples", u->samples);
-        bike_json_put_num(m, "seed", (double)u->o.seed);
-        bike_json_put_str(m, "rule", bike_uncert_rule_name(u->o.rule));
-        bike_json_put_size(m, "accepted", u->accepted);
-        bike_json_put_size(m, "rejected", u->rejected);
-        if (u->rejected > 0) {
-            bike_json *r = bike_json_put(m, "first_rejected",
-                                         bike_json_object());
-            bike_json_put_size(r, "sample", u->reject_first);
-            bike_json_put_str(r, "reason", u->reject_msg);
-        } else {
-            bike_json_put_null(m, "first_rejected");
-        }
-        bike_json_put_size(m, "other_shape", u->reshaped);
-        bike_json_put_num(m, "agree_within_se", BIKE_UNCERT_AGREE_NSE);
-        bike_json_put(m, "weave_speed", stat_json(&u->weave));
-        bike_json_put(m, "capsize_speed", stat_json(&u->capsize));
-        bike_json_put(m, "lowest_stable_speed", stat_json(&u->lowest));
-    }
+    bike_json_put(o, "monte_carlo", mc_json(u));
     bike_json_put(o, "stable_probability", prob_json(u));
 }
 
 void bike_report_json_uncert_brief(bike_json *o, const bike_uncert *u)
 {
-    bike_json *m, *pm;
+    bike_json *pm;
 
+    put_sigmas(o, u);
     if (!bike_report_uncert_any(u)) {
-        bike_json_put_null(o, "weave_speed_sigma");
-        bike_json_put_null(o, "capsize_speed_sigma");
-        bike_json_put_null(o, "lowest_stable_speed_sigma");
         bike_json_put_null(o, "monte_carlo");
         bike_json_put_null(o, "stable_probability_max");
         return;
     }
-    bike_json_put_num(o, "weave_speed_sigma", u->weave.sigma);
-    bike_json_put_num(o, "capsize_speed_sigma", u->capsize.sigma);
-    bike_json_put_num(o, "lowest_stable_speed_sigma", u->lowest.sigma);
     bike_json_put_bool(o, "correlated", u->correlated);
-    if (u->samples == 0) {
-        bike_json_put_null(o, "monte_carlo");
-    } else {
-        m = bike_json_put(o, "monte_carlo", bike_json_object());
-        bike_json_put_size(m, "samples", u->samples);
-        bike_json_put_num(m, "seed", (double)u->o.seed);
-        bike_json_put_size(m, "accepted", u->accepted);
-        bike_json_put_size(m, "rejected", u->rejected);
-        bike_json_put_size(m, "other_shape", u->reshaped);
-        bike_json_put(m, "weave_speed", stat_json(&u->weave));
-        bike_json_put(m, "capsize_speed", stat_json(&u->capsize));
-    }
+    bike_json_put(o, "monte_carlo", mc_json(u));
     if (u->o.ngrid > 0) {
         size_t k = prob_peak(u);
         pm = bike_json_put(o, "stable_probability_max", bike_json_object());
