@@ -69,6 +69,8 @@ bg() {
 }
 bg eig-out 1 0 eig "$d1" --points 201 --out "$TMP/bg-eig-out/vgout"
 bg analyze 1 0 analyze "$d1" --out "$TMP/bg-analyze/vgout"
+bg eig-measured-out 1 0 eig "$root/designs/measured/browser.json" --samples 100 \
+    --points 201 --out "$TMP/bg-eig-measured-out/vgout"
 bg search 1 0 search "$TMP/small_search.json" --quiet \
     --out "$TMP/bg-search/vgout"
 vg eig-json 0 0 eig "$d1" --json
@@ -90,6 +92,7 @@ fi
 vg import-bad 0 2 import "$root/tests/bad/import_duplicate.txt" -o "$TMP/vg.json"
 vg import-raw 0 0 import "$root/tests/data/bp/bicycles/Rigid/RawData/RigidMeasured.txt" -o "$TMP/vg-raw.json"
 vg eig-measured 0 0 eig "$root/designs/measured/browser.json" --json
+vg compare-measured 0 0 compare "$root/designs/measured/browser.json" "$root/designs/measured/yellowrev.json" "$root/designs/measured/silver.json" --rank lowest --samples 200 --json
 vg search-bad 0 2 search "$root/tests/bad/config_bounds_reversed.json"
 wait
 nbg=0
@@ -106,7 +109,7 @@ for f in "$TMP"/bg-*.log; do
         not_ok "$(basename "$f" .log | sed 's/^bg-//')" "no result in its log"
     fi
 done
-[ "$nbg" -eq 3 ] || not_ok "background runs" "$nbg logs of 3"
+[ "$nbg" -eq 4 ] || not_ok "background runs" "$nbg logs of 4"
 echo "summary: valgrind: $ran runs clean in $(($(date +%s) - start)) s" \
      "(skipped, not implemented:${skipped:- none})"
 finish
