@@ -136,6 +136,7 @@ static int same_shape(const bike_stable_set *a, const bike_stable_set *b)
 
 /* ---- first order ------------------------------------------------------------ */
 
+/* The first-order sigma of end e into val (already set by none_value). */
 static void first_order(const bike_uncert *u, const bike_sens_end *e,
                         bike_uncert_value *val)
 {
@@ -144,12 +145,14 @@ static void first_order(const bike_uncert *u, const bike_sens_end *e,
 
     val->v = e->v;
     val->status = e->status;
-    val->agrees = -1;
-    val->mc.mean = val->mc.std = nan("");
-    val->mc.se_mean = val->mc.se_std = nan("");
-    val->mc.q025 = val->mc.q975 = nan("");
     if (isinf(e->v)) {
         val->sigma = nan("");
+        return;
+    }
+    if (e->kind == BIKE_BOUND_RANGE) {
+        /* The end of the range asked for (stable at 0 m/s): not a
+         * boundary of the model, it does not move. */
+        val->sigma = 0.0;
         return;
     }
     for (i = 0; i < BIKE_NPARAMS; i++) {
