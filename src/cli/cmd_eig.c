@@ -125,6 +125,10 @@ static void print_human(FILE *f, const bike_design *d, const char *path,
     } else {
         fprintf(f, "capsize speed: none (stable at every higher speed)\n");
     }
+    if ((u != NULL) && !bike_report_uncert_any(u)) {
+        fprintf(f, "uncertainty: every standard deviation of the design is "
+                   "0, nothing to propagate\n");
+    }
     if (isfinite(sp->onset)) {
         fprintf(f, "weave turns oscillatory at %.8g m/s\n", sp->onset);
     }
