@@ -155,7 +155,11 @@ static void print_table(FILE *f, const bike_compare *c)
         print_differs(f, c, i);
     }
     if (bike_report_compare_ranked(c)) {
-        fprintf(f, "ranked by %s:\n", bike_compare_rank_words(c->rank));
+        if (c->rank == BIKE_RANK_NONE) {
+            fprintf(f, "self-stable ranges with their uncertainty:\n");
+        } else {
+            fprintf(f, "ranked by %s:\n", bike_compare_rank_words(c->rank));
+        }
         for (i = 0; i < c->n; i++) {
             const bike_compare_item *it = &c->it[c->order[i]];
             char w[512], k[512];

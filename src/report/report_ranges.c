@@ -91,8 +91,12 @@ void bike_report_compare_rank_section(bike_doc *d, const bike_compare *c,
     size_t r, nunc = 0, ncorr = 0, samples = 0;
     uint64_t seed = c->seed;
 
-    bike_doc_heading(d, 2, "Self-stable ranges, ranked by %s",
-                     bike_compare_rank_words(c->rank));
+    if (c->rank == BIKE_RANK_NONE) {
+        bike_doc_heading(d, 2, "Self-stable ranges with their uncertainty");
+    } else {
+        bike_doc_heading(d, 2, "Self-stable ranges, ranked by %s",
+                         bike_compare_rank_words(c->rank));
+    }
     for (r = 0; r < c->n; r++) {
         const bike_uncert *u = c->it[r].unc;
         if ((u != NULL) && (u->nuncertain > 0)) {
@@ -355,9 +359,13 @@ static int draw_ranges(void *ctx)
     pllab("speed v [m/s]", "", "");
     {
         char title[160];
-        (void)snprintf(title, sizeof(title),
-                       "Self-stable speed ranges, ranked by %s",
-                       bike_compare_rank_words(c->rank));
+        if (c->rank == BIKE_RANK_NONE) {
+            (void)snprintf(title, sizeof(title), "Self-stable speed ranges");
+        } else {
+            (void)snprintf(title, sizeof(title),
+                           "Self-stable speed ranges, ranked by %s",
+                           bike_compare_rank_words(c->rank));
+        }
         plschr(0.0, 1.0);
         plmtex("t", 1.6, 0.5, 0.5, title);
         plschr(0.0, BIKE_PLOT_CHR);
