@@ -7,8 +7,10 @@
 #include "bike_model.h"
 #include "bike_report.h"
 #include "bike_report_json.h"
+#include "bike_report_uncert.h"
 #include "bike_speeds.h"
 #include "bike_text.h"
+#include "bike_uncert.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -17,6 +19,7 @@
 
 static const char USAGE[] =
     "bikedesign eig DESIGN.json [--from 0] [--to 10] [--points 1001]\n"
+    "                     [--samples 2000] [--seed 1] [--stable-at V,...]\n"
     "                     [--eigenvalues] [--out DIR] [--json]";
 
 static const char ABOUT[] =
@@ -51,6 +54,7 @@ typedef struct eig_args {
     const char *path, *outdir;
     double from, to;
     size_t points;
+    bike_cli_uncert unc;
     int json, eigenvalues, force;
 } eig_args;
 
@@ -68,9 +72,13 @@ static int parse(int argc, char **argv, eig_args *a)
                  "\"speeds\", \"real\", \"imag\", \"modes\", "
                  "\"mode_names\", about 200 bytes a speed)",
          .target = &a->eigenvalues},
+        bike_cli_opt_samples(&a->unc),
+        bike_cli_opt_seed(&a->unc),
+        bike_cli_opt_stable_at(&a->unc),
         bike_cli_opt_out("write eigenvalues.csv, "
-                         "eigenvalues.png/.svg/.pdf and summary.json (the "
-                         "--json object)",
+                         "eigenvalues.png/.svg/.pdf, summary.json (the "
+                         "--json object) and, with an uncertainty, "
+                         "stable_probability.csv",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
         bike_cli_opt_force(BIKE_CLI_FORCE_OUT "; and allow more than "
@@ -125,24 +133,43 @@ static void print_root(FILE *f, double re, double im)
 
 static void print_human(FILE *f, const bike_design *d, const char *path,
                         const bike_speeds *sp, const bike_stable_list *sweep,
-                        const bike_speeds_grid *g, int eigenvalues)
+                        const bike_speeds_grid *g, const bike_uncert *u,
+                        int eigenvalues)
 {
+    char buf[512];
     size_t i, j;
 
     fprintf(f, "design: %s (%s)\n", d->name, path);
     print_set(f, "self-stable speeds [m/s] (exact):", sp->set.iv, sp->set.n);
     print_set(f, "self-stable speeds [m/s] (sweep):", sweep->iv, sweep->n);
-    if (isfinite(sp->weave)) {
+    if (bike_report_uncert_any(u)) {
+        bike_text t = BIKE_TEXT_INIT;
+        fprintf(f, "weave speed:   %s\n",
+                bike_report_uncert_value_text(buf, sizeof(buf), u,
+                                              &u->weave));
+        fprintf(f, "capsize speed: %s\n",
+                bike_report_uncert_value_text(buf, sizeof(buf), u,
+                                              &u->capsize));
+        bike_report_uncert_lines(&t, u);
+        fputs(bike_text_str(&t), f);
+        bike_text_free(&t);
+    } else if (isfinite(sp->weave)) {
         fprintf(f, "weave speed:   %.14g m/s\n", sp->weave);
     } else {
         fprintf(f, "weave speed:   none in range\n");
     }
-    if (isfinite(sp->capsize)) {
+    if (bike_report_uncert_any(u)) {
+        /* printed above */
+    } else if (isfinite(sp->capsize)) {
         fprintf(f, "capsize speed: %.14g m/s\n", sp->capsize);
     } else if ((sp->set.n == 0) || isfinite(sp->set.iv[sp->set.n - 1].hi)) {
         fprintf(f, "capsize speed: none in range\n");
     } else {
         fprintf(f, "capsize speed: none (stable at every higher speed)\n");
+    }
+    if ((u != NULL) && !bike_report_uncert_any(u)) {
+        fprintf(f, "uncertainty: every standard deviation of the design is "
+                   "0, nothing to propagate\n");
     }
     if (isfinite(sp->onset)) {
         fprintf(f, "weave turns oscillatory at %.8g m/s\n", sp->onset);
@@ -242,7 +269,8 @@ static int run(const bike_model *m, const eig_args *a, bike_speeds *sp,
 
 static int write_files(bike_out *out, const bike_design *d,
                        const bike_speeds *sp, const bike_speeds_grid *g,
-                       const char *summary, bike_err *err)
+                       const bike_uncert *u, const char *summary,
+                       bike_err *err)
 {
     bike_eig_table t;
     int st;
@@ -254,8 +282,12 @@ static int write_files(bike_out *out, const bike_design *d,
     t.mode = g->mode;
     st = bike_report_eig_csv(out, "eigenvalues.csv", &t, err);
     if (st == BIKE_OK) {
-        st = bike_report_eig_plot(out, "eigenvalues", d->name, &t, &sp->set,
-                                  sp->weave, sp->capsize, err);
+        st = bike_report_eig_plot_uncert(out, "eigenvalues", d->name, &t,
+                                         &sp->set, sp->weave, sp->capsize, u,
+                                         err);
+    }
+    if ((st == BIKE_OK) && bike_report_uncert_any(u)) {
+        st = bike_report_uncert_csv(out, "stable_probability.csv", u, err);
     }
     if (st == BIKE_OK) {
         st = bike_out_write(out, "summary.json", summary, err);
@@ -263,17 +295,48 @@ static int write_files(bike_out *out, const bike_design *d,
     return st;
 }
 
+/* The uncertainty of a design that has one (*u NULL otherwise). */
+static int run_uncert(const bike_design *d, const eig_args *a,
+                      bike_uncert **u, bike_err *err)
+{
+    bike_uncert_opts o;
+
+    *u = NULL;
+    if (!d->has_uncertainty) {
+        if (a->unc.given) {
+            bike_cli_warn("eig", "%s: note: the design has no "
+                                 "\"uncertainty\": --samples, --seed and "
+                                 "--stable-at do nothing",
+                          a->path);
+        }
+        return BIKE_OK;
+    }
+    bike_uncert_defaults(&o);
+    o.from = a->from;
+    o.to = a->to;
+    o.samples = a->unc.samples;
+    o.seed = a->unc.seed;
+    o.at = a->unc.at;
+    o.nat = a->unc.nat;
+    *u = malloc(sizeof(**u));
+    if (*u == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    return bike_uncert_design(d, &o, *u, err);
+}
+
 /* The --json object (and summary.json): the result, the cross-check and
  * its warnings, the eigenvalues when asked for. */
 static char *summary_text(const eig_args *a, const bike_design *d,
                           const bike_speeds *sp, const bike_stable_list *sw,
-                          const bike_speeds_grid *g, int agree,
-                          const char *warning)
+                          const bike_speeds_grid *g, const bike_uncert *u,
+                          int agree, const char *warning)
 {
     bike_json *o = bike_report_json_eig(d, a->path, sp, a->points, sw,
                                         &g->modes, a->outdir);
     bike_json *w = bike_json_array();
 
+    bike_report_json_uncert(o, u);
     bike_json_put_bool(o, "sweep_agrees", agree);
     if (warning != NULL) {
         bike_json_push(w, bike_json_str(warning));
@@ -296,6 +359,7 @@ int bike_cmd_eig(int argc, char **argv)
     bike_stable_list sweep = {0, 0, NULL};
     bike_speeds_check chk;
     bike_text warn = BIKE_TEXT_INIT;
+    bike_uncert *u = NULL;
     bike_err err;
     char *text = NULL;
     int code = parse(argc, argv, &a), st, agree = 1;
@@ -310,12 +374,15 @@ int bike_cmd_eig(int argc, char **argv)
     }
     st = run(&m, &a, &sp, &g, &sweep, &err);
     if (st == BIKE_OK) {
+        st = run_uncert(&d, &a, &u, &err);
+    }
+    if (st == BIKE_OK) {
         agree = bike_speeds_check_sweep(&sp, sweep.iv, sweep.n, a.points, &g,
                                         &chk);
         if (!agree) {
             sweep_warning(&warn, &sp, &sweep, a.points, &chk);
         }
-        text = summary_text(&a, &d, &sp, &sweep, &g, agree,
+        text = summary_text(&a, &d, &sp, &sweep, &g, u, agree,
                             agree ? NULL : bike_text_str(&warn));
         if ((text == NULL) || warn.oom) {
             st = bike_err_set(&err, BIKE_ENOMEM, "out of memory");
@@ -325,7 +392,7 @@ int bike_cmd_eig(int argc, char **argv)
         bike_cli_error("eig", "%s: %s", a.path, err.msg);
         code = BIKE_EXIT_FAIL;
     } else if ((out != NULL) &&
-               ((st = write_files(out, &d, &sp, &g, text, &err)) !=
+               ((st = write_files(out, &d, &sp, &g, u, text, &err)) !=
                 BIKE_OK)) {
         bike_cli_error("eig", "%s", err.msg);
         code = bike_cli_exit_code(st);
@@ -335,7 +402,7 @@ int bike_cmd_eig(int argc, char **argv)
     }
     bike_out_abort(out);
     if (code == BIKE_EXIT_OK) {
-        print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep, &g,
+        print_human(a.json ? stderr : stdout, &d, a.path, &sp, &sweep, &g, u,
                     a.eigenvalues && !a.json);
         if (!agree) {
             bike_cli_warn("eig", "%s: warning: %s", a.path,
@@ -349,5 +416,7 @@ int bike_cmd_eig(int argc, char **argv)
     bike_text_free(&warn);
     bike_speeds_grid_free(&g);
     bike_stable_list_free(&sweep);
+    bike_uncert_free(u);
+    free(u);
     return code;
 }
