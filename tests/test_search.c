@@ -796,6 +796,70 @@ static void test_goal_rows_score(void **state)
     bike_eig_ws_free(ws);
 }
 
+/* The total_mass row (a design-stage range, off unless given): the
+ * benchmark's total mass is mR + mB + mH + mF = 2 + 85 + 4 + 3 = 94 kg
+ * (Meijaard et al. 2007, Table 1), so an upper bound of 90 kg is violated
+ * by 4 kg and a lower bound of 100 kg by 6 kg; the config parser reads the
+ * row from its descriptor, and the goals list it. */
+static void test_total_mass_row(void **state)
+{
+    bike_search_config c;
+    bike_search_file *f = malloc(sizeof(*f));
+    bike_search_goal g[BIKE_SEARCH_MAX_GOALS];
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_search_eval ev;
+    bike_err err;
+    double x[1];
+    size_t n, i, found = 0;
+
+    (void)state;
+    assert_non_null(f);
+    bike_search_defaults(&c);
+    add_var(&c, "w", 0.9, 1.2);
+    x[0] = c.base.w;
+    assert_close(bike_params_total_mass(&c.base), 94.0, 1e-15, 0.0);
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_true(ev.feasible); /* off by default */
+    c.has_total_mass = 1;
+    c.total_mass_lo = 0.0;
+    c.total_mass_hi = 90.0;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_false(ev.feasible);
+    assert_close(ev.violation, 4.0, 1e-12, 0.0);
+    c.total_mass_lo = 100.0;
+    c.total_mass_hi = 120.0;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_close(ev.violation, 6.0, 1e-12, 0.0);
+    c.total_mass_lo = 90.0;
+    assert_int_equal(bike_search_score(&c, ws, x, &ev), BIKE_OK);
+    assert_true(ev.feasible);
+
+    assert_int_equal(
+        parse("{\"base\": \"../benchmark.json\", \"variables\": {\"w\": "
+              "[1, 1.2]}, \"constraints\": {\"total_mass\": [80, 92.5]}}",
+              f, &err),
+        BIKE_OK);
+    assert_int_equal(f->cfg.has_total_mass, 1);
+    assert_close(f->cfg.total_mass_lo, 80.0, 0.0, 0.0);
+    assert_close(f->cfg.total_mass_hi, 92.5, 0.0, 0.0);
+    n = bike_search_goals(&f->cfg, g, BIKE_SEARCH_MAX_GOALS);
+    for (i = 0; i < n; i++) {
+        if (strcmp(g[i].name, "total_mass") == 0) {
+            found = 1;
+            assert_non_null(strstr(g[i].text, "[80, 92.5] kg"));
+        }
+    }
+    assert_int_equal(found, 1);
+    assert_int_equal(
+        parse("{\"base\": \"../benchmark.json\", \"variables\": {\"w\": "
+              "[1, 1.2]}, \"constraints\": {\"total_mass\": [95, 92.5]}}",
+              f, &err),
+        BIKE_EINVAL);
+    assert_non_null(strstr(err.msg, "\"constraints.total_mass\""));
+    free(f);
+    bike_eig_ws_free(ws);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -811,6 +875,7 @@ int main(void)
         cmocka_unit_test(test_goal_table),
         cmocka_unit_test(test_goal_rows_score),
         cmocka_unit_test(test_mass_centre_row),
+        cmocka_unit_test(test_total_mass_row),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

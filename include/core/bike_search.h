@@ -134,6 +134,8 @@ typedef struct bike_search_config {
     double min_width;          /* [m/s]; 0 off (with BIKE_OBJ_LOWEST: the
                                   width an interval needs) */
     double max_weave_freq;     /* [Hz] at the lowest stable speed; 0 off */
+    int has_total_mass;        /* total mass mR + mB + mH + mF bounded */
+    double total_mass_lo, total_mass_hi; /* [kg] */
 
     /* objective (a row of bike_search_objectives) and scorer */
     bike_objective objective;

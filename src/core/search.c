@@ -542,6 +542,12 @@ static const bike_search_param MAX_WEAVE_FREQ[] = {
      BIKE_SPARAM_NUMBER, {0.0, 0.0}, 0.0, HUGE_VAL,
      {CFG(max_weave_freq), 0}, BIKE_SPARAM_NOFLAG}};
 
+static const bike_search_param TOTAL_MASS[] = {
+    {"total_mass", "kg", "bounds of the total mass mR + mB + mH + mF (the "
+                         "bicycle with its rider)",
+     BIKE_SPARAM_RANGE, {0.0, 0.0}, 0.0, HUGE_VAL,
+     {CFG(total_mass_lo), CFG(total_mass_hi)}, CFG(has_total_mass)}};
+
 #define NPARAMS(a) (sizeof(a) / sizeof((a)[0]))
 
 /* Largest |Im| of the eigenvalues at v, in Hz. */
@@ -697,6 +703,22 @@ static double weave_violation(const bike_search_cand *c,
                : 0.0;
 }
 
+static int total_mass_on(const bike_search_config *cfg)
+{
+    return cfg->has_total_mass;
+}
+
+static double total_mass_violation(const bike_search_cand *c,
+                                   const bike_interval *iv)
+{
+    const bike_search_config *cfg = c->cfg;
+    double m = bike_params_total_mass(c->p);
+
+    (void)iv;
+    return fmax(0.0, cfg->total_mass_lo - m) +
+           fmax(0.0, m - cfg->total_mass_hi);
+}
+
 static const bike_search_constraint_def CONSTRAINTS[] = {
     {"realizable", "the design can exist (bike_params_check) and its mass "
                    "matrix is positive definite",
@@ -719,6 +741,9 @@ static const bike_search_constraint_def CONSTRAINTS[] = {
                        "max_weave_freq",
      0, NPARAMS(MAX_WEAVE_FREQ), MAX_WEAVE_FREQ, BIKE_SSTAGE_CHOSEN,
      weave_on, weave_violation, NULL, NULL},
+    {"total_mass", "the total mass lies within bounds", 0,
+     NPARAMS(TOTAL_MASS), TOTAL_MASS, BIKE_SSTAGE_DESIGN, total_mass_on,
+     total_mass_violation, NULL, NULL},
 };
 #define NCONSTRAINTS NPARAMS(CONSTRAINTS)
 #define MAX_ROW_PARAMS 4 /* bike_search_goal.value */
