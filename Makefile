@@ -50,6 +50,16 @@ LIBS = $(shell pkg-config --libs nlopt lapacke openblas libcjson plplot \
 LIBS_CLI := $(shell pkg-config --libs libmicrohttpd 2>/dev/null || \
               echo -lmicrohttpd)
 
+# MPI (OpenMPI): bikedesign-mpi is the same tool whose `study` also runs
+# its jobs on MPI ranks (src/app/study_mpi.c compiled with BIKE_MPI);
+# `bikedesign` itself never links MPI and hands a study started by mpirun
+# to it.  MPI=1 builds it (the default when pkg-config knows ompi-c),
+# MPI=0 builds without (no MPI headers or libraries needed).
+MPI ?= $(shell pkg-config --exists ompi-c 2>/dev/null && echo 1 || echo 0)
+MPI_BIN    = $(BIN)-mpi
+MPI_CFLAGS = $(shell pkg-config --cflags ompi-c 2>/dev/null)
+MPI_LIBS   = $(shell pkg-config --libs ompi-c 2>/dev/null || echo -lmpi)
+
 LAYERS = core io app report cli
 INC_core   = -Iinclude/core
 INC_io     = $(INC_core) -Iinclude/io
@@ -101,11 +111,23 @@ deps:
 	      apt-get install -y -qq $(DEBS) >/dev/null || exit 1; \
 	fi
 
-build: $(BIN)
+build: $(BIN) $(if $(filter 1,$(MPI)),$(MPI_BIN))
 
 $(BIN): $(BUILD)/libbike.a $(BUILD)/cli/main.o
 	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/libbike.a $(LIBS) \
 	  $(LIBS_CLI)
+
+# The MPI build of study_mpi.c comes before libbike.a on the link line, so
+# the archive's plain one is not used.
+$(BUILD)/mpi/study_mpi.o: src/app/study_mpi.c
+	@mkdir -p $(@D)
+	@echo "CC $< (MPI)"
+	@$(CC) $(CFLAGS_BASE) $(INC_app) $(PKG_app) $(MPI_CFLAGS) -DBIKE_MPI \
+	  $(DEPFLAGS) -c -o $@ $<
+
+$(MPI_BIN): $(BUILD)/libbike.a $(BUILD)/cli/main.o $(BUILD)/mpi/study_mpi.o
+	$(CC) $(CFLAGS_ALL) -o $@ $(BUILD)/cli/main.o $(BUILD)/mpi/study_mpi.o \
+	  $(BUILD)/libbike.a $(LIBS) $(LIBS_CLI) $(MPI_LIBS)
 
 $(BUILD)/tools/embed: tools/embed.c
 	@mkdir -p $(@D)
@@ -137,7 +159,7 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libbike.a
 	  $(LIBS) $(LIBS_CLI) -lcmocka
 
 -include $(LIB_OBJ:.o=.d) $(BUILD)/cli/main.d $(TEST_BIN:=.d) \
-         $(BENCH_BIN:=.d)
+         $(BENCH_BIN:=.d) $(BUILD)/mpi/study_mpi.d
 
 # No file includes a header of a higher layer; the core uses no cJSON or
 # PLplot.
@@ -209,7 +231,9 @@ run: deps
 install: build
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/bikedesign
 	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/bikedesign
+	if [ -f $(MPI_BIN) ]; then \
+	  install -m 755 $(MPI_BIN) $(DESTDIR)$(PREFIX)/bin/bikedesign-mpi; fi
 	cp -r designs $(DESTDIR)$(PREFIX)/share/bikedesign/
 
 clean:
-	rm -rf build $(BIN)
+	rm -rf build $(BIN) $(MPI_BIN)

@@ -32,6 +32,7 @@ int bike_cmd_import(int argc, char **argv);
 int bike_cmd_export(int argc, char **argv);
 int bike_cmd_gallery(int argc, char **argv);
 int bike_cmd_sensitivity(int argc, char **argv);
+int bike_cmd_study(int argc, char **argv);
 
 /* Prints "bikedesign: CMD: MSG" to stderr. */
 void bike_cli_error(const char *cmd, const char *fmt, ...)

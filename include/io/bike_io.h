@@ -94,6 +94,10 @@ int bike_out_fclose(bike_out *out, FILE *f, const char *name, bike_err *err);
 int bike_out_write(bike_out *out, const char *name, const char *text,
                    bike_err *err);
 
+/* Creates the folder name (one level, e.g. "fronts") in the staging
+ * folder, for files written as "name/FILE"; an existing folder is fine. */
+int bike_out_mkdir(bike_out *out, const char *name, bike_err *err);
+
 /* Publishes the staged files (see above) and frees out. */
 int bike_out_commit(bike_out *out, bike_err *err);
 

@@ -149,8 +149,14 @@ typedef enum bike_legend_kind {
     BIKE_LEGEND_CROSS,
     BIKE_LEGEND_CIRCLE,
     BIKE_LEGEND_DOTTED, /* a dotted line */
-    BIKE_LEGEND_TEXT    /* text only, no key (a note in the legend) */
+    BIKE_LEGEND_TEXT,   /* text only, no key (a note in the legend) */
+    BIKE_LEGEND_HATCH   /* a light grey box hatched in colour col (a
+                           region marked by hatching) */
 } bike_legend_kind;
+
+/* The hatching of BIKE_LEGEND_HATCH and of regions that a figure marks
+ * with it (plpsty pattern: lines at 45 degrees). */
+#define BIKE_PLOT_HATCH 3
 
 typedef struct bike_legend_entry {
     bike_legend_kind kind;

@@ -25,6 +25,7 @@ static const bike_cmd COMMANDS[] = {
     {"compare", bike_cmd_compare, "compare designs side by side"},
     {"sensitivity", bike_cmd_sensitivity,
      "exact derivatives of the weave and capsize speeds"},
+    {"study", bike_cmd_study, "sweeps, maps and Pareto fronts of a design"},
     {"import", bike_cmd_import, "read a BicycleParameters text file"},
     {"export", bike_cmd_export, "write a design as BicycleParameters text"},
     {"gallery", bike_cmd_gallery, "list designs/ in designs/README.md"},

@@ -722,6 +722,20 @@ int bike_out_write(bike_out *out, const char *name, const char *text,
     return BIKE_OK;
 }
 
+int bike_out_mkdir(bike_out *out, const char *name, bike_err *err)
+{
+    if ((strchr(name, '/') != NULL) || (name[0] == '.') ||
+        (name[0] == '\0')) {
+        return bike_err_set(err, BIKE_EINVAL, "%s/%s: not a plain folder name",
+                            out->dir, name);
+    }
+    if ((mkdir(bike_out_path(out, name), 0755) != 0) && (errno != EEXIST)) {
+        return bike_err_set(err, BIKE_EIO, "%s/%s: cannot create: %s",
+                            out->dir, name, strerror(errno));
+    }
+    return BIKE_OK;
+}
+
 static int fsync_dir_files(const char *dir)
 {
     DIR *d = opendir(dir);

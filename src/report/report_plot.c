@@ -725,6 +725,18 @@ double bike_plot_legend(double x0, double ytop, const bike_legend_entry *e,
             plfill(4, fx, fy);
             break;
         }
+        case BIKE_LEGEND_HATCH: {
+            PLFLT fx[4] = {LEG_PAD, LEG_PAD + LEG_KEY, LEG_PAD + LEG_KEY,
+                           LEG_PAD};
+            PLFLT fy[4] = {y - 0.45, y - 0.45, y + 0.45, y + 0.45};
+            plcol0(BIKE_COL_LIGHTGREY);
+            plfill(4, fx, fy);
+            plcol0(e[i].col);
+            plpsty(BIKE_PLOT_HATCH);
+            plfill(4, fx, fy);
+            plpsty(0);
+            break;
+        }
         case BIKE_LEGEND_CROSS:
             /* plpoin codes: 5 is an x, 4 a circle (plsym's Hershey codes
              * 5 and 4 are letters). */

@@ -1,0 +1,890 @@
+/* io_study.c: strict loading of study configs (see bike_io_study.h).
+ *
+ * Every object is checked for duplicate and unknown keys against the keys
+ * it may hold, every value for its type and range.  A sweep's or a map's
+ * variables are checked as the variables of a search on the base design
+ * (bike_search_check_config: the base stays realizable at each end of a
+ * range); a front's levels as the search they make at both ends of the
+ * range.  Messages read FILE: "KEY": rule, KEY as the config writes it
+ * ("maps[0].x.range").
+ */
+#include "bike_io_study.h"
+
+#include "io_strict.h"
+
+#include <cjson/cJSON.h>
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Default points of a grid. */
+#define SWEEP_POINTS 201
+#define MAP_POINTS 101
+#define FRONT_POINTS 10
+
+static const char *const TOP_KEYS[] = {"name",   "description", "base",
+                                       "threads", "seed",       "sweeps",
+                                       "maps",   "fronts",      NULL};
+static const char *const SWEEP_KEYS[] = {"name",   "variable", "range",
+                                         "points", "vmax",     NULL};
+static const char *const MAP_KEYS[] = {"name", "x", "y", "vmax", NULL};
+static const char *const AXIS_KEYS[] = {"variable", "range", "points", NULL};
+static const char *const FRONT_KEYS[] = {"name",   "search", "goal",
+                                         "range",  "points", "bound",
+                                         "better", "optimizer", NULL};
+static const char *const FOPT_KEYS[] = {"global",   "local",
+                                        "starts",   "max_evals",
+                                        "local_fraction", "xtol_rel",
+                                        "ftol_abs", NULL};
+
+static const cJSON *item(const cJSON *obj, const char *name)
+{
+    return cJSON_GetObjectItemCaseSensitive(obj, name);
+}
+
+/* key.name into buf. */
+static const char *sub(char *buf, size_t cap, const char *key,
+                       const char *name)
+{
+    int n = snprintf(buf, cap, "%s.%s", key, name);
+
+    if ((n < 0) || ((size_t)n >= cap)) {
+        buf[cap - 1] = '\0'; /* keys are short: cut, never overrun */
+    }
+    return buf;
+}
+
+/* ---- grids and levels --------------------------------------------------- */
+
+static double spaced(double lo, double hi, size_t n, size_t i)
+{
+    if (i + 1 >= n) {
+        return hi;
+    }
+    return lo + (hi - lo) * ((double)i / (double)(n - 1));
+}
+
+double bike_io_study_grid_value(const bike_study_grid *g, size_t i)
+{
+    return spaced(g->var.lo, g->var.hi, g->points, i);
+}
+
+double bike_io_study_front_level(const bike_study_front *f, size_t i)
+{
+    return spaced(f->lo, f->hi, f->points, i);
+}
+
+void bike_io_study_grid_config(const bike_study_file *sf,
+                               const bike_study_grid *g, size_t n,
+                               bike_search_config *cfg)
+{
+    size_t i;
+
+    bike_search_defaults(cfg);
+    cfg->base = sf->base.p;
+    cfg->nvars = n;
+    for (i = 0; i < n; i++) {
+        cfg->var[i] = g[i].var;
+    }
+}
+
+/* Whether a range parameter's key is in the config (its given flag). */
+static int param_given(const bike_search_config *cfg,
+                       const bike_search_param *p)
+{
+    int given = 0;
+
+    if (p->given != BIKE_SPARAM_NOFLAG) {
+        memcpy(&given, (const char *)cfg + p->given, sizeof(given));
+    }
+    return given;
+}
+
+int bike_io_study_front_config(const bike_study_front *f, double level,
+                               bike_search_config *cfg, bike_err *err)
+{
+    bike_err e2;
+    double v[2];
+
+    *cfg = f->search.cfg;
+    if (f->kind == BIKE_GOAL_VARIABLE) {
+        bike_search_var *var = &cfg->var[f->var];
+        if (f->bound == 0) {
+            var->lo = level;
+        } else {
+            var->hi = level;
+        }
+        if (!(var->lo <= var->hi)) {
+            return bike_err_set(err, BIKE_EINVAL,
+                                "level %.17g puts the %s bound of %s beyond "
+                                "its %s bound %.17g",
+                                level, (f->bound == 0) ? "lower" : "upper",
+                                var->name,
+                                (f->bound == 0) ? "upper" : "lower",
+                                (f->bound == 0) ? var->hi : var->lo);
+        }
+        return BIKE_OK;
+    }
+    bike_search_param_get(cfg, f->param, v);
+    if (f->param->kind == BIKE_SPARAM_NUMBER) {
+        v[0] = level;
+        v[1] = level;
+    } else {
+        if (!param_given(cfg, f->param)) {
+            /* The other end open: the rule's limit, or the largest finite
+             * number. */
+            v[0] = isfinite(f->param->min) ? f->param->min : -DBL_MAX;
+            v[1] = isfinite(f->param->max) ? f->param->max : DBL_MAX;
+        }
+        v[f->bound] = level;
+    }
+    if (bike_search_param_check(f->param, v, &e2) != BIKE_OK) {
+        return bike_err_set(err, BIKE_EINVAL, "level %.17g: %s%s", level,
+                            e2.msg,
+                            (v[0] > v[1]) ? " (against the other bound of "
+                                            "the search's own range)"
+                                          : "");
+    }
+    bike_search_param_set(cfg, f->param, v);
+    return BIKE_OK;
+}
+
+/* ---- memory ------------------------------------------------------------- */
+
+static const char *bytes_text(char *buf, size_t cap, double b)
+{
+    if (b >= 1024.0 * 1024.0 * 1024.0) {
+        (void)snprintf(buf, cap, "%.3g GiB", b / (1024.0 * 1024.0 * 1024.0));
+    } else if (b >= 1024.0 * 1024.0) {
+        (void)snprintf(buf, cap, "%.3g MiB", b / (1024.0 * 1024.0));
+    } else {
+        (void)snprintf(buf, cap, "%.3g kiB", b / 1024.0);
+    }
+    return buf;
+}
+
+int bike_io_study_memory(const bike_study_file *sf, const char *path,
+                         size_t threads, double *bytes, bike_err *err)
+{
+    char key[64], need[32], lim[32], all[32];
+    double total = 0.0, b;
+    size_t i;
+
+    bytes_text(lim, sizeof(lim), BIKE_STUDY_MAX_BYTES);
+    for (i = 0; i < sf->nsweeps; i++) {
+        b = (double)sf->sweep[i].x.points * BIKE_STUDY_SWEEP_POINT_BYTES;
+        total += b;
+        if (total > BIKE_STUDY_MAX_BYTES) {
+            (void)snprintf(key, sizeof(key), "sweeps[%zu].points", i);
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"%s\": %zu points need about %s of "
+                                "memory, the study %s (limit %s)",
+                                path, key, sf->sweep[i].x.points,
+                                bytes_text(need, sizeof(need), b),
+                                bytes_text(all, sizeof(all), total), lim);
+        }
+    }
+    for (i = 0; i < sf->nmaps; i++) {
+        const bike_study_map *m = &sf->map[i];
+        b = (double)m->x.points * (double)m->y.points *
+            BIKE_STUDY_MAP_POINT_BYTES;
+        total += b;
+        if (total > BIKE_STUDY_MAX_BYTES) {
+            (void)snprintf(key, sizeof(key), "maps[%zu]", i);
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"%s\": the grid of %zu x %zu points "
+                                "needs about %s of memory, the study %s "
+                                "(limit %s): use fewer points",
+                                path, key, m->x.points, m->y.points,
+                                bytes_text(need, sizeof(need), b),
+                                bytes_text(all, sizeof(all), total), lim);
+        }
+    }
+    for (i = 0; i < sf->nfronts; i++) {
+        const bike_study_front *f = &sf->front[i];
+        const bike_search_config *c = &f->search.cfg;
+        size_t at_once = (threads < f->points) ? threads : f->points;
+        double hist = (double)c->starts * ((double)c->max_evals + 64.0) *
+                      (double)sizeof(double);
+        b = (double)f->points * BIKE_STUDY_FRONT_POINT_BYTES +
+            (double)at_once * hist;
+        total += b;
+        if (total > BIKE_STUDY_MAX_BYTES) {
+            (void)snprintf(key, sizeof(key), "fronts[%zu].optimizer", i);
+            return bike_err_set(err, BIKE_EINVAL,
+                                "%s: \"%s\": each search keeps %s of "
+                                "history (starts x (max_evals + 64) x 8 "
+                                "bytes), %zu at once on %zu threads: %s, "
+                                "the study %s (limit %s)",
+                                path, key,
+                                bytes_text(need, sizeof(need), hist),
+                                at_once, threads,
+                                bytes_text(all, sizeof(all), b),
+                                bytes_text(all, sizeof(all), total), lim);
+        }
+    }
+    if (bytes != NULL) {
+        *bytes = total;
+    }
+    return BIKE_OK;
+}
+
+/* ---- parsing ------------------------------------------------------------ */
+
+/* The folder of path joined with rel (rel unchanged when absolute). */
+static int resolve(const char *path, const char *rel, char *dst, size_t cap)
+{
+    const char *slash = strrchr(path, '/');
+    int n;
+
+    if ((rel[0] == '/') || (slash == NULL)) {
+        n = snprintf(dst, cap, "%s", rel);
+    } else {
+        n = snprintf(dst, cap, "%.*s/%s", (int)(slash - path), path, rel);
+    }
+    return ((n < 0) || ((size_t)n >= cap)) ? -1 : 0;
+}
+
+/* A message of bike_search_check_config ("variables.c: rule") under key
+ * (the rule only). */
+static int check_fail(const bike_io_strict *s, const char *key,
+                      const char *lead, const bike_err *e2)
+{
+    const char *colon = strchr(e2->msg, ':');
+    const char *rule = (colon != NULL) ? colon + 2 : e2->msg;
+
+    return bike_io_strict_fail(s, key, "%s%s", lead, rule);
+}
+
+/* "variable", "range" and "points" of obj into g (key names obj). */
+static int parse_grid(const bike_io_strict *s, const cJSON *obj,
+                      const char *key, size_t def_points, bike_study_grid *g)
+{
+    char k[160], name[64] = "";
+    const cJSON *it;
+    bike_err e2;
+    int st;
+
+    memset(g, 0, sizeof(*g));
+    g->points = def_points;
+    it = item(obj, "variable");
+    if (it == NULL) {
+        return bike_io_strict_fail(s, sub(k, sizeof(k), key, "variable"),
+                                   "missing key (a benchmark parameter or "
+                                   "kF, kR, xB_frac, uH, hH)");
+    }
+    st = bike_io_strict_string(s, it, sub(k, sizeof(k), key, "variable"),
+                               name, sizeof(name));
+    if (st != BIKE_OK) {
+        return st;
+    }
+    if (bike_search_var_resolve(name, &g->var, &e2) != BIKE_OK) {
+        return bike_io_strict_fail(s, k, "\"%s\": %s", name, e2.msg);
+    }
+    it = item(obj, "range");
+    if (it == NULL) {
+        return bike_io_strict_fail(s, sub(k, sizeof(k), key, "range"),
+                                   "missing key ([lower, upper])");
+    }
+    st = bike_io_strict_pair(s, it, sub(k, sizeof(k), key, "range"),
+                             &g->var.lo, &g->var.hi);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    if (g->var.lo == g->var.hi) {
+        return bike_io_strict_fail(s, k, "empty grid: the lower and the "
+                                         "upper bound are equal");
+    }
+    st = bike_io_strict_count(s, item(obj, "points"),
+                              sub(k, sizeof(k), key, "points"), 0.0, 1e15,
+                              &g->points);
+    if ((st == BIKE_OK) && (g->points < 2)) {
+        st = bike_io_strict_fail(s, k, "empty grid: %zu point%s (at least "
+                                       "2)",
+                                 g->points, (g->points == 1) ? "" : "s");
+    }
+    return st;
+}
+
+/* A sweep's or a map's grids as search variables on the base design. */
+static int check_grids(const bike_io_strict *s, const bike_study_file *f,
+                       const bike_study_grid *g, size_t n,
+                       const char *const *keys)
+{
+    bike_search_config *cfg = malloc(sizeof(*cfg));
+    bike_err e2;
+    size_t i;
+    int st = BIKE_OK;
+
+    if (cfg == NULL) {
+        return bike_err_set(s->err, BIKE_ENOMEM, "out of memory");
+    }
+    if ((n == 2) && (strcmp(g[0].var.name, g[1].var.name) == 0)) {
+        st = bike_io_strict_fail(s, keys[1], "the same variable as x");
+    }
+    bike_io_study_grid_config(f, g, n, cfg);
+    if ((st == BIKE_OK) && (bike_search_check_config(cfg, &e2) != BIKE_OK)) {
+        /* The message names the variable ("variables.c: ..."): which
+         * grid is it? */
+        const char *pre = "variables.";
+        i = 0;
+        if (strncmp(e2.msg, pre, strlen(pre)) == 0) {
+            while ((i + 1 < n) &&
+                   (strncmp(e2.msg + strlen(pre), g[i].var.name,
+                            strlen(g[i].var.name)) != 0)) {
+                i++;
+            }
+            st = check_fail(s, keys[2 + i], "", &e2);
+        } else {
+            st = check_fail(s, keys[0], "", &e2);
+        }
+    }
+    free(cfg);
+    return st;
+}
+
+static int parse_sweep(const bike_io_strict *s, const cJSON *obj,
+                       const char *key, bike_study_file *f,
+                       bike_study_sweep *w)
+{
+    char k[160], kv[160], kr[160];
+    const char *keys[3];
+    int st = bike_io_strict_keys(s, obj, key, SWEEP_KEYS);
+
+    if (st == BIKE_OK) {
+        st = parse_grid(s, obj, key, SWEEP_POINTS, &w->x);
+    }
+    if (st == BIKE_OK) {
+        strcpy(w->name, w->x.var.name); /* 15 characters at most */
+        st = bike_io_strict_name(s, item(obj, "name"),
+                                 sub(k, sizeof(k), key, "name"), w->name,
+                                 sizeof(w->name));
+    }
+    w->vmax = BIKE_STUDY_VMAX;
+    if (st == BIKE_OK) {
+        st = bike_io_strict_number(s, item(obj, "vmax"),
+                                   sub(k, sizeof(k), key, "vmax"), 1e-9,
+                                   BIKE_SEARCH_MAX_VMAX, &w->vmax);
+    }
+    if (st == BIKE_OK) {
+        keys[0] = key;
+        keys[1] = sub(kv, sizeof(kv), key, "variable");
+        keys[2] = sub(kr, sizeof(kr), key, "range");
+        st = check_grids(s, f, &w->x, 1, keys);
+    }
+    return st;
+}
+
+static int parse_map(const bike_io_strict *s, const cJSON *obj,
+                     const char *key, bike_study_file *f, bike_study_map *m)
+{
+    char k[160], kx[160], ky[160], krx[160], kry[160];
+    const char *keys[4];
+    const cJSON *ax;
+    int st = bike_io_strict_keys(s, obj, key, MAP_KEYS);
+    int axis;
+
+    for (axis = 0; (st == BIKE_OK) && (axis < 2); axis++) {
+        const char *nm = (axis == 0) ? "x" : "y";
+        sub((axis == 0) ? kx : ky, sizeof(kx), key, nm);
+        ax = item(obj, nm);
+        if (ax == NULL) {
+            st = bike_io_strict_fail(s, (axis == 0) ? kx : ky,
+                                     "missing key ({\"variable\", "
+                                     "\"range\", \"points\"})");
+        } else {
+            st = bike_io_strict_keys(s, ax, (axis == 0) ? kx : ky,
+                                     AXIS_KEYS);
+        }
+        if (st == BIKE_OK) {
+            st = parse_grid(s, ax, (axis == 0) ? kx : ky, MAP_POINTS,
+                            (axis == 0) ? &m->x : &m->y);
+        }
+    }
+    if (st == BIKE_OK) {
+        (void)snprintf(m->name, sizeof(m->name), "%.20s_%.20s",
+                       m->x.var.name, m->y.var.name);
+        st = bike_io_strict_name(s, item(obj, "name"),
+                                 sub(k, sizeof(k), key, "name"), m->name,
+                                 sizeof(m->name));
+    }
+    m->vmax = BIKE_STUDY_VMAX;
+    if (st == BIKE_OK) {
+        st = bike_io_strict_number(s, item(obj, "vmax"),
+                                   sub(k, sizeof(k), key, "vmax"), 1e-9,
+                                   BIKE_SEARCH_MAX_VMAX, &m->vmax);
+    }
+    if (st == BIKE_OK) {
+        bike_study_grid g[2];
+        g[0] = m->x;
+        g[1] = m->y;
+        keys[0] = key;
+        keys[1] = sub(ky, sizeof(ky), key, "y.variable");
+        keys[2] = sub(krx, sizeof(krx), key, "x.range");
+        keys[3] = sub(kry, sizeof(kry), key, "y.range");
+        st = check_grids(s, f, g, 2, keys);
+    }
+    return st;
+}
+
+/* The front's "optimizer": overrides of its search's settings. */
+static int parse_front_opt(const bike_io_strict *s, const cJSON *obj,
+                           const char *key, bike_search_config *c)
+{
+    char k[160];
+    bike_err e2;
+    int st = bike_io_strict_keys(s, obj, key, FOPT_KEYS);
+
+    if (st == BIKE_OK) {
+        st = bike_io_strict_string(s, item(obj, "global"),
+                                   sub(k, sizeof(k), key, "global"),
+                                   c->global_alg, sizeof(c->global_alg));
+    }
+    if (st == BIKE_OK) {
+        st = bike_io_strict_string(s, item(obj, "local"),
+                                   sub(k, sizeof(k), key, "local"),
+                                   c->local_alg, sizeof(c->local_alg));
+    }
+    if (st == BIKE_OK) {
+        st = bike_io_strict_count(s, item(obj, "starts"),
+                                  sub(k, sizeof(k), key, "starts"), 1.0,
+                                  BIKE_SEARCH_MAX_STARTS, &c->starts);
+    }
+    if (st == BIKE_OK) {
+        st = bike_io_strict_count(s, item(obj, "max_evals"),
+                                  sub(k, sizeof(k), key, "max_evals"), 10.0,
+                                  BIKE_SEARCH_MAX_BUDGET, &c->max_evals);
+    }
+    if (st == BIKE_OK) {
+        st = bike_io_strict_number(s, item(obj, "local_fraction"),
+                                   sub(k, sizeof(k), key, "local_fraction"),
+                                   0.0, 0.999999, &c->local_fraction);
+    }
+    if (st == BIKE_OK) {
+        st = bike_io_strict_number(s, item(obj, "xtol_rel"),
+                                   sub(k, sizeof(k), key, "xtol_rel"), 0.0,
+                                   HUGE_VAL, &c->xtol_rel);
+    }
+    if (st == BIKE_OK) {
+        st = bike_io_strict_number(s, item(obj, "ftol_abs"),
+                                   sub(k, sizeof(k), key, "ftol_abs"), 0.0,
+                                   HUGE_VAL, &c->ftol_abs);
+    }
+    if ((st == BIKE_OK) && (bike_search_check_config(c, &e2) != BIKE_OK)) {
+        /* e2: "optimizer.global: rule" names the key under the front. */
+        const char *pre = "optimizer.";
+        char *colon = strchr(e2.msg, ':');
+        if ((colon != NULL) && (strncmp(e2.msg, pre, strlen(pre)) == 0)) {
+            *colon = '\0';
+            (void)snprintf(k, sizeof(k), "%.100s.%.40s", key,
+                           e2.msg + strlen(pre));
+            st = bike_io_strict_fail(s, k, "%s", colon + 2);
+        } else {
+            st = bike_io_strict_fail(s, key, "%s", e2.msg);
+        }
+    }
+    return st;
+}
+
+/* The goal of a front: a parameter of the search's objective or of a
+ * constraint row, or one of its variables. */
+static int find_goal(const bike_io_strict *s, const char *key,
+                     bike_study_front *fr)
+{
+    const bike_search_config *c = &fr->search.cfg;
+    const bike_search_objective_def *o = bike_search_objective_of(c);
+    const bike_search_constraint_def *rows;
+    char list[400];
+    size_t nrows, i, k, n = 0;
+
+    for (k = 0; (o != NULL) && (k < o->nparams); k++) {
+        if (strcmp(o->params[k].key, fr->goal) == 0) {
+            fr->kind = BIKE_GOAL_PARAM;
+            fr->param = &o->params[k];
+            return BIKE_OK;
+        }
+    }
+    rows = bike_search_constraints(&nrows);
+    for (i = 0; i < nrows; i++) {
+        for (k = 0; k < rows[i].nparams; k++) {
+            if (strcmp(rows[i].params[k].key, fr->goal) == 0) {
+                fr->kind = BIKE_GOAL_PARAM;
+                fr->param = &rows[i].params[k];
+                fr->constraint = 1;
+                return BIKE_OK;
+            }
+        }
+    }
+    for (i = 0; i < c->nvars; i++) {
+        if (strcmp(c->var[i].name, fr->goal) == 0) {
+            fr->kind = BIKE_GOAL_VARIABLE;
+            fr->var = i;
+            return BIKE_OK;
+        }
+    }
+    /* Not defined: say what is. */
+    list[0] = '\0';
+#define ADD(...)                                                            \
+    do {                                                                    \
+        if (n < sizeof(list)) {                                             \
+            int w_ = snprintf(list + n, sizeof(list) - n, __VA_ARGS__);     \
+            n += (w_ > 0) ? (size_t)w_ : 0;                                 \
+        }                                                                   \
+    } while (0)
+    ADD("objective:");
+    for (k = 0; (o != NULL) && (k < o->nparams); k++) {
+        ADD(" %s", o->params[k].key);
+    }
+    ADD("; constraints:");
+    for (i = 0; i < nrows; i++) {
+        for (k = 0; k < rows[i].nparams; k++) {
+            ADD(" %s", rows[i].params[k].key);
+        }
+    }
+    ADD("; variables:");
+    for (i = 0; i < c->nvars; i++) {
+        ADD(" %s", c->var[i].name);
+    }
+#undef ADD
+    return bike_io_strict_fail(s, key, "\"%s\" is not a goal of this "
+                                       "search (%s)",
+                               fr->goal, list);
+}
+
+static int parse_front(const bike_io_strict *s, const cJSON *obj,
+                       const char *key, const bike_study_file *f,
+                       bike_study_front *fr)
+{
+    char k[160], rel[512] = "", word[16];
+    const cJSON *it;
+    bike_search_config *cfg = NULL;
+    bike_err e2;
+    size_t e;
+    int st = bike_io_strict_keys(s, obj, key, FRONT_KEYS), ranged;
+
+    if (st != BIKE_OK) {
+        return st;
+    }
+    it = item(obj, "search");
+    if (it == NULL) {
+        return bike_io_strict_fail(s, sub(k, sizeof(k), key, "search"),
+                                   "missing key (path of a search config)");
+    }
+    st = bike_io_strict_string(s, it, sub(k, sizeof(k), key, "search"), rel,
+                               sizeof(rel));
+    if (st != BIKE_OK) {
+        return st;
+    }
+    if (resolve(s->path, rel, fr->search_path, sizeof(fr->search_path)) !=
+        0) {
+        return bike_io_strict_fail(s, k, "path too long");
+    }
+    if (bike_io_load_search(fr->search_path, &fr->search, &e2) != BIKE_OK) {
+        return bike_io_strict_fail(s, k, "%s", e2.msg);
+    }
+    if (f->has_seed) {
+        fr->search.cfg.seed = f->seed;
+    }
+    it = item(obj, "optimizer");
+    if (it != NULL) {
+        st = parse_front_opt(s, it, sub(k, sizeof(k), key, "optimizer"),
+                             &fr->search.cfg);
+        if (st != BIKE_OK) {
+            return st;
+        }
+    }
+    it = item(obj, "goal");
+    if (it == NULL) {
+        return bike_io_strict_fail(s, sub(k, sizeof(k), key, "goal"),
+                                   "missing key (what the lowest speed is "
+                                   "traded against, e.g. cruise_speed)");
+    }
+    st = bike_io_strict_string(s, it, sub(k, sizeof(k), key, "goal"),
+                               fr->goal, sizeof(fr->goal));
+    if (st == BIKE_OK) {
+        st = find_goal(s, k, fr);
+    }
+    if (st != BIKE_OK) {
+        return st;
+    }
+    ranged = (fr->kind == BIKE_GOAL_VARIABLE) ||
+             (fr->param->kind == BIKE_SPARAM_RANGE);
+    it = item(obj, "bound");
+    word[0] = '\0';
+    st = bike_io_strict_string(s, it, sub(k, sizeof(k), key, "bound"), word,
+                               sizeof(word));
+    if (st != BIKE_OK) {
+        return st;
+    }
+    if (ranged && (it == NULL)) {
+        return bike_io_strict_fail(s, k, "missing key: \"lower\" or "
+                                         "\"upper\" (which bound of %s the "
+                                         "levels set)",
+                                   fr->goal);
+    }
+    if (!ranged && (it != NULL)) {
+        return bike_io_strict_fail(s, k, "%s is a number, not a range: it "
+                                         "has no bound",
+                                   fr->goal);
+    }
+    if (ranged) {
+        if ((strcmp(word, "lower") != 0) && (strcmp(word, "upper") != 0)) {
+            return bike_io_strict_fail(s, k, "must be \"lower\" or "
+                                             "\"upper\"");
+        }
+        fr->bound = (strcmp(word, "upper") == 0);
+    }
+    fr->better = (fr->bound == 1) ? -1 : 1;
+    it = item(obj, "better");
+    st = bike_io_strict_string(s, it, sub(k, sizeof(k), key, "better"), word,
+                               sizeof(word));
+    if ((st == BIKE_OK) && (it != NULL)) {
+        if ((strcmp(word, "higher") != 0) && (strcmp(word, "lower") != 0)) {
+            return bike_io_strict_fail(s, k, "must be \"higher\" or "
+                                             "\"lower\" (which way the goal "
+                                             "is harder)");
+        }
+        fr->better = (strcmp(word, "higher") == 0) ? 1 : -1;
+    }
+    if (st != BIKE_OK) {
+        return st;
+    }
+    it = item(obj, "range");
+    if (it == NULL) {
+        return bike_io_strict_fail(s, sub(k, sizeof(k), key, "range"),
+                                   "missing key ([lower, upper] of the "
+                                   "goal's levels)");
+    }
+    st = bike_io_strict_pair(s, it, sub(k, sizeof(k), key, "range"), &fr->lo,
+                             &fr->hi);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    if (fr->lo == fr->hi) {
+        return bike_io_strict_fail(s, k, "empty grid: the lower and the "
+                                         "upper bound are equal");
+    }
+    fr->points = FRONT_POINTS;
+    st = bike_io_strict_count(s, item(obj, "points"),
+                              sub(k, sizeof(k), key, "points"), 0.0, 1e15,
+                              &fr->points);
+    if ((st == BIKE_OK) && (fr->points < 2)) {
+        st = bike_io_strict_fail(s, k, "empty grid: %zu point%s (at least "
+                                       "2)",
+                                 fr->points, (fr->points == 1) ? "" : "s");
+    }
+    if ((st == BIKE_OK) && (fr->points > 100000)) {
+        st = bike_io_strict_fail(s, k, "at most 100000 points (a search "
+                                       "each)");
+    }
+    if (st == BIKE_OK) {
+        (void)snprintf(fr->name, sizeof(fr->name), "%s", fr->goal);
+        st = bike_io_strict_name(s, item(obj, "name"),
+                                 sub(k, sizeof(k), key, "name"), fr->name,
+                                 sizeof(fr->name));
+    }
+    /* Both ends of the levels make valid searches. */
+    cfg = (st == BIKE_OK) ? malloc(sizeof(*cfg)) : NULL;
+    if ((st == BIKE_OK) && (cfg == NULL)) {
+        st = bike_err_set(s->err, BIKE_ENOMEM, "out of memory");
+    }
+    (void)sub(k, sizeof(k), key, "range");
+    for (e = 0; (st == BIKE_OK) && (e < 2); e++) {
+        double level = (e == 0) ? fr->lo : fr->hi;
+        if (bike_io_study_front_config(fr, level, cfg, &e2) != BIKE_OK) {
+            st = bike_io_strict_fail(s, k, "%s", e2.msg);
+        } else if (bike_search_check_config(cfg, &e2) != BIKE_OK) {
+            st = bike_io_strict_fail(s, k, "at level %.17g the search "
+                                           "breaks a rule: %s",
+                                     level, e2.msg);
+        }
+    }
+    free(cfg);
+    return st;
+}
+
+/* The array section[] of obj, each element parsed by fn. */
+typedef int (*item_fn)(const bike_io_strict *s, const cJSON *obj,
+                       const char *key, bike_study_file *f, size_t i);
+
+static int parse_list(const bike_io_strict *s, const cJSON *root,
+                      const char *section, bike_study_file *f, size_t *n,
+                      item_fn fn)
+{
+    const cJSON *arr = item(root, section), *e;
+    char key[64];
+    int st;
+
+    if (arr == NULL) {
+        return BIKE_OK;
+    }
+    if (!cJSON_IsArray(arr)) {
+        return bike_io_strict_fail(s, section, "must be an array of "
+                                               "objects");
+    }
+    if (cJSON_GetArraySize(arr) > BIKE_STUDY_MAX_ITEMS) {
+        return bike_io_strict_fail(s, section, "at most %d entries",
+                                   BIKE_STUDY_MAX_ITEMS);
+    }
+    cJSON_ArrayForEach(e, arr)
+    {
+        (void)snprintf(key, sizeof(key), "%s[%zu]", section, *n);
+        st = fn(s, e, key, f, *n);
+        if (st != BIKE_OK) {
+            return st;
+        }
+        (*n)++;
+    }
+    return BIKE_OK;
+}
+
+static int sweep_item(const bike_io_strict *s, const cJSON *obj,
+                      const char *key, bike_study_file *f, size_t i)
+{
+    size_t j;
+    int st = parse_sweep(s, obj, key, f, &f->sweep[i]);
+
+    for (j = 0; (st == BIKE_OK) && (j < i); j++) {
+        if (strcmp(f->sweep[j].name, f->sweep[i].name) == 0) {
+            char k[80];
+            st = bike_io_strict_fail(s, sub(k, sizeof(k), key, "name"),
+                                     "duplicate name \"%s\" (it names the "
+                                     "files sweep_%s.*)",
+                                     f->sweep[i].name, f->sweep[i].name);
+        }
+    }
+    return st;
+}
+
+static int map_item(const bike_io_strict *s, const cJSON *obj,
+                    const char *key, bike_study_file *f, size_t i)
+{
+    size_t j;
+    int st = parse_map(s, obj, key, f, &f->map[i]);
+
+    for (j = 0; (st == BIKE_OK) && (j < i); j++) {
+        if (strcmp(f->map[j].name, f->map[i].name) == 0) {
+            char k[80];
+            st = bike_io_strict_fail(s, sub(k, sizeof(k), key, "name"),
+                                     "duplicate name \"%s\" (it names the "
+                                     "files map_%s.*)",
+                                     f->map[i].name, f->map[i].name);
+        }
+    }
+    return st;
+}
+
+static int front_item(const bike_io_strict *s, const cJSON *obj,
+                      const char *key, bike_study_file *f, size_t i)
+{
+    size_t j;
+    int st = parse_front(s, obj, key, f, &f->front[i]);
+
+    for (j = 0; (st == BIKE_OK) && (j < i); j++) {
+        if (strcmp(f->front[j].name, f->front[i].name) == 0) {
+            char k[80];
+            st = bike_io_strict_fail(s, sub(k, sizeof(k), key, "name"),
+                                     "duplicate name \"%s\" (it names the "
+                                     "files front_%s.* and fronts/%s_*)",
+                                     f->front[i].name, f->front[i].name,
+                                     f->front[i].name);
+        }
+    }
+    return st;
+}
+
+int bike_io_parse_study(const char *text, size_t len, const char *path,
+                        bike_study_file *f, bike_err *err)
+{
+    bike_io_strict s = {path, err};
+    cJSON *root = NULL;
+    const cJSON *it;
+    char rel[512] = "";
+    bike_err e2;
+    double seed;
+    int st;
+
+    memset(f, 0, sizeof(*f));
+    f->threads = BIKE_SEARCH_THREADS;
+    st = bike_io_strict_parse(&s, text, len, &root);
+#define TRY(x)                                                              \
+    do {                                                                    \
+        if ((st == BIKE_OK) && ((st = (x)) != BIKE_OK)) {                   \
+            goto done;                                                      \
+        }                                                                   \
+    } while (0)
+    TRY(bike_io_strict_keys(&s, root, "", TOP_KEYS));
+    TRY(bike_io_strict_string(&s, item(root, "name"), "name", f->name,
+                              sizeof(f->name)));
+    if (item(root, "name") != NULL) {
+        TRY(bike_io_strict_name(&s, item(root, "name"), "name", f->name,
+                                sizeof(f->name)));
+    } else {
+        const char *b = strrchr(path, '/');
+        size_t n;
+        b = (b != NULL) ? b + 1 : path;
+        n = strcspn(b, ".");
+        n = (n < sizeof(f->name)) ? n : sizeof(f->name) - 1;
+        memcpy(f->name, b, n);
+        f->name[n] = '\0';
+    }
+    TRY(bike_io_strict_string(&s, item(root, "description"), "description",
+                              f->description, sizeof(f->description)));
+    TRY(bike_io_strict_count(&s, item(root, "threads"), "threads", 1.0,
+                             BIKE_STUDY_MAX_THREADS, &f->threads));
+    it = item(root, "seed");
+    if (it != NULL) {
+        seed = 0.0;
+        TRY(bike_io_strict_number(&s, it, "seed", 0.0, 4294967295.0, &seed));
+        if (seed != floor(seed)) {
+            TRY(bike_io_strict_fail(&s, "seed", "must be a whole number "
+                                                "from 0 to 4294967295"));
+        }
+        f->has_seed = 1;
+        f->seed = (unsigned long)seed;
+    }
+    it = item(root, "base");
+    if (it != NULL) {
+        TRY(bike_io_strict_string(&s, it, "base", rel, sizeof(rel)));
+        if (resolve(path, rel, f->base_path, sizeof(f->base_path)) != 0) {
+            TRY(bike_io_strict_fail(&s, "base", "path too long"));
+        }
+        if (bike_io_load_design(f->base_path, &f->base, &e2) != BIKE_OK) {
+            TRY(bike_io_strict_fail(&s, "base", "%s", e2.msg));
+        }
+        f->has_base = 1;
+    }
+    if (!f->has_base &&
+        ((item(root, "sweeps") != NULL) || (item(root, "maps") != NULL))) {
+        TRY(bike_io_strict_fail(&s, "base", "missing key (the base design "
+                                            "of the sweeps and maps)"));
+    }
+    TRY(parse_list(&s, root, "sweeps", f, &f->nsweeps, sweep_item));
+    TRY(parse_list(&s, root, "maps", f, &f->nmaps, map_item));
+    TRY(parse_list(&s, root, "fronts", f, &f->nfronts, front_item));
+    if (f->nsweeps + f->nmaps + f->nfronts == 0) {
+        TRY(bike_io_strict_fail(&s, "sweeps", "a study needs at least one "
+                                              "sweep, map or front"));
+    }
+    TRY(bike_io_study_memory(f, path, f->threads, NULL, err));
+#undef TRY
+done:
+    cJSON_Delete(root);
+    return st;
+}
+
+int bike_io_load_study(const char *path, bike_study_file *f, bike_err *err)
+{
+    char *text;
+    size_t len;
+    int st = bike_io_read_file(path, &text, &len, err);
+
+    if (st != BIKE_OK) {
+        return (st == BIKE_EIO) ? BIKE_EINVAL : st;
+    }
+    st = bike_io_parse_study(text, len, path, f, err);
+    free(text);
+    return st;
+}
