@@ -155,13 +155,16 @@ int bike_io_study_front_config(const bike_study_front *f, double level,
 
 static const char *bytes_text(char *buf, size_t cap, double b)
 {
-    if (b >= 1024.0 * 1024.0 * 1024.0) {
-        (void)snprintf(buf, cap, "%.3g GiB", b / (1024.0 * 1024.0 * 1024.0));
-    } else if (b >= 1024.0 * 1024.0) {
-        (void)snprintf(buf, cap, "%.3g MiB", b / (1024.0 * 1024.0));
-    } else {
-        (void)snprintf(buf, cap, "%.3g kiB", b / 1024.0);
+    static const char *const UNIT[] = {"kiB", "MiB", "GiB", "TiB"};
+    size_t u = 0;
+
+    b /= 1024.0;
+    while ((b >= 1024.0) && (u + 1 < sizeof(UNIT) / sizeof(UNIT[0]))) {
+        b /= 1024.0;
+        u++;
     }
+    (void)snprintf(buf, cap, (b >= 100.0) ? "%.0f %s" : "%.3g %s", b,
+                   UNIT[u]);
     return buf;
 }
 

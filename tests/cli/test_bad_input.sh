@@ -85,6 +85,7 @@ while IFS="$tab" read -r file args code msg; do
 done < "$TMP/cases"
 echo "summary: bad-input corpus: $n cases, $skipped skipped ($(grep -c '^design_' "$bad/MANIFEST") design files," \
      "$(grep -c '^config_' "$bad/MANIFEST") search configs," \
+     "$(grep -c '^study_' "$bad/MANIFEST") study configs," \
      "$(grep -c '^import_' "$bad/MANIFEST") import files," \
      "$(grep -c '^@' "$bad/MANIFEST") made at test time)"
 [ $((n - skipped)) -ge 60 ] || echo "note: only $((n - skipped)) cases ran"
