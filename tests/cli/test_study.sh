@@ -1,0 +1,137 @@
+#!/bin/sh
+# CLI tests of `bikedesign study`: a tiny study (a trail sweep through the
+# benchmark's own trail, a trail x tilt map, a front of three small
+# searches) run with 1 and 3 threads, and under `mpirun -np 2` and
+# `-np 3` (oversubscribed, as root where needed), whose result folders
+# must be byte for byte the same; the benchmark's speeds at its own trail
+# (Meijaard et al. 2007, Table 2a: 4.29238253634111 and 6.02426201538837
+# m/s); --json against summary.json; the front's design files loaded by
+# `eig`; that plain bikedesign links no MPI and refuses an MPI launch it
+# cannot hand on; bad input under mpirun reported once.
+. "$(dirname "$0")/lib.sh"
+D=$(cd "$(dirname "$0")/../../designs" && pwd)
+T=$(cd "$(dirname "$0")/.." && pwd)
+MPIBIN=$(dirname "$BIKE")/bikedesign-mpi
+OMPI_ALLOW_RUN_AS_ROOT=1
+OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_ALLOW_RUN_AS_ROOT OMPI_ALLOW_RUN_AS_ROOT_CONFIRM
+
+same() {
+    if [ "$2" = "$3" ]; then ok "$1"; else not_ok "$1" "got '$2', want '$3'"; fi
+}
+
+# same_dir NAME A B: the two result folders hold the same files, byte for
+# byte.
+same_dir() {
+    if diff -r "$2" "$3" > "$TMP/diff" 2>&1; then ok "$1"; else
+        not_ok "$1" "$(head -c 400 "$TMP/diff")"; fi
+}
+
+cat > "$TMP/tiny.json" << EOF
+{"name": "tiny", "base": "$D/benchmark.json", "threads": 2,
+ "sweeps": [{"name": "trail", "variable": "c", "range": [0.0, 0.2],
+             "points": 21}],
+ "maps": [{"x": {"variable": "c", "range": [-0.02, 0.2], "points": 12},
+           "y": {"variable": "lambda", "range": [0.0, 0.6], "points": 9}}],
+ "fronts": [{"name": "cruise", "search": "$T/data/study_search.json",
+             "goal": "cruise_speed", "range": [4.5, 6.5], "points": 3}]}
+EOF
+
+expect_exit "--help exit 0" 0 "$BIKE" study --help
+if grep -q "^Usage: bikedesign study" "$TMP/out"; then ok "--help on stdout"; else
+    not_ok "--help on stdout" "$(head -c 200 "$TMP/out")"; fi
+expect_exit "no config exit 2" 2 "$BIKE" study
+
+# --- one process ----------------------------------------------------------------
+expect_exit "tiny study, 1 thread, --json" 0 "$BIKE" study "$TMP/tiny.json" \
+    --out "$TMP/t1" --threads 1 --json
+cp "$TMP/out" "$TMP/t1.json"
+expect_err "human text on stderr with --json" "front cruise: 3 points"
+for f in sweep_trail.csv sweep_trail.png sweep_trail.svg map_c_lambda.csv \
+    map_c_lambda.png front_cruise.csv front_cruise.png \
+    front_cruise_designs.png fronts/cruise_00.json fronts/cruise_02.json \
+    report.md summary.json; do
+    if [ -s "$TMP/t1/$f" ]; then ok "wrote $f"; else not_ok "wrote $f" "missing"; fi
+done
+check=$(python3 - "$TMP/t1.json" "$TMP/t1/summary.json" "$TMP/t1" << 'EOF'
+import csv, json, sys
+d = json.load(open(sys.argv[1])); s = json.load(open(sys.argv[2]))
+bad = []
+if d.pop("out", None) != sys.argv[3]: bad.append("out")
+if d != s: bad.append("--json differs from summary.json")
+w = s["sweeps"][0]
+if len(w["results"]) != 21: bad.append("sweep points")
+p = w["results"][8]          # c = 0.08 m, the benchmark's own trail
+if abs(p["value"] - 0.08) > 1e-15: bad.append("grid value")
+if abs(p["weave_speed"] - 4.29238253634111) > 1e-12: bad.append("weave")
+if abs(p["capsize_speed"] - 6.02426201538837) > 1e-12: bad.append("capsize")
+rows = list(csv.DictReader(open(sys.argv[3] + "/sweep_trail.csv")))
+if len(rows) != 21 or abs(float(rows[8]["weave_speed"]) - p["weave_speed"]) > 0:
+    bad.append("sweep csv")
+m = s["maps"][0]
+if m["stable_points"] + m["none_points"] + m["unrealizable_points"] != 108:
+    bad.append("map counts")
+if m["none_points"] == 0 or m["stable_points"] == 0: bad.append("map mixed")
+rows = list(csv.DictReader(open(sys.argv[3] + "/map_c_lambda.csv")))
+if len(rows) != 108: bad.append("map csv rows")
+f = s["fronts"][0]
+if [r["level"] for r in f["results"]] != [4.5, 5.5, 6.5]: bad.append("levels")
+if not all(r["feasible"] for r in f["results"]): bad.append("feasible")
+print(" ".join(bad) if bad else "ok")
+EOF
+)
+same "summary.json, --json, CSV and the benchmark's speeds" "$check" ok
+
+# A front design is a design file every command loads: eig finds the
+# speed the study reported.
+expect_exit "eig loads fronts/cruise_01.json" 0 "$BIKE" eig \
+    "$TMP/t1/fronts/cruise_01.json" --json
+check=$(python3 - "$TMP/out" "$TMP/t1/summary.json" << 'EOF'
+import json, sys
+e = json.load(open(sys.argv[1])); s = json.load(open(sys.argv[2]))
+want = s["fronts"][0]["results"][1]["lowest_stable_speed"]
+print("ok" if abs(e["lowest_stable_speed"] - want) <= 1e-12 * want else
+      "eig %r, study %r" % (e["lowest_stable_speed"], want))
+EOF
+)
+same "the front design's lowest stable speed" "$check" ok
+
+expect_exit "tiny study, 3 threads" 0 "$BIKE" study "$TMP/tiny.json" \
+    --out "$TMP/t3" --threads 3 --quiet
+same_dir "1 and 3 threads write the same bytes" "$TMP/t1" "$TMP/t3"
+
+# --- MPI ------------------------------------------------------------------------
+if command -v ldd > /dev/null 2>&1; then
+    same "plain bikedesign links no MPI" \
+        "$(ldd "$BIKE" | grep -c 'libmpi')" 0
+fi
+mkdir -p "$TMP/solo"
+cp "$BIKE" "$TMP/solo/bikedesign"
+OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0 expect_exit \
+    "an MPI launch without bikedesign-mpi: exit 2" 2 \
+    "$TMP/solo/bikedesign" study "$TMP/tiny.json" --out "$TMP/solo/out"
+expect_err "... and says why" "built without MPI"
+[ -e "$TMP/solo/out" ] && not_ok "... and writes nothing" "$TMP/solo/out exists"
+
+if [ -x "$MPIBIN" ] && command -v mpirun > /dev/null 2>&1; then
+    expect_exit "bikedesign-mpi without mpirun" 0 "$MPIBIN" study \
+        "$TMP/tiny.json" --out "$TMP/m0" --threads 2 --quiet
+    same_dir "bikedesign-mpi alone writes the same bytes" "$TMP/t1" "$TMP/m0"
+    expect_exit "mpirun -np 2" 0 mpirun --oversubscribe -np 2 "$BIKE" study \
+        "$TMP/tiny.json" --out "$TMP/m2" --threads 1 --quiet
+    same "... on 2 ranks" "$(grep -c 'jobs on 2 ranks' "$TMP/out")" 1
+    same_dir "mpirun -np 2 writes the same bytes" "$TMP/t1" "$TMP/m2"
+    expect_exit "mpirun -np 3, 2 threads each" 0 mpirun --oversubscribe \
+        -np 3 "$BIKE" study "$TMP/tiny.json" --out "$TMP/m3" --threads 2
+    same_dir "mpirun -np 3 writes the same bytes" "$TMP/t1" "$TMP/m3"
+    same "... one rank prints" "$(grep -c '^study: tiny' "$TMP/out")" 1
+    printf '{"sweeps": []}' > "$TMP/bad.json"
+    expect_exit "mpirun -np 2, bad config: exit 2" 2 mpirun --oversubscribe \
+        -np 2 "$BIKE" study "$TMP/bad.json" --out "$TMP/mbad"
+    same "... said once" "$(grep -c 'bikedesign: study:' "$TMP/err")" 1
+    [ -e "$TMP/mbad" ] && not_ok "... nothing written" "$TMP/mbad exists"
+else
+    echo "summary: study: the MPI runs skipped (no $MPIBIN or no mpirun:" \
+        "build with libopenmpi-dev)"
+fi
+finish
