@@ -32,6 +32,7 @@ int bike_cmd_import(int argc, char **argv);
 int bike_cmd_export(int argc, char **argv);
 int bike_cmd_gallery(int argc, char **argv);
 int bike_cmd_sensitivity(int argc, char **argv);
+int bike_cmd_study(int argc, char **argv);
 
 /* "bikedesign 0.1.0" or "bikedesign 0.1.0 (git e98a2c1-dirty)": the
  * VERSION file and, when the build ran in a git checkout, git describe.

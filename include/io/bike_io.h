@@ -170,6 +170,12 @@ FILE *bike_out_reopen(bike_out *out, const char *name, bike_err *err);
 int bike_out_write(bike_out *out, const char *name, const char *text,
                    bike_err *err);
 
+/* Creates the folder name (one level, e.g. "fronts") in the staging
+ * folder, for files opened as "name/FILE"; an existing one is fine.  The
+ * marker lists it ("dir: name"), so that the folder is replaced or
+ * cleaned up whole like the files. */
+int bike_out_mkdir(bike_out *out, const char *name, bike_err *err);
+
 /* Writes the marker, flushes every file to the disk (a late write error
  * names its file) and publishes the folder (see above), then frees out.
  * A destination that changed meanwhile is checked again; a publish racing

@@ -58,6 +58,7 @@
 #define PROOF_HEAD "bikedesign staging folder"
 #define LEGACY_HEAD "This folder was written by bikedesign"
 #define OUT_MAX_FILES 256 /* files in one result folder */
+#define OUT_MAX_DIRS 8     /* its subfolders (one level: "fronts") */
 #define OUT_MAX_ACTIVE 8  /* result folders open at once in a process */
 #define PUBLISH_TRIES 32  /* a publish that keeps racing gives up */
 #define MARKER_MAX (OUT_MAX_FILES * (BIKE_OUT_NAME_MAX + 8) + 1024)
@@ -230,9 +231,22 @@ typedef struct marker {
     char target[NAME_MAX + 1];
     long pid;
     unsigned long long start;
-    size_t nfiles;
+    size_t nfiles, ndirs;
     char files[OUT_MAX_FILES][BIKE_OUT_NAME_MAX + 1];
+    char dirs[OUT_MAX_DIRS][BIKE_OUT_NAME_MAX + 1];
 } marker;
+
+static int marker_lists_dir(const marker *m, const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < m->ndirs; i++) {
+        if (strcmp(m->dirs[i], name) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
 
 static int marker_lists(const marker *m, const char *name)
 {
@@ -295,6 +309,12 @@ static void marker_read(int dfd, const char *name, const char *head,
                    (m->nfiles < OUT_MAX_FILES) &&
                    (strlen(v) <= BIKE_OUT_NAME_MAX)) {
             memcpy(m->files[m->nfiles++], v, strlen(v) + 1);
+        } else if ((strncmp(line, "dir: ", 5) == 0) &&
+                   (m->ndirs < OUT_MAX_DIRS) &&
+                   (strlen(v) <= BIKE_OUT_NAME_MAX) &&
+                   (strchr(v, '/') == NULL) && (v[0] != '.') &&
+                   (v[0] != '\0')) {
+            memcpy(m->dirs[m->ndirs++], v, strlen(v) + 1);
         } else if (strcmp(line, "end") == 0) {
             m->complete = 1;
         }
@@ -319,6 +339,41 @@ typedef struct folder_info {
     mode_t mode;                     /* NOTDIR: what it is */
     int err;                         /* errno when it cannot be read */
 } folder_info;
+
+/* Whether the subfolder name of dfd holds only regular files that m lists
+ * as "name/FILE". */
+static int subdir_ours(int dfd, const char *name, const marker *m)
+{
+    char full[2 * BIKE_OUT_NAME_MAX + 2];
+    struct dirent *e;
+    int sfd = openat(dfd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW |
+                                    O_CLOEXEC);
+    DIR *d = (sfd >= 0) ? fdopendir(sfd) : NULL;
+    int ours = (d != NULL);
+
+    if ((d == NULL) && (sfd >= 0)) {
+        close(sfd);
+    }
+    while (ours && ((e = readdir(d)) != NULL)) {
+        struct stat es;
+        if ((strcmp(e->d_name, ".") == 0) || (strcmp(e->d_name, "..") == 0)) {
+            continue;
+        }
+        if (strlen(name) + strlen(e->d_name) + 1 >= sizeof(full)) {
+            ours = 0; /* too long to be a name the marker lists */
+            break;
+        }
+        memcpy(full, name, strlen(name));
+        full[strlen(name)] = '/';
+        memcpy(full + strlen(name) + 1, e->d_name, strlen(e->d_name) + 1);
+        ours = (fstatat(dirfd(d), e->d_name, &es, AT_SYMLINK_NOFOLLOW) == 0) &&
+               S_ISREG(es.st_mode) && marker_lists(m, full);
+    }
+    if (d != NULL) {
+        closedir(d);
+    }
+    return ours;
+}
 
 /* Examines name in folder pfd without following links.  Returns 0, or -1
  * with fi->err set when it cannot be read. */
@@ -373,7 +428,11 @@ static int folder_examine(int pfd, const char *name, folder_info *fi)
         }
         if (fi->m.present &&
             (fstatat(dirfd(d), s, &es, AT_SYMLINK_NOFOLLOW) == 0) &&
-            S_ISREG(es.st_mode) && (fi->m.legacy || marker_lists(&fi->m, s))) {
+            ((S_ISREG(es.st_mode) &&
+              (fi->m.legacy || marker_lists(&fi->m, s))) ||
+             (S_ISDIR(es.st_mode) && !fi->m.legacy &&
+              marker_lists_dir(&fi->m, s) &&
+              subdir_ours(dirfd(d), s, &fi->m)))) {
             continue;
         }
         if (fi->kind != FOLDER_FOREIGN) {
@@ -424,6 +483,9 @@ static void folder_remove_ours(int pfd, const char *name,
             (void)unlinkat(dfd, fi->m.files[i], 0);
         }
     }
+    for (i = 0; i < fi->m.ndirs; i++) {
+        (void)unlinkat(dfd, fi->m.dirs[i], AT_REMOVEDIR); /* if empty */
+    }
     (void)unlinkat(dfd, MARKER, 0);
     close(dfd);
     (void)unlinkat(pfd, name, AT_REMOVEDIR);
@@ -449,6 +511,8 @@ struct bike_out {
     char path[PATH_MAX];         /* scratch of bike_out_path */
     atomic_int nfiles;           /* files[0 .. nfiles - 1] are staged */
     out_file files[OUT_MAX_FILES];
+    atomic_int ndirs;            /* dirs[0 .. ndirs - 1]: subfolders */
+    char dirs[OUT_MAX_DIRS][BIKE_OUT_NAME_MAX + 1];
 };
 
 /* The open result folders, for the signal handler. */
@@ -488,6 +552,9 @@ static void stage_remove(const bike_out *out)
     if (out->stage_fd >= 0) {
         for (i = 0; i < n; i++) {
             (void)unlinkat(out->stage_fd, out->files[i].name, 0);
+        }
+        for (i = 0; i < atomic_load(&out->ndirs); i++) {
+            (void)unlinkat(out->stage_fd, out->dirs[i], AT_REMOVEDIR);
         }
         (void)unlinkat(out->stage_fd, MARKER, 0);
         (void)unlinkat(out->stage_fd, PROOF, 0);
@@ -641,6 +708,9 @@ static void stage_remove_stale(int pfd, const char *name)
                 S_ISREG(sb.st_mode)) {
                 (void)unlinkat(dfd, m->files[i], 0);
             }
+        }
+        for (i = 0; i < m->ndirs; i++) {
+            (void)unlinkat(dfd, m->dirs[i], AT_REMOVEDIR); /* if empty */
         }
         (void)unlinkat(dfd, MARKER, 0);
         (void)unlinkat(dfd, PROOF, 0);
@@ -911,6 +981,66 @@ static int file_index(const bike_out *out, const char *name)
     return -1;
 }
 
+/* A plain name not starting with '.', or "SUB/NAME" with SUB made by
+ * bike_out_mkdir. */
+static int name_ok(const bike_out *out, const char *name)
+{
+    const char *slash = strchr(name, '/');
+    int i;
+
+    if (slash == NULL) {
+        return name[0] != '.';
+    }
+    if ((slash[1] == '\0') || (slash[1] == '.') ||
+        (strchr(slash + 1, '/') != NULL)) {
+        return 0;
+    }
+    for (i = 0; i < atomic_load(&out->ndirs); i++) {
+        size_t k = strlen(out->dirs[i]);
+        if (((size_t)(slash - name) == k) &&
+            (strncmp(name, out->dirs[i], k) == 0)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int bike_out_mkdir(bike_out *out, const char *name, bike_err *err)
+{
+    char sb[2 * SHOW], line[BIKE_OUT_NAME_MAX + 16];
+    const char *d = show(out->dir, sb, sizeof(sb));
+    size_t n = strlen(name);
+    int i, k = atomic_load(&out->ndirs);
+
+    if ((n == 0) || (n > BIKE_OUT_NAME_MAX / 2) || (name[0] == '.') ||
+        (strchr(name, '/') != NULL)) {
+        return bike_err_set(err, BIKE_EINVAL, "%s/%.64s: not a plain folder "
+                            "name", d, name);
+    }
+    for (i = 0; i < k; i++) {
+        if (strcmp(out->dirs[i], name) == 0) {
+            return BIKE_OK;
+        }
+    }
+    if (k >= OUT_MAX_DIRS) {
+        return bike_err_set(err, BIKE_EIO, "%s: more than %d subfolders", d,
+                            OUT_MAX_DIRS);
+    }
+    /* Listed in the proof before it exists (see bike_out_fopen). */
+    (void)snprintf(line, sizeof(line), "dir: %s\n", name);
+    if (proof_append(out, line, 0) != 0) {
+        return bike_err_set(err, BIKE_EIO, "%s/%s: cannot write: %s", d, name,
+                            strerror(errno));
+    }
+    memcpy(out->dirs[k], name, n + 1);
+    atomic_store(&out->ndirs, k + 1);
+    if ((mkdirat(out->stage_fd, name, 0755) != 0) && (errno != EEXIST)) {
+        return bike_err_set(err, BIKE_EIO, "%s/%s: cannot create: %s", d, name,
+                            strerror(errno));
+    }
+    return BIKE_OK;
+}
+
 FILE *bike_out_fopen(bike_out *out, const char *name, bike_err *err)
 {
     static const cookie_io_functions_t IO = {NULL, cookie_write, NULL,
@@ -922,8 +1052,7 @@ FILE *bike_out_fopen(bike_out *out, const char *name, bike_err *err)
     FILE *f;
     int idx;
 
-    if ((n == 0) || (n > BIKE_OUT_NAME_MAX) || (name[0] == '.') ||
-        (strchr(name, '/') != NULL)) {
+    if ((n == 0) || (n > BIKE_OUT_NAME_MAX) || !name_ok(out, name)) {
         bike_err_set(err, BIKE_EINVAL, "%s/%.64s: not a file name of a "
                      "result folder", d, name);
         return NULL;
@@ -1067,6 +1196,10 @@ static int marker_write(bike_out *out, bike_err *err)
                             "again (another command needs --force)\n"
                             "command: %s\n",
                             out->command, out->command);
+    for (i = 0; i < (size_t)atomic_load(&out->ndirs); i++) {
+        len += (size_t)snprintf(text + len, MARKER_MAX - len, "dir: %s\n",
+                                out->dirs[i]);
+    }
     for (i = 0; i < n; i++) {
         len += (size_t)snprintf(text + len, MARKER_MAX - len, "file: %s\n",
                                 sorted[i].name);
@@ -1107,6 +1240,20 @@ static int stage_sync(bike_out *out, bike_err *err)
             return bike_err_set(err, BIKE_EIO, "%s/%s: cannot write: %s",
                                 show(out->dir, sb, sizeof(sb)),
                                 out->files[i].name, strerror(e));
+        }
+        close(fd);
+    }
+    for (i = 0; i < atomic_load(&out->ndirs); i++) {
+        int fd = openat(out->stage_fd, out->dirs[i],
+                        O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if ((fd < 0) || (fsync(fd) != 0)) {
+            int e = errno;
+            if (fd >= 0) {
+                close(fd);
+            }
+            return bike_err_set(err, BIKE_EIO, "%s/%s: cannot write: %s",
+                                show(out->dir, sb, sizeof(sb)), out->dirs[i],
+                                strerror(e));
         }
         close(fd);
     }
