@@ -750,6 +750,223 @@ static void test_margin_set(void **state)
     bike_eig_ws_free(ws);
 }
 
+
+/* The exact margin set (bike_eig_stable_exact_margin) against the sweep
+ * margin set (bike_eig_stable_margin_each: dgeev on a grid, bisected to
+ * 1e-13 m/s), an independent method.  The benchmark (Meijaard et al. 2007
+ * parameters): sigma = 0 is the plain exact set bit for bit; sigma =
+ * 1e-12 1/s, through the shifted polynomials, lies within 1e-9 m/s of it;
+ * sigma = 0.1 and 0.2 1/s agree with the sweep to 1e-9 m/s, end where
+ * max Re = -sigma (dgeev, 1e-9 1/s) with the weave (a complex pair) below
+ * and the capsize root above; sigma = 0.5 1/s leaves an interval
+ * [4.7133, 4.7370] m/s, narrower than the sweep's 0.05 m/s grid (which
+ * misses it) but checked by dgeev; sigma = 1 1/s leaves nothing.  Errors:
+ * sigma < 0 and NaN. */
+static void test_margin_exact_benchmark(void **state)
+{
+    static const double SIG[] = {0.1, 0.2};
+    bike_model m;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_stable_list l = {0, 0, NULL};
+    bike_stable_set ex, mg;
+    bike_err err;
+    double mr;
+    size_t i;
+    int k;
+
+    (void)state;
+    benchmark_model(&m);
+    for (k = 0; k < 2; k++) {
+        double vmax = (k == 0) ? HUGE_VAL : 20.0;
+        assert_int_equal(bike_eig_stable_exact(&m, 0.0, vmax, &ex, &err),
+                         BIKE_OK);
+        memset(&mg, 0xa5, sizeof(mg));
+        assert_int_equal(bike_eig_stable_exact_margin(&m, 0.0, 0.0, vmax,
+                                                      &mg, &err),
+                         BIKE_OK);
+        assert_int_equal(mg.n, ex.n);
+        assert_memory_equal(mg.iv, ex.iv, ex.n * sizeof(ex.iv[0]));
+    }
+    assert_int_equal(bike_eig_stable_exact_margin(&m, 1e-12, 0.0, HUGE_VAL,
+                                                  &mg, &err),
+                     BIKE_OK);
+    assert_int_equal(mg.n, 1);
+    assert_close(mg.iv[0].lo, ex.iv[0].lo, 0.0, 1e-9);
+    assert_close(mg.iv[0].hi, ex.iv[0].hi, 0.0, 1e-9);
+    assert_true(mg.iv[0].lo > ex.iv[0].lo);
+    assert_true(mg.iv[0].hi < ex.iv[0].hi);
+    for (i = 0; i < 2; i++) {
+        l.n = 0;
+        assert_int_equal(bike_eig_stable_exact_margin(&m, SIG[i], 0.0,
+                                                      HUGE_VAL, &mg, &err),
+                         BIKE_OK);
+        assert_int_equal(bike_eig_stable_margin_each(ws, &m, SIG[i], 20.0,
+                                                     401, 1e-13, collect, &l,
+                                                     &err),
+                         BIKE_OK);
+        assert_int_equal(mg.n, 1);
+        assert_int_equal(l.n, 1);
+        assert_close(mg.iv[0].lo, l.iv[0].lo, 0.0, 1e-9);
+        assert_close(mg.iv[0].hi, l.iv[0].hi, 0.0, 1e-9);
+        assert_int_equal(mg.iv[0].lo_kind, BIKE_BOUND_WEAVE);
+        assert_int_equal(mg.iv[0].hi_kind, BIKE_BOUND_CAPSIZE);
+        for (k = 0; k < 2; k++) {
+            double v = (k == 0) ? mg.iv[0].lo : mg.iv[0].hi;
+            assert_int_equal(bike_eig_max_real(ws, &m, v, &mr), BIKE_OK);
+            assert_close(mr, -SIG[i], 0.0, 1e-9);
+        }
+    }
+    l.n = 0;
+    assert_int_equal(bike_eig_stable_exact_margin(&m, 0.5, 0.0, HUGE_VAL,
+                                                  &mg, &err),
+                     BIKE_OK);
+    assert_int_equal(bike_eig_stable_margin_each(ws, &m, 0.5, 20.0, 401,
+                                                 1e-13, collect, &l, &err),
+                     BIKE_OK);
+    assert_int_equal(l.n, 0);
+    assert_int_equal(mg.n, 1);
+    assert_close(mg.iv[0].lo, 4.7133, 0.0, 1e-4);
+    assert_close(mg.iv[0].hi, 4.7370, 0.0, 1e-4);
+    assert_int_equal(bike_eig_max_real(ws, &m, 0.5 * (mg.iv[0].lo +
+                                                      mg.iv[0].hi),
+                                       &mr),
+                     BIKE_OK);
+    assert_true(mr < -0.5);
+    assert_int_equal(bike_eig_stable_exact_margin(&m, 1.0, 0.0, HUGE_VAL,
+                                                  &mg, &err),
+                     BIKE_OK);
+    assert_int_equal(mg.n, 0);
+    assert_int_equal(bike_eig_stable_exact_margin(&m, -0.1, 0.0, HUGE_VAL,
+                                                  &mg, &err),
+                     BIKE_EINVAL);
+    assert_int_equal(bike_eig_stable_exact_margin(&m, nan(""), 0.0,
+                                                  HUGE_VAL, &mg, &err),
+                     BIKE_EINVAL);
+    bike_stable_list_free(&l);
+    bike_eig_ws_free(ws);
+}
+
+/* Random designs (bike_test_rand.h), sigma = 0.05, 0.3 and 1 1/s over
+ * [0, 20] m/s: the exact margin set lies inside the plain exact set and
+ * shrinks as sigma grows; against the sweep margin set on 1001 points,
+ * every interval of one has a partner in the other with both ends within
+ * 1e-7 m/s, except intervals narrower than two grid cells that the sweep
+ * misses (each checked by dgeev at its midpoint: max Re < -sigma); at
+ * every exact end inside the range max Re = -sigma to 1e-7 1/s. */
+static int set_contains(const bike_stable_set *s, double lo, double hi)
+{
+    size_t i;
+
+    for (i = 0; i < s->n; i++) {
+        if ((lo >= s->iv[i].lo) && (hi <= s->iv[i].hi)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static void test_margin_exact_random(void **state)
+{
+    enum { NDESIGN = 240, POINTS = 1001 };
+    static const double SIG[3] = {0.05, 0.3, 1.0};
+    const double cell = 20.0 / (double)(POINTS - 1);
+    uint64_t seed = 20240613u; /* fixed */
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_stable_list l = {0, 0, NULL};
+    size_t d, nonempty = 0, compared = 0, missed = 0, ends = 0;
+    double worst = 0.0;
+
+    (void)state;
+    for (d = 0; d < NDESIGN; d++) {
+        bike_params p;
+        bike_model m;
+        bike_err err;
+        bike_stable_set ex, mg[3];
+        size_t i, j, k;
+        rand_design(&seed, &p);
+        if ((bike_params_check(&p, &err) != BIKE_OK) ||
+            (bike_model_from_params(&p, &m, &err) != BIKE_OK)) {
+            continue;
+        }
+        assert_int_equal(bike_eig_stable_exact(&m, 0.0, 20.0, &ex, &err),
+                         BIKE_OK);
+        for (k = 0; k < 3; k++) {
+            assert_int_equal(bike_eig_stable_exact_margin(&m, SIG[k], 0.0,
+                                                          20.0, &mg[k], &err),
+                             BIKE_OK);
+            nonempty += (mg[k].n > 0);
+            for (i = 0; i < mg[k].n; i++) {
+                const bike_interval *iv = &mg[k].iv[i];
+                assert_true(iv->lo < iv->hi);
+                assert_true(set_contains(&ex, iv->lo, iv->hi));
+                if (k > 0) {
+                    assert_true(set_contains(&mg[k - 1], iv->lo, iv->hi));
+                }
+                for (j = 0; j < 2; j++) {
+                    double v = (j == 0) ? iv->lo : iv->hi, mr;
+                    bike_bound kd = (j == 0) ? iv->lo_kind : iv->hi_kind;
+                    if (kd == BIKE_BOUND_RANGE) {
+                        continue;
+                    }
+                    assert_int_equal(bike_eig_max_real(ws, &m, v, &mr),
+                                     BIKE_OK);
+                    assert_close(mr, -SIG[k], 0.0, 1e-7);
+                    ends++;
+                }
+            }
+            l.n = 0;
+            assert_int_equal(bike_eig_stable_margin_each(ws, &m, SIG[k],
+                                                         20.0, POINTS, 1e-13,
+                                                         collect, &l, &err),
+                             BIKE_OK);
+            /* every sweep interval has an exact partner */
+            for (j = 0; j < l.n; j++) {
+                int found = 0;
+                for (i = 0; i < mg[k].n; i++) {
+                    double e = fmax(fabs(mg[k].iv[i].lo - l.iv[j].lo),
+                                    fabs(mg[k].iv[i].hi - l.iv[j].hi));
+                    if (e <= 1e-7) {
+                        found = 1;
+                        worst = fmax(worst, e);
+                        compared++;
+                    }
+                }
+                if (!found) {
+                    print_error("design %zu sigma %g: sweep [%.17g, %.17g] "
+                                "has no exact partner\n",
+                                d, SIG[k], l.iv[j].lo, l.iv[j].hi);
+                }
+                assert_true(found);
+            }
+            /* every exact interval without a partner is narrow */
+            for (i = 0; i < mg[k].n; i++) {
+                int found = 0;
+                for (j = 0; j < l.n; j++) {
+                    found = found ||
+                            (fmax(fabs(mg[k].iv[i].lo - l.iv[j].lo),
+                                  fabs(mg[k].iv[i].hi - l.iv[j].hi)) <= 1e-7);
+                }
+                if (!found) {
+                    double mid = 0.5 * (mg[k].iv[i].lo + mg[k].iv[i].hi), mr;
+                    assert_true(mg[k].iv[i].hi - mg[k].iv[i].lo < 2.0 * cell);
+                    assert_int_equal(bike_eig_max_real(ws, &m, mid, &mr),
+                                     BIKE_OK);
+                    assert_true(mr < -SIG[k]);
+                    missed++;
+                }
+            }
+        }
+    }
+    print_message("margin sets: %zu non-empty, %zu intervals agree with the "
+                  "sweep (worst end %.3g m/s), %zu narrow ones only exact, "
+                  "%zu ends at max Re = -sigma\n",
+                  nonempty, compared, worst, missed, ends);
+    assert_true(compared > 100); /* the comparison is exercised */
+    assert_true(ends > 200);
+    bike_stable_list_free(&l);
+    bike_eig_ws_free(ws);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -767,6 +984,8 @@ int main(void)
         cmocka_unit_test(test_two_intervals),
         cmocka_unit_test(test_sweep_no_cap),
         cmocka_unit_test(test_margin_set),
+        cmocka_unit_test(test_margin_exact_benchmark),
+        cmocka_unit_test(test_margin_exact_random),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -352,7 +352,7 @@ static void test_hurwitz_poly(void **state)
     int deg, k, i;
 
     (void)state;
-    for (deg = 1; deg <= 2; deg++) {
+    for (deg = 1; deg <= BIKE_NUM_HW_MAXDEG; deg++) {
         memset(&q, 0, sizeof(q));
         q.deg = (size_t)deg;
         for (i = 0; i < 5; i++) {
@@ -418,6 +418,155 @@ static void test_hurwitz_benchmark_structure(void **state)
                                                 v * v),
                      c[BIKE_NUM_HW_D3], 1e-10,
                      1e-12 * fabs(a[1] * a[2] * a[3]));
+    }
+}
+
+
+/* The Taylor shift: the quartic with roots 1, 2.385, -3 and -0.5 (product
+ * form, leading coefficient 1.7) moved by t = -0.37 has its roots at
+ * r + 0.37, and its value at z is p(z - 0.37); the polynomial version
+ * shifts each power of the parameter alike, and with the coefficients in
+ * t = v it gives the conditions of p(s - sigma) at each v. */
+static void test_shift(void **state)
+{
+    static const double R[4] = {1.0, 2.385, -3.0, -0.5};
+    double a[5] = {1.7, 0.0, 0.0, 0.0, 0.0}, b[5]; /* ascending */
+    bike_num_quartic_t q;
+    int i, j, k;
+
+    (void)state;
+    /* a(s) = 1.7 prod (s - r_i), multiplied out factor by factor. */
+    for (i = 0; i < 4; i++) {
+        for (j = i + 1; j > 0; j--) {
+            a[j] = a[j - 1] - R[i] * a[j];
+        }
+        a[0] = -R[i] * a[0];
+    }
+    assert_close(a[4], 1.7, 0.0, 0.0);
+    memcpy(b, a, sizeof(b));
+    bike_num_shift4(b, -0.37);
+    for (i = 0; i < 4; i++) {
+        assert_close(bike_num_poly_eval(b, 4, R[i] + 0.37), 0.0, 0.0, 1e-12);
+    }
+    for (k = 0; k < 7; k++) {
+        double z = -2.1 + 0.73 * (double)k;
+        assert_close(bike_num_poly_eval(b, 4, z),
+                     bike_num_poly_eval(a, 4, z - 0.37), 1e-13, 1e-12);
+    }
+    memset(&q, 0, sizeof(q));
+    q.deg = 3;
+    for (i = 0; i < 5; i++) {
+        for (j = 0; j <= 3; j++) {
+            q.a[i][j] = 0.31 * (double)(i + 1) - 0.57 * (double)j +
+                        0.093 * (double)(i * j);
+        }
+    }
+    {
+        bike_num_quartic_t s2 = q;
+        bike_num_quartic_shift(&s2, 0.61);
+        for (k = 0; k < 5; k++) {
+            double v = -1.3 + 0.9 * (double)k, c[5], d[5];
+            for (i = 0; i < 5; i++) {
+                c[i] = bike_num_poly_eval(q.a[i], 3, v);
+                d[i] = bike_num_poly_eval(s2.a[i], 3, v);
+            }
+            bike_num_shift4(c, 0.61);
+            for (i = 0; i < 5; i++) {
+                assert_close(d[i], c[i], 1e-12, 1e-12);
+            }
+        }
+    }
+}
+
+/* Real roots on an interval: (x - 0.3)(x - 1.1)(x - 2.385)(x + 1.7)(x -
+ * 4)(x - 5) * 0.77 has 0.3, 1.1, 2.385 and 4 in [0, 4.5], every root on
+ * (-inf, inf), each to a few ulps; an exact zero at an end is reported; a
+ * double root counts only as an exact zero at a critical point; a
+ * root-free interval gives none;
+ * degree 1 and the leading exact zeros; a polynomial of degree 12 (the
+ * largest, BIKE_NUM_POLY_MAXDEG) with its 12 roots. */
+static void poly_from_roots(const double *r, size_t n, double lead,
+                            double *c)
+{
+    size_t i, j;
+
+    c[0] = lead;
+    for (i = 1; i <= n; i++) {
+        c[i] = 0.0;
+    }
+    for (i = 0; i < n; i++) {
+        for (j = i + 1; j > 0; j--) {
+            c[j] = c[j - 1] - r[i] * c[j];
+        }
+        c[0] = -r[i] * c[0];
+    }
+}
+
+static void test_poly_roots(void **state)
+{
+    static const double R6[6] = {0.3, 1.1, 2.385, -1.7, 4.0, 5.0};
+    static const double IN[4] = {0.3, 1.1, 2.385, 4.0};
+    static const double ALL[6] = {-1.7, 0.3, 1.1, 2.385, 4.0, 5.0};
+    double c[BIKE_NUM_POLY_MAXDEG + 1], r[BIKE_NUM_POLY_MAXDEG];
+    double r12[12];
+    size_t n, i;
+
+    (void)state;
+    poly_from_roots(R6, 6, 0.77, c);
+    assert_close(c[6], 0.77, 0.0, 0.0);
+    n = bike_num_poly_roots(c, 6, 0.0, 4.5, r);
+    assert_int_equal(n, 4);
+    for (i = 0; i < 4; i++) {
+        assert_close(r[i], IN[i], 1e-14, 0.0);
+    }
+    n = bike_num_poly_roots(c, 6, -HUGE_VAL, HUGE_VAL, r);
+    assert_int_equal(n, 6);
+    for (i = 0; i < 6; i++) {
+        assert_close(r[i], ALL[i], 1e-14, 1e-15);
+    }
+    /* exact zero at an end: x (x - 2) on [0, 1] */
+    {
+        const double z[3] = {0.0, -2.0, 1.0};
+        n = bike_num_poly_roots(z, 2, 0.0, 1.0, r);
+        assert_int_equal(n, 1);
+        assert_close(r[0], 0.0, 0.0, 0.0);
+    }
+    /* (x - 1.5)^2 (x + 4), all exact in binary: the double root is an
+     * exact zero at a critical point, reported once; lifted by 0.01 (x +
+     * 4) it touches nothing and only -4 is left */
+    {
+        const double dr[3] = {1.5, 1.5, -4.0};
+        poly_from_roots(dr, 3, 1.0, c);
+        n = bike_num_poly_roots(c, 3, -10.0, 10.0, r);
+        assert_int_equal(n, 2);
+        assert_close(r[0], -4.0, 1e-14, 0.0);
+        assert_close(r[1], 1.5, 0.0, 0.0);
+        c[0] += 0.04;
+        c[1] += 0.01;
+        n = bike_num_poly_roots(c, 3, -10.0, 10.0, r);
+        assert_int_equal(n, 1);
+        assert_close(r[0], -4.0, 1e-14, 0.0);
+    }
+    poly_from_roots(R6, 6, 0.77, c);
+    assert_int_equal(bike_num_poly_roots(c, 6, 5.5, 9.0, r), 0);
+    assert_int_equal(bike_num_poly_roots(c, 6, 1.2, 2.3, r), 0);
+    assert_int_equal(bike_num_poly_roots(c, 6, 2.0, 1.0, r), 0);
+    /* degree 1 written with two leading exact zeros */
+    {
+        const double l[4] = {-2.385, 1.0, 0.0, 0.0};
+        n = bike_num_poly_roots(l, 3, -HUGE_VAL, HUGE_VAL, r);
+        assert_int_equal(n, 1);
+        assert_close(r[0], 2.385, 0.0, 0.0);
+        assert_int_equal(bike_num_poly_roots(l, 3, 3.0, HUGE_VAL, r), 0);
+    }
+    for (i = 0; i < 12; i++) {
+        r12[i] = -2.5 + 0.4375 * (double)i + 0.01 * (double)(i * i);
+    }
+    poly_from_roots(r12, 12, 1.3, c);
+    n = bike_num_poly_roots(c, 12, -HUGE_VAL, HUGE_VAL, r);
+    assert_int_equal(n, 12);
+    for (i = 0; i < 12; i++) {
+        assert_close(r[i], r12[i], 1e-9, 1e-9);
     }
 }
 
@@ -649,6 +798,8 @@ int main(void)
         cmocka_unit_test(test_hurwitz_random),
         cmocka_unit_test(test_hurwitz_poly),
         cmocka_unit_test(test_hurwitz_benchmark_structure),
+        cmocka_unit_test(test_shift),
+        cmocka_unit_test(test_poly_roots),
         cmocka_unit_test(test_rate_oscillating),
         cmocka_unit_test(test_rate_real),
         cmocka_unit_test(test_rate_ripple),

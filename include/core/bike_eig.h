@@ -183,12 +183,31 @@ int bike_eig_stable_sweep(bike_eig_ws *ws, const bike_model *m, double vmin,
  * t)).  max Re by dgeev on `points` evenly spaced speeds, each change of
  * side bisected to vtol [m/s]; the ends are the last speeds on the stable
  * side, of kind BIKE_BOUND_OTHER (BIKE_BOUND_RANGE at 0 and vmax).  The
- * shift s -> s - sigma does not keep the v-structure of the exact method.
- * Every interval goes to out; no limit on their number. */
+ * independent check of bike_eig_stable_exact_margin (and the margin set of
+ * the sweep scorer).  Every interval goes to out; no limit on their
+ * number. */
 int bike_eig_stable_margin_each(bike_eig_ws *ws, const bike_model *m,
                                 double sigma, double vmax, size_t points,
                                 double vtol, bike_interval_fn out,
                                 void *out_ctx, bike_err *err);
+
+/* Exact margin set within [vmin, vmax] (as bike_eig_stable_exact): the
+ * speeds where every eigenvalue has Re < -sigma, sigma >= 0 finite.  The
+ * characteristic polynomial p(s) has every root in Re s < -sigma iff
+ * p(z - sigma) satisfies Routh-Hurwitz in z; its coefficients are
+ * polynomials in v of degree <= 4 (no longer in v^2 alone: the shift
+ * mixes odd and even powers), D3 of degree 6.  Their real roots inside
+ * each interval of the plain exact set (which contains the margin set)
+ * are found by bike_num_poly_roots and polished to adjacent doubles; each
+ * piece between them is tested at its midpoint.  Ends: BIKE_BOUND_CAPSIZE
+ * where a real root crosses -sigma (b0 = 0), BIKE_BOUND_WEAVE where a
+ * complex pair does (D3 = 0), BIKE_BOUND_OTHER for the other conditions,
+ * RANGE or INF at vmin and vmax.  sigma = 0 is bike_eig_stable_exact
+ * itself (the same set bit for bit).  At most
+ * BIKE_MAX_INTERVALS intervals (eig.c proves the bound). */
+int bike_eig_stable_exact_margin(const bike_model *m, double sigma,
+                                 double vmin, double vmax,
+                                 bike_stable_set *set, bike_err *err);
 
 /* Convenience readings of a set. */
 double bike_eig_lowest_stable(const bike_stable_set *set); /* NAN if none */

@@ -7,8 +7,11 @@
  *  - golden-section search for a minimum, with an early stop (the narrow
  *    intervals of the sweep, the choice of a feedback gain);
  *  - the Routh-Hurwitz (Lienard-Chipart) conditions of a real quartic, at
- *    a point and as polynomials in a parameter (the stable speed set, the
- *    stabilizing gain set);
+ *    a point and as polynomials in a parameter, and its shift s -> s + t
+ *    (the stable speed set, the sigma margin set, the stabilizing gain
+ *    set);
+ *  - the real roots of a polynomial on an interval (the gain set, the
+ *    margin set);
  *  - the growth or decay rate and the frequency of a sampled time response
  *    (what `analyze` and the search's verification report as "measured").
  * Callbacks take a void *ctx and return a status, as GSL's root and
@@ -171,9 +174,16 @@ void bike_num_hurwitz4(const double a[5], double c[BIKE_NUM_HW_N]);
 /* 1 when a4 > 0 and every condition is > 0 (NaN: 0). */
 int bike_num_hurwitz4_stable(const double a[5]);
 
+/* In place, the coefficients of p(s + t) (p(s - sigma) for t = -sigma:
+ * its roots are those of p moved right by sigma, so p has every root in
+ * Re s < -sigma iff the shifted quartic satisfies Routh-Hurwitz).  The
+ * Taylor shift by synthetic division, 10 multiply-adds. */
+void bike_num_shift4(double a[5], double t);
+
 /* A quartic whose coefficients are polynomials in a parameter t:
- * a_i(t) = sum_{j <= deg} a[i][j] t^j. */
-#define BIKE_NUM_HW_MAXDEG 2
+ * a_i(t) = sum_{j <= deg} a[i][j] t^j (degree 4: the benchmark's
+ * coefficients as polynomials in the speed v, a0 = P6 + P7 v^2 + P8 v^4). */
+#define BIKE_NUM_HW_MAXDEG 4
 typedef struct bike_num_quartic_t {
     size_t deg; /* <= BIKE_NUM_HW_MAXDEG */
     double a[5][BIKE_NUM_HW_MAXDEG + 1];
@@ -187,9 +197,33 @@ typedef struct bike_num_hurwitz_t {
 } bike_num_hurwitz_t;
 
 /* c[A_i] = a_i and D3 = (a1 a2) a3 - a4 (a1 a1) - (a3 a3) a0, products of
- * polynomials in that order; h->deg = 3 q->deg. */
+ * polynomials in that order; h->deg is the largest true degree of the
+ * conditions (<= 3 q->deg: exact zeros at the top of a coefficient are
+ * not multiplied, and every c[k][j] above its true degree is 0). */
 void bike_num_hurwitz4_poly(const bike_num_quartic_t *q,
                             bike_num_hurwitz_t *h);
+
+/* In place, the quartic in s + t (bike_num_shift4 applied to each power
+ * of the parameter: the shift is linear in the coefficients). */
+void bike_num_quartic_shift(bike_num_quartic_t *q, double t);
+
+/* ---- real roots of a polynomial ----------------------------------------- */
+
+#define BIKE_NUM_POLY_MAXDEG BIKE_NUM_HW_CDEG
+
+/* The sorted real roots in [a, b] (a < b, either may be infinite) of
+ * sum_{i <= deg} c[i] x^i, deg <= BIKE_NUM_POLY_MAXDEG (exact zeros at the
+ * top are dropped first): the roots where it changes sign, each bisected
+ * (bike_num_bisect) to adjacent doubles and reported as the end of
+ * smaller |p|, and the exact zeros at a, b or a critical point.  Method:
+ * between consecutive real roots of the derivative (found the same way,
+ * recursively) the polynomial is monotone, so each such piece holds at
+ * most one root; infinite ends are replaced by the Cauchy bound 1 + max
+ * |c_i / c_deg|, beyond which there is none.  A root of even multiplicity
+ * without an exact zero is not reported: it does not bound a set where
+ * p > 0.  Returns the count (<= deg), written to roots[]. */
+size_t bike_num_poly_roots(const double *c, size_t deg, double a, double b,
+                           double *roots);
 
 
 /* sum_{i <= deg} c[i] t^i by Horner's rule (inline: the bisections of

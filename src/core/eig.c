@@ -345,15 +345,22 @@ typedef struct breakpoint {
     int cond;
 } breakpoint;
 
-/* By speed, ties by condition (qsort is not stable). */
-static int cmp_break(const void *a, const void *b)
+/* Sorts n breakpoints by speed, ties by condition (an insertion sort:
+ * at most 16 of them, and no call per comparison). */
+static void sort_breaks(breakpoint *bp, size_t n)
 {
-    const breakpoint *p = a, *q = b;
+    size_t i, j;
 
-    if (p->v != q->v) {
-        return (p->v > q->v) - (p->v < q->v);
+    for (i = 1; i < n; i++) {
+        breakpoint t = bp[i];
+        for (j = i; (j > 0) && ((bp[j - 1].v > t.v) ||
+                                ((bp[j - 1].v == t.v) &&
+                                 (bp[j - 1].cond > t.cond)));
+             j--) {
+            bp[j] = bp[j - 1];
+        }
+        bp[j] = t;
     }
-    return p->cond - q->cond;
 }
 
 static bike_bound cond_kind(int cond)
@@ -427,7 +434,7 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
             }
         }
     }
-    qsort(bp + 1, nb - 1, sizeof(bp[0]), cmp_break);
+    sort_breaks(bp + 1, nb - 1);
     bp[nb].v = vmax;
     bp[nb++].cond = -1;
 
@@ -454,6 +461,128 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
         }
     }
     return BIKE_OK;
+}
+
+/* ---- exact margin set --------------------------------------------------
+ *
+ * Every root of p(s) has Re s < -sigma iff every root of p(z - sigma) has
+ * Re z < 0.  The shifted coefficients are polynomials in v again, but the
+ * shift mixes the odd a3 = v P1, a1 = v (P4 + P5 v^2) with the even ones,
+ * so they are written in v (not u = v^2): degrees 4, 3, 2, 1, 0 for b0
+ * .. b4 and 6 for D3.  A margin set lies inside the plain stable set (Re
+ * < -sigma < 0), so each condition's roots are sought only inside the
+ * plain intervals (bike_num_poly_roots), and each piece between roots is
+ * tested at its midpoint.  The roots of b1 are not needed: with b4 > 0,
+ * the conditions b0, b2 > 0 and Delta_1 = b3, Delta_3 = D3 > 0 are
+ * already sufficient (the Lienard-Chipart criterion, Gantmacher 1959,
+ * Vol. 2, Ch. XV, Sec. 13), so b1 > 0 wherever they hold
+ * and a root of b1 never ends a piece where they do. */
+
+static void margin_conditions(const bike_model *m, double sigma,
+                              bike_num_hurwitz_t *h)
+{
+    double P[BIKE_CHARPOLY_NCOEF];
+    bike_num_quartic_t q;
+
+    bike_model_charpoly_v(m, P);
+    memset(&q, 0, sizeof(q));
+    q.deg = 4;
+    q.a[4][0] = P[0];
+    q.a[3][1] = P[1];
+    q.a[2][0] = P[2];
+    q.a[2][2] = P[3];
+    q.a[1][1] = P[4];
+    q.a[1][3] = P[5];
+    q.a[0][0] = P[6];
+    q.a[0][2] = P[7];
+    q.a[0][4] = P[8];
+    bike_num_quartic_shift(&q, -sigma);
+    bike_num_hurwitz4_poly(&q, h);
+}
+
+/* The bound: b0, b2, b3 and D3 have at most 4 + 2 + 1 + 6 = 13 roots in
+ * all; a plain interval with k of them holds at most (k + 2) / 2 margin
+ * intervals, so at most (16 + 2 BIKE_EXACT_MAX_INTERVALS) / 2 in all. */
+#define MARGIN_MAX_ROOTS (4 + 2 + 1 + 6)
+_Static_assert(BIKE_MAX_INTERVALS >=
+                   (MARGIN_MAX_ROOTS + 2 * BIKE_EXACT_MAX_INTERVALS) / 2,
+               "a bike_stable_set holds every exact margin set");
+
+/* The margin set's pieces inside one plain interval iv. */
+static int margin_interval(const bike_num_hurwitz_t *h,
+                           const bike_interval *iv, bike_stable_set *set,
+                           bike_err *err)
+{
+    breakpoint bp[MARGIN_MAX_ROOTS + 2];
+    size_t nb = 0, i, k;
+
+    bp[nb].v = iv->lo;
+    bp[nb++].cond = -1;
+    for (i = 0; i < BIKE_NUM_HW_N; i++) {
+        double r[BIKE_NUM_POLY_MAXDEG];
+        size_t nr;
+        if (i == BIKE_NUM_HW_A1) {
+            continue; /* implied by the others: never an end */
+        }
+        nr = bike_num_poly_roots(h->c[i], h->deg, iv->lo, iv->hi, r);
+        for (k = 0; k < nr; k++) {
+            if ((r[k] > iv->lo) && (r[k] < iv->hi) &&
+                (nb < MARGIN_MAX_ROOTS + 1)) {
+                bp[nb].v = r[k];
+                bp[nb++].cond = (int)i;
+            }
+        }
+    }
+    sort_breaks(bp + 1, nb - 1);
+    bp[nb].v = iv->hi;
+    bp[nb++].cond = -1;
+    for (i = 0; i + 1 < nb; i++) {
+        double a = bp[i].v, b = bp[i + 1].v, mid;
+        bike_bound lk, hk;
+        int st;
+        if (!(b > a)) {
+            continue;
+        }
+        mid = isinf(b) ? ((a > 0.0) ? 2.0 * a + 1.0 : 1.0) : 0.5 * (a + b);
+        if (!bike_num_hurwitz_poly_positive(h, mid)) {
+            continue;
+        }
+        lk = (bp[i].cond < 0) ? iv->lo_kind : cond_kind(bp[i].cond);
+        hk = (bp[i + 1].cond < 0) ? iv->hi_kind : cond_kind(bp[i + 1].cond);
+        st = set_push(set, a, lk, b, hk, err);
+        if (st != BIKE_OK) {
+            return st;
+        }
+    }
+    return BIKE_OK;
+}
+
+int bike_eig_stable_exact_margin(const bike_model *m, double sigma,
+                                 double vmin, double vmax,
+                                 bike_stable_set *set, bike_err *err)
+{
+    bike_stable_set plain;
+    bike_num_hurwitz_t h;
+    size_t i;
+    int st;
+
+    set->n = 0;
+    if (!(sigma >= 0.0) || !isfinite(sigma)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "margin set needs a finite sigma >= 0");
+    }
+    if (sigma == 0.0) {
+        return bike_eig_stable_exact(m, vmin, vmax, set, err);
+    }
+    st = bike_eig_stable_exact(m, vmin, vmax, &plain, err);
+    if ((st != BIKE_OK) || (plain.n == 0)) {
+        return st;
+    }
+    margin_conditions(m, sigma, &h);
+    for (i = 0; (st == BIKE_OK) && (i < plain.n); i++) {
+        st = margin_interval(&h, &plain.iv[i], set, err);
+    }
+    return st;
 }
 
 /* ---- sweep ------------------------------------------------------------ */

@@ -15,6 +15,7 @@
  */
 #include "bike_numeric.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -126,14 +127,43 @@ const char *bike_num_hurwitz_name(int cond)
     return ((cond >= 0) && (cond < BIKE_NUM_HW_N)) ? NAMES[cond] : "?";
 }
 
+/* The double instance of the template: bike_num_hurwitz4 and
+ * bike_num_shift4 (sens.c has the dual-number one). */
+#define TS double
+#define TFN(name) hw_##name##_d
+#define T_ADD(a, b) ((a) + (b))
+#define T_SUB(a, b) ((a) - (b))
+#define T_MUL(a, b) ((a) * (b))
+#include "hurwitz_tmpl.h"
+
+_Static_assert(BIKE_NUM_HW_N == 5 && BIKE_NUM_HW_D3 == 4,
+               "hurwitz_tmpl.h writes the conditions in this order");
+
 void bike_num_hurwitz4(const double a[5], double c[BIKE_NUM_HW_N])
 {
-    c[BIKE_NUM_HW_A0] = a[0];
-    c[BIKE_NUM_HW_A1] = a[1];
-    c[BIKE_NUM_HW_A2] = a[2];
-    c[BIKE_NUM_HW_A3] = a[3];
-    c[BIKE_NUM_HW_D3] = a[1] * a[2] * a[3] - a[4] * a[1] * a[1] -
-                        a[0] * a[3] * a[3];
+    hw_hurwitz4_d(a, c);
+}
+
+void bike_num_shift4(double a[5], double t)
+{
+    hw_shift4_d(a, t);
+}
+
+void bike_num_quartic_shift(bike_num_quartic_t *q, double t)
+{
+    size_t j, deg = (q->deg < BIKE_NUM_HW_MAXDEG) ? q->deg
+                                                  : BIKE_NUM_HW_MAXDEG;
+
+    for (j = 0; j <= deg; j++) {
+        double col[5] = {q->a[0][j], q->a[1][j], q->a[2][j], q->a[3][j],
+                         q->a[4][j]};
+        hw_shift4_d(col, t);
+        q->a[0][j] = col[0];
+        q->a[1][j] = col[1];
+        q->a[2][j] = col[2];
+        q->a[3][j] = col[3];
+        q->a[4][j] = col[4];
+    }
 }
 
 int bike_num_hurwitz4_stable(const double a[5])
@@ -169,34 +199,53 @@ static void poly_mul(const double *p, size_t dp, const double *q, size_t dq,
     }
 }
 
+/* The degree of a[0..deg] without the exact zeros at the top. */
+static size_t true_deg(const double *a, size_t deg)
+{
+    while ((deg > 0) && (a[deg] == 0.0)) {
+        deg--;
+    }
+    return deg;
+}
+
 void bike_num_hurwitz4_poly(const bike_num_quartic_t *q,
                             bike_num_hurwitz_t *h)
 {
     double t2[2 * BIKE_NUM_HW_MAXDEG + 1], w[BIKE_NUM_HW_CDEG + 1];
-    size_t i, j, deg = q->deg;
+    double *d3 = h->c[BIKE_NUM_HW_D3];
+    size_t i, j, d[5], deg = q->deg, top = 0, n;
 
     if (deg > BIKE_NUM_HW_MAXDEG) {
         deg = BIKE_NUM_HW_MAXDEG;
     }
     memset(h, 0, sizeof(*h));
-    h->deg = 3 * deg;
+    /* Products of the coefficients at their true degrees (the terms they
+     * leave out are exact zeros). */
+    for (i = 0; i < 5; i++) {
+        d[i] = true_deg(q->a[i], deg);
+    }
     for (i = 0; i < 4; i++) {
-        for (j = 0; j <= deg; j++) {
+        for (j = 0; j <= d[i]; j++) {
             h->c[i][j] = q->a[i][j];
         }
+        top = (d[i] > top) ? d[i] : top;
     }
-    poly_mul(q->a[1], deg, q->a[2], deg, t2);
-    poly_mul(t2, 2 * deg, q->a[3], deg, h->c[BIKE_NUM_HW_D3]);
-    poly_mul(q->a[1], deg, q->a[1], deg, t2);
-    poly_mul(q->a[4], deg, t2, 2 * deg, w);
-    for (j = 0; j <= 3 * deg; j++) {
-        h->c[BIKE_NUM_HW_D3][j] -= w[j];
+    poly_mul(q->a[1], d[1], q->a[2], d[2], t2);
+    poly_mul(t2, d[1] + d[2], q->a[3], d[3], d3);
+    poly_mul(q->a[1], d[1], q->a[1], d[1], t2);
+    n = d[4] + 2 * d[1];
+    poly_mul(q->a[4], d[4], t2, 2 * d[1], w);
+    for (j = 0; j <= n; j++) {
+        d3[j] -= w[j];
     }
-    poly_mul(q->a[3], deg, q->a[3], deg, t2);
-    poly_mul(t2, 2 * deg, q->a[0], deg, w);
-    for (j = 0; j <= 3 * deg; j++) {
-        h->c[BIKE_NUM_HW_D3][j] -= w[j];
+    poly_mul(q->a[3], d[3], q->a[3], d[3], t2);
+    n = 2 * d[3] + d[0];
+    poly_mul(t2, 2 * d[3], q->a[0], d[0], w);
+    for (j = 0; j <= n; j++) {
+        d3[j] -= w[j];
     }
+    n = true_deg(d3, 3 * deg);
+    h->deg = (n > top) ? n : top;
 }
 
 /* ---- rate and frequency -------------------------------------------------- */
@@ -371,4 +420,212 @@ const char *bike_num_rate_method(void)
            "least-squares slope through the logarithms of its maxima and "
            "of its minima (a ripple on a real mode), or of all its samples "
            "(no ripple), and the frequency 0";
+}
+
+/* ---- real roots of a polynomial ----------------------------------------- */
+
+/* Bisection side of a sign change of p: p(x) < 0; an exact zero is the
+ * root. */
+typedef struct poly_ref {
+    const double *c;
+    size_t deg;
+} poly_ref;
+
+static int poly_side(double x, void *ctx, int *side)
+{
+    const poly_ref *p = ctx;
+    double f = bike_num_poly_eval(p->c, p->deg, x);
+
+    *side = (f < 0.0);
+    return (f == 0.0) ? BIKE_NUM_FOUND : BIKE_OK;
+}
+
+/* Newton steps that shrink the bracket before the bisection, and the
+ * relative step after which one more is taken and they end (Newton
+ * converges quadratically at a simple root: the error left after a step
+ * of 1e-9 is of the order of its square). */
+#define ROOT_NEWTON_MAX 30
+#define ROOT_NEWTON_STEP 1e-9
+
+/* p(x) and p'(x) by Horner's rule. */
+static void poly_eval2(const double *c, size_t deg, double x, double *f,
+                       double *df)
+{
+    double y = c[deg], dy = 0.0;
+    size_t i;
+
+    for (i = deg; i-- > 0;) {
+        dy = dy * x + y;
+        y = y * x + c[i];
+    }
+    *f = y;
+    *df = dy;
+}
+
+/* The root of p in the bracket [lo, hi] (flo = p(lo), p(hi) of the other
+ * sign, p monotone on it).  Newton's method safeguarded by the bracket
+ * (each iterate's sign moves one end, a step outside is a bisection;
+ * Press et al., Numerical Recipes, 2nd ed., Sec. 9.4, rtsafe) brings the
+ * bracket close; then the root is bracketed by the nearest doubles of the
+ * Newton point that change sign, and bisected (bike_num_bisect) to
+ * adjacent doubles; the end of smaller |p|. */
+static double poly_root(const double *c, size_t deg, double lo, double hi,
+                        double flo)
+{
+    static const bike_num_tol LAST_BIT = {0.0, 0.0, 0};
+    poly_ref p = {c, deg};
+    int slo = (flo < 0.0);
+    double x = bike_num_mid(lo, hi), f, df, fhi, h;
+    int it;
+
+    for (it = 0; it < ROOT_NEWTON_MAX; it++) {
+        double xn;
+        poly_eval2(c, deg, x, &f, &df);
+        if (f == 0.0) {
+            return x;
+        }
+        if ((f < 0.0) == slo) {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        xn = x - f / df;
+        if (!(xn > lo) || !(xn < hi)) {
+            xn = bike_num_mid(lo, hi);
+        } else if (!(fabs(xn - x) > ROOT_NEWTON_STEP * fabs(x))) {
+            x = xn - bike_num_poly_eval(c, deg, xn) / df; /* the last */
+            if (!(x > lo) || !(x < hi)) {
+                x = xn;
+            }
+            break;
+        }
+        x = xn;
+    }
+    /* Doubling steps from x towards each end until the sign changes. */
+    if ((x > lo) && (x < hi)) {
+        f = bike_num_poly_eval(c, deg, x);
+        if (f == 0.0) {
+            return x;
+        }
+        h = 2.0 * DBL_EPSILON * ((fabs(x) > DBL_MIN) ? fabs(x) : DBL_MIN);
+        if ((f < 0.0) == slo) {
+            lo = x;
+            for (it = 0; (it < 8) && (x + h < hi); it++, h *= 4.0) {
+                double g = bike_num_poly_eval(c, deg, x + h);
+                if ((g < 0.0) != slo) {
+                    hi = x + h;
+                    break;
+                }
+                lo = x + h;
+            }
+        } else {
+            hi = x;
+            for (it = 0; (it < 8) && (x - h > lo); it++, h *= 4.0) {
+                double g = bike_num_poly_eval(c, deg, x - h);
+                if ((g < 0.0) == slo) {
+                    lo = x - h;
+                    break;
+                }
+                hi = x - h;
+            }
+        }
+    }
+    if (bike_num_bisect(poly_side, &p, slo, &lo, &hi, &LAST_BIT) ==
+        BIKE_NUM_FOUND) {
+        return lo;
+    }
+    flo = bike_num_poly_eval(c, deg, lo);
+    fhi = bike_num_poly_eval(c, deg, hi);
+    return (fabs(flo) <= fabs(fhi)) ? lo : hi;
+}
+
+/* 1 when p has no root in [a, b] for certain: with the Taylor
+ * coefficients t_k of p at the midpoint m and r = (b - a) / 2,
+ * |t_0| > 2 sum_{k >= 1} |t_k| r^k (the factor 2 covers the rounding of
+ * the shift).  A cheap exclusion before the search for roots. */
+static int poly_no_root(const double *c, size_t deg, double a, double b)
+{
+    double t[BIKE_NUM_POLY_MAXDEG + 1], m = bike_num_mid(a, b);
+    double r = 0.5 * b - 0.5 * a, sum = 0.0, rk = 1.0;
+    size_t i, j;
+
+    for (i = 0; i <= deg; i++) {
+        t[i] = c[i];
+    }
+    for (i = 0; i < deg; i++) {
+        for (j = deg; j-- > i;) {
+            t[j] += m * t[j + 1];
+        }
+    }
+    for (i = 1; i <= deg; i++) {
+        rk *= r;
+        sum += fabs(t[i]) * rk;
+    }
+    return isfinite(sum) && (fabs(t[0]) > 2.0 * sum);
+}
+
+size_t bike_num_poly_roots(const double *c, size_t deg, double a, double b,
+                           double *roots)
+{
+    double d[BIKE_NUM_POLY_MAXDEG], crit[BIKE_NUM_POLY_MAXDEG];
+    double pts[BIKE_NUM_POLY_MAXDEG + 2], fp[BIKE_NUM_POLY_MAXDEG + 2];
+    double bound = 0.0, a0 = a, b0 = b;
+    size_t nc, np = 0, n = 0, i, j;
+
+    deg = (deg > BIKE_NUM_POLY_MAXDEG) ? 0 : true_deg(c, deg);
+    if ((deg == 0) || !(a < b)) {
+        return 0;
+    }
+    if (isinf(a) || isinf(b)) {
+        /* Cauchy bound: every root has |x| < 1 + max |c_i / c_deg|. */
+        for (i = 0; i < deg; i++) {
+            double r = fabs(c[i] / c[deg]);
+            bound = (r > bound) ? r : bound;
+        }
+        bound = 1.0 + bound;
+        if (!isfinite(bound) || (bound > 1e150)) {
+            bound = 1e150;
+        }
+        a = (a > -bound) ? a : -bound;
+        b = (b < bound) ? b : bound;
+        if (!(a < b)) {
+            return 0;
+        }
+    }
+    if (poly_no_root(c, deg, a, b)) {
+        return 0;
+    }
+    if (deg == 1) {
+        double x = -c[0] / c[1];
+        if ((x >= a) && (x <= b)) {
+            roots[n++] = x;
+        }
+        return n;
+    }
+    /* Between the critical points inside (a, b) the polynomial is
+     * monotone: at most one root on each piece. */
+    for (i = 1; i <= deg; i++) {
+        d[i - 1] = (double)i * c[i];
+    }
+    nc = bike_num_poly_roots(d, deg - 1, a0, b0, crit); /* its own bound */
+    pts[np++] = a;
+    for (j = 0; j < nc; j++) {
+        if ((crit[j] > a) && (crit[j] < b)) {
+            pts[np++] = crit[j];
+        }
+    }
+    pts[np++] = b;
+    for (j = 0; j < np; j++) {
+        fp[j] = bike_num_poly_eval(c, deg, pts[j]);
+    }
+    for (j = 0; j < np; j++) {
+        if ((fp[j] == 0.0) && ((n == 0) || (roots[n - 1] != pts[j]))) {
+            roots[n++] = pts[j];
+        }
+        if ((j + 1 < np) && (fp[j] != 0.0) && (fp[j + 1] != 0.0) &&
+            ((fp[j] < 0.0) != (fp[j + 1] < 0.0))) {
+            roots[n++] = poly_root(c, deg, pts[j], pts[j + 1], fp[j]);
+        }
+    }
+    return n;
 }

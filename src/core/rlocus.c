@@ -265,102 +265,6 @@ int bike_rlocus_transfer(bike_eig_ws *ws, const bike_model *m, double v,
     return BIKE_OK;
 }
 
-/* ---- real roots of small polynomials ------------------------------------ */
-
-#define POLY_MAX 3 /* degree of D3(k) */
-
-static double poly_eval(const double *c, int deg, double x)
-{
-    return bike_num_poly_eval(c, (size_t)deg, x);
-}
-
-/* Bisection side of a polynomial's sign change: p(x) < 0; an exact zero
- * is the root. */
-typedef struct poly_ref {
-    const double *c;
-    int deg;
-} poly_ref;
-
-static int poly_side(double x, void *ctx, int *side)
-{
-    const poly_ref *p = ctx;
-    double f = poly_eval(p->c, p->deg, x);
-
-    *side = (f < 0.0);
-    return (f == 0.0) ? BIKE_NUM_FOUND : BIKE_OK;
-}
-
-/* Bisects a sign change of p in [lo, hi] down to adjacent doubles; the end
- * of smaller |p|. */
-static double poly_bisect(const double *c, int deg, double lo, double hi)
-{
-    static const bike_num_tol LAST_BIT = {0.0, 0.0, 0};
-    poly_ref p = {c, deg};
-    double flo = poly_eval(c, deg, lo), fhi;
-
-    if (bike_num_bisect(poly_side, &p, flo < 0.0, &lo, &hi, &LAST_BIT) ==
-        BIKE_NUM_FOUND) {
-        return lo;
-    }
-    flo = poly_eval(c, deg, lo);
-    fhi = poly_eval(c, deg, hi);
-    return (fabs(flo) <= fabs(fhi)) ? lo : hi;
-}
-
-/* Sorted distinct real roots of sum c[i] x^i (deg <= POLY_MAX) where the
- * polynomial changes sign or vanishes exactly at a critical point.
- * Tangential (even-multiplicity) roots without an exact zero are skipped:
- * they do not bound a set defined by p > 0. */
-static size_t poly_real_roots(const double *c, int deg, double *roots)
-{
-    double d[POLY_MAX], crit[POLY_MAX], pts[POLY_MAX + 2], bound = 0.0;
-    size_t nc, np = 0, n = 0, j;
-    int i;
-
-    while ((deg > 0) && (c[deg] == 0.0)) {
-        deg--;
-    }
-    if (deg <= 0) {
-        return 0;
-    }
-    if (deg == 1) {
-        roots[0] = -c[0] / c[1];
-        return 1;
-    }
-    for (i = 1; i <= deg; i++) {
-        d[i - 1] = (double)i * c[i];
-    }
-    nc = poly_real_roots(d, deg - 1, crit);
-    /* Cauchy bound: every root has |x| < 1 + max |c_i / c_deg|. */
-    for (i = 0; i < deg; i++) {
-        bound = fmax(bound, fabs(c[i] / c[deg]));
-    }
-    bound = 1.0 + bound;
-    if (!isfinite(bound) || (bound > 1e150)) {
-        bound = 1e150;
-    }
-    pts[np++] = -bound;
-    for (j = 0; j < nc; j++) {
-        if ((crit[j] > -bound) && (crit[j] < bound)) {
-            pts[np++] = crit[j];
-        }
-    }
-    pts[np++] = bound;
-    for (j = 0; j < np; j++) {
-        double fa = poly_eval(c, deg, pts[j]);
-        if ((fa == 0.0) && ((n == 0) || (roots[n - 1] != pts[j]))) {
-            roots[n++] = pts[j];
-        }
-        if (j + 1 < np) {
-            double fb = poly_eval(c, deg, pts[j + 1]);
-            if ((fa != 0.0) && (fb != 0.0) && ((fa < 0.0) != (fb < 0.0))) {
-                roots[n++] = poly_bisect(c, deg, pts[j], pts[j + 1]);
-            }
-        }
-    }
-    return n;
-}
-
 /* ---- exact stabilizing set ---------------------------------------------- */
 
 /* The Routh-Hurwitz conditions (bike_numeric.h) of den(s) + k num(s) as
@@ -449,8 +353,9 @@ int bike_rlocus_stable_exact(const bike_model *m, double v,
     tf_coefs(m, v, fb, num, den);
     rh_conditions(den, num, &cond);
     for (c = 0; c < BIKE_NUM_HW_N; c++) {
-        double r[POLY_MAX];
-        size_t nr = poly_real_roots(cond.c[c], (int)cond.deg, r);
+        double r[BIKE_NUM_POLY_MAXDEG];
+        size_t nr = bike_num_poly_roots(cond.c[c], cond.deg, -HUGE_VAL,
+                                        HUGE_VAL, r);
         for (j = 0; j < nr; j++) {
             if (isfinite(r[j])) {
                 br[nb].k = r[j];

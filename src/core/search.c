@@ -414,7 +414,7 @@ int bike_search_check_config(const bike_search_config *cfg, bike_err *err)
                             "[2, %d], vtol >= 4 eps vmax",
                             BIKE_SEARCH_MAX_VMAX, BIKE_SEARCH_MAX_POINTS);
     }
-    if (((cfg->scorer == BIKE_SCORER_SWEEP) || (cfg->sigma > 0.0)) &&
+    if ((cfg->scorer == BIKE_SCORER_SWEEP) &&
         !(cfg->cruise_speed < cfg->sweep_vmax)) {
         return bike_err_set(err, BIKE_EINVAL,
                             "scorer.vmax: must exceed the cruise speed");
@@ -657,14 +657,29 @@ static int sigma_on(const bike_search_config *cfg)
     return cfg->sigma > 0.0;
 }
 
-/* The margin set over [0, sweep_vmax] (bike_eig_stable_margin_each). */
+/* The margin set of the scorer's method: exact over [0, inf)
+ * (bike_eig_stable_exact_margin), or swept over [0, sweep_vmax]
+ * (bike_eig_stable_margin_each). */
 static int sigma_set(const bike_search_cand *c, bike_interval_fn out,
                      void *ctx)
 {
-    return bike_eig_stable_margin_each(c->ws, c->m, c->cfg->sigma,
-                                       c->cfg->sweep_vmax,
-                                       BIKE_SEARCH_MARGIN_POINTS,
-                                       BIKE_SWEEP_VTOL, out, ctx, NULL);
+    const bike_search_config *cfg = c->cfg;
+    bike_stable_set set;
+    size_t i;
+    int st;
+
+    if (cfg->scorer == BIKE_SCORER_SWEEP) {
+        return bike_eig_stable_margin_each(c->ws, c->m, cfg->sigma,
+                                           cfg->sweep_vmax,
+                                           BIKE_SEARCH_MARGIN_POINTS,
+                                           cfg->sweep_vtol, out, ctx, NULL);
+    }
+    st = bike_eig_stable_exact_margin(c->m, cfg->sigma, 0.0, HUGE_VAL, &set,
+                                      NULL);
+    for (i = 0; (st == BIKE_OK) && (i < set.n); i++) {
+        st = out(ctx, &set.iv[i]);
+    }
+    return st;
 }
 
 static int width_on(const bike_search_config *cfg)
