@@ -1082,6 +1082,223 @@ static void test_search_vars(void **state)
     }
 }
 
+
+/* ---- the margin set's ends ------------------------------------------- */
+
+/* The end of p's exact margin set nearest to ref (same side and kind,
+ * within 1 %), NAN if none. */
+static double mend_near(const bike_params *p, double sigma,
+                        const bike_sens_end *ref)
+{
+    bike_model m;
+    bike_err err;
+    bike_stable_set s;
+    double best = nan(""), dist = 0.01 * ref->v;
+    size_t k;
+
+    if ((bike_model_from_params(p, &m, &err) != BIKE_OK) ||
+        (bike_eig_stable_exact_margin(&m, sigma, 0.0, VMAX, &s, &err) !=
+         BIKE_OK)) {
+        return nan("");
+    }
+    for (k = 0; k < s.n; k++) {
+        double v = ref->upper ? s.iv[k].hi : s.iv[k].lo;
+        bike_bound kind = ref->upper ? s.iv[k].hi_kind : s.iv[k].lo_kind;
+        if ((kind == ref->kind) && (fabs(v - ref->v) <= dist)) {
+            dist = fabs(v - ref->v);
+            best = v;
+        }
+    }
+    return best;
+}
+
+/* The shifted conditions at complex v and parameters (complex step), the
+ * shift and D3 written out here from the binomial expansion of
+ * p(z - sigma) (independent of the library's synthetic division). */
+static double complex cs_mcond(const bike_sens_cmodel *c, double complex v,
+                               double complex sigma, int cond)
+{
+    double complex a[5], b[5], t = -sigma;
+
+    cs_coeffs(c, v, a);
+    b[4] = a[4];
+    b[3] = a[3] + 4.0 * t * a[4];
+    b[2] = a[2] + 3.0 * t * a[3] + 6.0 * t * t * a[4];
+    b[1] = a[1] + 2.0 * t * a[2] + 3.0 * t * t * a[3] +
+           4.0 * t * t * t * a[4];
+    b[0] = a[0] + t * a[1] + t * t * a[2] + t * t * t * a[3] +
+           t * t * t * t * a[4];
+    switch (cond) {
+    case BIKE_SENS_A3:
+        return b[3];
+    case BIKE_SENS_A2:
+        return b[2];
+    case BIKE_SENS_A1:
+        return b[1];
+    case BIKE_SENS_A0:
+        return b[0];
+    default:
+        return b[3] * b[2] * b[1] - b[4] * b[1] * b[1] - b[3] * b[3] * b[0];
+    }
+}
+
+/* Every derivative of every end of the margin set of p (and dv/dsigma)
+ * against complex step (1e-10) and fourth-order central differences of
+ * the exact margin set (1e-6, as test_benchmark); returns the ends
+ * checked. */
+static size_t check_margin_ends(const bike_params *p, double sigma,
+                                worst *w)
+{
+    const bike_param_info *T = bike_params_table();
+    bike_sens s;
+    bike_err err;
+    double dsig[BIKE_SENS_MAX_ENDS];
+    size_t k, i, n = 0;
+
+    assert_int_equal(bike_sens_margin_design(p, sigma, 0.0, VMAX, &s, &err),
+                     BIKE_OK);
+    assert_close(s.sigma, sigma, 0.0, 0.0);
+    assert_int_equal(bike_sens_dsigma(p, &s, dsig), BIKE_OK);
+    for (k = 0; k < s.n; k++) {
+        const bike_sens_end *e = &s.end[k];
+        double L, dp0[BIKE_NPARAMS], fv, fs, cs, h, f[4];
+        bike_sens_cmodel c;
+        static const double OFF[4] = {1.0, -1.0, 2.0, -2.0};
+        if (e->status != BIKE_SENS_OK) {
+            continue;
+        }
+        n++;
+        L = lever_scale(p, e);
+        memset(dp0, 0, sizeof(dp0));
+        assert_int_equal(bike_sens_model_cstep(p, dp0, 0.0, &c, &err),
+                         BIKE_OK);
+        fv = cimag(cs_mcond(&c, CMPLX(e->v, CS_H), sigma, e->cond)) / CS_H;
+        assert_close(e->dcdu, fv, 1e-10, 0.0);
+        fs = cimag(cs_mcond(&c, e->v, CMPLX(sigma, CS_H), e->cond)) / CS_H;
+        assert_close(dsig[k], -fs / fv, 1e-10, 0.0);
+        /* dv/dsigma by finite differences of the margin set */
+        h = FD_REL * sigma;
+        for (i = 0; i < 4; i++) {
+            f[i] = mend_near(p, sigma + OFF[i] * h, e);
+        }
+        assert_close((8.0 * (f[0] - f[1]) - (f[2] - f[3])) / (12.0 * h),
+                     dsig[k], FD_RTOL, 1.5 * FD_NOISE * e->v / h);
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            double d = e->dv[i], dp[BIKE_NPARAMS], x, tol, fd;
+            size_t j;
+            if (e->why[i] != BIKE_SENS_OK) {
+                assert_true(isnan(d));
+                continue;
+            }
+            memcpy(dp, dp0, sizeof(dp));
+            dp[i] = 1.0;
+            assert_int_equal(bike_sens_model_cstep(p, dp, CS_H, &c, &err),
+                             BIKE_OK);
+            cs = -(cimag(cs_mcond(&c, e->v, sigma, e->cond)) / CS_H) / fv;
+            tol = CS_RTOL * fabs(d) + CS_ATOL * L / param_scale(p, i);
+            if (!(fabs(cs - d) <= tol)) {
+                print_error("margin end %zu (%s at %.15g) d/d%s: %.17g, "
+                            "complex step %.17g\n",
+                            k, bike_bound_name(e->kind), e->v, T[i].name, d,
+                            cs);
+            }
+            assert_true(fabs(cs - d) <= tol);
+            w->ncs++;
+            x = bike_params_get(p, i);
+            h = FD_REL * param_scale(p, i);
+            for (j = 0; j < 4; j++) {
+                bike_params q = *p;
+                *bike_params_at(&q, i) = x + OFF[j] * h;
+                f[j] = mend_near(&q, sigma, e);
+            }
+            fd = (8.0 * (f[0] - f[1]) - (f[2] - f[3])) / (12.0 * h);
+            tol = FD_RTOL * fabs(d) + 1.5 * FD_NOISE * e->v / h;
+            if (!(fabs(fd - d) <= tol)) {
+                print_error("margin end %zu (%s at %.15g) d/d%s: %.17g, "
+                            "finite differences %.17g\n",
+                            k, bike_bound_name(e->kind), e->v, T[i].name, d,
+                            fd);
+            }
+            assert_true(fabs(fd - d) <= tol);
+            w->nfd++;
+            if ((fabs(d) * param_scale(p, i) >= FD_EL_MIN * e->v) &&
+                (fabs(fd - d) / fabs(d) > w->fd)) {
+                w->fd = fabs(fd - d) / fabs(d);
+                w->fd_name = T[i].name;
+            }
+        }
+    }
+    return n;
+}
+
+/* The ends of the exact margin set (bike_sens_margin_of_set): on the
+ * benchmark at sigma = 0.1 and 0.3 1/s (weave below, capsize above: both
+ * ends with a derivative) and on random designs at 0.2 1/s, every
+ * derivative against complex step and finite differences, and dv/dsigma
+ * too; sigma = 0 is the plain set's derivatives bit for bit; directional
+ * derivatives equal the sum of the partial ones; a negative sigma is
+ * refused. */
+static void test_margin_ends(void **state)
+{
+    enum { NWANT = 16, NMAX = 2000 };
+    uint64_t seed = 19800101u;
+    bike_params p;
+    bike_sens s, s0;
+    bike_err err;
+    double dp[BIKE_NPARAMS], dv[BIKE_SENS_MAX_ENDS];
+    size_t d, used = 0, ends = 0, k, i;
+    worst w;
+
+    (void)state;
+    memset(&w, 0, sizeof(w));
+    bike_params_benchmark(&p);
+    assert_int_equal(check_margin_ends(&p, 0.1, &w), 2);
+    assert_int_equal(check_margin_ends(&p, 0.3, &w), 2);
+    assert_int_equal(bike_sens_margin_design(&p, 0.0, 0.0, VMAX, &s, &err),
+                     BIKE_OK);
+    assert_int_equal(bike_sens_design(&p, 0.0, VMAX, &s0, &err), BIKE_OK);
+    assert_memory_equal(s.end, s0.end, s0.n * sizeof(s0.end[0]));
+    assert_int_equal(bike_sens_margin_design(&p, 0.1, 0.0, VMAX, &s, &err),
+                     BIKE_OK);
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        dp[i] = 0.01 * (double)(i % 7) - 0.02;
+    }
+    assert_int_equal(bike_sens_directional(&p, &s, dp, dv), BIKE_OK);
+    for (k = 0; k < s.n; k++) {
+        double sum = 0.0, mag = 0.0;
+        for (i = 0; i < BIKE_NPARAMS; i++) {
+            sum += s.end[k].dv[i] * dp[i];
+            mag += fabs(s.end[k].dv[i] * dp[i]);
+        }
+        assert_close(dv[k], sum, 0.0, 1e-12 * mag);
+    }
+    assert_int_equal(bike_sens_margin_design(&p, -0.1, 0.0, VMAX, &s, &err),
+                     BIKE_EINVAL);
+    for (d = 0; (d < NMAX) && (used < NWANT); d++) {
+        size_t n;
+        rand_design(&seed, &p);
+        if ((bike_params_check(&p, &err) != BIKE_OK) ||
+            (bike_sens_margin_design(&p, 0.2, 0.0, VMAX, &s, &err) !=
+             BIKE_OK)) {
+            continue;
+        }
+        for (k = 0, n = 0; k < s.n; k++) {
+            n += (s.end[k].status == BIKE_SENS_OK);
+        }
+        if (n == 0) {
+            continue;
+        }
+        ends += check_margin_ends(&p, 0.2, &w);
+        used++;
+    }
+    printf("margin ends (sigma 0.1, 0.3 benchmark; 0.2 on %zu random "
+           "designs, %zu ends): worst relative error against finite "
+           "differences %.2g (%s, %zu derivatives), %zu complex-step "
+           "checks\n",
+           used, ends, w.fd, w.fd_name ? w.fd_name : "-", w.nfd, w.ncs);
+    assert_int_equal(used, NWANT);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1094,6 +1311,7 @@ int main(void)
         cmocka_unit_test(test_statuses),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_search_vars),
+        cmocka_unit_test(test_margin_ends),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

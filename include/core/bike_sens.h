@@ -93,7 +93,8 @@ typedef struct bike_sens_end {
     int upper;         /* 1: the upper end, 0: the lower end */
     int cond;          /* the bike_sens_cond that vanishes, -1 if none */
     int status;        /* bike_sens_status of the end as a whole */
-    double dcdu;       /* dc/du at the end [condition units / (m/s)^2] */
+    double dcdu;       /* dc/du at the end [condition units / (m/s)^2];
+                          for a margin set (sigma > 0) dc/dv [per m/s] */
     double dv[BIKE_NPARAMS]; /* dv/dp_i [m/s per unit of p_i], NAN where
                                 undefined */
     unsigned char why[BIKE_NPARAMS]; /* BIKE_SENS_OK, or why dv[i] is NAN */
@@ -101,6 +102,7 @@ typedef struct bike_sens_end {
 
 typedef struct bike_sens {
     bike_stable_set set;  /* the set whose ends these are */
+    double sigma;         /* 0: the plain set; > 0: a margin set [1/s] */
     size_t n;             /* 2 set.n ends: lower then upper, by interval */
     bike_sens_end end[BIKE_SENS_MAX_ENDS];
 } bike_sens;
@@ -117,6 +119,28 @@ int bike_sens_design(const bike_params *p, double vmin, double vmax,
  * bike_eig_stable_exact (copied into s->set). */
 int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
                      bike_sens *s, bike_err *err);
+
+/* The same for the ends of a margin set (bike_eig_stable_exact_margin of
+ * p's model with this sigma > 0): each end is a simple root of a condition
+ * of the shifted polynomial p(z - sigma), a polynomial in v (not in v^2:
+ * the shift mixes odd and even powers), so dv/dp = -(dc/dp) / (dc/dv),
+ * with dc/dp from the dual numbers of P and dc/dv from v seeded; the
+ * shift and the conditions are hurwitz_tmpl.h's in dual numbers.  sigma =
+ * 0 is bike_sens_of_set.  BIKE_EINVAL for a negative or non-finite
+ * sigma. */
+int bike_sens_margin_of_set(const bike_params *p, double sigma,
+                            const bike_stable_set *set, bike_sens *s,
+                            bike_err *err);
+
+/* The exact margin set of p over [vmin, vmax] and its derivatives. */
+int bike_sens_margin_design(const bike_params *p, double sigma, double vmin,
+                            double vmax, bike_sens *s, bike_err *err);
+
+/* dv/dsigma of every end of a margin set s (sigma > 0; NAN for an end
+ * without a derivative, and for every end of a plain set): the speed lost
+ * per unit of margin asked for [m/s per 1/s].  BIKE_EINVAL when p has no
+ * model. */
+int bike_sens_dsigma(const bike_params *p, const bike_sens *s, double dv[]);
 
 /* The ends of s (already classified by bike_sens_design or
  * bike_sens_of_set) differentiated along one direction dp of the

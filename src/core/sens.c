@@ -18,6 +18,7 @@
 #include "bike_sens.h"
 
 #include "bike_model.h"
+#include "bike_numeric.h"
 
 #include <complex.h>
 #include <math.h>
@@ -98,6 +99,15 @@ typedef struct dual_params {
 #define T_K(x) d_make((x), 0.0)
 #define T_POS(a) ((a).v > 0.0)
 #include "model_tmpl.h"
+
+/* The Routh-Hurwitz conditions and the shift in dual numbers (the margin
+ * set's ends), from the template numeric.c instantiates with double. */
+#define TS dual
+#define TFN(name) hw_##name##_dual
+#define T_ADD(a, b) d_add((a), (b))
+#define T_SUB(a, b) d_sub((a), (b))
+#define T_MUL(a, b) d_mul((a), (b))
+#include "hurwitz_tmpl.h"
 
 /* ---- complex step ------------------------------------------------------ */
 
@@ -262,6 +272,93 @@ static double cond_dir(const dual P[BIKE_CHARPOLY_NCOEF], int c, double u)
     return cond_at(P, c, d_make(u, 0.0)).d;
 }
 
+/* ---- the margin set's conditions ------------------------------------ */
+
+/* Condition c (bike_sens_cond) of the shifted polynomial p(z - sigma) at
+ * speed v, as a dual number: the coefficients of p in v (bike_model.h),
+ * the Taylor shift and the conditions of hurwitz_tmpl.h, all in dual
+ * numbers, so that seeding P, v or sigma gives the derivative along it.
+ * The shift mixes odd and even powers of v: unlike cond_at this is a
+ * polynomial in v, not in u = v^2. */
+static int num_index(int c)
+{
+    return (c == BIKE_SENS_D3) ? BIKE_NUM_HW_D3 : (BIKE_SENS_A0 - c);
+}
+
+static dual mcond_at(const dual P[BIKE_CHARPOLY_NCOEF], dual sigma, int c,
+                     dual v)
+{
+    dual v2 = d_mul(v, v), a[5], h[BIKE_NUM_HW_N];
+
+    a[4] = P[0];
+    a[3] = d_mul(v, P[1]);
+    a[2] = d_add(P[2], d_mul(P[3], v2));
+    a[1] = d_mul(v, d_add(P[4], d_mul(P[5], v2)));
+    a[0] = d_add(P[6], d_mul(d_add(P[7], d_mul(P[8], v2)), v2));
+    hw_shift4_dual(a, d_neg(sigma));
+    hw_hurwitz4_dual(a, h);
+    return h[num_index(c)];
+}
+
+/* The sum of the magnitudes of its terms (the same formulas on |P|, v and
+ * a shift by +sigma, so that nothing cancels). */
+static double mcond_scale(const dual P[BIKE_CHARPOLY_NCOEF], double sigma,
+                          int c, double v)
+{
+    double v2 = v * v, a[5];
+    int i;
+
+    a[4] = fabs(P[0].v);
+    a[3] = v * fabs(P[1].v);
+    a[2] = fabs(P[2].v) + fabs(P[3].v) * v2;
+    a[1] = v * (fabs(P[4].v) + fabs(P[5].v) * v2);
+    a[0] = fabs(P[6].v) + (fabs(P[7].v) + fabs(P[8].v) * v2) * v2;
+    for (i = 0; i < 4; i++) {
+        int j;
+        for (j = 3; j >= i; j--) {
+            a[j] += sigma * a[j + 1];
+        }
+    }
+    if (c == BIKE_SENS_D3) {
+        return a[1] * a[2] * a[3] + a[4] * a[1] * a[1] + a[0] * a[3] * a[3];
+    }
+    return a[num_index(c)];
+}
+
+/* Value, d/dp along the dual part of P, and the scale of condition c at
+ * an end of the set of s: the plain conditions in u = v^2 (sigma = 0) or
+ * the shifted ones in v. */
+static dual end_cond(const dual P[BIKE_CHARPOLY_NCOEF], double sigma, int c,
+                     dual v)
+{
+    if (sigma > 0.0) {
+        return mcond_at(P, d_make(sigma, 0.0), c, v);
+    }
+    return cond_at(P, c, d_mul(v, v));
+}
+
+static double end_scale(const dual P[BIKE_CHARPOLY_NCOEF], double sigma,
+                        int c, double v)
+{
+    return (sigma > 0.0) ? mcond_scale(P, sigma, c, v)
+                         : cond_scale(P, c, v * v);
+}
+
+/* dv/dp of end e along the dual direction of P (both kinds of set: for
+ * sigma = 0 through u, du = 2 v dv). */
+static double end_dv(const dual P[BIKE_CHARPOLY_NCOEF], double sigma,
+                     const bike_sens_end *e)
+{
+    if (sigma > 0.0) {
+        return -mcond_at(P, d_make(sigma, 0.0), e->cond,
+                         d_make(e->v, 0.0)).d /
+                   e->dcdu +
+               0.0;
+    }
+    return -cond_dir(P, e->cond, e->v * e->v) / (e->dcdu * 2.0 * e->v) +
+           0.0;
+}
+
 /* ---- names ------------------------------------------------------------- */
 
 const char *bike_sens_cond_name(int cond)
@@ -330,7 +427,8 @@ static int kind_has_cond(bike_bound kind, int c)
 /* Which condition ends e (its kind's condition that vanishes, the one
  * nearest to zero), whether another one vanishes too, and dc/du.  P holds
  * the coefficients (their derivative parts are not used). */
-static void classify(const dual P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
+static void classify(const dual P[BIKE_CHARPOLY_NCOEF], double sigma,
+                     bike_sens_end *e)
 {
     dual Pu[BIKE_CHARPOLY_NCOEF], val;
     double u = e->v * e->v, best = HUGE_VAL, scale;
@@ -348,8 +446,13 @@ static void classify(const dual P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
         Pu[i] = d_make(P[i].v, 0.0);
     }
     for (c = 0; c < BIKE_SENS_NCOND; c++) {
-        val = cond_at(Pu, c, d_make(u, 0.0));
-        scale = cond_scale(Pu, c, u);
+        if (sigma > 0.0) {
+            val = end_cond(Pu, sigma, c, d_make(e->v, 0.0));
+            scale = end_scale(Pu, sigma, c, e->v);
+        } else {
+            val = cond_at(Pu, c, d_make(u, 0.0));
+            scale = cond_scale(Pu, c, u);
+        }
         rel[c] = (scale > 0.0) ? fabs(val.v) / scale : HUGE_VAL;
         if (kind_has_cond(e->kind, c) && (rel[c] < best)) {
             best = rel[c];
@@ -366,6 +469,17 @@ static void classify(const dual P[BIKE_CHARPOLY_NCOEF], bike_sens_end *e)
             e->status = BIKE_SENS_COINCIDENT;
             return;
         }
+    }
+    if (sigma > 0.0) {
+        /* dc/dv: the shifted condition with v seeded. */
+        e->dcdu = end_cond(Pu, sigma, e->cond, d_make(e->v, 1.0)).d;
+        scale = end_scale(Pu, sigma, e->cond, e->v);
+        if (!(fabs(e->v * e->dcdu) > BIKE_SENS_TANGENT_RTOL * scale)) {
+            e->status = BIKE_SENS_TANGENT;
+            return;
+        }
+        e->status = BIKE_SENS_OK;
+        return;
     }
     /* dc/du: the same condition with u seeded. */
     e->dcdu = cond_at(Pu, e->cond, d_make(u, 1.0)).d;
@@ -394,8 +508,9 @@ static void param_why(const bike_params *p, unsigned char why[BIKE_NPARAMS])
     }
 }
 
-int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
-                     bike_sens *s, bike_err *err)
+/* bike_sens_of_set and bike_sens_margin_of_set. */
+static int of_set(const bike_params *p, double sigma,
+                  const bike_stable_set *set, bike_sens *s, bike_err *err)
 {
     dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
     dual P0[BIKE_CHARPOLY_NCOEF];
@@ -416,6 +531,7 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
     memcpy(P0, P, sizeof(P0));
     param_why(p, why);
     s->set = *set;
+    s->sigma = sigma;
     s->n = 2 * set->n;
     for (k = 0; k < s->n; k++) {
         bike_sens_end *e = &s->end[k];
@@ -424,7 +540,7 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
         e->upper = (int)(k % 2);
         e->v = e->upper ? iv->hi : iv->lo;
         e->kind = e->upper ? iv->hi_kind : iv->lo_kind;
-        classify(P0, e);
+        classify(P0, sigma, e);
         for (i = 0; i < BIKE_NPARAMS; i++) {
             e->dv[i] = nan("");
             e->why[i] = (unsigned char)((e->status != BIKE_SENS_OK)
@@ -448,13 +564,69 @@ int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
         for (k = 0; k < s->n; k++) {
             bike_sens_end *e = &s->end[k];
             if (e->why[i] == BIKE_SENS_OK) {
-                double u = e->v * e->v;
-                /* + 0.0: an exact zero is +0, never -0. */
-                e->dv[i] = -cond_dir(P, e->cond, u) /
-                               (e->dcdu * 2.0 * e->v) +
-                           0.0;
+                /* + 0.0 (end_dv): an exact zero is +0, never -0. */
+                e->dv[i] = end_dv(P, sigma, e);
             }
         }
+    }
+    return BIKE_OK;
+}
+
+int bike_sens_of_set(const bike_params *p, const bike_stable_set *set,
+                     bike_sens *s, bike_err *err)
+{
+    return of_set(p, 0.0, set, s, err);
+}
+
+int bike_sens_margin_of_set(const bike_params *p, double sigma,
+                            const bike_stable_set *set, bike_sens *s,
+                            bike_err *err)
+{
+    if (!(sigma >= 0.0) || !isfinite(sigma)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "margin needs a finite sigma >= 0");
+    }
+    return of_set(p, sigma, set, s, err);
+}
+
+int bike_sens_margin_design(const bike_params *p, double sigma, double vmin,
+                            double vmax, bike_sens *s, bike_err *err)
+{
+    bike_model m;
+    bike_stable_set set;
+    int st;
+
+    st = bike_model_from_params(p, &m, err);
+    if (st == BIKE_OK) {
+        st = bike_eig_stable_exact_margin(&m, sigma, vmin, vmax, &set, err);
+    }
+    if (st == BIKE_OK) {
+        st = bike_sens_margin_of_set(p, sigma, &set, s, err);
+    }
+    return st;
+}
+
+int bike_sens_dsigma(const bike_params *p, const bike_sens *s, double dv[])
+{
+    dual M[4], C1[4], K0[4], K2[4], g, P[BIKE_CHARPOLY_NCOEF];
+    double dp[BIKE_NPARAMS];
+    size_t k;
+
+    memset(dp, 0, sizeof(dp));
+    if (dual_pass(p, sin(p->lambda), cos(p->lambda), dp, M, C1, K0, K2, &g,
+                  P) != BIKE_OK) {
+        return BIKE_EINVAL;
+    }
+    for (k = 0; k < s->n; k++) {
+        const bike_sens_end *e = &s->end[k];
+        if ((e->status != BIKE_SENS_OK) || !(s->sigma > 0.0)) {
+            dv[k] = nan("");
+            continue;
+        }
+        dv[k] = -mcond_at(P, d_make(s->sigma, 1.0), e->cond,
+                          d_make(e->v, 0.0)).d /
+                    e->dcdu +
+                0.0;
     }
     return BIKE_OK;
 }
@@ -494,10 +666,7 @@ int bike_sens_directional(const bike_params *p, const bike_sens *s,
                 defined = 0;
             }
         }
-        dv[k] = defined ? -cond_dir(P, e->cond, e->v * e->v) /
-                                  (e->dcdu * 2.0 * e->v) +
-                              0.0
-                        : nan("");
+        dv[k] = defined ? end_dv(P, s->sigma, e) : nan("");
     }
     return BIKE_OK;
 }
