@@ -796,6 +796,290 @@ static void test_goal_rows_score(void **state)
     bike_eig_ws_free(ws);
 }
 
+
+/* ---- gradients and prices ----------------------------------------------- */
+
+/* The exact gradient of the score (bike_search_score_grad) against
+ * central finite differences of bike_search_score (step 1e-6 of each
+ * range; agreement to 1e-5 of |g| + 1e-3), at 150 points of the default
+ * bounds, plain and with sigma = 0.1 1/s (the margin set's ends), with
+ * min_width 3 m/s (a shortfall of hi - lo) and with a fork-offset bound
+ * that most points violate; the *ev it gives is bike_search_score's bit
+ * for bit.  The statuses: a design with no stable speed has none
+ * (no_interval); a violated max_weave_freq (a row without slacks) none
+ * (row); an unrealizable one the gradient of its distance penalty. */
+static void check_grad_points(const bike_search_config *c, bike_eig_ws *ws,
+                              size_t npts, size_t *nok)
+{
+    double x[BIKE_SEARCH_MAX_VARS];
+    size_t i, j, k;
+
+    for (i = 0; i < npts; i++) {
+        bike_search_eval ev, ev0;
+        bike_search_grad g;
+        for (j = 0; j < c->nvars; j++) {
+            double t = (double)((i * 7919 + j * 104729) % 1000) / 999.0;
+            x[j] = c->var[j].lo + t * (c->var[j].hi - c->var[j].lo);
+        }
+        assert_int_equal(bike_search_score_grad(c, ws, x, &ev, &g), BIKE_OK);
+        assert_int_equal(bike_search_score(c, ws, x, &ev0), BIKE_OK);
+        assert_memory_equal(&ev.score, &ev0.score, sizeof(double));
+        assert_memory_equal(&ev.lowest, &ev0.lowest, sizeof(double));
+        if (g.status != BIKE_SEARCH_GRAD_OK) {
+            continue;
+        }
+        (*nok)++;
+        for (j = 0; j < c->nvars; j++) {
+            double h = 1e-6 * (c->var[j].hi - c->var[j].lo), xp[32], xm[32];
+            bike_search_eval e1, e2;
+            double fd;
+            for (k = 0; k < c->nvars; k++) {
+                xp[k] = x[k];
+                xm[k] = x[k];
+            }
+            xp[j] += h;
+            xm[j] -= h;
+            bike_search_score(c, ws, xp, &e1);
+            bike_search_score(c, ws, xm, &e2);
+            fd = (e1.score - e2.score) / (2.0 * h);
+            if (!(fabs(fd - g.score[j]) <= 1e-5 * (fabs(g.score[j]) + 1e-3))) {
+                print_error("point %zu d/d%s: %.12g, finite differences "
+                            "%.12g\n",
+                            i, c->var[j].name, g.score[j], fd);
+            }
+            assert_true(fabs(fd - g.score[j]) <=
+                        1e-5 * (fabs(g.score[j]) + 1e-3));
+        }
+    }
+}
+
+static void test_score_grad(void **state)
+{
+    bike_search_config c;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_search_eval ev;
+    bike_search_grad g;
+    double x[BIKE_SEARCH_MAX_VARS];
+    size_t nok = 0, j;
+
+    (void)state;
+    lowspeed(&c);
+    check_grad_points(&c, ws, 150, &nok);
+    assert_int_equal(nok, 150);
+    nok = 0;
+    c.sigma = 0.1;
+    check_grad_points(&c, ws, 150, &nok);
+    assert_true(nok > 140);
+    c.sigma = 0.0;
+    nok = 0;
+    c.min_width = 3.0;
+    check_grad_points(&c, ws, 150, &nok);
+    assert_true(nok > 140);
+    c.min_width = 0.0;
+    nok = 0;
+    c.has_offset = 1;
+    c.offset_lo = 0.0;
+    c.offset_hi = 0.01;
+    check_grad_points(&c, ws, 150, &nok);
+    assert_true(nok > 140);
+    c.has_offset = 0;
+
+    /* no stable speed: the benchmark with a rearward front load */
+    bike_search_defaults(&c);
+    add_var(&c, "xH", 0.5, 1.2);
+    x[0] = 0.5;
+    assert_int_equal(bike_search_score_grad(&c, ws, x, &ev, &g), BIKE_OK);
+    assert_true(isnan(ev.lowest));
+    assert_int_equal(g.status, BIKE_SEARCH_GRAD_NO_INTERVAL);
+    assert_string_equal(bike_search_grad_status_name(g.status),
+                        "no_interval");
+    /* a weave frequency bound that the benchmark violates */
+    bike_search_defaults(&c);
+    add_var(&c, "w", 0.9, 1.2);
+    x[0] = c.base.w;
+    c.max_weave_freq = 0.5;
+    assert_int_equal(bike_search_score_grad(&c, ws, x, &ev, &g), BIKE_OK);
+    assert_true(ev.violation > 0.0);
+    assert_int_equal(g.status, BIKE_SEARCH_GRAD_ROW);
+    c.max_weave_freq = 0.0;
+    /* unrealizable: the distance penalty's gradient, sign / range */
+    bike_search_defaults(&c);
+    add_var(&c, "mB", -50.0, 100.0);
+    add_var(&c, "w", 0.9, 1.2);
+    x[0] = -10.0;
+    x[1] = 1.1;
+    assert_int_equal(bike_search_score_grad(&c, ws, x, &ev, &g), BIKE_OK);
+    assert_false(ev.realizable);
+    assert_int_equal(g.status, BIKE_SEARCH_GRAD_OK);
+    assert_close(g.score[0], -1.0 / 150.0, 1e-15, 0.0);
+    assert_close(g.score[1], 1.0 / 0.3, 1e-12, 0.0);
+    for (j = 0; j < 2; j++) {
+        assert_true(isnan(g.value[j]));
+    }
+    bike_eig_ws_free(ws);
+}
+
+/* The small config of the price tests: five of the default variables;
+ * its winner sits on three bounds (lambda low, xB_frac high, hH low) and
+ * its capsize end at the cruise speed. */
+static void small_config(bike_search_config *c)
+{
+    bike_search_defaults(c);
+    add_var(c, "c", 0.03, 0.10);
+    add_var(c, "lambda", 15.0 * DEG, 25.0 * DEG);
+    add_var(c, "xB_frac", 0.25, 0.40);
+    add_var(c, "mH", 2.0, 15.0);
+    add_var(c, "hH", 0.5, 1.0);
+    strcpy(c->local_alg, "LD_SLSQP");
+    c->starts = 2;
+    c->max_evals = 6000;
+}
+
+/* A gradient-based local stage (LD_SLSQP, LD_MMA): the same seed gives
+ * the same result bit for bit with 1 and 2 threads; SLSQP reaches the
+ * winner of the derivative-free LN_BOBYQA or better (3.79038 m/s on the
+ * small config); evaluations with a gradient are counted per start; the
+ * config check takes LD_* for the local stage and still refuses a global
+ * algorithm there. */
+static void test_gradient_local(void **state)
+{
+    static const char *const ALGS[] = {"LD_SLSQP", "LD_MMA"};
+    bike_search_config c;
+    bike_search_run_opts o1 = {1, NULL, NULL, NULL, NULL};
+    bike_search_run_opts o2 = {2, NULL, NULL, NULL, NULL};
+    bike_search_result *a = NULL, *b = NULL;
+    double ld = 0.0, ln;
+    size_t k, ngrad = 0;
+    bike_err err;
+
+    (void)state;
+    for (k = 0; k < 2; k++) {
+        small_config(&c);
+        strcpy(c.local_alg, ALGS[k]);
+        c.starts = 3;
+        assert_int_equal(bike_search_run(&c, &o1, &a, NULL), BIKE_OK);
+        assert_int_equal(bike_search_run(&c, &o2, &b, NULL), BIKE_OK);
+        assert_true(same_result(a, b, c.nvars));
+        ngrad += a->starts[0].grad_evals;
+        if (k == 0) {
+            ld = a->top[0].ev.lowest;
+        }
+        bike_search_result_free(a);
+        bike_search_result_free(b);
+    }
+    assert_true(ngrad > 0);
+    small_config(&c);
+    strcpy(c.local_alg, "LN_BOBYQA");
+    assert_int_equal(bike_search_run(&c, &o2, &a, NULL), BIKE_OK);
+    ln = a->top[0].ev.lowest;
+    assert_int_equal(a->starts[0].grad_evals, 0);
+    bike_search_result_free(a);
+    print_message("small config: LD_SLSQP %.10g m/s, LN_BOBYQA %.10g m/s\n",
+                  ld, ln);
+    assert_true(ld <= ln + 1e-9);
+    assert_close(ld, 3.79038, 0.0, 1e-5);
+    assert_int_equal(bike_search_check_algorithm("LD_SLSQP", 0, &err),
+                     BIKE_OK);
+    assert_int_equal(bike_search_check_algorithm("GN_ISRES", 0, &err),
+                     BIKE_EINVAL);
+    assert_int_equal(bike_search_check_algorithm("LD_SLSQP", 1, &err),
+                     BIKE_EINVAL);
+}
+
+/* The price of each binding bound (bike_search_bound_prices) against
+ * rerunning the search with that bound moved outward by 0.2 % of its
+ * range: the best speed drops by the price times the move, to 0.5 %
+ * (the first-order prediction; the rest is curvature and the optimizer's
+ * convergence).  The active cruise requirement's multiplier against a
+ * rerun with the cruise speed 0.01 m/s lower, and with sigma = 0.1 1/s
+ * the optimum's rate in sigma against a rerun at 0.099 1/s.  Each price
+ * is > 0 (every bound binds) and the KKT residual on the free variables
+ * is small. */
+static double rerun(const bike_search_config *c)
+{
+    bike_search_run_opts o = {2, NULL, NULL, NULL, NULL};
+    bike_search_result *r = NULL;
+    double v;
+
+    assert_int_equal(bike_search_run(c, &o, &r, NULL), BIKE_OK);
+    assert_true(r->top[0].ev.feasible);
+    v = r->top[0].ev.lowest;
+    bike_search_result_free(r);
+    return v;
+}
+
+static void check_prices(const bike_search_config *c0)
+{
+    bike_search_run_opts o = {2, NULL, NULL, NULL, NULL};
+    bike_search_result *r = NULL;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    bike_search_prices pr;
+    double v0;
+    size_t i, a, ncruise = 0;
+
+    assert_int_equal(bike_search_run(c0, &o, &r, NULL), BIKE_OK);
+    v0 = r->top[0].ev.lowest;
+    assert_int_equal(bike_search_bound_prices(c0, ws, r->top[0].x,
+                                              r->at_lower, r->at_upper, &pr),
+                     BIKE_OK);
+    assert_int_equal(pr.status, BIKE_SEARCH_GRAD_OK);
+    assert_int_equal(pr.n, 3);
+    assert_true(pr.residual <= 1e-4 * pr.gscale);
+    for (i = 0; i < pr.n; i++) {
+        bike_search_config c = *c0;
+        size_t j = pr.p[i].var;
+        double d = 0.002 * (c.var[j].hi - c.var[j].lo), v1;
+        assert_true(pr.p[i].price > 0.0);
+        assert_close(pr.p[i].per_percent,
+                     pr.p[i].price * 0.01 * (c.var[j].hi - c.var[j].lo),
+                     1e-12, 0.0);
+        if (pr.p[i].upper) {
+            c.var[j].hi += d;
+        } else {
+            c.var[j].lo -= d;
+        }
+        v1 = rerun(&c);
+        print_message("  %s %s: price %.6g m/s per unit, rerun %.6g\n",
+                      c.var[j].name, pr.p[i].upper ? "upper" : "lower",
+                      pr.p[i].price, (v0 - v1) / d);
+        assert_close((v0 - v1) / d, pr.p[i].price, 5e-3, 0.0);
+    }
+    for (a = 0; a < pr.nactive; a++) {
+        bike_search_config c = *c0;
+        if (!pr.active_objective[a]) {
+            continue;
+        }
+        ncruise++;
+        c.cruise_speed -= 0.01;
+        print_message("  cruise speed: multiplier %.6g, rerun %.6g\n",
+                      pr.multiplier[a], (v0 - rerun(&c)) / 0.01);
+        assert_close((v0 - rerun(&c)) / 0.01, pr.multiplier[a], 5e-3, 0.0);
+    }
+    assert_int_equal(ncruise, 1);
+    if (c0->sigma > 0.0) {
+        bike_search_config c = *c0;
+        c.sigma -= 0.001;
+        print_message("  sigma: rate %.6g, rerun %.6g\n", pr.dsigma,
+                      (v0 - rerun(&c)) / 0.001);
+        assert_close((v0 - rerun(&c)) / 0.001, pr.dsigma, 5e-3, 0.0);
+    } else {
+        assert_true(isnan(pr.dsigma));
+    }
+    bike_search_result_free(r);
+    bike_eig_ws_free(ws);
+}
+
+static void test_prices(void **state)
+{
+    bike_search_config c;
+
+    (void)state;
+    small_config(&c);
+    check_prices(&c);
+    c.sigma = 0.1;
+    check_prices(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -811,6 +1095,9 @@ int main(void)
         cmocka_unit_test(test_goal_table),
         cmocka_unit_test(test_goal_rows_score),
         cmocka_unit_test(test_mass_centre_row),
+        cmocka_unit_test(test_score_grad),
+        cmocka_unit_test(test_gradient_local),
+        cmocka_unit_test(test_prices),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -226,6 +226,35 @@ typedef struct bike_search_cand {
                                interval is chosen lowest, upper, value */
 } bike_search_cand;
 
+/* ---- gradients: what the rows give ------------------------------------ */
+
+/* The derivatives a row's slacks read at a candidate: the Jacobian of
+ * bike_search_apply (bike_sens.h; declared there) and the derivatives of
+ * the ends of the candidate's chosen interval with respect to the
+ * variables (bike_sens.h: implicit differentiation of the Routh-Hurwitz
+ * condition that vanishes at each end; 0 for an end that is the range's,
+ * which does not move). */
+struct bike_sens_jac;
+
+typedef struct bike_search_dcand {
+    size_t nvars;
+    const struct bike_sens_jac *jac;  /* J[i][j] = dp_i / dx_j */
+    double dlo[BIKE_SEARCH_MAX_VARS]; /* d iv.lo / dx_j [m/s per unit] */
+    double dhi[BIKE_SEARCH_MAX_VARS]; /* d iv.hi / dx_j */
+} bike_search_dcand;
+
+/* A row's constraints as slacks s_k (s_k >= 0: met; the row's violation is
+ * sum_k max(0, -s_k), up to a row's own tolerance) with their gradients
+ * ds_k/dx_j: what the gradient of the score and the price of a bound
+ * (bike_search_prices) are made of.  Returns the number of slacks (<=
+ * BIKE_SEARCH_MAX_SLACKS).  A row without this function (NULL) has no
+ * gradient: where it is violated the score has none either. */
+#define BIKE_SEARCH_MAX_SLACKS 2
+typedef size_t (*bike_search_slack_fn)(
+    const struct bike_search_cand *c, const bike_interval *iv,
+    const bike_search_dcand *d, double s[BIKE_SEARCH_MAX_SLACKS],
+    double ds[BIKE_SEARCH_MAX_SLACKS][BIKE_SEARCH_MAX_VARS]);
+
 /* An objective.  Every stable interval iv of a candidate gets a value
  * (what is minimised, in unit) and a gap (how far iv is from what the
  * objective requires, 0 when met; weighted by
@@ -247,6 +276,13 @@ typedef struct bike_search_objective_def {
     /* Text with the config's values into buf (always terminated); NULL:
      * text followed by the parameters' values. */
     void (*describe)(const bike_search_config *cfg, char *buf, size_t cap);
+    /* The gradient of the value of iv, dvalue[j] = d value / dx_j (NULL:
+     * none), and the gap as slacks (NULL: none; the gap is then taken to
+     * have no gradient where it is > 0). */
+    void (*value_grad)(const struct bike_search_cand *c,
+                       const bike_interval *iv, const bike_search_dcand *d,
+                       double dvalue[BIKE_SEARCH_MAX_VARS]);
+    bike_search_slack_fn slacks;
 } bike_search_objective_def;
 
 /* When a constraint is evaluated, and what it reads. */
@@ -275,6 +311,8 @@ typedef struct bike_search_constraint_def {
                       void *ctx);
     /* As the objective's (NULL: text and the parameters' values). */
     void (*describe)(const bike_search_config *cfg, char *buf, size_t cap);
+    /* The violation as slacks (above; NULL: no gradient). */
+    bike_search_slack_fn slacks;
 } bike_search_constraint_def;
 
 /* The tables (n rows each); rows are looked up by name. */
@@ -338,6 +376,124 @@ typedef struct bike_search_eval {
 int bike_search_score(const bike_search_config *cfg, bike_eig_ws *ws,
                       const double x[], bike_search_eval *ev);
 
+/* ---- the gradient of the score ------------------------------------------ */
+
+/* Why a candidate's score has no gradient (BIKE_SEARCH_GRAD_OK: it has). */
+typedef enum bike_search_grad_status {
+    BIKE_SEARCH_GRAD_OK = 0,
+    BIKE_SEARCH_GRAD_NO_INTERVAL, /* no stable interval: the guide (the
+                                     largest real part at the cruise
+                                     speed) is not differentiated */
+    BIKE_SEARCH_GRAD_END,         /* an end of the chosen interval has no
+                                     derivative (bike_sens_status: a
+                                     tangency, two conditions at once) */
+    BIKE_SEARCH_GRAD_ROW,         /* a violated row has no slacks, or the
+                                     set comes from a row other than sigma */
+    BIKE_SEARCH_GRAD_MAPPING,     /* bike_search_apply is not
+                                     differentiable here (bike_sens_jac.ok) */
+    BIKE_SEARCH_GRAD_FAILED,      /* the stable set failed */
+    BIKE_SEARCH_GRAD_NSTATUS
+} bike_search_grad_status;
+
+/* "ok", "no_interval", "end", "row", "mapping", "failed". */
+const char *bike_search_grad_status_name(int status);
+
+/* Every slack of the rows that are on at a candidate, by row. */
+#define BIKE_SEARCH_MAX_GRAD_SLACKS 16
+
+typedef struct bike_search_slack {
+    const char *row;   /* the row's name ("cruise" for the objective) */
+    int objective;     /* 1: the objective's (its gap) */
+    size_t k;          /* which slack of the row */
+    double s;          /* >= 0: met */
+    double ds[BIKE_SEARCH_MAX_VARS];
+    double dsigma;     /* d s / d sigma (NAN without sigma) */
+} bike_search_slack;
+
+typedef struct bike_search_grad {
+    int status;                          /* bike_search_grad_status */
+    double score[BIKE_SEARCH_MAX_VARS];  /* d score / dx_j (OK only) */
+    double value[BIKE_SEARCH_MAX_VARS];  /* d (objective value) / dx_j */
+    double dlo[BIKE_SEARCH_MAX_VARS];    /* the chosen interval's ends */
+    double dhi[BIKE_SEARCH_MAX_VARS];
+    double dsigma[2];    /* d lo / d sigma, d hi / d sigma [m/s per 1/s]
+                            of a margin set (NAN without sigma) */
+    size_t nslack;
+    bike_search_slack slack[BIKE_SEARCH_MAX_GRAD_SLACKS];
+} bike_search_grad;
+
+/* Scores x (as bike_search_score, the same *ev bit for bit) and
+ * differentiates the score exactly: the chosen interval's ends by
+ * bike_sens (the plain exact set, or the exact margin set when sigma is
+ * on), chained through the Jacobian of bike_search_apply, and every row's
+ * slacks.  The score is piecewise smooth: at a switch (an end equal to the
+ * cruise speed, a violation just reaching 0, two intervals of equal cost)
+ * the gradient of the branch taken by the strict inequalities of the
+ * score is given (max(0, -s) has derivative 0 at s = 0).  An unrealizable
+ * candidate gets the gradient of its distance penalty.  Where the score
+ * has none, g->status says why (the search then falls back to finite
+ * differences).  Returns BIKE_OK. */
+int bike_search_score_grad(const bike_search_config *cfg, bike_eig_ws *ws,
+                           const double x[], bike_search_eval *ev,
+                           bike_search_grad *g);
+
+/* Step of the finite differences that replace an undefined gradient, in
+ * unit coordinates (the variable's range is 1). */
+#define BIKE_SEARCH_FD_STEP 1e-7
+
+/* ---- the price of each binding bound -------------------------------------- */
+
+/* A slack is active when |s| <= BIKE_SEARCH_ACTIVE_TOL (in its unit). */
+#define BIKE_SEARCH_ACTIVE_TOL 1e-6
+#define BIKE_SEARCH_MAX_ACTIVE 8
+
+typedef struct bike_search_price {
+    size_t var;          /* the variable */
+    int upper;           /* at its upper bound (else the lower) */
+    double bound;        /* the bound [unit of the variable] */
+    double price;        /* first-order drop of the best objective value
+                            per unit the bound moves outward [m/s per
+                            unit]: its KKT multiplier; < 0 when the bound
+                            does not really bind */
+    double per_percent;  /* the same for 1 % of the variable's range [m/s] */
+} bike_search_price;
+
+typedef struct bike_search_prices {
+    int status;          /* bike_search_grad_status of the gradient */
+    size_t n;            /* binding bounds */
+    bike_search_price p[BIKE_SEARCH_MAX_VARS];
+    size_t nactive;      /* active slacks of the rows (multipliers) */
+    const char *active_row[BIKE_SEARCH_MAX_ACTIVE];
+    size_t active_k[BIKE_SEARCH_MAX_ACTIVE];
+    int active_objective[BIKE_SEARCH_MAX_ACTIVE];
+    double multiplier[BIKE_SEARCH_MAX_ACTIVE]; /* drop of the optimum per
+                            unit of that slack relaxed [m/s per unit] */
+    double dsigma;       /* d (optimum) / d sigma [m/s per 1/s], NAN
+                            without sigma */
+    double residual;     /* max over the free variables of |stationarity
+                            residual| (range units): 0 at an exact KKT
+                            point */
+    double gscale;       /* max |d value / du| over all variables (the
+                            residual's scale) */
+} bike_search_prices;
+
+/* The prices of the bounds on which x sits (at_lower[j], at_upper[j], as
+ * bike_search_result marks them) from the KKT conditions of the
+ * objective value f (the lowest stable speed) at x:
+ *     grad f = sum_a lambda_a grad s_a + sum_j mu_j sigma_j e_j
+ * over the active slacks s_a >= 0 (the objective's own requirement, e.g.
+ * an interval that reaches the cruise speed, and the constraints') and
+ * the binding bounds j (sigma_j = +1 at a lower bound, -1 at an upper).
+ * lambda is the least-squares solution on the free variables; mu_j =
+ * sigma_j (df/dx_j - sum_a lambda_a ds_a/dx_j) is the price: relaxing
+ * bound j by delta lowers the optimum by mu_j delta to first order
+ * (e.g. Nocedal & Wright 2006, Numerical Optimization, 2nd ed., Sec.
+ * 12.8).  pr->status is not BIKE_SEARCH_GRAD_OK (and pr->n = 0) when the
+ * gradient does not exist at x. */
+int bike_search_bound_prices(const bike_search_config *cfg, bike_eig_ws *ws,
+                             const double x[], const int at_lower[],
+                             const int at_upper[], bike_search_prices *pr);
+
 /* ---- running ------------------------------------------------------------ */
 
 /* Progress callback: called from worker threads, serialized by the search
@@ -376,7 +532,12 @@ typedef struct bike_search_start {
     int local_status;
     size_t evals;         /* evaluations of this start */
     size_t global_evals;  /* of which in the global stage */
-    double best;          /* lowest score of this start */
+    double best;          /* score of its best candidate (candidates
+                             rank feasible first) */
+    int best_feasible;    /* that candidate is feasible */
+    size_t grad_evals;    /* evaluations with a gradient (LD_* local) */
+    size_t grad_fallbacks; /* of which by finite differences (their
+                              probes are among evals) */
     double *history;      /* [evals] score of evaluation i (0-based) */
 } bike_search_start;
 

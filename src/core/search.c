@@ -14,6 +14,7 @@
 
 #include "bike_model.h"
 #include "bike_numeric.h"
+#include "bike_sens.h"
 
 #include <float.h>
 #include <math.h>
@@ -289,10 +290,12 @@ int bike_search_check_algorithm(const char *name, int global, bike_err *err)
                                 "G_MLSL*)",
                                 name);
         }
-    } else if (strncmp(name, "LN_", 3) != 0) {
+    } else if ((strncmp(name, "LN_", 3) != 0) &&
+               (strncmp(name, "LD_", 3) != 0)) {
         return bike_err_set(err, BIKE_EINVAL,
-                            "\"%s\": the local stage needs a "
-                            "derivative-free local algorithm (LN_*)",
+                            "\"%s\": the local stage needs a local "
+                            "algorithm (LN_*, or LD_* with the exact "
+                            "gradient)",
                             name);
     }
     return BIKE_OK;
@@ -594,16 +597,67 @@ static double guide_at_cruise(const bike_search_cand *c)
     return BIKE_SEARCH_NO_INTERVAL_GAP + fmin(fmax(g, 0.0), 1e6);
 }
 
+/* Slacks and gradients of the rows (bike_search_slack_fn). */
+
+/* dq/dx_j = sum_i dq/dp_i J[i][j] for a quantity q with dq/dp given as
+ * (parameter index, derivative) pairs. */
+typedef struct dpair {
+    int i;
+    double d;
+} dpair;
+
+static void chain(const bike_search_dcand *d, const dpair *dq, size_t n,
+                  double out[BIKE_SEARCH_MAX_VARS])
+{
+    size_t j, k;
+
+    for (j = 0; j < d->nvars; j++) {
+        double sum = 0.0;
+        for (k = 0; k < n; k++) {
+            sum += dq[k].d * d->jac->J[dq[k].i][j];
+        }
+        out[j] = sum;
+    }
+}
+
+static void lo_grad(const bike_search_cand *c, const bike_interval *iv,
+                    const bike_search_dcand *d,
+                    double dvalue[BIKE_SEARCH_MAX_VARS])
+{
+    (void)c;
+    (void)iv;
+    memcpy(dvalue, d->dlo, d->nvars * sizeof(double));
+}
+
+/* cruise: lo <= cruise_speed <= hi. */
+static size_t cruise_slacks(const bike_search_cand *c, const bike_interval *iv,
+                            const bike_search_dcand *d,
+                            double s[BIKE_SEARCH_MAX_SLACKS],
+                            double ds[BIKE_SEARCH_MAX_SLACKS]
+                                     [BIKE_SEARCH_MAX_VARS])
+{
+    double v = c->cfg->cruise_speed;
+    size_t j;
+
+    s[0] = v - iv->lo;
+    s[1] = iv->hi - v;
+    for (j = 0; j < d->nvars; j++) {
+        ds[0][j] = -d->dlo[j];
+        ds[1][j] = d->dhi[j];
+    }
+    return 2;
+}
+
 static const bike_search_objective_def OBJECTIVES[] = {
     {"cruise", "m/s",
      "the lower end of the self-stable interval that contains the cruise "
      "speed",
      NPARAMS(CRUISE_SPEED), CRUISE_SPEED, cruise_interval, guide_at_cruise,
-     NULL},
+     NULL, lo_grad, cruise_slacks},
     {"lowest", "m/s",
      "the lowest speed of a self-stable interval at least min_width wide",
      NPARAMS(CRUISE_SPEED), CRUISE_SPEED, lowest_interval, guide_at_cruise,
-     NULL},
+     NULL, lo_grad, NULL},
 };
 #define NOBJECTIVES NPARAMS(OBJECTIVES)
 
@@ -712,28 +766,106 @@ static double weave_violation(const bike_search_cand *c,
                : 0.0;
 }
 
+/* mass_centre: xT >= 0 and w - xT >= 0, xT = (xB mB + xH mH + w mF) /
+ * mT (Meijaard et al. 2007, eq. A1-A2). */
+static size_t xt_slacks(const bike_search_cand *c, const bike_interval *iv,
+                        const bike_search_dcand *d,
+                        double s[BIKE_SEARCH_MAX_SLACKS],
+                        double ds[BIKE_SEARCH_MAX_SLACKS]
+                                 [BIKE_SEARCH_MAX_VARS])
+{
+    const bike_params *p = c->p;
+    double mT = bike_params_total_mass(p), xT = c->ev->xT;
+    dpair dx[7] = {{bike_params_find("xB"), p->mB / mT},
+                   {bike_params_find("mB"), (p->xB - xT) / mT},
+                   {bike_params_find("xH"), p->mH / mT},
+                   {bike_params_find("mH"), (p->xH - xT) / mT},
+                   {bike_params_find("w"), p->mF / mT},
+                   {bike_params_find("mF"), (p->w - xT) / mT},
+                   {bike_params_find("mR"), -xT / mT}};
+    const dpair dw[1] = {{bike_params_find("w"), 1.0}};
+    double g[BIKE_SEARCH_MAX_VARS], gw[BIKE_SEARCH_MAX_VARS];
+    size_t j;
+
+    (void)iv;
+    chain(d, dx, 7, g);
+    chain(d, dw, 1, gw);
+    s[0] = xT;
+    s[1] = p->w - xT;
+    for (j = 0; j < d->nvars; j++) {
+        ds[0][j] = g[j];
+        ds[1][j] = gw[j] - g[j];
+    }
+    return 2;
+}
+
+/* fork_offset: f - lo >= 0, hi - f >= 0, f = rF sin(l) - c cos(l). */
+static size_t offset_slacks(const bike_search_cand *c,
+                            const bike_interval *iv,
+                            const bike_search_dcand *d,
+                            double s[BIKE_SEARCH_MAX_SLACKS],
+                            double ds[BIKE_SEARCH_MAX_SLACKS]
+                                     [BIKE_SEARCH_MAX_VARS])
+{
+    const bike_params *p = c->p;
+    double sl = sin(p->lambda), cl = cos(p->lambda), f = c->ev->fork_offset;
+    const dpair df[3] = {{bike_params_find("rF"), sl},
+                         {bike_params_find("c"), -cl},
+                         {bike_params_find("lambda"),
+                          p->rF * cl + p->c * sl}};
+    double g[BIKE_SEARCH_MAX_VARS];
+    size_t j;
+
+    (void)iv;
+    chain(d, df, 3, g);
+    s[0] = f - c->cfg->offset_lo;
+    s[1] = c->cfg->offset_hi - f;
+    for (j = 0; j < d->nvars; j++) {
+        ds[0][j] = g[j];
+        ds[1][j] = -g[j];
+    }
+    return 2;
+}
+
+/* min_width: (hi - lo) - min_width >= 0. */
+static size_t width_slacks(const bike_search_cand *c, const bike_interval *iv,
+                           const bike_search_dcand *d,
+                           double s[BIKE_SEARCH_MAX_SLACKS],
+                           double ds[BIKE_SEARCH_MAX_SLACKS]
+                                    [BIKE_SEARCH_MAX_VARS])
+{
+    size_t j;
+
+    s[0] = (iv->hi - iv->lo) - c->cfg->min_width;
+    for (j = 0; j < d->nvars; j++) {
+        ds[0][j] = d->dhi[j] - d->dlo[j];
+    }
+    return 1;
+}
+
 static const bike_search_constraint_def CONSTRAINTS[] = {
     {"realizable", "the design can exist (bike_params_check) and its mass "
                    "matrix is positive definite",
      1, 0, NULL, BIKE_SSTAGE_GATE, NULL, realizable_violation, NULL,
-     NULL},
+     NULL, NULL},
     {"mass_centre", "0 < xT < w: the total mass centre lies between the "
                     "wheel contacts",
-     1, 0, NULL, BIKE_SSTAGE_DESIGN, NULL, xt_violation, NULL, NULL},
+     1, 0, NULL, BIKE_SSTAGE_DESIGN, NULL, xt_violation, NULL, NULL,
+     xt_slacks},
     {"fork_offset", "the fork offset lies within bounds", 0,
      NPARAMS(FORK_OFFSET), FORK_OFFSET, BIKE_SSTAGE_DESIGN, offset_on,
-     offset_violation, NULL, NULL},
+     offset_violation, NULL, NULL, offset_slacks},
     {"sigma", "every mode decays at least as e^(-sigma t) on the stable "
               "set",
      0, NPARAMS(SIGMA), SIGMA, BIKE_SSTAGE_SET, sigma_on, NULL, sigma_set,
-     NULL},
+     NULL, NULL},
     {"min_width", "the stable interval is at least min_width wide", 0,
      NPARAMS(MIN_WIDTH), MIN_WIDTH, BIKE_SSTAGE_INTERVAL, width_on,
-     width_violation, NULL, NULL},
+     width_violation, NULL, NULL, width_slacks},
     {"max_weave_freq", "the weave at the lowest stable speed is at most "
                        "max_weave_freq",
      0, NPARAMS(MAX_WEAVE_FREQ), MAX_WEAVE_FREQ, BIKE_SSTAGE_CHOSEN,
-     weave_on, weave_violation, NULL, NULL},
+     weave_on, weave_violation, NULL, NULL, NULL},
 };
 #define NCONSTRAINTS NPARAMS(CONSTRAINTS)
 #define MAX_ROW_PARAMS 4 /* bike_search_goal.value */
@@ -949,13 +1081,21 @@ static double stage_violation(const bike_search_cand *c,
     return viol;
 }
 
-int bike_search_score(const bike_search_config *cfg, bike_eig_ws *ws,
-                      const double x[], bike_search_eval *ev)
-{
+/* A scored candidate: what bike_search_score_grad differentiates. */
+typedef struct scored {
     bike_params p;
     bike_model m;
-    bike_search_cand c = {cfg, ws, &p, &m, ev};
+    bike_search_cand c;
     pick k;
+    int gate;       /* broken gate or no model: the distance penalty */
+    int failed;     /* the stable set failed */
+} scored;
+
+static void score_full(const bike_search_config *cfg, bike_eig_ws *ws,
+                       const double x[], bike_search_eval *ev, scored *sc)
+{
+    bike_search_cand *c = &sc->c;
+    pick *k = &sc->k;
     double zT, viol, gap;
     size_t i;
 
@@ -964,55 +1104,294 @@ int bike_search_score(const bike_search_config *cfg, bike_eig_ws *ws,
     ev->upper = nan("");
     ev->weave_freq = nan("");
     ev->value = nan("");
-    memset(&k, 0, sizeof(k));
-    k.c = &c;
-    k.obj = bike_search_objective_of(cfg);
-    bike_search_apply(cfg, x, &p);
-    bike_params_total_com(&p, &ev->xT, &zT);
-    ev->fork_offset = p.rF * sin(p.lambda) - p.c * cos(p.lambda);
-    if ((k.obj == NULL) ||
-        (stage_violation(&c, BIKE_SSTAGE_GATE, 0.0) > 0.0) ||
-        (bike_model_from_params(&p, &m, NULL) != BIKE_OK)) {
+    c->cfg = cfg;
+    c->ws = ws;
+    c->p = &sc->p;
+    c->m = &sc->m;
+    c->ev = ev;
+    sc->gate = 0;
+    sc->failed = 0;
+    memset(k, 0, sizeof(*k));
+    k->c = c;
+    k->obj = bike_search_objective_of(cfg);
+    bike_search_apply(cfg, x, &sc->p);
+    bike_params_total_com(&sc->p, &ev->xT, &zT);
+    ev->fork_offset = sc->p.rF * sin(sc->p.lambda) -
+                      sc->p.c * cos(sc->p.lambda);
+    if ((k->obj == NULL) ||
+        (stage_violation(c, BIKE_SSTAGE_GATE, 0.0) > 0.0) ||
+        (bike_model_from_params(&sc->p, &sc->m, NULL) != BIKE_OK)) {
         double x0[BIKE_SEARCH_MAX_VARS];
         bike_search_base_values(cfg, x0);
         ev->score = BIKE_SEARCH_PENALTY_UNREAL + dist_unit(cfg, x, x0);
-        return BIKE_OK;
+        sc->gate = 1;
+        return;
     }
     ev->realizable = 1;
-    viol = stage_violation(&c, BIKE_SSTAGE_DESIGN, 0.0);
+    viol = stage_violation(c, BIKE_SSTAGE_DESIGN, 0.0);
     for (i = 0; i < NCONSTRAINTS; i++) {
         if ((CONSTRAINTS[i].stage == BIKE_SSTAGE_INTERVAL) &&
             bike_search_constraint_on(&CONSTRAINTS[i], cfg)) {
-            k.rows[k.nrows++] = &CONSTRAINTS[i];
+            k->rows[k->nrows++] = &CONSTRAINTS[i];
         }
     }
-    if (stable_set(&c, &k) != BIKE_OK) {
+    if (stable_set(c, k) != BIKE_OK) {
         ev->realizable = 0;
         ev->score = BIKE_SEARCH_PENALTY_UNREAL;
-        return BIKE_OK;
+        sc->failed = 1;
+        return;
     }
-    ev->nintervals = k.n;
-    if (!k.found) {
-        gap = k.obj->no_interval(&c);
+    ev->nintervals = k->n;
+    if (!k->found) {
+        gap = k->obj->no_interval(c);
     } else {
-        gap = k.gap;
-        ev->lowest = k.iv.lo;
-        ev->upper = k.iv.hi;
-        ev->value = k.value;
-        viol = stage_violation(&c, BIKE_SSTAGE_CHOSEN, viol);
+        gap = k->gap;
+        ev->lowest = k->iv.lo;
+        ev->upper = k->iv.hi;
+        ev->value = k->value;
+        viol = stage_violation(c, BIKE_SSTAGE_CHOSEN, viol);
     }
     ev->violation = viol;
     ev->gap = gap;
     viol = fmin(viol, 1e6);
-    if (!k.found) {
+    if (!k->found) {
         ev->score = BIKE_SEARCH_PENALTY + gap +
                     BIKE_SEARCH_VIOLATION_WEIGHT * viol;
     } else {
         ev->feasible = (gap == 0.0) && (viol == 0.0);
-        ev->score = k.cost + BIKE_SEARCH_VIOLATION_WEIGHT * viol;
+        ev->score = k->cost + BIKE_SEARCH_VIOLATION_WEIGHT * viol;
     }
     if (!isfinite(ev->score)) {
         ev->score = BIKE_SEARCH_PENALTY_UNREAL;
+        sc->failed = 1;
+    }
+}
+
+int bike_search_score(const bike_search_config *cfg, bike_eig_ws *ws,
+                      const double x[], bike_search_eval *ev)
+{
+    scored sc;
+
+    score_full(cfg, ws, x, ev, &sc);
+    return BIKE_OK;
+}
+
+/* ---- the gradient of the score -------------------------------------------- */
+
+const char *bike_search_grad_status_name(int status)
+{
+    static const char *const NAMES[BIKE_SEARCH_GRAD_NSTATUS] = {
+        "ok", "no_interval", "end", "row", "mapping", "failed"};
+
+    return ((status >= 0) && (status < BIKE_SEARCH_GRAD_NSTATUS))
+               ? NAMES[status]
+               : "unknown";
+}
+
+/* The row of the SET stage that is on (NULL: the scorer's set). */
+static const bike_search_constraint_def *set_row(const bike_search_config *cfg)
+{
+    size_t i;
+
+    for (i = 0; i < NCONSTRAINTS; i++) {
+        if ((CONSTRAINTS[i].stage == BIKE_SSTAGE_SET) &&
+            bike_search_constraint_on(&CONSTRAINTS[i], cfg)) {
+            return &CONSTRAINTS[i];
+        }
+    }
+    return NULL;
+}
+
+/* d end / dx_j of an end of the chosen interval; 0 for an end that does
+ * not move (the range's).  Returns 0 when it has no derivative. */
+static int end_grad(const bike_sens_end *e, const bike_sens_jac *jac,
+                    double out[BIKE_SEARCH_MAX_VARS])
+{
+    size_t j;
+
+    if ((e->status == BIKE_SENS_RANGE) || (e->status == BIKE_SENS_UNBOUNDED)) {
+        for (j = 0; j < jac->nvars; j++) {
+            out[j] = 0.0;
+        }
+        return 1;
+    }
+    if (e->status != BIKE_SENS_OK) {
+        return 0;
+    }
+    bike_sens_end_vars(e, jac, out);
+    for (j = 0; j < jac->nvars; j++) {
+        if (!isfinite(out[j])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* Adds the slacks of one row: w * d max(0, -s_k) / dx into acc (NULL:
+ * none), each slack into g's list.  0 when the row has no slacks but is
+ * violated (viol > 0). */
+static int row_slacks(bike_search_slack_fn fn, const char *name,
+                      int objective, const bike_search_cand *c,
+                      const bike_interval *iv, const bike_search_dcand *d,
+                      const bike_search_dcand *dsig, double viol, double w,
+                      double *acc, bike_search_grad *g)
+{
+    double s[BIKE_SEARCH_MAX_SLACKS];
+    double ds[BIKE_SEARCH_MAX_SLACKS][BIKE_SEARCH_MAX_VARS];
+    double dss[BIKE_SEARCH_MAX_SLACKS][BIKE_SEARCH_MAX_VARS];
+    size_t n, k, j;
+
+    if (fn == NULL) {
+        return !(viol > 0.0);
+    }
+    if (dsig != NULL) {
+        /* sigma as a variable of its own: it moves the ends only */
+        (void)fn(c, iv, dsig, s, dss);
+    }
+    n = fn(c, iv, d, s, ds);
+    for (k = 0; k < n; k++) {
+        if (s[k] < 0.0) {
+            for (j = 0; (acc != NULL) && (j < d->nvars); j++) {
+                acc[j] -= w * ds[k][j];
+            }
+        }
+        if (g->nslack < BIKE_SEARCH_MAX_GRAD_SLACKS) {
+            bike_search_slack *sl = &g->slack[g->nslack++];
+            sl->row = name;
+            sl->objective = objective;
+            sl->k = k;
+            sl->s = s[k];
+            sl->dsigma = (dsig != NULL) ? dss[k][0] : nan("");
+            memcpy(sl->ds, ds[k], d->nvars * sizeof(double));
+        }
+    }
+    return 1;
+}
+
+int bike_search_score_grad(const bike_search_config *cfg, bike_eig_ws *ws,
+                           const double x[], bike_search_eval *ev,
+                           bike_search_grad *g)
+{
+    const bike_search_constraint_def *srow;
+    const bike_search_objective_def *obj;
+    static const bike_sens_jac NOJAC; /* zeros: sigma moves no parameter */
+    bike_search_dcand d, dsg, *dsig = NULL;
+    bike_stable_set one;
+    bike_sens_jac jac;
+    bike_sens sens;
+    scored sc;
+    double sigma = 0.0, W = BIKE_SEARCH_VIOLATION_WEIGHT;
+    size_t i, j, n = cfg->nvars;
+    int ok = 1;
+
+    g->status = BIKE_SEARCH_GRAD_OK;
+    g->nslack = 0;
+    g->dsigma[0] = nan("");
+    g->dsigma[1] = nan("");
+    for (j = 0; j < n; j++) {
+        g->score[j] = 0.0;
+        g->value[j] = nan("");
+        g->dlo[j] = nan("");
+        g->dhi[j] = nan("");
+    }
+    score_full(cfg, ws, x, ev, &sc);
+    if (sc.gate) {
+        /* BIKE_SEARCH_PENALTY_UNREAL + sum |x_j - x0_j| / r_j */
+        double x0[BIKE_SEARCH_MAX_VARS];
+        bike_search_base_values(cfg, x0);
+        for (j = 0; j < n; j++) {
+            double r = cfg->var[j].hi - cfg->var[j].lo;
+            g->score[j] = (r > 0.0) ? ((x[j] > x0[j]) - (x[j] < x0[j])) / r
+                                    : 0.0;
+        }
+        return BIKE_OK;
+    }
+    if (sc.failed) {
+        g->status = BIKE_SEARCH_GRAD_FAILED;
+        return BIKE_OK;
+    }
+    if (!sc.k.found) {
+        g->status = BIKE_SEARCH_GRAD_NO_INTERVAL;
+        return BIKE_OK;
+    }
+    bike_sens_apply_jacobian(cfg, x, &jac);
+    for (j = 0; j < n; j++) {
+        if (!jac.ok[j]) {
+            g->status = BIKE_SEARCH_GRAD_MAPPING;
+            return BIKE_OK;
+        }
+    }
+    srow = set_row(cfg);
+    if ((srow != NULL) && (strcmp(srow->name, "sigma") != 0)) {
+        g->status = BIKE_SEARCH_GRAD_ROW;
+        return BIKE_OK;
+    }
+    if (srow != NULL) {
+        sigma = cfg->sigma;
+    }
+    /* The chosen interval's ends, alone in a set. */
+    one.n = 1;
+    one.iv[0] = sc.k.iv;
+    if (bike_sens_margin_of_set(&sc.p, sigma, &one, &sens, NULL) != BIKE_OK) {
+        g->status = BIKE_SEARCH_GRAD_FAILED;
+        return BIKE_OK;
+    }
+    d.nvars = n;
+    d.jac = &jac;
+    if (!end_grad(&sens.end[0], &jac, d.dlo) ||
+        !end_grad(&sens.end[1], &jac, d.dhi)) {
+        g->status = BIKE_SEARCH_GRAD_END;
+        return BIKE_OK;
+    }
+    memcpy(g->dlo, d.dlo, n * sizeof(double));
+    memcpy(g->dhi, d.dhi, n * sizeof(double));
+    if (sigma > 0.0) {
+        double dv[2];
+        if (bike_sens_dsigma(&sc.p, &sens, dv) == BIKE_OK) {
+            g->dsigma[0] = (sens.end[0].status == BIKE_SENS_OK) ? dv[0] : 0.0;
+            g->dsigma[1] = (sens.end[1].status == BIKE_SENS_OK) ? dv[1] : 0.0;
+            if (isfinite(g->dsigma[0]) && isfinite(g->dsigma[1])) {
+                dsg.nvars = 1;
+                dsg.jac = &NOJAC;
+                dsg.dlo[0] = g->dsigma[0];
+                dsg.dhi[0] = g->dsigma[1];
+                dsig = &dsg;
+            }
+        }
+    }
+    obj = sc.k.obj;
+    if (obj->value_grad == NULL) {
+        g->status = BIKE_SEARCH_GRAD_ROW;
+        return BIKE_OK;
+    }
+    obj->value_grad(&sc.c, &sc.k.iv, &d, g->value);
+    memcpy(g->score, g->value, n * sizeof(double));
+    {
+        /* the objective's own gap, then the interval rows' shortfalls */
+        double vgap = 0.0, gv;
+        obj->interval(&sc.c, &sc.k.iv, &gv, &vgap);
+        ok = row_slacks(obj->slacks, obj->name, 1, &sc.c, &sc.k.iv, &d, dsig,
+                        vgap, W, g->score, g);
+    }
+    for (i = 0; ok && (i < sc.k.nrows); i++) {
+        const bike_search_constraint_def *r = sc.k.rows[i];
+        ok = row_slacks(r->slacks, r->name, 0, &sc.c, &sc.k.iv, &d, dsig,
+                        r->violation(&sc.c, &sc.k.iv), W, g->score, g);
+    }
+    for (i = 0; ok && (i < NCONSTRAINTS); i++) {
+        const bike_search_constraint_def *r = &CONSTRAINTS[i];
+        if (((r->stage != BIKE_SSTAGE_DESIGN) &&
+             (r->stage != BIKE_SSTAGE_CHOSEN)) ||
+            !bike_search_constraint_on(r, cfg)) {
+            continue;
+        }
+        /* the clamped total (fmin(viol, 1e6)) no longer moves */
+        ok = row_slacks(r->slacks, r->name, 0, &sc.c, &sc.k.iv, &d, dsig,
+                        r->violation(&sc.c, NULL),
+                        (ev->violation < 1e6) ? W : 0.0, g->score, g);
+    }
+    if (!ok) {
+        g->status = BIKE_SEARCH_GRAD_ROW;
     }
     return BIKE_OK;
 }
@@ -1043,7 +1422,11 @@ typedef struct start_ctx {
     bike_search_start *st;
     size_t cap;           /* history capacity */
     double best_u[BIKE_SEARCH_MAX_VARS];
-    double best;
+    double best;          /* rank of the best candidate */
+    double best_score;    /* its score */
+    int best_feasible;
+    size_t nhist;         /* history entries written */
+    bike_search_grad *grad; /* workspace of a gradient-based local stage */
     size_t ntop;
     top_item top[BIKE_SEARCH_MAX_TOP];
     size_t since_progress;
@@ -1124,6 +1507,80 @@ static void report_progress(start_ctx *c, int final)
     pthread_mutex_unlock(&sh->lock);
 }
 
+/* Records one evaluation of u: the history (grown as needed: the
+ * finite-difference probes of an undefined gradient can exceed the
+ * budget NLopt counts), the best point, the top candidates, progress. */
+static void record(start_ctx *c, unsigned n, const double *u,
+                   const bike_search_eval *ev)
+{
+    const bike_search_config *cfg = c->sh->cfg;
+    double rank;
+
+    if (c->st->evals >= c->cap) {
+        double *h = realloc(c->st->history, 2 * c->cap * sizeof(double));
+        if (h != NULL) {
+            c->st->history = h;
+            c->cap *= 2;
+        }
+    }
+    if (c->st->evals < c->cap) {
+        c->st->history[c->st->evals] = ev->score;
+        c->nhist = c->st->evals + 1;
+    }
+    c->st->evals++;
+    /* Candidates are ranked feasible first: the optimizer sees the
+     * continuous score, the ranking adds the penalty to infeasible ones. */
+    rank = ev->feasible ? ev->score : ev->score + BIKE_SEARCH_PENALTY;
+    if (rank < c->best) {
+        c->best = rank;
+        c->best_score = ev->score;
+        c->best_feasible = ev->feasible;
+        memcpy(c->best_u, u, n * sizeof(*u));
+    }
+    top_insert(c->top, &c->ntop, cfg->top, n, cfg->distinct, u, rank);
+    if (++c->since_progress >= BIKE_SEARCH_PROGRESS_EVERY) {
+        report_progress(c, 0);
+    }
+}
+
+static int stopped(start_ctx *c)
+{
+    if ((c->sh->opts->stop != NULL) &&
+        c->sh->opts->stop(c->sh->opts->stop_ctx)) {
+        c->stopped = 1;
+        nlopt_force_stop(c->opt); /* also stops a running MLSL local */
+        return 1;
+    }
+    return 0;
+}
+
+/* The gradient in unit coordinates by forward differences (backward at
+ * the upper end of the unit box), each probe an evaluation of its own. */
+static void fd_gradient(start_ctx *c, unsigned n, const double *u, double f,
+                        double *grad)
+{
+    const bike_search_config *cfg = c->sh->cfg;
+    double v[BIKE_SEARCH_MAX_VARS], x[BIKE_SEARCH_MAX_VARS];
+    unsigned j;
+
+    memcpy(v, u, n * sizeof(*u));
+    for (j = 0; j < n; j++) {
+        bike_search_eval ev;
+        double h = (u[j] + BIKE_SEARCH_FD_STEP <= 1.0) ? BIKE_SEARCH_FD_STEP
+                                                       : -BIKE_SEARCH_FD_STEP;
+        if (stopped(c)) {
+            grad[j] = 0.0;
+            continue;
+        }
+        v[j] = u[j] + h;
+        to_x(cfg, v, x);
+        bike_search_score(cfg, c->ws, x, &ev);
+        record(c, n, v, &ev);
+        grad[j] = (ev.score - f) / h;
+        v[j] = u[j];
+    }
+}
+
 static double objective(unsigned n, const double *u, double *grad,
                         void *data)
 {
@@ -1131,31 +1588,30 @@ static double objective(unsigned n, const double *u, double *grad,
     const bike_search_config *cfg = c->sh->cfg;
     double x[BIKE_SEARCH_MAX_VARS];
     bike_search_eval ev;
-    double rank;
+    unsigned j;
 
-    (void)grad;
-    if ((c->sh->opts->stop != NULL) &&
-        c->sh->opts->stop(c->sh->opts->stop_ctx)) {
-        c->stopped = 1;
-        nlopt_force_stop(c->opt); /* also stops a running MLSL local */
+    if (stopped(c)) {
         return HUGE_VAL;
     }
     to_x(cfg, u, x);
-    bike_search_score(cfg, c->ws, x, &ev);
-    if (c->st->evals < c->cap) {
-        c->st->history[c->st->evals] = ev.score;
+    if (grad == NULL) {
+        bike_search_score(cfg, c->ws, x, &ev);
+        record(c, n, u, &ev);
+        return ev.score;
     }
-    c->st->evals++;
-    /* Candidates are ranked feasible first: the optimizer sees the
-     * continuous score, the ranking adds the penalty to infeasible ones. */
-    rank = ev.feasible ? ev.score : ev.score + BIKE_SEARCH_PENALTY;
-    if (rank < c->best) {
-        c->best = rank;
-        memcpy(c->best_u, u, n * sizeof(*u));
-    }
-    top_insert(c->top, &c->ntop, cfg->top, n, cfg->distinct, u, rank);
-    if (++c->since_progress >= BIKE_SEARCH_PROGRESS_EVERY) {
-        report_progress(c, 0);
+    /* A gradient-based local stage: the exact gradient of the score
+     * (bike_search_score_grad) in unit coordinates, d/du_j = (hi_j - lo_j)
+     * d/dx_j; where it does not exist, finite differences. */
+    bike_search_score_grad(cfg, c->ws, x, &ev, c->grad);
+    record(c, n, u, &ev);
+    c->st->grad_evals++;
+    if (c->grad->status == BIKE_SEARCH_GRAD_OK) {
+        for (j = 0; j < n; j++) {
+            grad[j] = c->grad->score[j] * (cfg->var[j].hi - cfg->var[j].lo);
+        }
+    } else {
+        c->st->grad_fallbacks++;
+        fd_gradient(c, n, u, ev.score, grad);
     }
     return ev.score;
 }
@@ -1181,7 +1637,9 @@ static int run_start(start_ctx *c, size_t s)
     nlopt_opt opt = NULL, lopt = NULL;
     nlopt_algorithm ga = nlopt_algorithm_from_string(cfg->global_alg);
     int mlsl = (strncmp(cfg->global_alg, "G_MLSL", 6) == 0);
+    bike_search_grad gw; /* the gradient's workspace (LD_* local) */
 
+    c->grad = &gw;
     c->st->seed = start_seed(cfg->seed, s);
     nlopt_srand(c->st->seed);
     if (cfg->local_alg[0] != '\0') {
@@ -1209,6 +1667,8 @@ static int run_start(start_ctx *c, size_t s)
     }
     memcpy(c->best_u, u, n * sizeof(*u));
     c->best = HUGE_VAL;
+    c->best_score = HUGE_VAL;
+    c->best_feasible = 0;
 
     opt = nlopt_create(ga, n);
     if (opt == NULL) {
@@ -1265,7 +1725,8 @@ static int run_start(start_ctx *c, size_t s)
             break;
         }
     }
-    c->st->best = c->best;
+    c->st->best = c->best_score;
+    c->st->best_feasible = c->best_feasible;
     report_progress(c, 1);
     return c->stopped ? BIKE_EFAIL : BIKE_OK;
 }
@@ -1416,10 +1877,11 @@ int bike_search_run(const bike_search_config *cfg,
         goto fail;
     }
 
-    /* Reduce in start order: histories are capped, counts are not. */
+    /* Reduce in start order.  A history the memory could not grow for is
+     * cut (its count with it). */
     for (i = 0; i < cfg->starts; i++) {
-        if (res->starts[i].evals > ctx[i].cap) {
-            res->starts[i].evals = ctx[i].cap;
+        if (res->starts[i].evals > ctx[i].nhist) {
+            res->starts[i].evals = ctx[i].nhist;
         }
         res->evaluations += res->starts[i].evals;
         for (k = 0; k < ctx[i].ntop; k++) {

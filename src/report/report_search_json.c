@@ -187,6 +187,11 @@ static bike_json *starts_json(const bike_search_result *r)
         bike_json_put_num(t, "seed", (double)r->starts[i].seed);
         bike_json_put_size(t, "evaluations", r->starts[i].evals);
         bike_json_put_num(t, "best", r->starts[i].best);
+        bike_json_put_bool(t, "best_feasible", r->starts[i].best_feasible);
+        bike_json_put_size(t, "gradient_evaluations",
+                           r->starts[i].grad_evals);
+        bike_json_put_size(t, "gradient_fallbacks",
+                           r->starts[i].grad_fallbacks);
         bike_json_put_num(t, "global_status", r->starts[i].global_status);
         bike_json_put_num(t, "local_status", r->starts[i].local_status);
     }
