@@ -1,8 +1,9 @@
 /* bike_analyze.h: the analysis of one design, the seed lab's story
  * (`bikedesign analyze`): the speeds of interest, a simulation in each
  * speed regime read against the eigenvalues and eigenvectors at its
- * speed, and the feedback gains from the root locus with their
- * closed-loop simulations.
+ * speed, the feedback gains from the root locus with their
+ * closed-loop simulations, and the exact derivatives of the stable set's
+ * ends (the strongest levers).
  *
  * bike_analyze_run chooses the regimes and runs everything; it writes
  * nothing.  The report layer writes the tables, figures, report.md and
@@ -20,6 +21,7 @@
 #include "bike_gain.h"
 #include "bike_io.h"
 #include "bike_response.h"
+#include "bike_sens.h"
 #include "bike_speeds.h"
 
 /* The seed lab's choices: eigenvalues over 0-10 m/s at 1001 speeds,
@@ -100,6 +102,11 @@ typedef struct bike_analysis {
     bike_analyze_regime reg[BIKE_ANALYZE_MAX_REGIMES];
     size_t ngain;
     bike_analyze_gain gain[BIKE_ANALYZE_NGAINS];
+    /* Exact derivatives of the stable set's ends over [from, to]
+     * (bike_sens_design), for the strongest levers in words; have_sens
+     * is 0 when they could not be computed. */
+    int have_sens;
+    bike_sens sens;
     /* Set by the report layer when it writes the figures: */
     char eig_plot[64];       /* "" when not drawn */
     char geom_plot[64];      /* "" when not drawn */

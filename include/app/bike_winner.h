@@ -3,8 +3,11 @@
  *
  * bike_winner_run takes the search result, makes the winner a design
  * (NAME_best), computes the exact stable sets of the winner and the base
- * design over [0, inf), their eigenvalues over BIKE_WINNER_PLOT_VMAX m/s
- * for the figure, and verifies the winner (bike_verify.h).  It writes
+ * design over [0, inf) and their exact margin sets, their eigenvalues over
+ * BIKE_WINNER_PLOT_VMAX m/s for the figure, the price of each bound the
+ * winner sits on (bike_search_bound_prices), what it gains and costs
+ * against the base (bike_winner_costs), and verifies the winner
+ * (bike_verify.h).  It writes
  * nothing.  Ownership: the config, the path and the search result are the
  * caller's (they must outlive w); the rest is w's: free it with
  * bike_winner_free, also after an error.
@@ -23,6 +26,30 @@
 #define BIKE_WINNER_PLOT_VMAX 10.0
 #define BIKE_WINNER_PLOT_POINTS 1001
 
+/* The margin of the sets the discussion compares when the search asked
+ * for none [1/s]: every mode decays at least as e^(-0.1 t), its amplitude
+ * falls to 1/e within 10 s (about the time a rider takes notice). */
+#define BIKE_WINNER_REF_SIGMA 0.1
+
+/* What the winner gains and what it costs against the base design, the
+ * numbers of the report's discussion (index 0: base, 1: winner). */
+typedef struct bike_winner_costs {
+    double mass[2];          /* total mass [kg] */
+    double mH[2];            /* front assembly (fork, handlebar, load) [kg] */
+    double wheel_mass[2][2]; /* [design][rear, front] [kg] */
+    double spin[2][2];       /* spin inertias IRyy, IFyy [kg m^2] */
+    double rim[2][2];        /* spin inertia / (m r^2): 0.5 a disc, 1 a
+                                ring (all mass on the rim) */
+    double trail[2];         /* c [m] */
+    double cruise_decay[2];  /* -max Re at the cruise speed [1/s]: the
+                                margin there (< 0: unstable) */
+    double sigma_max[2];     /* the largest margin reached at any speed
+                                [1/s] (sup of the sigma whose exact margin
+                                set is not empty; 0 without a stable
+                                speed) */
+    double sigma_max_speed[2]; /* where [m/s] (NAN without one) */
+} bike_winner_costs;
+
 typedef struct bike_winner {
     const bike_search_file *sf;     /* the config (not owned) */
     const char *cfg_path;           /* its file (not owned) */
@@ -35,6 +62,14 @@ typedef struct bike_winner {
     bike_speeds_grid base_grid;     /* eigenvalues for the figure */
     bike_speeds_grid best_grid;
     bike_verify v;                  /* the verification and its verdict */
+    /* The margin sets (exact, [0, inf)): with the search's sigma when it
+     * has one (the set it scored), else with BIKE_WINNER_REF_SIGMA. */
+    double sigma;                   /* their margin [1/s] */
+    int sigma_scored;               /* the search scored the margin set */
+    bike_stable_set best_margin;
+    bike_stable_set base_margin;
+    bike_search_prices prices;      /* of the bounds the winner sits on */
+    bike_winner_costs costs;
 } bike_winner;
 
 int bike_winner_run(const bike_search_file *sf, const char *cfg_path,

@@ -229,6 +229,11 @@ int bike_analyze_run(const bike_design *d, const char *path,
         st = gain_at(a, m, BIKE_RLOCUS_ROLL_ANGLE, o->angle_speed,
                      &a->gain[a->ngain++], err);
     }
+    if (st == BIKE_OK) {
+        /* no derivatives is a gap of the report, not a failure */
+        a->have_sens = (bike_sens_design(&d->p, o->from, o->to, &a->sens,
+                                         NULL) == BIKE_OK);
+    }
     return st;
 }
 

@@ -3,6 +3,7 @@
 #include "bike_winner.h"
 
 #include "bike_model.h"
+#include "bike_numeric.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -48,6 +49,114 @@ static void best_design(const bike_search_file *sf, const char *cfg_path,
                    cfg_path, sf->cfg.seed, sf->base.name);
 }
 
+/* The margin set of p with sigma over [0, inf). */
+static int margin_set(const bike_params *p, double sigma, bike_stable_set *s,
+                      bike_err *err)
+{
+    bike_model m;
+    int st = bike_model_from_params(p, &m, err);
+
+    if (st == BIKE_OK) {
+        st = bike_eig_stable_exact_margin(&m, sigma, 0.0, HUGE_VAL, s, err);
+    }
+    return st;
+}
+
+/* Bisection side of the largest margin: the margin set is not empty. */
+typedef struct margin_ctx {
+    const bike_model *m;
+    bike_stable_set set; /* the last non-empty one */
+} margin_ctx;
+
+static int margin_side(double sigma, void *ctx, int *side)
+{
+    margin_ctx *c = ctx;
+    bike_stable_set s;
+    int st = bike_eig_stable_exact_margin(c->m, sigma, 0.0, HUGE_VAL, &s,
+                                          NULL);
+
+    *side = (st == BIKE_OK) && (s.n > 0);
+    if (*side) {
+        c->set = s;
+    }
+    return st;
+}
+
+/* The largest margin the design reaches and where: the supremum of the
+ * sigma whose exact margin set is not empty (bisected to 1e-9 1/s; the set
+ * then is a sliver around the speed of the best decay). */
+static void best_margin(const bike_params *p, double *sigma, double *speed)
+{
+    static const bike_num_tol TOL = {1e-9, 0.0, 0};
+    bike_model m;
+    margin_ctx c;
+    double lo = 0.0, hi = 1.0;
+    int side = 0, k;
+
+    *sigma = 0.0;
+    *speed = nan("");
+    if (bike_model_from_params(p, &m, NULL) != BIKE_OK) {
+        return;
+    }
+    c.m = &m;
+    if ((margin_side(0.0, &c, &side) != BIKE_OK) || !side) {
+        return;
+    }
+    for (k = 0; k < 64; k++) {
+        if ((margin_side(hi, &c, &side) != BIKE_OK) || !side) {
+            break;
+        }
+        lo = hi;
+        hi *= 2.0;
+    }
+    if (side) {
+        return; /* a margin beyond 2^64 1/s: not a bicycle */
+    }
+    (void)margin_side(lo, &c, &side);
+    (void)bike_num_bisect(margin_side, &c, 1, &lo, &hi, &TOL);
+    *sigma = lo;
+    *speed = isfinite(c.set.iv[0].hi)
+                 ? bike_num_mid(c.set.iv[0].lo, c.set.iv[0].hi)
+                 : c.set.iv[0].lo;
+}
+
+static double cruise_decay(const bike_params *p, double v, bike_eig_ws *ws)
+{
+    bike_model m;
+    double g;
+
+    if ((bike_model_from_params(p, &m, NULL) != BIKE_OK) ||
+        (bike_eig_max_real(ws, &m, v, &g) != BIKE_OK)) {
+        return nan("");
+    }
+    return -g;
+}
+
+static void costs(const bike_winner *w, bike_eig_ws *ws, bike_winner_costs *c)
+{
+    const bike_params *d[2] = {&w->sf->base.p, &w->best.p};
+    int k;
+
+    for (k = 0; k < 2; k++) {
+        const bike_params *p = d[k];
+        c->mass[k] = bike_params_total_mass(p);
+        c->mH[k] = p->mH;
+        c->wheel_mass[k][0] = p->mR;
+        c->wheel_mass[k][1] = p->mF;
+        c->spin[k][0] = p->IRyy;
+        c->spin[k][1] = p->IFyy;
+        c->rim[k][0] = (p->mR * p->rR > 0.0)
+                           ? p->IRyy / (p->mR * p->rR * p->rR)
+                           : nan("");
+        c->rim[k][1] = (p->mF * p->rF > 0.0)
+                           ? p->IFyy / (p->mF * p->rF * p->rF)
+                           : nan("");
+        c->trail[k] = p->c;
+        c->cruise_decay[k] = cruise_decay(p, w->sf->cfg.cruise_speed, ws);
+        best_margin(p, &c->sigma_max[k], &c->sigma_max_speed[k]);
+    }
+}
+
 int bike_winner_run(const bike_search_file *sf, const char *cfg_path,
                     const bike_search_result *r, double seconds,
                     bike_winner *w, bike_err *err)
@@ -78,6 +187,25 @@ int bike_winner_run(const bike_search_file *sf, const char *cfg_path,
     }
     if (st == BIKE_OK) {
         st = grid(&w->best.p, &w->best_grid, err);
+    }
+    w->sigma_scored = (sf->cfg.sigma > 0.0);
+    w->sigma = w->sigma_scored ? sf->cfg.sigma : BIKE_WINNER_REF_SIGMA;
+    if (st == BIKE_OK) {
+        st = margin_set(&w->best.p, w->sigma, &w->best_margin, err);
+    }
+    if (st == BIKE_OK) {
+        st = margin_set(&sf->base.p, w->sigma, &w->base_margin, err);
+    }
+    if (st == BIKE_OK) {
+        bike_eig_ws *ws = bike_eig_ws_alloc();
+        if (ws == NULL) {
+            return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+        }
+        (void)bike_search_bound_prices(&sf->cfg, ws, r->top[0].x,
+                                       r->at_lower, r->at_upper,
+                                       &w->prices);
+        costs(w, ws, &w->costs);
+        bike_eig_ws_free(ws);
     }
     return st;
 }

@@ -188,11 +188,24 @@ static int print_human(FILE *h, const search_args *a, const bike_winner *w)
             a->path, r->evaluations, w->seconds);
     if (r->top[0].ev.feasible) {
         bike_text b = BIKE_TEXT_INIT;
-        bike_text_speed_set(&b, &w->best_set, 6, " ", NULL);
-        fprintf(h, "lowest self-stable speed: %.10g m/s\n",
-                r->top[0].ev.lowest);
-        fprintf(h, "self-stable speeds [m/s] (exact): %s\n",
-                bike_text_str(&b));
+        if (w->sigma_scored) {
+            bike_text_speed_set(&b, &w->best_margin, 6, " ", NULL);
+            fprintf(h, "lowest speed of the margin set (every Re < -%g "
+                       "1/s): %.10g m/s\n",
+                    w->sigma, r->top[0].ev.lowest);
+            fprintf(h, "margin set [m/s] (exact, sigma %g 1/s): %s\n",
+                    w->sigma, bike_text_str(&b));
+            bike_text_free(&b);
+            bike_text_speed_set(&b, &w->best_set, 6, " ", NULL);
+            fprintf(h, "self-stable speeds [m/s] (exact, no margin): %s\n",
+                    bike_text_str(&b));
+        } else {
+            bike_text_speed_set(&b, &w->best_set, 6, " ", NULL);
+            fprintf(h, "lowest self-stable speed: %.10g m/s\n",
+                    r->top[0].ev.lowest);
+            fprintf(h, "self-stable speeds [m/s] (exact): %s\n",
+                    bike_text_str(&b));
+        }
         bike_text_free(&b);
     } else {
         fprintf(h, "no design met the objective and the constraints (best "
@@ -202,8 +215,17 @@ static int print_human(FILE *h, const search_args *a, const bike_winner *w)
     }
     for (n = 0; n < c->nvars; n++) {
         if (r->at_lower[n] || r->at_upper[n]) {
-            fprintf(h, "  %s = %.8g at its %s bound\n", c->var[n].name,
+            size_t k;
+            fprintf(h, "  %s = %.8g at its %s bound", c->var[n].name,
                     r->top[0].x[n], r->at_lower[n] ? "lower" : "upper");
+            for (k = 0; k < w->prices.n; k++) {
+                if (w->prices.p[k].var == n) {
+                    fprintf(h, " (price %.4g m/s per %s)",
+                            w->prices.p[k].price,
+                            bike_search_var_unit(&c->var[n]));
+                }
+            }
+            fprintf(h, "\n");
         }
     }
     if (w->v.passed) {

@@ -8,6 +8,7 @@
 #include "bike_report.h"
 #include "bike_report_response.h"
 #include "bike_report_rlocus.h"
+#include "bike_report_sens.h"
 #include "bike_text.h"
 
 #include <math.h>
@@ -430,6 +431,45 @@ static void speeds_section(bike_doc *d, const bike_analysis *a)
     }
 }
 
+/* The five strongest levers on the stable set's ends, in words
+ * (bike_report_sens_levers). */
+#define NLEVERS 5
+
+static size_t levers(const bike_analysis *a, bike_report_lever *out)
+{
+    return a->have_sens ? bike_report_sens_levers(&a->d.p, &a->sens, NULL,
+                                                  NLEVERS, out)
+                        : 0;
+}
+
+static void levers_section(bike_doc *d, const bike_analysis *a)
+{
+    bike_report_lever lv[NLEVERS];
+    size_t n = levers(a, lv), i;
+    bike_doc_list *l;
+    bike_doc_inline *p;
+
+    bike_doc_heading(d, 2, "Strongest levers");
+    p = bike_doc_para(d);
+    if (n == 0) {
+        bike_doc_printf(p, "No end of the stable set within %g to %g m/s "
+                           "has a derivative, so there is no lever to "
+                           "name.",
+                        a->o.from, a->o.to);
+        return;
+    }
+    bike_doc_printf(p, "The %zu largest first-order changes of the ends of "
+                       "the stable set for a 1 %% change of one parameter, "
+                       "from their exact derivatives (",
+                    n);
+    bike_doc_code(p, "bikedesign sensitivity");
+    bike_doc_printf(p, " lists them all):");
+    l = bike_doc_list_new(d);
+    for (i = 0; i < n; i++) {
+        bike_doc_printf(bike_doc_item(l), "%s", lv[i].text);
+    }
+}
+
 static void params_section(bike_doc *d, const bike_analysis *a)
 {
     const bike_param_info *tab = bike_params_table();
@@ -481,6 +521,7 @@ bike_doc *bike_report_analyze_doc(const bike_analysis *a)
 
     intro(d, a);
     speeds_section(d, a);
+    levers_section(d, a);
     bike_doc_heading(d, 2, "Simulations in each regime");
     bike_doc_printf(bike_doc_para(d),
                     "Uncontrolled, %g s from x0 = [%.3g deg, %.3g deg, "
@@ -633,6 +674,21 @@ bike_json *bike_report_analyze_json(const bike_analysis *a,
         bike_json_put_str(r, "plot", g->plot);
     }
     bike_json_put(o, "gains", gains_json(a));
+    {
+        bike_report_lever lv[NLEVERS];
+        size_t n = levers(a, lv);
+        arr = bike_json_put(o, "levers", bike_json_array());
+        for (i = 0; i < n; i++) {
+            bike_json *r = bike_json_push(arr, bike_json_object());
+            char end[64];
+            bike_report_sens_end_name(&a->sens, lv[i].end, end, sizeof(end));
+            bike_json_put_str(r, "end", end);
+            bike_json_put_str(r, "parameter",
+                              bike_params_table()[lv[i].param].name);
+            bike_json_put_num(r, "dv_per_percent", lv[i].dv);
+            bike_json_put_str(r, "text", lv[i].text);
+        }
+    }
     if (a->geom_error[0] != '\0') {
         char msg[BIKE_ERR_MSG + 32];
         (void)snprintf(msg, sizeof(msg), "- Geometry drawing: %s.\n",

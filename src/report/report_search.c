@@ -17,6 +17,12 @@ static const double RAD2DEG = 180.0 / BIKE_PI;
 /* Measured and predicted rates further apart than this (relative) get a
  * note on mixed modes. */
 static const double MIX_TOL = 0.2;
+/* A decay rate below this [1/s] (a time constant above 50 s) is called
+ * barely stable in the discussion. */
+static const double SLOW_DECAY = 0.02;
+/* A decay rate this small [1/s] is an end of the stable set sitting at
+ * the speed (polished to the last bit it leaves ~1e-15). */
+static const double NEUTRAL_DECAY = 1e-9;
 
 /* ---- files -------------------------------------------------------------- */
 
@@ -161,6 +167,20 @@ static void intro(bike_doc *d, const bike_winner *w)
                     w->seconds);
 }
 
+/* What a row of sets is: the plain stable set, or the margin set. */
+static void cell_set_label(bike_doc_table *t, const bike_winner *w,
+                           int margin)
+{
+    if (!margin) {
+        bike_doc_cellf(t, "self-stable speeds [m/s] (exact: every Re < 0)");
+    } else {
+        bike_doc_cellf(t, "margin set [m/s] (exact: every Re < -%g 1/s%s)",
+                       w->sigma,
+                       w->sigma_scored ? ", the set this search scores"
+                                       : ", for comparison");
+    }
+}
+
 static void result(bike_doc *d, const bike_winner *w)
 {
     const bike_search_candidate *c = &w->r->top[0];
@@ -169,7 +189,28 @@ static void result(bike_doc *d, const bike_winner *w)
 
     bike_doc_heading(d, 2, "Result");
     p = bike_doc_para(d);
-    if (c->ev.feasible) {
+    if (c->ev.feasible && w->sigma_scored) {
+        bike_text b = BIKE_TEXT_INIT;
+        bike_doc_printf(p, "The winner (");
+        bike_doc_code(p, "best.json");
+        bike_doc_printf(p, ") has every mode decaying at least as fast as "
+                           "e^(-%g t) (the margin set, sigma = %g 1/s: what "
+                           "this search scores) from ",
+                        w->sigma, w->sigma);
+        bike_doc_strong(p, "%.6f m/s", c->ev.lowest);
+        if (isfinite(c->ev.upper)) {
+            bike_doc_printf(p, " to %.6f m/s", c->ev.upper);
+        } else {
+            bike_doc_printf(p, " at every higher speed");
+        }
+        bike_text_speed_set(&b, &w->best_set, 6, " and ", " m/s");
+        bike_doc_printf(p, ".  Without a margin (every Re < 0) it is "
+                           "self-stable on %s, wider, as every margin set "
+                           "lies inside the stable set; ",
+                        bike_text_str(&b));
+        bike_text_free(&b);
+        bike_doc_printf(p, "the base design: the table below.");
+    } else if (c->ev.feasible) {
         bike_doc_printf(p, "The winner (");
         bike_doc_code(p, "best.json");
         bike_doc_printf(p, ") is self-stable from ");
@@ -185,17 +226,23 @@ static void result(bike_doc *d, const bike_winner *w)
     } else {
         bike_doc_strong(p, "No design met the objective and every "
                            "constraint.");
-        bike_doc_printf(p, " The best candidate is shown (score %.6g).",
+        bike_doc_printf(p, " The best candidate is shown (score %.6g, "
+                           "infeasible).",
                         c->ev.score);
     }
     t = bike_doc_table_head(d, NULL, "", "base", "winner",
                             (const char *)NULL);
     bike_doc_row(t);
-    bike_doc_cellf(t, "self-stable speeds [m/s] (exact)");
+    cell_set_label(t, w, 0);
     bike_text_cell_speed_set(t, &w->base_set, 6);
     bike_text_cell_speed_set(t, &w->best_set, 6);
     bike_doc_row(t);
-    bike_doc_cellf(t, "weave frequency at the lowest stable speed [Hz]");
+    cell_set_label(t, w, 1);
+    bike_text_cell_speed_set(t, &w->base_margin, 6);
+    bike_text_cell_speed_set(t, &w->best_margin, 6);
+    bike_doc_row(t);
+    bike_doc_cellf(t, "weave frequency at the lowest speed of the %s [Hz]",
+                   w->sigma_scored ? "margin set" : "stable set");
     bike_doc_cell(t);
     bike_doc_cellf(t, "%.4f", c->ev.weave_freq);
     bike_doc_row(t);
@@ -234,33 +281,452 @@ static void variables(bike_doc *d, const bike_winner *w)
     }
 }
 
-static void candidates(bike_doc *d, const bike_search_result *r)
+static void candidates(bike_doc *d, const bike_winner *w)
 {
+    const bike_search_result *r = w->r;
+    int grad = (strncmp(w->sf->cfg.local_alg, "LD_", 3) == 0);
     bike_doc_table *t;
     size_t i;
 
     bike_doc_heading(d, 3, "Top candidates");
+    if (w->sigma_scored) {
+        bike_doc_printf(bike_doc_para(d),
+                        "Speeds of the margin set (sigma = %g 1/s), the set "
+                        "the search scores.",
+                        w->sigma);
+    }
     t = bike_doc_table_head(d, NULL, "rank", "start",
-                            "lowest stable speed [m/s]", "upper end [m/s]",
-                            "feasible", (const char *)NULL);
+                            w->sigma_scored ? "lowest speed, margin set "
+                                              "[m/s]"
+                                            : "lowest stable speed [m/s]",
+                            "upper end [m/s]", "score", "feasible",
+                            (const char *)NULL);
     for (i = 0; i < r->ntop; i++) {
         bike_doc_row(t);
         bike_doc_cellf(t, "%zu", i + 1);
         bike_doc_cellf(t, "%zu", r->top[i].start);
         bike_doc_cellf(t, "%.8f", r->top[i].ev.lowest);
         bike_doc_cellf(t, "%.6g", r->top[i].ev.upper);
+        bike_doc_cellf(t, "%.10g", r->top[i].ev.score);
         bike_doc_cellf(t, "%s", r->top[i].ev.feasible ? "yes" : "no");
     }
     bike_doc_heading(d, 3, "Starts");
-    t = bike_doc_table_head(d, NULL, "start", "seed", "evaluations",
-                            "best score", (const char *)NULL);
+    bike_doc_printf(bike_doc_para(d),
+                    "Each start's best candidate (candidates rank feasible "
+                    "first) with its score, what the optimizer minimizes%s.",
+                    grad ? "; evaluations with the exact gradient (the "
+                           "local stage) and of them those where it was not "
+                           "defined and finite differences stood in"
+                         : "");
+    if (grad) {
+        t = bike_doc_table_head(d, NULL, "start", "seed", "evaluations",
+                                "best score", "feasible", "with gradient",
+                                "finite differences", (const char *)NULL);
+    } else {
+        t = bike_doc_table_head(d, NULL, "start", "seed", "evaluations",
+                                "best score", "feasible", (const char *)NULL);
+    }
     for (i = 0; i < r->nstarts; i++) {
         bike_doc_row(t);
         bike_doc_cellf(t, "%zu", i);
         bike_doc_cellf(t, "%lu", r->starts[i].seed);
         bike_doc_cellf(t, "%zu", r->starts[i].evals);
         bike_doc_cellf(t, "%.10g", r->starts[i].best);
+        bike_doc_cellf(t, "%s", r->starts[i].best_feasible ? "yes" : "no");
+        if (grad) {
+            bike_doc_cellf(t, "%zu", r->starts[i].grad_evals);
+            bike_doc_cellf(t, "%zu", r->starts[i].grad_fallbacks);
+        }
     }
+}
+
+/* ---- report.md: prices of the binding bounds ----------------------------- */
+
+/* What an active slack of a row requires, in words. */
+static void slack_words(bike_doc_inline *p, const bike_search_config *c,
+                        const char *row, size_t k, int objective)
+{
+    if (objective && (strcmp(row, "cruise") == 0)) {
+        bike_doc_printf(p, (k == 1) ? "the stable interval reaches the "
+                                      "cruise speed (%g m/s)"
+                                    : "the stable interval begins below the "
+                                      "cruise speed (%g m/s)",
+                        c->cruise_speed);
+    } else if (strcmp(row, "mass_centre") == 0) {
+        bike_doc_printf(p, (k == 0) ? "x_T > 0" : "x_T < w");
+    } else if (strcmp(row, "fork_offset") == 0) {
+        bike_doc_printf(p, "the fork offset %s %g m",
+                        (k == 0) ? ">=" : "<=",
+                        (k == 0) ? c->offset_lo : c->offset_hi);
+    } else if (strcmp(row, "min_width") == 0) {
+        bike_doc_printf(p, "the interval is at least %g m/s wide",
+                        c->min_width);
+    } else {
+        bike_doc_printf(p, "%s (condition %zu)", row, k + 1);
+    }
+}
+
+/* "the interval reaches the cruise speed": the price of the cruise speed
+ * itself (its multiplier), or NAN when that requirement is not active. */
+static double cruise_multiplier(const bike_search_prices *pr)
+{
+    size_t a;
+
+    for (a = 0; a < pr->nactive; a++) {
+        if (pr->active_objective[a] && (pr->active_k[a] == 1)) {
+            return pr->multiplier[a];
+        }
+    }
+    return nan("");
+}
+
+static void prices(bike_doc *d, const bike_winner *w)
+{
+    const bike_search_config *c = &w->sf->cfg;
+    const bike_search_prices *pr = &w->prices;
+    bike_doc_inline *p;
+    bike_doc_table *t;
+    size_t i, a;
+
+    bike_doc_heading(d, 3, "Price of each binding bound");
+    p = bike_doc_para(d);
+    if (pr->status != BIKE_SEARCH_GRAD_OK) {
+        bike_doc_printf(p, "No prices: the objective has no gradient at the "
+                           "winner (%s).",
+                        bike_search_grad_status_name(pr->status));
+        return;
+    }
+    if (pr->n == 0) {
+        bike_doc_printf(p, "The winner sits on none of its bounds: none "
+                           "binds.");
+        return;
+    }
+    bike_doc_printf(p, "How much the best speed would drop, to first order, "
+                       "if a bound the winner sits on were moved outward: "
+                       "the bound's KKT multiplier, from the exact gradient "
+                       "of the lowest stable speed (bike_sens) at the "
+                       "winner, with the requirements that bind there");
+    for (a = 0; a < pr->nactive; a++) {
+        bike_doc_printf(p, "%s", (a == 0) ? " (" : "; ");
+        slack_words(p, c, pr->active_row[a], pr->active_k[a],
+                    pr->active_objective[a]);
+        bike_doc_printf(p, ": %.4g m/s per unit relaxed",
+                        pr->multiplier[a]);
+    }
+    bike_doc_printf(p, "%s held.  A negative price would mean that the "
+                       "bound does not bind after all.  Largest KKT "
+                       "residual on the free variables: %.2g m/s per range "
+                       "(the gradient's scale %.3g).",
+                    (pr->nactive > 0) ? ")" : "", pr->residual, pr->gscale);
+    t = bike_doc_table_head(d, NULL, "variable", "bound", "value", "unit",
+                            "price [m/s per unit]",
+                            "per 1 % of the range [m/s]", (const char *)NULL);
+    for (i = 0; i < pr->n; i++) {
+        const bike_search_price *q = &pr->p[i];
+        const bike_search_var *v = &c->var[q->var];
+        bike_doc_row(t);
+        bike_doc_cellf(t, "%s", v->name);
+        bike_doc_cellf(t, "%s", q->upper ? "upper" : "lower");
+        bike_doc_cellf(t, "%.6g", q->bound);
+        bike_doc_cellf(t, "%s", bike_search_var_unit(v));
+        bike_doc_cellf(t, "%.4g", q->price);
+        bike_doc_cellf(t, "%.4g", q->per_percent);
+    }
+}
+
+/* ---- report.md: the winner discussed -------------------------------------- */
+
+/* The prices by decreasing effect per 1 % of the range. */
+static void price_order(const bike_search_prices *pr, size_t *order)
+{
+    size_t i, j;
+
+    for (i = 0; i < pr->n; i++) {
+        order[i] = i;
+    }
+    for (i = 1; i < pr->n; i++) {
+        size_t t = order[i];
+        for (j = i; (j > 0) && (pr->p[order[j - 1]].per_percent <
+                                pr->p[t].per_percent);
+             j--) {
+            order[j] = order[j - 1];
+        }
+        order[j] = t;
+    }
+}
+
+/* The interval of the scored set the winner's objective chose (NULL if
+ * none matches). */
+static const bike_interval *chosen(const bike_winner *w)
+{
+    const bike_stable_set *s = w->sigma_scored ? &w->best_margin
+                                               : &w->best_set;
+    size_t i;
+
+    for (i = 0; i < s->n; i++) {
+        if (s->iv[i].lo == w->r->top[0].ev.lowest) {
+            return &s->iv[i];
+        }
+    }
+    return NULL;
+}
+
+static const char *check_kind_words(int k)
+{
+    static const char *const NAMES[BIKE_CHECK_NKINDS] = {
+        [BIKE_CHECK_RANGE] = "a self-stable range to verify",
+        [BIKE_CHECK_LINEAR] = "the linear time responses",
+        [BIKE_CHECK_GAIN] = "the stabilizing gains",
+    };
+
+    return ((k >= 0) && (k < BIKE_CHECK_NKINDS) && (NAMES[k] != NULL))
+               ? NAMES[k]
+               : "a further check";
+}
+
+static void gains_text(bike_doc *d, const bike_winner *w)
+{
+    const bike_verify *v = &w->v;
+    bike_doc_inline *p = NULL;
+    size_t i, n = 0;
+
+    for (i = 0; i < v->ngain; i++) {
+        const bike_verify_gain *g = &v->gain[i];
+        const char *fb = bike_rlocus_feedback_name(g->fb);
+        if (g->self_stable) {
+            continue;
+        }
+        const char *where = (g->speed < v->lo)   ? "below the stable range"
+                            : (g->speed > v->hi) ? "above it"
+                                                 : "outside the stable set";
+        if (p == NULL) {
+            p = bike_doc_para(d);
+            bike_doc_strong(p, "Steering.");
+            bike_doc_printf(p, " Outside its stable range a rider has to "
+                               "steer: ");
+        }
+        bike_doc_printf(p, "%s", (n++ > 0) ? "; " : "");
+        if ((g->g.outcome == BIKE_RLOCUS_CHOSEN) && g->g.have_sim) {
+            bike_doc_printf(p, "at %g m/s (%s) a %s feedback of k = %.3g %s "
+                               "holds it from the seed lab's x0 = [5 deg, "
+                               "-2 deg, 0, 0] with a peak steer torque of ",
+                            g->speed, where, fb, g->g.gain,
+                            bike_rlocus_gain_unit(g->fb));
+            bike_doc_strong(p, "%.3g N m", g->g.sim.peak_torque);
+            bike_doc_printf(p, " (slowest closed-loop decay %.3f 1/s)",
+                            g->g.rl.maxre);
+        } else {
+            bike_doc_printf(p, "at %g m/s (%s) no %s gain within the "
+                               "bandwidth stabilizes it (%s)",
+                            g->speed, where, fb,
+                            bike_gain_outcome_text(g->g.outcome));
+        }
+    }
+    if (p != NULL) {
+        bike_doc_printf(p, ".");
+    } else if (v->ngain > 0) {
+        bike_doc_printf(bike_doc_para(d),
+                        "At every speed of the verification's gains the "
+                        "winner is self-stable: no steer torque is needed "
+                        "there.");
+    }
+}
+
+static void discussion(bike_doc *d, const bike_winner *w)
+{
+    const bike_search_config *c = &w->sf->cfg;
+    const bike_search_candidate *win = &w->r->top[0];
+    const bike_winner_costs *k = &w->costs;
+    const bike_search_prices *pr = &w->prices;
+    const char *setname = w->sigma_scored ? "margin set" : "stable set";
+    double base_lo, lo = win->ev.lowest, hi = win->ev.upper, lam;
+    size_t order[BIKE_SEARCH_MAX_VARS], i, nbound = 0;
+    bike_doc_inline *p;
+    bike_text b = BIKE_TEXT_INIT;
+
+    bike_doc_heading(d, 2, "Discussion: what the design gains and what it "
+                           "costs");
+    if (!win->ev.feasible) {
+        bike_doc_printf(bike_doc_para(d),
+                        "No feasible design was found, so there is no "
+                        "winner to discuss.");
+        return;
+    }
+    for (i = 0; i < c->nvars; i++) {
+        nbound += (w->r->at_lower[i] || w->r->at_upper[i]);
+    }
+    /* the gain */
+    base_lo = bike_eig_lowest_stable(w->sigma_scored ? &w->base_margin
+                                                     : &w->base_set);
+    p = bike_doc_para(d);
+    bike_doc_strong(p, "Gain.");
+    bike_doc_printf(p, " The winner's %s begins at %.4f m/s", setname, lo);
+    if (isfinite(base_lo)) {
+        bike_doc_printf(p, ", %.4f m/s (%.1f %%) below the base design's "
+                           "%.4f m/s",
+                        base_lo - lo, 100.0 * (base_lo - lo) / base_lo,
+                        base_lo);
+    } else {
+        bike_doc_printf(p, "; the base design has no such speed at all");
+    }
+    bike_doc_printf(p, ".  It sits on %zu of its %zu bounds", nbound,
+                    c->nvars);
+    if ((pr->status == BIKE_SEARCH_GRAD_OK) && (pr->n > 0)) {
+        double sum = 0.0;
+        price_order(pr, order);
+        for (i = 0; i < pr->n; i++) {
+            sum += pr->p[i].per_percent;
+        }
+        bike_doc_printf(p, "; by their prices the dearest are ");
+        for (i = 0; (i < pr->n) && (i < 3); i++) {
+            const bike_search_price *q = &pr->p[order[i]];
+            const bike_search_var *v = &c->var[q->var];
+            const char *u = bike_search_var_unit(v);
+            bike_doc_printf(p, "%s%s at its %s bound %.4g%s%s (%.3g m/s per "
+                               "1 %% of its range)",
+                            (i == 0) ? "" : ((i + 1 == pr->n) || (i == 2))
+                                                ? " and "
+                                                : ", ",
+                            v->name, q->upper ? "upper" : "lower", q->bound,
+                            (strcmp(u, "1") != 0) ? " " : "",
+                            (strcmp(u, "1") != 0) ? u : "", q->per_percent);
+        }
+        bike_doc_printf(p, "; moving every binding bound out by 1 %% of its "
+                           "range would lower the best speed by about %.3g "
+                           "m/s more (first order).",
+                        sum);
+    } else {
+        bike_doc_printf(p, ".");
+    }
+    /* margins */
+    p = bike_doc_para(d);
+    bike_doc_strong(p, "Margins.");
+    lam = cruise_multiplier(pr);
+    if (isfinite(hi)) {
+        double gap = hi - c->cruise_speed;
+        bike_doc_printf(p, " The %s ends at %.4f m/s", setname, hi);
+        if (fabs(gap) <= 1e-3 * c->cruise_speed) {
+            const bike_interval *iv = chosen(w);
+            bike_doc_printf(p, ", right at the cruise speed %g m/s: the "
+                               "search traded the high-speed range for the "
+                               "low end until the %s end met the cruise "
+                               "requirement",
+                            c->cruise_speed,
+                            bike_bound_name((iv != NULL) ? iv->hi_kind
+                                                         : BIKE_BOUND_OTHER));
+            if (isfinite(lam)) {
+                bike_doc_printf(p, " (each 1 m/s less cruise speed would buy "
+                                   "%.3g m/s of low-speed range)",
+                                lam);
+            }
+        } else if (gap > 0.0) {
+            bike_doc_printf(p, ", %.3g m/s above the cruise speed %g m/s",
+                            gap, c->cruise_speed);
+        } else {
+            bike_doc_printf(p, ", below the cruise speed %g m/s",
+                            c->cruise_speed);
+        }
+    } else {
+        bike_doc_printf(p, " The %s has no upper end: the winner does not "
+                           "capsize at any higher speed",
+                        setname);
+    }
+    if (fabs(k->cruise_decay[1]) <= NEUTRAL_DECAY) {
+        bike_doc_printf(p, ".  At the cruise speed itself the winner is "
+                           "neutral (its slowest root at %.2g 1/s: the end "
+                           "of the stable set), so a lean there neither "
+                           "grows nor fades to first order",
+                        -k->cruise_decay[1]);
+    } else {
+        bike_doc_printf(p, ".  At the cruise speed its slowest mode decays "
+                           "at %.3g 1/s",
+                        k->cruise_decay[1]);
+        if ((k->cruise_decay[1] > 0.0) && (k->cruise_decay[1] < SLOW_DECAY)) {
+            bike_doc_printf(p, ", barely (a time constant of %.0f s)",
+                            1.0 / k->cruise_decay[1]);
+        }
+    }
+    bike_doc_printf(p, "; the base design's decays at %.3g 1/s",
+                    k->cruise_decay[0]);
+    if ((k->cruise_decay[0] > 0.0) && (k->cruise_decay[0] < SLOW_DECAY)) {
+        bike_doc_printf(p, " (%.0f s)", 1.0 / k->cruise_decay[0]);
+    }
+    bike_doc_printf(p, ".  The largest margin it reaches anywhere is "
+                       "%.3g 1/s at %.3g m/s (base %.3g 1/s at %.3g m/s); ",
+                    k->sigma_max[1], k->sigma_max_speed[1], k->sigma_max[0],
+                    k->sigma_max_speed[0]);
+    bike_text_speed_set(&b, &w->best_margin, 3, " and ", " m/s");
+    bike_doc_printf(p, "with every mode decaying at least as e^(-%g t) it is "
+                       "stable on %s",
+                    w->sigma, bike_text_str(&b));
+    bike_text_free(&b);
+    bike_text_speed_set(&b, &w->base_margin, 3, " and ", " m/s");
+    bike_doc_printf(p, " (base: %s, exact margin sets)", bike_text_str(&b));
+    bike_text_free(&b);
+    if (w->sigma_scored && isfinite(pr->dsigma)) {
+        bike_doc_printf(p, "; the margin the search asks for costs %.3g m/s "
+                           "of low-speed range per 0.01 1/s",
+                        0.01 * pr->dsigma);
+    }
+    bike_doc_printf(p, ".");
+    /* weight and inertia */
+    p = bike_doc_para(d);
+    bike_doc_strong(p, "Weight and inertia.");
+    bike_doc_printf(p, " The winner weighs %.2f kg against the base's %.2f kg "
+                       "(%+.2f kg).  Its wheels weigh %.2f kg (rear) and "
+                       "%.2f kg (front) against %.2f and %.2f kg, with spin "
+                       "inertias %.3f and %.3f kg m^2 against %.3f and %.3f "
+                       "(x%.2f and x%.2f)",
+                    k->mass[1], k->mass[0], k->mass[1] - k->mass[0],
+                    k->wheel_mass[1][0], k->wheel_mass[1][1],
+                    k->wheel_mass[0][0], k->wheel_mass[0][1], k->spin[1][0],
+                    k->spin[1][1], k->spin[0][0], k->spin[0][1],
+                    k->spin[1][0] / k->spin[0][0],
+                    k->spin[1][1] / k->spin[0][1]);
+    if (isfinite(k->rim[1][0]) && isfinite(k->rim[1][1])) {
+        int heavier = (k->wheel_mass[1][0] + k->wheel_mass[1][1] >
+                       k->wheel_mass[0][0] + k->wheel_mass[0][1]);
+        int rim = (k->rim[1][0] > k->rim[0][0]) ||
+                  (k->rim[1][1] > k->rim[0][1]);
+        bike_doc_printf(p, "; I / (m r^2) is %.2f and %.2f (base %.2f and "
+                           "%.2f; 0.5 a uniform disc, 1 all mass on the rim)",
+                        k->rim[1][0], k->rim[1][1], k->rim[0][0],
+                        k->rim[0][1]);
+        if (heavier || rim) {
+            bike_doc_printf(p, ": %s%s%s wheels (more spin inertia, "
+                               "slower to spin up and to turn)",
+                            heavier ? "heavier" : "",
+                            (heavier && rim) ? ", " : "",
+                            rim ? "rim-loaded" : "");
+        }
+    }
+    bike_doc_printf(p, ".  The front assembly carries %.2f kg against %.2f kg",
+                    k->mH[1], k->mH[0]);
+    if (k->mH[1] > k->mH[0]) {
+        bike_doc_printf(p, " (a front load of %.2f kg more, which the rider "
+                           "feels in the steering)",
+                        k->mH[1] - k->mH[0]);
+    }
+    bike_doc_printf(p, "; trail %.1f mm against %.1f mm.",
+                    1e3 * k->trail[1], 1e3 * k->trail[0]);
+    /* steering below the range */
+    gains_text(d, w);
+    /* agreement */
+    p = bike_doc_para(d);
+    bike_doc_strong(p, "Checks.");
+    bike_doc_printf(p, " %s:", w->v.passed ? "Every check of the "
+                                             "verification passed"
+                                           : "The verification failed");
+    for (i = 0; i < BIKE_CHECK_NKINDS; i++) {
+        bike_doc_printf(p, "%s %s: %s", (i == 0) ? "" : ";",
+                        check_kind_words((int)i),
+                        bike_verify_kind_passed(&w->v, (bike_check_kind)i)
+                            ? "passed"
+                            : "failed (see the verification)");
+    }
+    bike_doc_printf(p, ".  These are the linearized model's predictions; a "
+                       "check of a nonlinear model is listed here only when "
+                       "the verification has one.");
 }
 
 /* ---- report.md: the verification --------------------------------------- */
@@ -517,7 +983,8 @@ bike_doc *bike_report_search_doc(const bike_winner *w)
     intro(d, w);
     result(d, w);
     variables(d, w);
-    candidates(d, w->r);
+    prices(d, w);
+    candidates(d, w);
     bike_doc_heading(d, 2, "Figures");
     bike_doc_figure(d, "eigenvalues",
                     "Real parts of the eigenvalues against speed, winner and "
@@ -526,6 +993,7 @@ bike_doc *bike_report_search_doc(const bike_winner *w)
     bike_doc_figure(d, "geometry",
                     "Geometry of the base design and the winner", NULL);
     verification(d, w);
+    discussion(d, w);
     if (bike_doc_status(d) != BIKE_OK) {
         bike_doc_free(d);
         return NULL;

@@ -198,6 +198,86 @@ static bike_json *starts_json(const bike_search_result *r)
     return arr;
 }
 
+/* The margin sets (exact) and which set the search scored. */
+static bike_json *margin_json(const bike_winner *w)
+{
+    bike_json *o = bike_json_object();
+
+    bike_json_put_num(o, "sigma", w->sigma);
+    bike_json_put_bool(o, "scored", w->sigma_scored);
+    bike_json_put(o, "intervals", bike_json_intervals(&w->best_margin, 0));
+    bike_json_put(o, "base_intervals",
+                  bike_json_intervals(&w->base_margin, 0));
+    return o;
+}
+
+/* The price of each binding bound and the multipliers of the active
+ * requirements (bike_search_prices). */
+static bike_json *prices_json(const bike_winner *w)
+{
+    const bike_search_config *c = &w->sf->cfg;
+    const bike_search_prices *pr = &w->prices;
+    bike_json *o = bike_json_object(), *arr;
+    size_t i;
+
+    bike_json_put_str(o, "status", bike_search_grad_status_name(pr->status));
+    arr = bike_json_put(o, "bounds", bike_json_array());
+    for (i = 0; i < pr->n; i++) {
+        const bike_search_price *q = &pr->p[i];
+        bike_json *t = bike_json_push(arr, bike_json_object());
+        bike_json_put_str(t, "variable", c->var[q->var].name);
+        bike_json_put_str(t, "bound", q->upper ? "upper" : "lower");
+        bike_json_put_num(t, "value", q->bound);
+        bike_json_put_str(t, "unit", bike_search_var_unit(&c->var[q->var]));
+        bike_json_put_num(t, "price", q->price);
+        bike_json_put_num(t, "price_per_percent", q->per_percent);
+    }
+    arr = bike_json_put(o, "active", bike_json_array());
+    for (i = 0; i < pr->nactive; i++) {
+        bike_json *t = bike_json_push(arr, bike_json_object());
+        bike_json_put_str(t, "row", pr->active_row[i]);
+        bike_json_put_size(t, "slack", pr->active_k[i]);
+        bike_json_put_bool(t, "objective", pr->active_objective[i]);
+        bike_json_put_num(t, "multiplier", pr->multiplier[i]);
+    }
+    bike_json_put_num(o, "sigma_rate", pr->dsigma);
+    bike_json_put_num(o, "kkt_residual", pr->residual);
+    return o;
+}
+
+/* What the winner gains and costs against the base ([base, winner]). */
+static bike_json *pair(double a, double b)
+{
+    bike_json *arr = bike_json_array();
+
+    (void)bike_json_push(arr, bike_json_num(a));
+    (void)bike_json_push(arr, bike_json_num(b));
+    return arr;
+}
+
+static bike_json *costs_json(const bike_winner *w)
+{
+    const bike_winner_costs *k = &w->costs;
+    bike_json *o = bike_json_object();
+
+    bike_json_put(o, "total_mass", pair(k->mass[0], k->mass[1]));
+    bike_json_put(o, "mH", pair(k->mH[0], k->mH[1]));
+    bike_json_put(o, "mR", pair(k->wheel_mass[0][0], k->wheel_mass[1][0]));
+    bike_json_put(o, "mF", pair(k->wheel_mass[0][1], k->wheel_mass[1][1]));
+    bike_json_put(o, "IRyy", pair(k->spin[0][0], k->spin[1][0]));
+    bike_json_put(o, "IFyy", pair(k->spin[0][1], k->spin[1][1]));
+    bike_json_put(o, "kR", pair(k->rim[0][0], k->rim[1][0]));
+    bike_json_put(o, "kF", pair(k->rim[0][1], k->rim[1][1]));
+    bike_json_put(o, "trail", pair(k->trail[0], k->trail[1]));
+    bike_json_put(o, "decay_at_cruise",
+                  pair(k->cruise_decay[0], k->cruise_decay[1]));
+    bike_json_put(o, "largest_margin",
+                  pair(k->sigma_max[0], k->sigma_max[1]));
+    bike_json_put(o, "largest_margin_speed",
+                  pair(k->sigma_max_speed[0], k->sigma_max_speed[1]));
+    return o;
+}
+
 /* The winner's variables that ended at a bound, by name. */
 static bike_json *bound_json(const bike_winner *w)
 {
@@ -237,6 +317,10 @@ bike_json *bike_report_search_json(const bike_winner *w, const char *outdir)
     bike_json_put(o, "constraints", constraints_json(&w->sf->cfg));
     bike_json_put_bool(o, "verified", w->v.passed);
     bike_json_put(o, "bound_variables", bound_json(w));
+    bike_json_put_str(o, "scored_set", w->sigma_scored ? "margin" : "plain");
+    bike_json_put(o, "margin", margin_json(w));
+    bike_json_put(o, "prices", prices_json(w));
+    bike_json_put(o, "costs", costs_json(w));
     if (outdir != NULL) {
         (void)snprintf(bp, sizeof(bp), "%s/best.json", outdir);
         bike_json_put_str(o, "best_design", bp);
