@@ -532,6 +532,26 @@ static void gains_text(bike_doc *d, const bike_winner *w)
     }
 }
 
+/* The last sentence of the discussion's checks: whether a nonlinear
+ * model agrees with the linearized predictions.  nl is the nonlinear
+ * check's verdict (a bike_check of its own kind, its reason saying what
+ * differed), NULL while the verification has none. */
+static void nonlinear_sentence(bike_doc_inline *p, const bike_check *nl)
+{
+    if (nl == NULL) {
+        bike_doc_printf(p, "  These are the linearized model's predictions; "
+                           "a check of a nonlinear model is listed here only "
+                           "when the verification has one.");
+    } else if (nl->passed) {
+        bike_doc_printf(p, "  The nonlinear model agrees with these "
+                           "linearized predictions.");
+    } else {
+        bike_doc_printf(p, "  The nonlinear model does not agree with "
+                           "these linearized predictions: %s.",
+                        nl->reason);
+    }
+}
+
 static void discussion(bike_doc *d, const bike_winner *w)
 {
     const bike_search_config *c = &w->sf->cfg;
@@ -724,9 +744,10 @@ static void discussion(bike_doc *d, const bike_winner *w)
                             ? "passed"
                             : "failed (see the verification)");
     }
-    bike_doc_printf(p, ".  These are the linearized model's predictions; a "
-                       "check of a nonlinear model is listed here only when "
-                       "the verification has one.");
+    bike_doc_printf(p, ".");
+    /* The verification has no nonlinear check yet: when it has one, its
+     * verdict goes here instead of NULL. */
+    nonlinear_sentence(p, NULL);
 }
 
 /* ---- report.md: the verification --------------------------------------- */
