@@ -1231,6 +1231,19 @@ static size_t check_margin_ends(const bike_params *p, double sigma,
     return n;
 }
 
+/* Two ends are the same bit for bit, field by field (the padding of the
+ * struct is not compared: it holds whatever a copy left there). */
+static int same_end(const bike_sens_end *a, const bike_sens_end *b)
+{
+    return (memcmp(&a->v, &b->v, sizeof(a->v)) == 0) &&
+           (a->kind == b->kind) && (a->interval == b->interval) &&
+           (a->upper == b->upper) && (a->cond == b->cond) &&
+           (a->status == b->status) &&
+           (memcmp(&a->dcdu, &b->dcdu, sizeof(a->dcdu)) == 0) &&
+           (memcmp(a->dv, b->dv, sizeof(a->dv)) == 0) &&
+           (memcmp(a->why, b->why, sizeof(a->why)) == 0);
+}
+
 /* The ends of the exact margin set (bike_sens_margin_of_set): on the
  * benchmark at sigma = 0.1 and 0.3 1/s (weave below, capsize above: both
  * ends with a derivative) and on random designs at 0.2 1/s, every
@@ -1257,7 +1270,10 @@ static void test_margin_ends(void **state)
     assert_int_equal(bike_sens_margin_design(&p, 0.0, 0.0, VMAX, &s, &err),
                      BIKE_OK);
     assert_int_equal(bike_sens_design(&p, 0.0, VMAX, &s0, &err), BIKE_OK);
-    assert_memory_equal(s.end, s0.end, s0.n * sizeof(s0.end[0]));
+    assert_int_equal(s.n, s0.n);
+    for (k = 0; k < s0.n; k++) {
+        assert_true(same_end(&s.end[k], &s0.end[k]));
+    }
     assert_int_equal(bike_sens_margin_design(&p, 0.1, 0.0, VMAX, &s, &err),
                      BIKE_OK);
     for (i = 0; i < BIKE_NPARAMS; i++) {
