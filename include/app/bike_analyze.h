@@ -1,8 +1,9 @@
 /* bike_analyze.h: the analysis of one design, the seed lab's story
  * (`bikedesign analyze`): the speeds of interest, a simulation in each
  * speed regime read against the eigenvalues and eigenvectors at its
- * speed, and the feedback gains from the root locus with their
- * closed-loop simulations.
+ * speed, the feedback gains from the root locus with their
+ * closed-loop simulations, and the exact derivatives of the stable set's
+ * ends (the strongest levers).
  *
  * bike_analyze_run chooses the regimes and runs everything; it writes
  * nothing.  The report layer writes the tables, figures, report.md and
@@ -21,6 +22,7 @@
 #include "bike_gain.h"
 #include "bike_io.h"
 #include "bike_response.h"
+#include "bike_sens.h"
 #include "bike_speeds.h"
 #include "bike_uncert.h"
 
@@ -109,6 +111,11 @@ typedef struct bike_analysis {
     bike_analyze_gain gain[BIKE_ANALYZE_NGAINS];
     bike_uncert *unc;        /* the speeds' uncertainty (owned), NULL when
                                 the design has no "uncertainty" */
+    /* Exact derivatives of the stable set's ends over [from, to]
+     * (bike_sens_design), for the strongest levers in words; have_sens
+     * is 0 when they could not be computed. */
+    int have_sens;
+    bike_sens sens;
     /* Set by the report layer when it writes the figures: */
     char eig_plot[64];       /* "" when not drawn */
     char geom_plot[64];      /* "" when not drawn */
