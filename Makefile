@@ -186,8 +186,7 @@ bench: build $(BENCH_BIN)
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt
 
-# Every bench/*.c is a benchmark program (-Itests: bench_whipple uses the
-# tests' ARKODE loop, tests/whipple_ode.h).
+# Every bench/*.c is a benchmark program (-Itests for the tests' helpers).
 $(BUILD)/bench/%: bench/%.c $(BUILD)/libbike.a
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(DEPFLAGS) -Itests -o $@ $< $(BUILD)/libbike.a \

@@ -5,8 +5,10 @@
  * BIKE_SIM_ATOL; Dormand-Prince 5(4), output every BIKE_SIM_STEP as
  * bike_sim_run does) from Meijaard et al. 2007's Section 6 case (upright
  * at 4.6 m/s, roll rate 0.5 rad/s), beside the linear run of the same case
- * by bike_sim_run.  The nonlinear run uses tests/whipple_ode.h until the
- * generic system driver exists.  Each figure is the best of BATCHES
+ * by bike_sim_run.  The nonlinear run goes through the same driver
+ * (bike_sim_integrate of the model as a system, src/core/sim_whipple.c,
+ * with its outputs: solved pitch, energies, contact points), as `sim
+ * --model nonlinear` does.  Each figure is the best of BATCHES
  * batches of at least MIN_SECONDS each (clock_gettime, CLOCK_MONOTONIC),
  * one thread. */
 #define _POSIX_C_SOURCE 200809L
@@ -18,8 +20,8 @@
 #include "bike_model.h"
 #include "bike_params.h"
 #include "bike_sim.h"
+#include "bike_sim_whipple.h"
 #include "bike_whipple.h"
-#include "whipple_ode.h"
 
 static const double MIN_SECONDS = 0.2;
 static const int BATCHES = 5;
@@ -30,7 +32,9 @@ typedef struct ctx {
     bike_whipple w;
     bike_model m;
     double x[BIKE_WHIPPLE_NX]; /* a leaned, steered, turning state */
-    wode_stats stats;          /* of the last nonlinear run */
+    bike_sim_whipple ws;       /* the model as a system */
+    bike_sim_system sys;
+    size_t rows;               /* of the last nonlinear run */
 } ctx;
 
 typedef void (*job)(ctx *c);
@@ -67,27 +71,20 @@ static void job_linearize(ctx *c)
     sink += K2[1];
 }
 
-static int nl_rhs(double t, const double *x, double *dx, void *w)
-{
-    return bike_whipple_rhs(w, t, x, NULL, dx, NULL);
-}
-
 static void job_run_nonlinear(ctx *c)
 {
-    double x[BIKE_WHIPPLE_NX];
-    wode_opts o;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
 
-    (void)bike_whipple_upright(&c->w, 4.6, x, NULL);
-    x[BIKE_WHIPPLE_ROLL_RATE] = 0.5;
-    o.duration = BIKE_SIM_DURATION;
-    o.step = BIKE_SIM_STEP;
-    o.rtol = BIKE_SIM_RTOL;
-    o.atol = BIKE_SIM_ATOL;
-    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
-    o.max_steps = BIKE_SIM_MAX_STEPS;
-    (void)wode_run(BIKE_WHIPPLE_NX, nl_rhs, &c->w, x, &o, NULL, NULL,
-                   &c->stats);
-    sink += x[BIKE_WHIPPLE_ROLL];
+    bike_sim_defaults(&o);
+    o.speed = 4.6;
+    o.x0[0] = o.x0[1] = o.x0[3] = 0.0;
+    o.x0[2] = 0.5;
+    (void)bike_sim_integrate(&c->sys, &o, &r, &err);
+    c->rows = r.n;
+    sink += r.x[4 * (r.n - 1)];
+    bike_sim_result_free(&r);
 }
 
 static void job_run_linear(ctx *c)
@@ -139,7 +136,8 @@ int main(void)
 
     bike_params_benchmark(&p);
     if ((bike_whipple_init(&c.w, &p, &err) != BIKE_OK) ||
-        (bike_model_from_params(&p, &c.m, &err) != BIKE_OK)) {
+        (bike_model_from_params(&p, &c.m, &err) != BIKE_OK) ||
+        (bike_sim_whipple_system(&p, 0, &c.ws, &c.sys, &err) != BIKE_OK)) {
         fprintf(stderr, "bench_whipple: %s\n", err.msg);
         return 1;
     }
@@ -173,9 +171,9 @@ int main(void)
     printf("5 s run, 4.6 m/s, roll rate 0.5 rad/s, rtol %g, atol %g, "
            "output every %g s:\n",
            BIKE_SIM_RTOL, BIKE_SIM_ATOL, BIKE_SIM_STEP);
-    printf("  nonlinear (11 states, Dormand-Prince 5(4)): %8.3f ms  (%ld "
-           "steps, %ld right-hand sides)\n",
-           1e3 * t_nl, c.stats.steps, c.stats.rhs_evals);
+    printf("  nonlinear, bike_sim_integrate (12 states: 11 + the inputs' "
+           "work; %zu rows with outputs): %8.3f ms\n",
+           c.rows, 1e3 * t_nl);
     printf("  linear, bike_sim_run (4 states):            %8.3f ms\n",
            1e3 * t_lin_run);
     printf("target (issue 11): nonlinear 5 s run < %.0f ms: %s\n",

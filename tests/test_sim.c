@@ -502,7 +502,9 @@ static void test_custom_law(void **state)
 }
 
 /* At rest (0 m/s) the bicycle falls over: the state passes 1e6 within 10
- * s; the run fails with the time it happened and keeps the rows before. */
+ * s; the run ends there as an outcome (a diverging linear response is a
+ * result, not a failure) with the time it happened, and keeps the rows
+ * before. */
 static void test_blowup(void **state)
 {
     bike_model m;
@@ -517,14 +519,18 @@ static void test_blowup(void **state)
     bike_sim_defaults(&o);
     o.speed = 0.0;
     o.duration = 10.0;
-    assert_int_equal(bike_sim_run(&m, &o, &r, &err), BIKE_EFAIL);
-    assert_int_equal(r.failed, 1);
+    assert_int_equal(bike_sim_run(&m, &o, &r, &err), BIKE_OK);
+    assert_int_equal(r.failed, 0);
+    assert_int_equal(r.ended, 1);
+    assert_int_equal(r.refused, 0);
+    assert_true(r.event >= 0);
     assert_true(r.n > 10);
     assert_true(r.n < 1001);
-    assert_true(r.fail_time > r.t[r.n - 1]);
-    assert_true(r.fail_time <= r.t[r.n - 1] + o.step + 1e-12);
-    assert_non_null(strstr(err.msg, "blew up"));
-    assert_string_equal(err.msg, r.fail_msg);
+    assert_close(r.end_time, r.event_time, 0.0, 0.0);
+    assert_true(r.end_time > r.t[r.n - 1]);
+    assert_true(r.end_time <= r.t[r.n - 1] + o.step + 1e-12);
+    assert_non_null(strstr(r.end_msg, "diverged"));
+    assert_non_null(strstr(r.end_msg, " at t = "));
     for (i = 0; i < r.n; i++) {
         for (j = 0; j < 4; j++) {
             assert_true(fabs(r.x[4 * i + j]) < BIKE_SIM_BLOWUP);
@@ -628,6 +634,8 @@ typedef struct osc {
     double w, zeta;
     double q_stop; /* event: q reaches q_stop (a non-failing end) */
     int fail_after; /* rhs calls before the rhs fails; < 0: never */
+    int refuse_negative; /* the rhs refuses q < 0 (BIKE_SIM_REFUSED) */
+    int refusals;   /* how many times it did */
 } osc;
 
 static const char *const OSC_OUT[] = {"energy"};
@@ -644,6 +652,10 @@ static int osc_rhs(double t, const double *x, const double u[2], double *dx,
     }
     if (p->fail_after > 0) {
         p->fail_after--;
+    }
+    if (p->refuse_negative && (x[0] < 0.0)) {
+        p->refusals++;
+        return BIKE_SIM_REFUSED;
     }
     dx[0] = x[1];
     dx[1] = -2.0 * p->zeta * p->w * x[1] - p->w * p->w * x[0] + u[1];
@@ -728,7 +740,7 @@ static void osc_exact(double w, double zeta, double q0, double v0, double t,
  * it as extra damping. */
 static void test_system_oscillator(void **state)
 {
-    osc p = {2.3, 0.15, -10.0, -1};
+    osc p = {2.3, 0.15, -10.0, -1, 0, 0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r;
@@ -785,7 +797,7 @@ static void test_system_oscillator(void **state)
  * without what they need, are errors with a message. */
 static void test_system_events_and_errors(void **state)
 {
-    osc p = {2.3, 0.15, 0.0, -1};
+    osc p = {2.3, 0.15, 0.0, -1, 0, 0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r;
@@ -824,6 +836,71 @@ static void test_system_events_and_errors(void **state)
     sys.outputs = NULL;
     assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_EINVAL);
     assert_int_equal(r.n, 0);
+}
+
+static void osc_refusal(char *msg, size_t cap, void *params)
+{
+    (void)params;
+    (void)snprintf(msg, cap, "q left the domain q >= 0");
+}
+
+/* A right-hand side that refuses states (BIKE_SIM_REFUSED) outside its
+ * domain q >= 0: the integrator's trial stages cross q = 0 before the
+ * solution does, and the run ends as an outcome where the solution
+ * reaches it, which is where the event of test_system_events_and_errors
+ * fires (the closed form's first zero t0), within the driver's
+ * BIKE_SIM_REFUSE_TOL output steps; the rows before it are those of the
+ * unrefused run, bit for bit.  Without a refusal text the system's name
+ * is used. */
+static void test_system_refusal(void **state)
+{
+    osc p = {2.3, 0.15, -10.0, -1, 1, 0};
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r, free_run;
+    bike_err err;
+    double s = p.zeta * p.w, wd = p.w * sqrt(1.0 - p.zeta * p.zeta);
+    double a = 0.3, b = (-0.7 + s * 0.3) / wd;
+    double t0 = (0.5 * BIKE_PI + atan2(b, a)) / wd;
+    size_t i;
+
+    (void)state;
+    bike_sim_defaults(&o);
+    o.x0[0] = 0.3;
+    o.x0[2] = -0.7;
+    osc_system(&p, &sys, 0);
+    sys.refusal = osc_refusal;
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+    print_message("refusal: ended at %.12g s, closed-form zero %.12g s, "
+                  "%d refused evaluations\n",
+                  r.end_time, t0, p.refusals);
+    assert_int_equal(r.ended, 1);
+    assert_int_equal(r.refused, 1);
+    assert_int_equal(r.failed, 0);
+    assert_int_equal(r.event, -1);
+    assert_true(p.refusals > 0);
+    assert_true(r.end_time <= t0 + 1e-7);
+    assert_true(r.end_time > t0 - BIKE_SIM_REFUSE_TOL * o.step - 1e-7);
+    assert_true(r.t[r.n - 1] <= r.end_time);
+    assert_true(r.t[r.n - 1] > r.end_time - o.step - 1e-12);
+    assert_non_null(strstr(r.end_msg, "q left the domain q >= 0 at t = "));
+    /* The rows before the end are those of the run without a domain. */
+    p.refuse_negative = 0;
+    osc_system(&p, &sys, 0);
+    assert_int_equal(bike_sim_integrate(&sys, &o, &free_run, &err), BIKE_OK);
+    assert_int_equal(free_run.ended, 0);
+    assert_true(free_run.n > r.n);
+    for (i = 0; i < r.n; i++) {
+        assert_close(r.x[4 * i], free_run.x[4 * i], 0.0, 0.0);
+    }
+    bike_sim_result_free(&free_run);
+    bike_sim_result_free(&r);
+    /* No text: the system's name says who refused. */
+    p.refuse_negative = 1;
+    osc_system(&p, &sys, 0);
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+    assert_non_null(strstr(r.end_msg, "damped oscillator refused the state"));
+    bike_sim_result_free(&r);
 }
 
 /* The linear benchmark is a system whose state is its bicycle view: one
@@ -875,6 +952,7 @@ int main(void)
         cmocka_unit_test(test_grid_and_determinism),
         cmocka_unit_test(test_system_oscillator),
         cmocka_unit_test(test_system_events_and_errors),
+        cmocka_unit_test(test_system_refusal),
         cmocka_unit_test(test_linear_is_a_system),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

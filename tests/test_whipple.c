@@ -2,16 +2,19 @@
  * (src/core/whipple.c): published accelerations at one state, the
  * linearization against the benchmark matrices, conservation of energy and
  * of the contact constraint, the second-order agreement with the linear
- * model, inputs, skates, and every error path.  Time histories use
- * tests/whipple_ode.h (ARKODE ERKStep, Dormand-Prince 5(4)). */
+ * model, inputs, skates, and every error path.  Time histories run
+ * through the simulation driver (src/core/sim.c) with the model as a
+ * system (src/core/sim_whipple.c), as `bikedesign sim --model nonlinear`
+ * does. */
 #include "bike_test.h"
 
 #include <string.h>
 
 #include "bike_model.h"
 #include "bike_params.h"
+#include "bike_sim.h"
+#include "bike_sim_whipple.h"
 #include "bike_whipple.h"
-#include "whipple_ode.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -411,69 +414,86 @@ static void test_linearize_random_designs(void **state)
 static const double TIGHT_RTOL = 1e-12, TIGHT_ATOL = 1e-14;
 
 typedef struct track {
-    const bike_whipple *w;
     double E0;        /* total energy at t = 0 [J] */
-    double drift;     /* max |E - E0| / |E0| */
+    double drift;     /* max |E - W - E0| / |E0| (W: the inputs' work) */
+    double work;      /* max |W| [J] */
     double residual;  /* max |contact residual of the integrated pitch| */
     double roll_max;  /* max |roll| [rad] */
     double roll_late; /* max |roll| over the last fifth of the run */
     double v_min, v_max;
-    double duration;
-    int bad;          /* an evaluation failed */
+    double final[BIKE_SIM_WHIPPLE_NX]; /* the last state */
 } track;
 
-static int nl_rhs(double t, const double *x, double *dx, void *ctx)
+/* Reads a run's rows (the system's outputs) into tr. */
+static void track_rows(const bike_sim_result *r, double duration, track *tr)
 {
-    return bike_whipple_rhs(ctx, t, x, NULL, dx, NULL);
-}
-
-static int track_out(double t, const double *x, void *ctx)
-{
-    track *tr = ctx;
-    double T, V, r;
-
-    if (bike_whipple_energy(tr->w, x, &T, &V, NULL) != BIKE_OK) {
-        tr->bad = 1;
-        return 1;
-    }
-    if (t == 0.0) {
-        tr->E0 = T + V;
-    }
-    tr->drift = fmax(tr->drift, fabs(T + V - tr->E0) / fabs(tr->E0));
-    r = bike_whipple_contact_residual(tr->w, x);
-    tr->residual = fmax(tr->residual, fabs(r));
-    tr->roll_max = fmax(tr->roll_max, fabs(x[BIKE_WHIPPLE_ROLL]));
-    if (t >= 0.8 * tr->duration) {
-        tr->roll_late = fmax(tr->roll_late, fabs(x[BIKE_WHIPPLE_ROLL]));
-    }
-    tr->v_min = fmin(tr->v_min, x[BIKE_WHIPPLE_SPEED]);
-    tr->v_max = fmax(tr->v_max, x[BIKE_WHIPPLE_SPEED]);
-    return 0;
-}
-
-/* Runs w from x0 for duration s at tight tolerances, tracking. */
-static void run_tracked(const bike_whipple *w, double x[BIKE_WHIPPLE_NX],
-                        double duration, track *tr)
-{
-    wode_opts o;
-    wode_stats st;
+    size_t i, k = r->nout;
 
     memset(tr, 0, sizeof(*tr));
-    tr->w = w;
     tr->v_min = HUGE_VAL;
     tr->v_max = -HUGE_VAL;
-    tr->duration = duration;
+    assert_int_equal(k, BIKE_SIM_WHIPPLE_NOUT);
+    tr->E0 = r->y[BIKE_SIM_WHIPPLE_OUT_TOTAL];
+    for (i = 0; i < r->n; i++) {
+        const double *y = &r->y[k * i];
+        double roll = fabs(r->x[4 * i]);
+        tr->drift = fmax(tr->drift, fabs(y[BIKE_SIM_WHIPPLE_OUT_TOTAL] -
+                                         y[BIKE_SIM_WHIPPLE_OUT_WORK] -
+                                         tr->E0) /
+                                        fabs(tr->E0));
+        tr->work = fmax(tr->work, fabs(y[BIKE_SIM_WHIPPLE_OUT_WORK]));
+        tr->residual =
+            fmax(tr->residual, fabs(y[BIKE_SIM_WHIPPLE_OUT_RESIDUAL]));
+        tr->roll_max = fmax(tr->roll_max, roll);
+        if (r->t[i] >= 0.8 * duration) {
+            tr->roll_late = fmax(tr->roll_late, roll);
+        }
+        tr->v_min = fmin(tr->v_min, y[BIKE_SIM_WHIPPLE_OUT_SPEED]);
+        tr->v_max = fmax(tr->v_max, y[BIKE_SIM_WHIPPLE_OUT_SPEED]);
+        assert_close(r->state[BIKE_SIM_WHIPPLE_NX * i + BIKE_WHIPPLE_SPEED],
+                     y[BIKE_SIM_WHIPPLE_OUT_SPEED], 0.0, 0.0);
+    }
+    memcpy(tr->final, &r->state[BIKE_SIM_WHIPPLE_NX * (r->n - 1)],
+           sizeof(tr->final));
+}
+
+/* Runs p through the driver from the bicycle view x0 (roll, steer, roll
+ * rate, steer rate) at speed v for duration s at tight tolerances with
+ * options o (law, hold) and tracks the rows; the run must reach the end. */
+static void run_system(const bike_params *p, int hold, bike_sim_opts *o,
+                       track *tr)
+{
+    bike_sim_whipple ws;
+    bike_sim_system sys;
+    bike_sim_result r;
+    bike_err err;
+
+    assert_int_equal(bike_sim_whipple_system(p, hold, &ws, &sys, &err),
+                     BIKE_OK);
+    o->step = 0.01;
+    o->rtol = TIGHT_RTOL;
+    o->atol = TIGHT_ATOL;
+    assert_int_equal(bike_sim_integrate(&sys, o, &r, &err), BIKE_OK);
+    assert_int_equal(r.failed, 0);
+    assert_int_equal(r.ended, 0);
+    assert_close(r.t[r.n - 1], o->duration, 0.0, 1e-12);
+    assert_int_equal(r.nstate, BIKE_SIM_WHIPPLE_NX);
+    track_rows(&r, o->duration, tr);
+    bike_sim_result_free(&r);
+}
+
+/* Upright at v with roll rate phid, no torques, duration s. */
+static void run_upright(const bike_params *p, double v, double phid,
+                        double duration, track *tr)
+{
+    bike_sim_opts o;
+
+    bike_sim_defaults(&o);
+    o.speed = v;
+    o.x0[0] = o.x0[1] = o.x0[3] = 0.0;
+    o.x0[2] = phid;
     o.duration = duration;
-    o.step = 0.01;
-    o.rtol = TIGHT_RTOL;
-    o.atol = TIGHT_ATOL;
-    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
-    o.max_steps = 100000;
-    assert_int_equal(wode_run(BIKE_WHIPPLE_NX, nl_rhs, (void *)w, x, &o,
-                              track_out, tr, &st),
-                     0);
-    assert_false(tr->bad);
-    assert_close(st.t_end, duration, 0.0, 1e-12);
+    run_system(p, 0, &o, tr);
 }
 
 /* The IFToMM multibody benchmark "uncontrolled bicycle" (the Meijaard et
@@ -483,14 +503,10 @@ static void run_tracked(const bike_whipple *w, double x[BIKE_WHIPPLE_NX],
  * constraint to 1e-10 m. */
 static void iftomm(double v, double phid, track *tr)
 {
-    bike_whipple w;
-    bike_err err;
-    double x[BIKE_WHIPPLE_NX];
+    bike_params p;
 
-    benchmark_whipple(&w);
-    assert_int_equal(bike_whipple_upright(&w, v, x, &err), BIKE_OK);
-    x[BIKE_WHIPPLE_ROLL_RATE] = phid;
-    run_tracked(&w, x, 20.0, tr);
+    bike_params_benchmark(&p);
+    run_upright(&p, v, phid, 20.0, tr);
     print_message("IFToMM %.2g m/s, %.2g rad/s: energy drift %.2g, contact "
                   "residual %.2g m, max roll %.3g deg (last 4 s %.3g), "
                   "speed %.6g..%.6g m/s\n",
@@ -541,97 +557,45 @@ static void test_iftomm_capsize(void **state)
 
 /* ---- the second-order agreement with the linear model --------------- */
 
-#define NROWS 501 /* 5 s every 0.01 s */
-
-typedef struct rows {
-    size_t n;
-    double phi[NROWS], delta[NROWS], v[NROWS], pitch[NROWS];
-} rows;
-
-static int rows_nl(double t, const double *x, void *ctx)
-{
-    rows *r = ctx;
-
-    (void)t;
-    assert_true(r->n < NROWS);
-    r->phi[r->n] = x[BIKE_WHIPPLE_ROLL];
-    r->delta[r->n] = x[BIKE_WHIPPLE_STEER];
-    r->v[r->n] = x[BIKE_WHIPPLE_SPEED];
-    r->pitch[r->n] = x[BIKE_WHIPPLE_PITCH];
-    r->n++;
-    return 0;
-}
-
-static int rows_lin(double t, const double *x, void *ctx)
-{
-    rows *r = ctx;
-
-    (void)t;
-    assert_true(r->n < NROWS);
-    r->phi[r->n] = x[0];
-    r->delta[r->n] = x[1];
-    r->n++;
-    return 0;
-}
-
-static int lin_rhs(double t, const double *x, double *dx, void *ctx)
-{
-    const double *A = ctx;
-    size_t i, j;
-
-    (void)t;
-    for (i = 0; i < 4; i++) {
-        dx[i] = 0.0;
-        for (j = 0; j < 4; j++) {
-            dx[i] += A[4 * i + j] * x[j];
-        }
-    }
-    return 0;
-}
-
 /* Largest deviations of the nonlinear response from the linear one over 5
- * s at speed v after an initial roll eps [rad]. */
+ * s at speed v after an initial roll eps [rad]: roll and steer, forward
+ * speed, pitch (both through the same driver, relative tolerance only:
+ * the deviations are 1e-7 of the response). */
 static void deviation(double v, double eps, double dev[3])
 {
-    bike_whipple w;
     bike_model m;
     bike_params p;
     bike_err err;
-    double x[BIKE_WHIPPLE_NX], xl[4] = {0.0, 0.0, 0.0, 0.0}, A[16];
-    static rows rn, rl;
-    wode_opts o;
-    wode_stats st;
+    bike_sim_whipple ws;
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result rn, rl;
     size_t i;
 
-    benchmark_whipple(&w);
     bike_params_benchmark(&p);
     assert_int_equal(bike_model_from_params(&p, &m, &err), BIKE_OK);
-    bike_model_A(&m, v, A);
-    assert_int_equal(bike_whipple_upright(&w, v, x, &err), BIKE_OK);
-    x[BIKE_WHIPPLE_ROLL] = eps;
-    assert_int_equal(bike_whipple_consistent(&w, x, &err), BIKE_OK);
-    xl[0] = eps;
-    /* Relative tolerance only: the deviations are 1e-7 of the response. */
-    o.duration = 5.0;
-    o.step = 0.01;
+    assert_int_equal(bike_sim_whipple_system(&p, 0, &ws, &sys, &err),
+                     BIKE_OK);
+    bike_sim_defaults(&o);
+    o.speed = v;
+    o.x0[0] = eps;
+    o.x0[1] = o.x0[2] = o.x0[3] = 0.0;
     o.rtol = 1e-13;
     o.atol = 1e-22;
-    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
-    o.max_steps = 100000;
-    rn.n = rl.n = 0;
-    assert_int_equal(wode_run(BIKE_WHIPPLE_NX, nl_rhs, &w, x, &o, rows_nl,
-                              &rn, &st),
-                     0);
-    assert_int_equal(wode_run(4, lin_rhs, A, xl, &o, rows_lin, &rl, &st), 0);
-    assert_int_equal(rn.n, NROWS);
-    assert_int_equal(rl.n, NROWS);
+    assert_int_equal(bike_sim_integrate(&sys, &o, &rn, &err), BIKE_OK);
+    assert_int_equal(bike_sim_run(&m, &o, &rl, &err), BIKE_OK);
+    assert_int_equal(rn.n, 501);
+    assert_int_equal(rl.n, 501);
     dev[0] = dev[1] = dev[2] = 0.0;
-    for (i = 0; i < NROWS; i++) {
-        dev[0] = fmax(dev[0], fmax(fabs(rn.phi[i] - rl.phi[i]),
-                                   fabs(rn.delta[i] - rl.delta[i])));
-        dev[1] = fmax(dev[1], fabs(rn.v[i] - v));
-        dev[2] = fmax(dev[2], fabs(rn.pitch[i]));
+    for (i = 0; i < rn.n; i++) {
+        const double *y = &rn.y[rn.nout * i];
+        dev[0] = fmax(dev[0], fmax(fabs(rn.x[4 * i] - rl.x[4 * i]),
+                                   fabs(rn.x[4 * i + 1] - rl.x[4 * i + 1])));
+        dev[1] = fmax(dev[1], fabs(y[BIKE_SIM_WHIPPLE_OUT_SPEED] - v));
+        dev[2] = fmax(dev[2], fabs(y[BIKE_SIM_WHIPPLE_OUT_PITCH]));
     }
+    bike_sim_result_free(&rn);
+    bike_sim_result_free(&rl);
 }
 
 /* Issue 11: a small perturbation follows the linear model (Meijaard et
@@ -773,93 +737,52 @@ static void test_symmetry_invariance(void **state)
 
 /* Inputs: a roll torque, a steer torque and the drive change the energy by
  * their work, dE/dt = T_phi phi' + T_delta delta' - T_R thR' (the drive
- * turns the rear wheel against the frame, forward rolling being thR' < 0).
- * Integrated with the work as an extra state, E - E0 - W stays at the
- * integration error (a wrong sign or factor in any generalized force
- * breaks it by the size of the work). */
-typedef struct work_ctx {
-    bike_whipple w;
-    double scale; /* of the inputs, for the bicycle's size */
-} work_ctx;
+ * turns the rear wheel against the frame, forward rolling being thR' < 0;
+ * a skate's drive is a force F along the heading, power F v).  The
+ * driver's system integrates the work as its twelfth state; with
+ * time-varying roll and steer torques (a custom law) and, with the speed
+ * held, the drive that holds it, E - E0 - W stays at the integration error
+ * (a wrong sign or factor in any generalized force, or in the drive the
+ * model reports, breaks it by the size of the work). */
+static double g_scale; /* of the inputs, for the bicycle's size */
+static const double WORK_TOL = 1e-9; /* relative energy balance error */
 
-static void inputs_at(double t, double scale, double u[3])
+static int work_law(double t, const double x[4], double u[2], void *params)
 {
-    u[0] = scale * 1.5 * cos(2.0 * t);
-    u[1] = scale * 0.4 * sin(3.0 * t);
-    u[2] = scale * (2.0 + sin(t));
+    (void)x;
+    (void)params;
+    u[0] = g_scale * 1.5 * cos(2.0 * t);
+    u[1] = g_scale * 0.4 * sin(3.0 * t);
+    return BIKE_OK;
 }
 
-static int work_rhs(double t, const double *x, double *dx, void *ctx)
+static void check_work(const bike_params *p, double v, double scale,
+                       int hold)
 {
-    work_ctx *c = ctx;
-    bike_whipple_eval ev;
-    double u[3];
-    int st, i;
-
-    inputs_at(t, c->scale, u);
-    st = bike_whipple_evaluate(&c->w, x, u, &ev, NULL);
-    if (st != BIKE_OK) {
-        return st;
-    }
-    for (i = 0; i < 8; i++) {
-        dx[i] = ev.qd[i];
-    }
-    for (i = 0; i < 3; i++) {
-        dx[8 + i] = ev.ud[i];
-    }
-    dx[11] = u[0] * ev.qd[3] + u[1] * ev.qd[5] +
-             ((c->w.p.rR > 0.0) ? (-ev.drive * ev.qd[6])
-                                : (ev.drive * x[BIKE_WHIPPLE_SPEED]));
-    return 0;
-}
-
-static int work_out(double t, const double *x, void *ctx)
-{
-    track *tr = ctx;
-    double T, V;
-
-    (void)t;
-    if (bike_whipple_energy(tr->w, x, &T, &V, NULL) != BIKE_OK) {
-        tr->bad = 1;
-        return 1;
-    }
-    if (t == 0.0) {
-        tr->E0 = T + V;
-    }
-    tr->drift = fmax(tr->drift, fabs(T + V - tr->E0 - x[11]) / tr->E0);
-    tr->v_max = fmax(tr->v_max, fabs(x[11]));
-    return 0;
-}
-
-static void check_work(const bike_params *p, double v, double scale)
-{
-    work_ctx c;
-    bike_err err;
-    double x[12];
-    wode_opts o;
-    wode_stats st;
+    bike_sim_opts o;
     track tr;
 
-    assert_int_equal(bike_whipple_init(&c.w, p, &err), BIKE_OK);
-    c.scale = scale;
-    assert_int_equal(bike_whipple_upright(&c.w, v, x, &err), BIKE_OK);
-    x[BIKE_WHIPPLE_ROLL_RATE] = 0.2;
-    x[11] = 0.0;
-    memset(&tr, 0, sizeof(tr));
-    tr.w = &c.w;
+    bike_sim_defaults(&o);
+    g_scale = scale;
+    o.speed = v;
+    o.x0[0] = o.x0[1] = o.x0[3] = 0.0;
+    o.x0[2] = 0.2;
     o.duration = 2.0;
-    o.step = 0.01;
-    o.rtol = TIGHT_RTOL;
-    o.atol = TIGHT_ATOL;
-    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
-    o.max_steps = 100000;
-    assert_int_equal(wode_run(12, work_rhs, &c, x, &o, work_out, &tr, &st),
-                     0);
-    print_message("work of the inputs: max |W| %.3g J of E0 %.4g J, "
-                  "energy balance error %.2g (relative)\n",
-                  tr.v_max, tr.E0, tr.drift);
-    assert_true(tr.v_max > 1e-3 * tr.E0); /* the inputs did work */
-    assert_true(tr.drift < 1e-9);
+    o.law = work_law;
+    run_system(p, hold, &o, &tr);
+    print_message("work of the inputs (%s): max |W| %.3g J of E0 %.4g J, "
+                  "energy balance error %.2g (relative), speed %.6g..%.6g\n",
+                  hold ? "speed held" : "free speed", tr.work, tr.E0,
+                  tr.drift, tr.v_min, tr.v_max);
+    /* The inputs did work, 1e4 times what the balance allows. */
+    assert_true(tr.work > 1e4 * WORK_TOL * tr.E0);
+    assert_true(tr.drift < WORK_TOL);
+    if (hold) {
+        assert_close(tr.v_min, v, 1e-10, 0.0);
+        assert_close(tr.v_max, v, 1e-10, 0.0);
+    } else {
+        assert_true(tr.v_max - tr.v_min > 1e-6);
+    }
 }
 
 static void test_input_work(void **state)
@@ -868,9 +791,11 @@ static void test_input_work(void **state)
 
     (void)state;
     bike_params_benchmark(&p);
-    check_work(&p, 4.6, 1.0);
+    check_work(&p, 4.6, 1.0, 0);
+    check_work(&p, 4.6, 1.0, 1);
     bike_params_tms(&p); /* the drive is a force at the rear skate */
-    check_work(&p, 3.0, 0.01);
+    check_work(&p, 3.0, 0.01, 0);
+    check_work(&p, 3.0, 0.01, 1);
 }
 
 /* Holding the speed: the drive that keeps dv/dt = 0 (here against a
@@ -917,7 +842,7 @@ static void test_two_mass_skate(void **state)
     bike_model m;
     bike_whipple w;
     bike_err err;
-    double x[BIKE_WHIPPLE_NX], e;
+    double e;
     track tr;
 
     (void)state;
@@ -928,9 +853,7 @@ static void test_two_mass_skate(void **state)
              linearization_error(&w, &m, 0.7));
     print_message("two-mass-skate: linearization rel. error %.2g\n", e);
     assert_true(e < 1e-9);
-    assert_int_equal(bike_whipple_upright(&w, 3.0, x, &err), BIKE_OK);
-    x[BIKE_WHIPPLE_ROLL_RATE] = 0.3;
-    run_tracked(&w, x, 10.0, &tr);
+    run_upright(&p, 3.0, 0.3, 10.0, &tr);
     print_message("two-mass-skate 10 s: energy drift %.2g, contact "
                   "residual %.2g m, max roll %.3g deg\n",
                   tr.drift, tr.residual, tr.roll_max * 180.0 / PI);
@@ -938,8 +861,127 @@ static void test_two_mass_skate(void **state)
     assert_true(tr.residual < 1e-10);
     assert_true(tr.roll_max > 0.01);
     /* A skate does not turn: its wheel angle stays put. */
-    assert_close(x[BIKE_WHIPPLE_REAR_ANGLE], 0.0, 0.0, 0.0);
-    assert_close(x[BIKE_WHIPPLE_FRONT_ANGLE], 0.0, 0.0, 0.0);
+    assert_close(tr.final[BIKE_WHIPPLE_REAR_ANGLE], 0.0, 0.0, 0.0);
+    assert_close(tr.final[BIKE_WHIPPLE_FRONT_ANGLE], 0.0, 0.0, 0.0);
+}
+
+/* ---- the model as a system of the driver ---------------------------- */
+
+static void expect(int st, int want, const bike_err *err, const char *part);
+
+/* A bicycle that falls over is a result: at rest (0 m/s, the seed lab's
+ * x0 = [5 deg, -2 deg, 0, 0]) the benchmark falls within a second (the
+ * linear model's capsize rate there is 3.13/s, its fastest 5.53/s,
+ * Meijaard et al. 2007 Fig. 3); the run ends as an outcome (BIKE_OK,
+ * ended and refused, not failed) where the model has no contact or its
+ * equations turn singular, with roll large, and the rows before it kept;
+ * the outputs hold the solved pitch and the front contact of each row.
+ * At 4.6 m/s (inside the stable range) the same start does not fall and
+ * the rear contact advances at about the speed, turning as it recovers. */
+static void test_system_fall(void **state)
+{
+    const double D = PI / 180.0;
+    bike_params p;
+    bike_sim_whipple ws;
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
+    double last_roll, pitch, fc[3];
+    const double *y;
+
+    (void)state;
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_sim_whipple_system(&p, 0, &ws, &sys, &err),
+                     BIKE_OK);
+    bike_sim_defaults(&o);
+    o.speed = 0.0;
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+    last_roll = fabs(r.x[4 * (r.n - 1)]);
+    print_message("at rest: fell at t = %.6g s (%s), last row roll %.4g "
+                  "deg\n",
+                  r.end_time, r.end_msg, last_roll / D);
+    assert_int_equal(r.failed, 0);
+    assert_int_equal(r.ended, 1);
+    assert_true(r.refused || (r.event == BIKE_SIM_WHIPPLE_EV_FALL));
+    assert_non_null(strstr(r.end_msg, "fell over"));
+    assert_true((r.end_time > 0.5) && (r.end_time < 2.0));
+    assert_true(r.n < 200);
+    assert_true(last_roll > 60.0 * D);
+    /* The outputs of the last row: its solved pitch and front contact. */
+    y = &r.y[r.nout * (r.n - 1)];
+    assert_int_equal(bike_whipple_pitch(&ws.w, r.x[4 * (r.n - 1)],
+                                        r.x[4 * (r.n - 1) + 1], 0.0, &pitch,
+                                        &err),
+                     BIKE_OK);
+    assert_close(y[BIKE_SIM_WHIPPLE_OUT_PITCH], pitch, 1e-9, 1e-12);
+    assert_int_equal(bike_whipple_front_contact(
+                         &ws.w, &r.state[BIKE_SIM_WHIPPLE_NX * (r.n - 1)],
+                         fc, &err),
+                     BIKE_OK);
+    assert_close(y[BIKE_SIM_WHIPPLE_OUT_FRONT_X], fc[0], 1e-12, 1e-12);
+    assert_close(y[BIKE_SIM_WHIPPLE_OUT_FRONT_Y], fc[1], 1e-12, 1e-12);
+    bike_sim_result_free(&r);
+
+    o.speed = 4.6;
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+    assert_int_equal(r.ended, 0);
+    assert_int_equal(r.n, 501);
+    y = &r.y[r.nout * (r.n - 1)];
+    print_message("4.6 m/s: rear contact at x = %.6g m, y = %.6g m after 5 s\n", y[BIKE_SIM_WHIPPLE_OUT_REAR_X], y[BIKE_SIM_WHIPPLE_OUT_REAR_Y]);
+    /* It turns while it recovers (the heading changes), so the distance
+     * from the start is below the path length, about v t. */
+    assert_true(hypot(y[BIKE_SIM_WHIPPLE_OUT_REAR_X],
+                      y[BIKE_SIM_WHIPPLE_OUT_REAR_Y]) < 4.7 * 5.0);
+    assert_true(hypot(y[BIKE_SIM_WHIPPLE_OUT_REAR_X],
+                      y[BIKE_SIM_WHIPPLE_OUT_REAR_Y]) > 0.8 * 4.6 * 5.0);
+    assert_true(fabs(r.x[4 * (r.n - 1)]) < 1.0 * D);
+    bike_sim_result_free(&r);
+}
+
+/* Starts the model cannot make are refused before the run (BIKE_EINVAL,
+ * nothing integrated), naming x0 and the rule: a roll beyond 90 deg, and
+ * roll 80 deg with the handlebar at 90 deg (the front wheel cannot reach
+ * the ground at any pitch); a non-finite x0. */
+static void test_system_start(void **state)
+{
+    const double D = PI / 180.0;
+    bike_params p;
+    bike_sim_whipple ws;
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
+    double x[BIKE_SIM_WHIPPLE_NX];
+
+    (void)state;
+    bike_params_benchmark(&p);
+    assert_int_equal(bike_sim_whipple_system(&p, 1, &ws, &sys, &err),
+                     BIKE_OK);
+    assert_int_equal(ws.w.hold_speed, 1);
+    bike_sim_defaults(&o);
+    o.speed = 4.0;
+    o.x0[0] = 95.0 * D;
+    assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_EINVAL);
+    expect(BIKE_EINVAL, BIKE_EINVAL, &err, "x0: the nonlinear model cannot "
+                                           "start there");
+    expect(BIKE_EINVAL, BIKE_EINVAL, &err, "between -90 and 90 deg");
+    o.x0[0] = 80.0 * D;
+    o.x0[1] = 90.0 * D;
+    expect(bike_sim_whipple_start(&ws, &o, x, &err), BIKE_EINVAL, &err,
+           "front wheel cannot touch the ground");
+    o.x0[1] = 0.0;
+    o.x0[2] = nan("");
+    expect(bike_sim_whipple_start(&ws, &o, x, &err), BIKE_EINVAL, &err,
+           "x0[2]: must be finite");
+    /* A good start: on the constraint, the work zero. */
+    o.x0[0] = 10.0 * D;
+    o.x0[1] = 20.0 * D;
+    o.x0[2] = 0.3;
+    assert_int_equal(bike_sim_whipple_start(&ws, &o, x, &err), BIKE_OK);
+    assert_close(bike_whipple_contact_residual(&ws.w, x), 0.0, 0.0, 1e-15);
+    assert_close(x[BIKE_SIM_WHIPPLE_WORK], 0.0, 0.0, 0.0);
+    assert_close(x[BIKE_WHIPPLE_SPEED], 4.0, 0.0, 0.0);
 }
 
 /* ---- errors --------------------------------------------------------- */
@@ -1074,6 +1116,8 @@ int main(void)
         cmocka_unit_test(test_input_work),
         cmocka_unit_test(test_hold_speed),
         cmocka_unit_test(test_two_mass_skate),
+        cmocka_unit_test(test_system_fall),
+        cmocka_unit_test(test_system_start),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -41,7 +41,7 @@ typedef enum bike_control {
 #define BIKE_SIM_RTOL 1e-8
 #define BIKE_SIM_ATOL 1e-10
 #define BIKE_SIM_MAX_DURATION 1e4 /* [s]: bounds the integrator's work */
-#define BIKE_SIM_BLOWUP 1e6 /* |x_i| beyond this [rad, rad/s] is failure */
+#define BIKE_SIM_BLOWUP 1e6 /* |x_i| beyond this [rad, rad/s] ends a run */
 #define BIKE_SIM_MAX_ROWS 10000000 /* duration / step above this: EINVAL */
 #define BIKE_SIM_MAX_STEPS 1000000 /* integrator steps per output interval */
 
@@ -71,10 +71,28 @@ void bike_sim_defaults(bike_sim_opts *o);
 #define BIKE_SIM_MAX_EVENTS 64
 
 /* dxdt = f(t, x, u) for a state x of the system's dimension.  Returns
- * BIKE_OK or a negative status (the integration then stops). */
+ * BIKE_OK, BIKE_SIM_REFUSED for a state outside the system's domain (see
+ * below) or a negative status (the integration then fails). */
 typedef int (*bike_sim_rhs_fn)(double t, const double *x,
                                const double u[BIKE_SIM_NINPUT], double *dxdt,
                                void *params);
+
+/* The status of a right-hand side that refuses a state: the state lies
+ * outside the system's domain (a bicycle whose front wheel cannot touch
+ * the ground).  Not an error: the run ends as an outcome where the
+ * trajectory leaves the domain.  The explicit integrator evaluates trial
+ * stages ahead of the accepted solution, so the driver restarts from the
+ * last accepted state with halved step limits until the accepted solution
+ * is within BIKE_SIM_REFUSE_TOL * step of the boundary (or
+ * BIKE_SIM_REFUSE_HALVINGS restarts), and ends the run there (res->ended,
+ * res->refused).  An event found on the way ends the run as events do. */
+#define BIKE_SIM_REFUSED 2
+#define BIKE_SIM_REFUSE_TOL 1e-6
+#define BIKE_SIM_REFUSE_HALVINGS 60
+
+/* The reason of the last refusal (e.g. the model's message) into msg
+ * (cap bytes). */
+typedef void (*bike_sim_refusal_fn)(char *msg, size_t cap, void *params);
 
 /* The bicycle view of a state: view = [phi, delta, phi_dot, delta_dot]. */
 typedef void (*bike_sim_view_fn)(const double *x, double view[4],
@@ -116,6 +134,7 @@ typedef struct bike_sim_system {
     size_t nevent;
     const bike_sim_event_def *event_defs; /* [nevent] */
     bike_sim_event_fn events;
+    bike_sim_refusal_fn refusal; /* NULL: "the system refused the state" */
     void *params;               /* passed to every callback */
 } bike_sim_system;
 
@@ -138,6 +157,11 @@ typedef struct bike_sim_result {
     double *y;       /* [nout cap] output rows (NULL when nout = 0) */
     int event;       /* the event that ended the run, -1 none */
     double event_time; /* [s] when it did (NAN: none) */
+    int ended;       /* 1 if the run ended early as an outcome: an event
+                        that does not fail, or a refused state */
+    int refused;     /* 1 if a refused state ended it */
+    double end_time; /* [s] when it ended (NAN: it did not) */
+    char end_msg[256]; /* why, a sentence ending in " at t = T s" */
     int failed;      /* 1 if the integration stopped early */
     double fail_time;/* time it stopped at [s] */
     char fail_msg[256];
@@ -145,7 +169,8 @@ typedef struct bike_sim_result {
 
 /* Integrates sys from t = 0 under the options o (grid, tolerances, input
  * law; o->speed is for the system's init).  Returns BIKE_OK (also when an
- * event that does not fail ended the run), BIKE_EINVAL for bad options or
+ * event that does not fail or a refused state ended the run: res->ended),
+ * BIKE_EINVAL for bad options, a start the system's init refuses or
  * a bad system (err names the option) or BIKE_EFAIL when the integration
  * fails, the law fails or a failing event fires (res->n rows are still
  * valid, res->fail_time says when).  The caller frees res with
@@ -156,8 +181,11 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
 void bike_sim_result_free(bike_sim_result *res);
 
 /* The linearized benchmark at speed v as a system: state = the bicycle
- * view, x' = A(v) x + B u, events: |x_i| reaching BIKE_SIM_BLOWUP (a
- * failure).  lin holds the parameters and must outlive sys. */
+ * view, x' = A(v) x + B u, events: |x_i| reaching BIKE_SIM_BLOWUP.  That
+ * ends the run as an outcome (res->ended), not a failure: a linear
+ * response that grows is a result (it has long left the small-angle range
+ * of the model; the caller says so), and the bound only keeps the numbers
+ * finite.  lin holds the parameters and must outlive sys. */
 typedef struct bike_sim_linear {
     double A[16];                  /* A(v) */
     double B[8];                   /* B */

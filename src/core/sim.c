@@ -11,6 +11,19 @@
  * stops there and the rows before it are kept.  The input law reads the
  * system's bicycle view of the state, so the same law drives every
  * system.  ARKODE's messages go to a buffer, never to stderr.
+ *
+ * Refused states.  ERKStep (SUNDIALS 6.4) stops at any failure of the
+ * right-hand side, recoverable or not, and a Runge-Kutta step evaluates
+ * trial stages beyond the solution it accepts.  A system whose domain
+ * ends (the nonlinear bicycle has no front contact past 90 deg of roll)
+ * therefore refuses trial states before its trajectory reaches the
+ * boundary.  evolve() restarts from the last row (ERKStepReset), then from
+ * each last accepted state, with the step limit halved each time: an
+ * attempt that reaches the output time shows that only a trial stage was
+ * outside; otherwise the accepted solution closes in on the boundary,
+ * geometrically, and the run ends as an outcome within BIKE_SIM_REFUSE_TOL
+ * output steps of it.  A run without refusals never takes this path, so
+ * its rows do not depend on it.
  */
 #include "bike_sim.h"
 
@@ -33,6 +46,8 @@ typedef struct sim_ctx {
     double limit;          /* torque limit [N m], HUGE_VAL when none */
     int law_status;        /* last failing status of the law, else 0 */
     int rhs_failed;        /* the system's right-hand side failed */
+    int rhs_refused;       /* it refused a state (BIKE_SIM_REFUSED) */
+    double t_acc;          /* last accepted step time, while narrowing */
     double law_time;       /* when it failed [s] */
     char msg[256];         /* last ARKODE error message */
 } sim_ctx;
@@ -151,11 +166,17 @@ static int rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
     const double *x = N_VGetArrayPointer(y);
     double *dx = N_VGetArrayPointer(ydot);
     double u[2], v[4];
+    int st;
 
     if (inputs(c, t, view_of(c->sys, x, v), u) != BIKE_OK) {
         return -1; /* unrecoverable: the integration stops */
     }
-    if (c->sys->rhs(t, x, u, dx, c->sys->params) != BIKE_OK) {
+    st = c->sys->rhs(t, x, u, dx, c->sys->params);
+    if (st == BIKE_SIM_REFUSED) {
+        c->rhs_refused = 1;
+        return -1; /* ERKStep stops on any failure; see evolve() */
+    }
+    if (st != BIKE_OK) {
         c->rhs_failed = 1;
         return -1;
     }
@@ -346,6 +367,93 @@ static int which_event(void *mem, size_t nevent)
     return 0;
 }
 
+/* After each accepted step while a refusal is narrowed down (evolve()):
+ * its time.  ERKStep reports the time of the failing stage, not of the
+ * accepted solution it leaves in y. */
+static int accepted(realtype t, N_Vector y, void *data)
+{
+    (void)y;
+    ((sim_ctx *)data)->t_acc = t;
+    return 0;
+}
+
+/* Whether flag is a refusal and nothing else went wrong. */
+static int only_refused(const sim_ctx *c, int flag)
+{
+    return (flag < 0) && c->rhs_refused && (c->law_status == 0) &&
+           !c->rhs_failed;
+}
+
+/* One output interval: ERKStepEvolve from the row (tprev, xprev) to tout.
+ * When the right-hand side refuses a trial state, restarts from the row
+ * with the step limited to half the failed one, and then from each last
+ * accepted state with the limit halved again, until an attempt reaches
+ * tout (the refusal came from a trial stage only), an event fires or the
+ * limit is below BIKE_SIM_REFUSE_TOL * step: then *refused = 1, *tret is
+ * the last accepted time and y its state.  Returns ERKStepEvolve's flag
+ * (ARK_SUCCESS when refused). */
+static int evolve(void *mem, sim_ctx *c, N_Vector y, size_t n, double tprev,
+                  const double *xprev, double tout, realtype *tret,
+                  int *refused)
+{
+    double h = c->o->step, hmin = BIKE_SIM_REFUSE_TOL * c->o->step;
+    realtype t0 = tprev, hcur = 0.0;
+    int flag, k;
+
+    *refused = 0;
+    (void)ERKStepSetStopTime(mem, tout);
+    flag = ERKStepEvolve(mem, tout, y, tret, ARK_NORMAL);
+    if (!only_refused(c, flag)) {
+        return flag;
+    }
+    (void)ERKStepGetCurrentStep(mem, &hcur);
+    if ((hcur > 0.0) && (hcur < h)) {
+        h = hcur;
+    }
+    memcpy(N_VGetArrayPointer(y), xprev, n * sizeof(double));
+    (void)ERKStepSetPostprocessStepFn(mem, accepted);
+    for (k = 0;; k++) {
+        h *= 0.5;
+        if ((h < hmin) || (k >= BIKE_SIM_REFUSE_HALVINGS)) {
+            *refused = 1;
+            *tret = t0;
+            flag = ARK_SUCCESS;
+            break;
+        }
+        c->rhs_refused = 0;
+        c->msg[0] = '\0';
+        c->t_acc = t0;
+        if ((ERKStepReset(mem, t0, y) != ARK_SUCCESS) ||
+            (ERKStepSetInitStep(mem, h) != ARK_SUCCESS) ||
+            (ERKStepSetMaxStep(mem, h) != ARK_SUCCESS) ||
+            (ERKStepSetStopTime(mem, tout) != ARK_SUCCESS)) {
+            flag = ARK_MEM_FAIL;
+            break;
+        }
+        flag = ERKStepEvolve(mem, tout, y, tret, ARK_NORMAL);
+        if (!only_refused(c, flag)) {
+            break;
+        }
+        t0 = c->t_acc; /* y holds the state accepted there */
+    }
+    (void)ERKStepSetPostprocessStepFn(mem, NULL);
+    (void)ERKStepSetMaxStep(mem, 0.0); /* no limit again */
+    return flag;
+}
+
+/* The end of a run by an event (failing or not) or a refused state. */
+static void end_run(bike_sim_result *res, double t, const char *what,
+                    int fails)
+{
+    if (fails) {
+        fail(res, t, what);
+        return;
+    }
+    res->ended = 1;
+    res->end_time = t;
+    (void)snprintf(res->end_msg, sizeof(res->end_msg), "%s", what);
+}
+
 int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
                        bike_sim_result *res, bike_err *err)
 {
@@ -362,6 +470,7 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
     res->fail_time = nan("");
     res->event = -1;
     res->event_time = nan("");
+    res->end_time = nan("");
     st = check_system(sys, err);
     if (st == BIKE_OK) {
         st = check_opts(o, &rows, err);
@@ -433,19 +542,36 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
     for (i = 1; i < rows; i++) {
         double tout = (i + 1 == rows) ? o->duration : (double)i * o->step;
         realtype tret = 0.0;
-        int flag;
+        int flag, refused = 0;
 
-        (void)ERKStepSetStopTime(mem, tout);
-        flag = ERKStepEvolve(mem, tout, y, &tret, ARK_NORMAL);
+        flag = evolve(mem, &c, y, sys->n, res->t[res->n - 1],
+                      &res->state[sys->n * (res->n - 1)], tout, &tret,
+                      &refused);
         if (flag == ARK_ROOT_RETURN) {
             int k = which_event(mem, sys->nevent);
             res->event = k;
             res->event_time = tret;
             (void)snprintf(what, sizeof(what), "%s at t = %.6g s",
                            sys->event_defs[k].what, tret);
-            if (sys->event_defs[k].fails) {
-                fail(res, tret, what);
+            end_run(res, tret, what, sys->event_defs[k].fails);
+            break;
+        }
+        if (refused) {
+            char why[192];
+            if (sys->refusal != NULL) {
+                why[0] = '\0';
+                sys->refusal(why, sizeof(why), sys->params);
+            } else {
+                (void)snprintf(why, sizeof(why), "%s refused the state",
+                               (sys->name != NULL) ? sys->name
+                                                   : "the system");
             }
+            if (snprintf(what, sizeof(what), "%s at t = %.6g s", why,
+                         tret) >= (int)sizeof(what)) {
+                what[sizeof(what) - 1] = '\0'; /* truncated */
+            }
+            res->refused = 1;
+            end_run(res, tret, what, 0);
             break;
         }
         if (flag < 0) {
@@ -552,11 +678,11 @@ void bike_sim_linear_system(const bike_model *m, double v,
     bike_model_A(m, v, lin->A);
     bike_model_B(m, lin->B);
     (void)snprintf(lin->blowup_what, sizeof(lin->blowup_what),
-                   "the response blew up: a state passed %g (rad, rad/s)",
+                   "the response diverged: a state passed %g (rad, rad/s)",
                    BIKE_SIM_BLOWUP);
     for (i = 0; i < 4; i++) {
         lin->blowup[i].what = lin->blowup_what;
-        lin->blowup[i].fails = 1;
+        lin->blowup[i].fails = 0; /* an outcome: see bike_sim.h */
     }
     memset(sys, 0, sizeof(*sys));
     sys->name = "linear benchmark";
