@@ -560,7 +560,8 @@
   function simText(r) {
     const mr = r.max_real_part;
     return 'max Re \u03bb = ' + fmt(mr, 4) + ' 1/s (' + (r.stable ? 'stable' : 'unstable') + '), response ' +
-      (r.decays ? 'decays' : 'does not decay') + (r.failed ? ', integration stopped at ' + fmt(r.fail_time, 3) + ' s' : '');
+      (r.decays ? 'decays' : 'does not decay') + (r.failed ? ', integration stopped at ' + fmt(r.fail_time, 3) + ' s' :
+        (r.ended ? ', diverged: the run stopped at ' + fmt(r.end_time, 3) + ' s' : ''));
   }
 
   function drawSim(a, b, g) {

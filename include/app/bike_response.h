@@ -8,9 +8,25 @@
  * quarter); it also measures what the eigenvalues predict: the growth
  * (> 0) or decay (< 0) rate of the roll-angle envelope and its
  * oscillation frequency over the last three quarters of the run (the fast
- * modes have died out by then), when the slowest mode dominates.  A
- * failed integration (blow-up) is an outcome, not an error: the rows
- * before it are kept.
+ * modes have died out by then), when the slowest mode dominates.
+ *
+ * Two models.  The linear benchmark (bike_response_run) and the nonlinear
+ * Whipple bicycle (bike_response_run_nonlinear, bike_sim_whipple.h), run
+ * by the same driver with the same laws and x0; the eigenvalues are those
+ * of the linear closed loop in both cases, the linear prediction the
+ * nonlinear run is set beside.
+ *
+ * Outcomes, not errors (the rows before them are kept):
+ *  - a linear response that grows leaves the model's small-angle range:
+ *    diverged, with the first time |roll| or |steer| passes
+ *    BIKE_RESPONSE_RANGE_DEG (the run itself stops only where a state
+ *    passes BIKE_SIM_BLOWUP, which keeps the numbers finite);
+ *  - a nonlinear bicycle falls over (|roll| reaches 90 deg, or a state the
+ *    model cannot take): fell, with the time;
+ *  - a failed integration (failed) stays what it was.
+ * The run's own verdict, run_stable, reads the run (decays, and did not
+ * diverge, fall or fail); stable is the linear eigenvalue verdict, which a
+ * torque limit can contradict (limit_diverges).
  *
  * Ownership: a bike_response owns its rows (run); free it with
  * bike_response_free, also after an error.  Nothing here writes files.
@@ -23,12 +39,17 @@
 #include "bike_err.h"
 #include "bike_model.h"
 #include "bike_numeric.h"
+#include "bike_params.h"
 #include "bike_sim.h"
 
 /* Fewest roll-angle envelope peaks (half cycles) over the last three
  * quarters of the run for a measured oscillation rate and frequency (the
  * core's measurement, bike_num_rate_measure). */
 #define BIKE_RESPONSE_MIN_PEAKS BIKE_NUM_RATE_MIN_PEAKS
+
+/* |roll| or |steer| beyond this [deg]: a linear response far outside the
+ * small-angle range of its model (a real bicycle lies on the ground). */
+#define BIKE_RESPONSE_RANGE_DEG 90.0
 
 typedef struct bike_response {
     double speed;          /* [m/s] */
@@ -58,6 +79,25 @@ typedef struct bike_response {
     int failed;            /* the integration stopped early */
     double fail_time;      /* [s] when failed */
     char fail_msg[256];
+    /* The model and how the run ended (see the file comment): */
+    int nonlinear;         /* the nonlinear Whipple model ran */
+    int hold_speed;        /* nonlinear: the drive held the forward speed */
+    int ended;             /* it ended early as an outcome */
+    double end_time;       /* [s] (NAN: it did not) */
+    char end_msg[256];     /* why, "... at t = T s" */
+    int diverged;          /* linear: |roll| or |steer| passed the range */
+    double range_time;     /* [s] first row beyond it (NAN: none) */
+    int fell;              /* nonlinear: it fell over */
+    double fall_time;      /* [s] (NAN: it did not) */
+    int run_stable;        /* decays, no divergence, fall or failure */
+    int limit_diverges;    /* stable without the torque limit, but the
+                              limited run does not decay */
+    /* Nonlinear runs (NAN for the linear model): */
+    double energy_drift;   /* max over the rows of |E - W - E(0)| / |E(0)|,
+                              W the work of the inputs */
+    double max_residual;   /* max |front contact residual| [m] */
+    double speed_min, speed_max; /* forward speed range [m/s] */
+    double final_speed;    /* [m/s] */
     double sim_rate;       /* measured envelope rate [1/s]; NAN when too
                               few peaks */
     double sim_freq;       /* measured oscillation frequency [Hz]; NAN
@@ -70,6 +110,14 @@ typedef struct bike_response {
  * options, BIKE_ENOMEM or BIKE_EFAIL (eigenvalues); err says why. */
 int bike_response_run(const bike_model *m, const bike_sim_opts *o,
                       bike_response *s, bike_err *err);
+
+/* The same with the nonlinear Whipple model of p (m is its linear model,
+ * for the eigenvalues), the forward speed free (a state) or held by the
+ * drive.  A start the model cannot make (no front contact) is BIKE_EINVAL
+ * with err naming x0 and the rule. */
+int bike_response_run_nonlinear(const bike_model *m, const bike_params *p,
+                                int hold_speed, const bike_sim_opts *o,
+                                bike_response *s, bike_err *err);
 
 void bike_response_free(bike_response *s);
 

@@ -5,7 +5,10 @@
  * Files go into a bike_out:
  *   bike_report_response_files: BASE.csv (bike_report_sim_csv) and, with
  *                               rows, BASE.png/.svg/.pdf
- *                               (bike_report_sim_plot);
+ *                               (bike_report_sim_plot) and, for the
+ *                               nonlinear model, the top view of the
+ *                               contact paths BASE_path.png/.svg/.pdf
+ *                               (bike_report_nonlinear.h);
  *   bike_report_gain_files:     P_rootlocus.csv, P_rootlocus.png/.svg/.pdf,
  *                               P_gains.png/.svg/.pdf and, with a chosen
  *                               gain, P_simulation.csv/.png/.svg/.pdf
@@ -30,6 +33,17 @@ char *bike_report_law_text(char *buf, size_t cap, const bike_response *s);
 /* Whether the figure of s limits its angle axes (bike_report_sim.h): the
  * run blew up, does not decay or its eigenvalues say unstable. */
 int bike_report_response_unstable(const bike_response *s);
+
+/* The warnings a reader of s needs, each one sentence without a final
+ * period, into w[0 .. cap - 1]: a linear response that diverges (the
+ * small-angle model far outside its range, from when, and where the run
+ * stopped), a torque limit that makes a stable closed loop diverge.
+ * Returns their number. */
+#define BIKE_REPORT_WARN_LEN 384
+#define BIKE_REPORT_MAX_WARNINGS 4
+size_t bike_report_response_warnings(const bike_response *s,
+                                     char w[][BIKE_REPORT_WARN_LEN],
+                                     size_t cap);
 
 /* BASE.csv and the figure BASE.* of s, titled with the design name and
  * law (bike_report_law_text when NULL); unstable limits the angle axes. */

@@ -8,12 +8,14 @@
  * output time, 17 significant digits.
  *
  * The figure: five stacked panels (roll and steer angle in deg, roll and
- * steer rate in deg/s, steer torque in N m) over one time axis, the title
- * naming design, speed and control law.  For an unstable response the
- * angle axes stop at +/-90 deg and the curves are clipped there (the rate
- * and torque axes show the part of the run before the clip), which the
- * panel's note says in words; a torque limit is drawn dashed; a failed
- * run is marked where it stopped.
+ * steer rate in deg/s, steer torque in N m) over one time axis, and a
+ * sixth, the forward speed in m/s, when the system has a "forward_speed"
+ * output (the nonlinear model), the title naming design, speed and
+ * control law.  For an unstable response the angle axes stop at +/-90 deg
+ * and the curves are clipped there (the rate and torque axes show the
+ * part of the run before the clip), which the panel's note says in words;
+ * a torque limit is drawn dashed; a run that failed or ended early (a
+ * fall) is marked where it stopped.
  */
 #ifndef BIKE_REPORT_SIM_H
 #define BIKE_REPORT_SIM_H
@@ -33,6 +35,8 @@ typedef struct bike_sim_plot_info {
     double duration;     /* time axis end [s] (the run may stop earlier) */
     double torque_limit; /* drawn when > 0 and finite [N m] */
     int unstable;        /* 1: angle axes limited to +/-CLIP_DEG */
+    const char *end_note; /* what ended a run early (r->ended), e.g. "fell
+                             over"; NULL: "the run ended" */
 } bike_sim_plot_info;
 
 /* Writes the rows r->t[0 .. r->n - 1] as NAME (e.g. "simulation.csv"). */

@@ -134,7 +134,9 @@ static int simulate(const bike_analysis *a, const bike_model *m, double v,
         return bike_err_set(err, BIKE_EFAIL,
                             "simulation at %g m/s produced no rows", v);
     }
-    bike_analyze_measure(s->run.t, s->run.x, s->run.n, s->failed, meas);
+    /* "Stopped early": a failure or a divergence past the bound. */
+    bike_analyze_measure(s->run.t, s->run.x, s->run.n,
+                         s->failed || s->ended, meas);
     return BIKE_OK;
 }
 
@@ -163,7 +165,7 @@ static int gain_at(bike_analysis *a, const bike_model *m,
                             "simulation at %g m/s produced no rows", v);
     }
     bike_analyze_measure(g->g.sim.run.t, g->g.sim.run.x, g->g.sim.run.n,
-                         g->g.sim.failed, &g->meas);
+                         g->g.sim.failed || g->g.sim.ended, &g->meas);
     (void)snprintf(g->sim_plot, sizeof(g->sim_plot), "sim_%s", tag);
     return BIKE_OK;
 }

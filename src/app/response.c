@@ -12,6 +12,7 @@
 #include "bike_gain.h"
 #include "bike_numeric.h"
 #include "bike_response.h"
+#include "bike_sim_whipple.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -25,7 +26,7 @@ void bike_response_peaks(const bike_sim_result *r, int stable,
     size_t i, j, q = (r->n >= 4) ? r->n / 4 : 1;
     int any = 0;
 
-    *decays = !r->failed;
+    *decays = !r->failed && !r->ended;
     *peak_torque = 0.0;
     for (j = 0; j < 4; j++) {
         double first = 0.0, last = 0.0;
@@ -103,10 +104,59 @@ static int eig_summary(const bike_model *m, const bike_sim_opts *o,
     return BIKE_OK;
 }
 
+/* The first row time at which |roll| or |steer| passes the small-angle
+ * range (NAN: none). */
+static double range_time(const bike_sim_result *r)
+{
+    const double lim = BIKE_RESPONSE_RANGE_DEG * BIKE_PI / 180.0;
+    size_t i;
+
+    for (i = 0; i < r->n; i++) {
+        if ((fabs(r->x[4 * i]) > lim) || (fabs(r->x[4 * i + 1]) > lim)) {
+            return r->t[i];
+        }
+    }
+    return nan("");
+}
+
+/* Energy drift, contact residual and speeds of a nonlinear run's outputs
+ * (bike_sim_whipple.h). */
+static void nonlinear_stats(bike_response *s)
+{
+    const bike_sim_result *r = &s->run;
+    size_t i, k = r->nout;
+    double e0;
+
+    s->energy_drift = 0.0;
+    s->max_residual = 0.0;
+    s->speed_min = HUGE_VAL;
+    s->speed_max = -HUGE_VAL;
+    s->final_speed = nan("");
+    if ((r->n == 0) || (k != BIKE_SIM_WHIPPLE_NOUT)) {
+        s->energy_drift = s->max_residual = nan("");
+        s->speed_min = s->speed_max = nan("");
+        return;
+    }
+    e0 = r->y[BIKE_SIM_WHIPPLE_OUT_TOTAL];
+    for (i = 0; i < r->n; i++) {
+        const double *y = &r->y[k * i];
+        double d = fabs(y[BIKE_SIM_WHIPPLE_OUT_TOTAL] -
+                        y[BIKE_SIM_WHIPPLE_OUT_WORK] - e0);
+        s->energy_drift = fmax(s->energy_drift,
+                               (e0 != 0.0) ? d / fabs(e0) : d);
+        s->max_residual =
+            fmax(s->max_residual, fabs(y[BIKE_SIM_WHIPPLE_OUT_RESIDUAL]));
+        s->speed_min = fmin(s->speed_min, y[BIKE_SIM_WHIPPLE_OUT_SPEED]);
+        s->speed_max = fmax(s->speed_max, y[BIKE_SIM_WHIPPLE_OUT_SPEED]);
+    }
+    s->final_speed = r->y[k * (r->n - 1) + BIKE_SIM_WHIPPLE_OUT_SPEED];
+}
+
 /* Fills s from its rows s->run, the result of options o. */
 static void fill(bike_response *s, const bike_sim_opts *o)
 {
     const bike_sim_result *r = &s->run;
+    double lim = o->torque_limit;
     size_t j;
 
     s->speed = o->speed;
@@ -127,6 +177,24 @@ static void fill(bike_response *s, const bike_sim_opts *o)
                    r->failed ? r->fail_msg : "");
     bike_response_peaks(r, s->stable, s->peak, &s->peak_torque, &s->decays);
     bike_response_rate(r->t, r->x, 4, r->n, &s->sim_rate, &s->sim_freq);
+    s->ended = r->ended;
+    s->end_time = r->ended ? r->end_time : nan("");
+    (void)snprintf(s->end_msg, sizeof(s->end_msg), "%s",
+                   r->ended ? r->end_msg : "");
+    s->range_time = s->nonlinear ? nan("") : range_time(r);
+    s->diverged = !s->nonlinear && (r->ended || isfinite(s->range_time));
+    s->fell = s->nonlinear && r->ended;
+    s->fall_time = s->fell ? r->end_time : nan("");
+    s->run_stable = s->decays && !s->diverged && !s->fell && !s->failed;
+    s->limit_diverges = s->stable && (lim > 0.0) && isfinite(lim) &&
+                        !s->run_stable &&
+                        (s->peak_torque >= lim * (1.0 - 1e-12));
+    if (s->nonlinear) {
+        nonlinear_stats(s);
+    } else {
+        s->energy_drift = s->max_residual = nan("");
+        s->speed_min = s->speed_max = s->final_speed = o->speed;
+    }
 }
 
 int bike_response_run(const bike_model *m, const bike_sim_opts *o,
@@ -143,6 +211,33 @@ int bike_response_run(const bike_model *m, const bike_sim_opts *o,
     if ((st != BIKE_OK) && (st != BIKE_EFAIL)) {
         return st;
     }
+    fill(s, o);
+    return BIKE_OK;
+}
+
+int bike_response_run_nonlinear(const bike_model *m, const bike_params *p,
+                                int hold_speed, const bike_sim_opts *o,
+                                bike_response *s, bike_err *err)
+{
+    bike_sim_whipple ws;
+    bike_sim_system sys;
+    int st;
+
+    memset(s, 0, sizeof(*s));
+    st = eig_summary(m, o, s, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    st = bike_sim_whipple_system(p, hold_speed, &ws, &sys, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    st = bike_sim_integrate(&sys, o, &s->run, err);
+    if ((st != BIKE_OK) && (st != BIKE_EFAIL)) {
+        return st;
+    }
+    s->nonlinear = 1;
+    s->hold_speed = hold_speed ? 1 : 0;
     fill(s, o);
     return BIKE_OK;
 }

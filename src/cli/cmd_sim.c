@@ -11,6 +11,7 @@
 #include "bike_report_response.h"
 #include "bike_response.h"
 #include "bike_sim.h"
+#include "bike_sim_whipple.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -20,29 +21,46 @@
 static const double DEG = BIKE_PI / 180.0;
 
 static const char USAGE[] =
-    "bikedesign sim DESIGN.json --speed V\n"
+    "bikedesign sim DESIGN.json --speed V [--model linear|nonlinear]\n"
+    "                     [--hold-speed]\n"
     "                     [--control none|roll-rate:K|roll-angle:K]\n"
     "                     [--torque-limit N] [--duration 5] [--step 0.01]\n"
     "                     [--x0 5,-2,0,0] [--rtol 1e-8] [--atol 1e-10]\n"
     "                     [--out DIR] [--json]";
 
 static const char ABOUT[] =
-    "Time response of the linearized benchmark bicycle (Meijaard et "
-    "al. 2007)\nx' = A(v) x + B u, x = [roll, steer, roll rate, steer "
-    "rate], integrated\nwith SUNDIALS ARKODE (explicit Dormand-Prince "
-    "5(4), MATLAB ode45's method)\nand reported on a fixed time "
-    "grid.  Positive roll and steer are to the\nright.";
+    "Time response of a bicycle from an initial state, integrated "
+    "with\nSUNDIALS ARKODE (explicit Dormand-Prince 5(4), MATLAB "
+    "ode45's method) and\nreported on a fixed time grid.  --model "
+    "linear (the default): the\nlinearized benchmark (Meijaard et "
+    "al. 2007) x' = A(v) x + B u, x = [roll,\nsteer, roll rate, "
+    "steer rate], at the constant speed V.  --model\nnonlinear: "
+    "the nonlinear Whipple-Carvallo bicycle (knife-edge wheels\n"
+    "rolling on level ground, Kane's equations), started upright "
+    "at speed V\nwith the roll, steer and rates of --x0; its forward "
+    "speed is a state\n(free) unless --hold-speed lets a rear drive "
+    "keep it.  Positive roll\nand steer are to the right.";
 
 /* With the blow-up bound filled in by help_epilogue. */
 static const char EPILOGUE[] =
     "The summary gives the final state, the peaks, whether the "
     "response\ndecays (every state's peak over the last quarter of "
     "the run below its\npeak over the first quarter), the "
-    "closed-loop eigenvalues of the linear\nlaw (without the torque "
-    "limit) and the slowest mode's time constant\n1 / |max Re|.  "
-    "A response that passes %g rad or rad/s is an integrator\n"
-    "failure: the rows before it are still written.  Exit: 0 ok, 1 "
-    "the\nintegration failed, 2 bad usage or input.";
+    "eigenvalues of the linear (closed-loop)\nmodel without the "
+    "torque limit (\"linear_stable\") and the slowest\nmode's time "
+    "constant 1 / |max Re|; \"stable\" is the run's own verdict\n"
+    "(decays, and did not diverge, fall or fail).  A linear "
+    "response that\ngrows is a result: a warning says from when "
+    "the small-angle model is\nfar outside its range (|roll| or "
+    "|steer| past 90 deg), and the run stops\nwhere a state passes "
+    "%g.  A nonlinear bicycle that falls over\n(|roll| reaching 90 "
+    "deg, or a state the model cannot take) is a result\ntoo: the "
+    "run stops there (\"fell\", \"fall_time\").  The nonlinear "
+    "summary\nalso gives the energy drift (max |E - W - E(0)| / "
+    "E(0), W the work of\nthe inputs) and the largest front "
+    "contact residual.  Exit: 0 ok (also\nfor a fall or a "
+    "divergence), 1 the integration failed, 2 bad usage or\ninput "
+    "(a --model unknown, a start the nonlinear model cannot make).";
 
 typedef struct sim_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
@@ -50,7 +68,22 @@ typedef struct sim_args {
     bike_sim_opts o;
     double x0deg[4];
     int json, have_speed, have_x0;
+    int nonlinear, hold_speed;
 } sim_args;
+
+/* linear | nonlinear into *(int *)target. */
+static int parse_model(const char *s, void *target)
+{
+    if (strcmp(s, "linear") == 0) {
+        *(int *)target = 0;
+        return 0;
+    }
+    if (strcmp(s, "nonlinear") == 0) {
+        *(int *)target = 1;
+        return 0;
+    }
+    return -1;
+}
 
 /* none | roll-rate:K | roll-angle:K into o->control and o->gain. */
 static int parse_control(const char *s, void *target)
@@ -82,8 +115,19 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
 {
     bike_sim_opts *o = &a->o;
     bike_opt opts[] = {
-        bike_cli_opt_speed("--speed", NULL, "forward speed [m/s] (required)",
+        bike_cli_opt_speed("--speed", NULL,
+                           "forward speed [m/s] (required; the nonlinear "
+                           "model's initial speed)",
                            BIKE_RANGE_GE0, &o->speed),
+        {.name = "--model", .kind = BIKE_OPT_CALL, .arg = "MODEL",
+         .def = "linear", .target = &a->nonlinear, .parse = parse_model,
+         .help = "linear (the linearized benchmark) or nonlinear (the "
+                 "Whipple bicycle)",
+         .rule = "needs linear or nonlinear"},
+        {.name = "--hold-speed", .kind = BIKE_OPT_FLAG,
+         .help = "nonlinear model: a rear drive torque holds the forward "
+                 "speed (else it is free)",
+         .target = &a->hold_speed},
         {.name = "--control", .kind = BIKE_OPT_CALL, .arg = "LAW",
          .def = "none", .target = o, .parse = parse_control,
          .help = "none; roll-rate:K, steer torque T_delta = -K roll_rate "
@@ -118,7 +162,9 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
          .help = "absolute tolerance of the integrator, > 0",
          .target = &o->atol, .range = BIKE_RANGE_GT0},
         bike_cli_opt_out("write simulation.csv (SI units), "
-                         "simulation.png/.svg/.pdf and summary.json",
+                         "simulation.png/.svg/.pdf, for the nonlinear "
+                         "model simulation_path.png/.svg/.pdf (the contact "
+                         "paths from above), and summary.json",
                          &a->outdir),
         bike_cli_opt_formats(&a->formats),
         bike_cli_opt_json("print the summary as one JSON object on stdout",
@@ -136,6 +182,12 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
     }
     if (!a->have_speed) {
         return bike_cli_usage_error("sim", USAGE, "--speed is required");
+    }
+    if (a->hold_speed && !a->nonlinear) {
+        return bike_cli_usage_error("sim", USAGE,
+                                    "--hold-speed needs --model nonlinear "
+                                    "(the linear model runs at a constant "
+                                    "speed)");
     }
     if (o->step > o->duration) {
         return bike_cli_usage_error("sim", USAGE,
@@ -157,14 +209,23 @@ static void print_human(FILE *f, const bike_design *d, const sim_args *a,
     int j;
 
     fprintf(f, "design: %s (%s)\n", d->name, a->path);
+    if (s->nonlinear) {
+        fprintf(f, "model: nonlinear Whipple bicycle, forward speed %s\n",
+                s->hold_speed ? "held by the rear drive" : "free");
+    } else {
+        fprintf(f, "model: linear benchmark (Meijaard et al. 2007)\n");
+    }
     fprintf(f, "speed: %.6g m/s, control: %s\n", a->o.speed,
             bike_report_law_text(ctl, sizeof(ctl), s));
-    fprintf(f, "closed-loop eigenvalues [1/s]:");
+    fprintf(f, "%s [1/s]:",
+            (a->o.control == BIKE_CONTROL_NONE)
+                ? "eigenvalues of the linear model"
+                : "closed-loop eigenvalues of the linear model");
     for (j = 0; j < 4; j++) {
         fprintf(f, " %.6g%+.6gi", s->re[j], s->im[j]);
     }
-    fprintf(f, "\n%s; slowest mode: max Re = %.6g 1/s, time constant "
-               "%.6g s\n",
+    fprintf(f, "\nlinear model %s; slowest mode: max Re = %.6g 1/s, time "
+               "constant %.6g s\n",
             s->stable ? "stable" : "unstable", s->max_re, s->tau);
     fprintf(f, "rows: %zu (0 to %.6g s every %.6g s)\n", s->rows,
             (s->rows > 0) ? s->final_time : 0.0, a->o.step);
@@ -177,12 +238,64 @@ static void print_human(FILE *f, const bike_design *d, const sim_args *a,
                    "rate %.6g deg/s, steer rate %.6g deg/s\n",
                 x[0] / DEG, x[1] / DEG, x[2] / DEG, x[3] / DEG);
     }
-    fprintf(f, "response %s\n", s->decays ? "decays" : "does not decay");
-    if (a->outdir != NULL) {
-        fprintf(f, "wrote %s/simulation.csv, simulation.png/.svg/.pdf, "
-                   "summary.json\n",
-                a->outdir);
+    if (s->nonlinear && (s->rows > 0)) {
+        fprintf(f, "forward speed: %.6g to %.6g m/s, %.6g m/s at the end; "
+                   "energy drift %.3g (relative), front contact residual "
+                   "%.3g m\n",
+                s->speed_min, s->speed_max, s->final_speed, s->energy_drift,
+                s->max_residual);
     }
+    if (s->fell) {
+        fprintf(f, "run: %s\n", s->end_msg);
+    } else if (s->diverged) {
+        fprintf(f, "run: the response diverges (see the warning)\n");
+    } else {
+        fprintf(f, "run: the response %s\n",
+                s->decays ? "decays" : "does not decay");
+    }
+    if (a->outdir != NULL) {
+        fprintf(f, "wrote %s/simulation.csv, simulation.png/.svg%s, "
+                   "summary.json\n",
+                a->outdir,
+                s->nonlinear ? ", simulation_path.png/.svg" : "");
+    }
+}
+
+/* The warnings of s on stderr. */
+static void print_warnings(const sim_args *a, const bike_response *s)
+{
+    char w[BIKE_REPORT_MAX_WARNINGS][BIKE_REPORT_WARN_LEN];
+    size_t k, n = bike_report_response_warnings(s, w,
+                                                BIKE_REPORT_MAX_WARNINGS);
+
+    for (k = 0; k < n; k++) {
+        bike_cli_error("sim", "%s: warning: %s", a->path, w[k]);
+    }
+}
+
+/* The nonlinear model of d and the start of a->o: a design or a start it
+ * cannot take is bad input (exit 2), found before any folder is made. */
+static int check_nonlinear(const sim_args *a, const bike_design *d)
+{
+    bike_sim_whipple ws;
+    bike_sim_system sys;
+    double x[BIKE_SIM_WHIPPLE_NX];
+    bike_err err;
+
+    if (bike_sim_whipple_system(&d->p, a->hold_speed, &ws, &sys, &err) !=
+        BIKE_OK) {
+        bike_cli_error("sim", "%s: %s", a->path, err.msg);
+        return BIKE_EXIT_USAGE;
+    }
+    if (bike_sim_whipple_start(&ws, &a->o, x, &err) != BIKE_OK) {
+        /* err: "x0: the nonlinear model cannot start there: ..." */
+        bike_cli_error("sim", "--x0 %g,%g,%g,%g: %s", a->x0deg[0],
+                       a->x0deg[1], a->x0deg[2], a->x0deg[3],
+                       (strncmp(err.msg, "x0: ", 4) == 0) ? err.msg + 4
+                                                          : err.msg);
+        return BIKE_EXIT_USAGE;
+    }
+    return BIKE_EXIT_OK;
 }
 
 /* simulation.csv, the figure and summary.json (text) into out. */
@@ -209,17 +322,25 @@ int bike_cmd_sim(int argc, char **argv)
     int code, st;
 
     memset(&a, 0, sizeof(a));
+    memset(&s, 0, sizeof(s));
     bike_sim_defaults(&a.o);
+    a.x0deg[0] = a.o.x0[0] / DEG;
+    a.x0deg[1] = a.o.x0[1] / DEG;
     if ((code = parse(argc, argv, &a, epi, sizeof(epi))) != BIKE_CLI_RUN) {
         return code;
     }
-    if ((code = bike_cli_start("sim", a.path, a.outdir, a.formats, &d, &m, &out)) !=
-        BIKE_EXIT_OK) {
+    if (((code = bike_cli_load_design("sim", a.path, &d, &m)) !=
+         BIKE_EXIT_OK) ||
+        (a.nonlinear && ((code = check_nonlinear(&a, &d)) != BIKE_EXIT_OK)) ||
+        ((code = bike_cli_open_out("sim", a.outdir, a.formats, &out)) !=
+         BIKE_EXIT_OK)) {
         return code;
     }
     /* The run, the eigenvalues of the linear closed loop (torque limit
      * ignored), the table, the figure and the summary. */
-    st = bike_response_run(&m, &a.o, &s, &err);
+    st = a.nonlinear ? bike_response_run_nonlinear(&m, &d.p, a.hold_speed,
+                                                   &a.o, &s, &err)
+                     : bike_response_run(&m, &a.o, &s, &err);
     if (st != BIKE_OK) {
         bike_cli_error("sim", "%s: %s", a.path, err.msg);
         code = bike_cli_exit_code(st);
@@ -240,6 +361,7 @@ int bike_cmd_sim(int argc, char **argv)
     }
     if (code == BIKE_EXIT_OK) {
         print_human(a.json ? stderr : stdout, &d, &a, &s);
+        print_warnings(&a, &s);
         if (s.failed) {
             bike_cli_error("sim", "%s: integration failed: %s", a.path,
                            s.fail_msg);

@@ -657,7 +657,7 @@ static void h_sim(bike_serve *s, const bike_serve_request *q,
     if (st == BIKE_OK) {
         st = bike_sim_run(&m, &rq->o, &res, &err);
         if (st == BIKE_EFAIL) {
-            st = BIKE_OK; /* a blow-up is an outcome: res->failed */
+            st = BIKE_OK; /* a failed run is shown too: res->failed */
         }
     }
     if (st != BIKE_OK) {

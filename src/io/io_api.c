@@ -977,6 +977,13 @@ char *bike_api_sim_json(const bike_api_sim_resp *r)
     cJSON_AddItemToObject(o, "fail_message", s->failed
                                                  ? str(s->fail_msg)
                                                  : cJSON_CreateNull());
+    /* A response that grew past the bound ended there: an outcome. */
+    cJSON_AddBoolToObject(o, "ended", s->ended);
+    cJSON_AddItemToObject(o, "end_time", s->ended ? num(s->end_time)
+                                                  : cJSON_CreateNull());
+    cJSON_AddItemToObject(o, "end_message", s->ended
+                                                ? str(s->end_msg)
+                                                : cJSON_CreateNull());
     cJSON_AddItemToObject(o, "t", array(s->t, s->n, 1));
     for (j = 0; j < 4; j++) {
         cJSON_AddItemToObject(o, COLS[j], array(s->x + j, s->n, 4));

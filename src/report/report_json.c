@@ -1,6 +1,7 @@
 /* report_json.c: the JSON objects of eig, sim, gains, import and export
  * (see bike_report_json.h). */
 #include "bike_report_json.h"
+#include "bike_report_response.h"
 
 #include "bike_params.h"
 
@@ -46,6 +47,8 @@ bike_json *bike_report_json_sim(const bike_design *d, const char *path,
 
     bike_json_put_str(j, "design", d->name);
     bike_json_put_str(j, "file", path);
+    bike_json_put_str(j, "model", s->nonlinear ? "nonlinear" : "linear");
+    bike_json_put_bool(j, "hold_speed", s->nonlinear ? s->hold_speed : 1);
     bike_json_put_num(j, "speed", o->speed);
     bike_json_put_str(j, "control", bike_sim_control_name(o->control));
     bike_json_put_num(j, "gain", o->gain);
@@ -70,10 +73,30 @@ bike_json *bike_report_json_sim(const bike_design *d, const char *path,
     bike_json_put_num(j, "peak_steer_rate", s->peak[3]);
     bike_json_put_num(j, "peak_steer_torque", s->peak_torque);
     bike_json_put_bool(j, "decays", s->decays);
-    bike_json_put_bool(j, "stable", s->stable);
+    /* "stable" describes the run; the eigenvalue verdict of the linear
+     * closed loop (without the torque limit) has its own name. */
+    bike_json_put_bool(j, "stable", s->run_stable);
+    bike_json_put_bool(j, "linear_stable", s->stable);
     bike_json_put(j, "eigenvalues", bike_json_complex(s->re, s->im, 4));
     bike_json_put_num(j, "max_real_part", s->max_re);
     bike_json_put_num(j, "slowest_time_constant", s->tau);
+    bike_json_put_bool(j, "diverged", s->diverged);
+    bike_json_put_num(j, "out_of_range_time", s->range_time);
+    bike_json_put_bool(j, "limit_diverges", s->limit_diverges);
+    bike_json_put_bool(j, "fell", s->fell);
+    bike_json_put_num(j, "fall_time", s->fall_time);
+    bike_json_put_bool(j, "ended", s->ended);
+    bike_json_put_num(j, "end_time", s->end_time);
+    bike_json_put_str(j, "end_message", s->ended ? s->end_msg : NULL);
+    if (s->nonlinear) {
+        bike_json_put_num(j, "energy_drift", s->energy_drift);
+        bike_json_put_num(j, "max_contact_residual", s->max_residual);
+        bike_json_put_num(j, "final_speed", s->final_speed);
+        bike_json_put(j, "speed_range",
+                      bike_json_nums((const double[]){s->speed_min,
+                                                      s->speed_max},
+                                     2));
+    }
     bike_json_put_bool(j, "failed", s->failed);
     if (s->failed) {
         bike_json_put_num(j, "fail_time", s->fail_time);
@@ -81,6 +104,15 @@ bike_json *bike_report_json_sim(const bike_design *d, const char *path,
     } else {
         bike_json_put_null(j, "fail_time");
         bike_json_put_null(j, "fail_message");
+    }
+    {
+        char w[BIKE_REPORT_MAX_WARNINGS][BIKE_REPORT_WARN_LEN];
+        size_t k, nw = bike_report_response_warnings(
+            s, w, BIKE_REPORT_MAX_WARNINGS);
+        bike_json *a = bike_json_put(j, "warnings", bike_json_array());
+        for (k = 0; k < nw; k++) {
+            (void)bike_json_push(a, bike_json_str(w[k]));
+        }
     }
     if (outdir != NULL) {
         bike_json_put_str(j, "out", outdir);

@@ -1,6 +1,7 @@
 /* report_response.c: the table and figure of a time response and the
  * tables and figures of a gain choice (see bike_report_response.h). */
 #include "bike_report_response.h"
+#include "bike_report_nonlinear.h"
 #include "bike_report_rlocus.h"
 #include "bike_report_sim.h"
 
@@ -34,6 +35,42 @@ int bike_report_response_unstable(const bike_response *s)
     return s->failed || !s->decays || !s->stable;
 }
 
+size_t bike_report_response_warnings(const bike_response *s,
+                                     char w[][BIKE_REPORT_WARN_LEN],
+                                     size_t cap)
+{
+    size_t n = 0;
+
+    if (s->diverged && (n < cap)) {
+        double t = isfinite(s->range_time) ? s->range_time : s->end_time;
+        int k = snprintf(w[n], BIKE_REPORT_WARN_LEN,
+                         "the response diverges: the small-angle (linear) "
+                         "model is far outside its range from t = %.4g s, "
+                         "where |roll| or |steer| passes %g deg, and its "
+                         "later rows describe no real bicycle (--model "
+                         "nonlinear follows it until it falls)",
+                         t, BIKE_RESPONSE_RANGE_DEG);
+        if (s->ended && (k > 0) && (k < BIKE_REPORT_WARN_LEN)) {
+            (void)snprintf(w[n] + k, BIKE_REPORT_WARN_LEN - (size_t)k,
+                           "; the run stopped at t = %.4g s, where a state "
+                           "passed %g",
+                           s->end_time, BIKE_SIM_BLOWUP);
+        }
+        n++;
+    }
+    if (s->limit_diverges && (n < cap)) {
+        (void)snprintf(w[n++], BIKE_REPORT_WARN_LEN,
+                       "the steer torque limit of %g N m makes the response "
+                       "%s: the closed loop without the limit is stable "
+                       "(max Re %.4g 1/s), but the torque saturates and the "
+                       "run does not decay",
+                       s->torque_limit,
+                       (s->diverged || s->fell) ? "diverge" : "fail to decay",
+                       s->max_re);
+    }
+    return n;
+}
+
 int bike_report_response_files(bike_out *out, const char *base,
                                const char *design, const char *law,
                                int unstable, const bike_response *s,
@@ -59,7 +96,25 @@ int bike_report_response_files(bike_out *out, const char *base,
     info.duration = s->duration;
     info.torque_limit = s->torque_limit;
     info.unstable = unstable;
-    return bike_report_sim_plot(out, base, &info, &s->run, err);
+    info.end_note = s->fell ? "fell over"
+                            : (s->diverged ? "diverged (the run stopped)"
+                                           : NULL);
+    st = bike_report_sim_plot(out, base, &info, &s->run, err);
+    if ((st == BIKE_OK) && s->nonlinear) {
+        char title[256], sub[256];
+        n = snprintf(name, sizeof(name), "%s_path", base);
+        if ((n < 0) || ((size_t)n >= sizeof(name))) {
+            return bike_err_set(err, BIKE_EINVAL, "file prefix too long");
+        }
+        (void)snprintf(title, sizeof(title),
+                       "Contact paths seen from above: %s, v0 = %.4g m/s",
+                       design, s->speed);
+        (void)snprintf(sub, sizeof(sub), "nonlinear model, %s%s",
+                       info.control,
+                       s->hold_speed ? ", speed held" : ", speed free");
+        st = bike_report_path_plot(out, name, title, sub, &s->run, err);
+    }
+    return st;
 }
 
 /* prefix + suffix ("P_gains") into buf; suffix alone (without its

@@ -46,18 +46,22 @@ int bike_report_sim_csv(bike_out *out, const char *name,
 }
 
 /* Panels top to bottom: name and symbol (right of the panel, in the
- * curve's colour, as its legend), axis unit, colour. */
-enum { NPANEL = 5 };
+ * curve's colour, as its legend), axis unit, colour; the last one only
+ * with a forward speed output. */
+enum { NPANEL = 6, P_TORQUE = 4, P_SPEED = 5 };
 
 static const char *const PANEL_NAME[NPANEL] = {
-    "roll angle", "steer angle", "roll rate", "steer rate", "steer torque"};
-static const char *const PANEL_SYM[NPANEL] = {"#gf", "#gd", "d#gf/dt",
-                                              "d#gd/dt", "T#d#gd#u"};
-static const char *const PANEL_UNIT[NPANEL] = {"[deg]", "[deg]", "[deg/s]",
-                                               "[deg/s]", "[N m]"};
+    "roll angle", "steer angle", "roll rate", "steer rate", "steer torque",
+    "forward speed"};
+static const char *const PANEL_SYM[NPANEL] = {
+    "#gf", "#gd", "d#gf/dt", "d#gd/dt", "T#d#gd#u", "v"};
+static const char *const PANEL_UNIT[NPANEL] = {
+    "[deg]", "[deg]", "[deg/s]", "[deg/s]", "[N m]", "[m/s]"};
 static const int PANEL_COL[NPANEL] = {BIKE_COL_BLUE, BIKE_COL_VERMILLION,
                                       BIKE_COL_BLUE, BIKE_COL_VERMILLION,
-                                      BIKE_COL_GREEN};
+                                      BIKE_COL_GREEN, BIKE_COL_PURPLE};
+/* The figure is this much taller with the speed panel. */
+static const double SPEED_HEIGHT = 1.2;
 
 /* Layout of the page (normalized subpage coordinates) and text sizes. */
 static const double VP_LEFT = 0.095, VP_MARGIN = 0.012;
@@ -69,24 +73,47 @@ typedef struct sim_ctx {
     const bike_sim_plot_info *info;
     const bike_sim_result *r;
     double *y[NPANEL]; /* panel values in plot units [r->n] */
+    int npanel;        /* 5, or 6 with the forward speed */
+    long speed_col;    /* output column of the forward speed, -1 none */
     double *tt;        /* time [r->n] */
     size_t nview;      /* rows before the angles pass the clip (all if none) */
     int clipped;       /* some angle passes the clip */
     double right;      /* right edge of the panels, from the names' width */
 } sim_ctx;
 
-static double value(const bike_sim_result *r, size_t i, int p)
+static double value(const sim_ctx *c, size_t i, int p)
 {
+    const bike_sim_result *r = c->r;
+
     if (p < 4) {
         return r->x[4 * i + (size_t)p] * RAD2DEG;
+    }
+    if (p == P_SPEED) {
+        return r->y[r->nout * i + (size_t)c->speed_col];
     }
     return r->u[2 * i + 1];
 }
 
-/* Axis range [lo, hi] of rows [0, n) of y, padded, 0 included. */
-static void range(const double *y, size_t n, double *lo, double *hi)
+/* The output column named name, or -1. */
+static long out_column(const bike_sim_result *r, const char *name)
 {
-    double a = 0.0, b = 0.0, pad;
+    size_t k;
+
+    for (k = 0; k < r->nout; k++) {
+        if ((r->out_names != NULL) && (strcmp(r->out_names[k], name) == 0)) {
+            return (long)k;
+        }
+    }
+    return -1;
+}
+
+/* Axis range [lo, hi] of rows [0, n) of y, padded, 0 included unless
+ * with_zero is 0 (a speed near 4.6 m/s). */
+static void range_z(const double *y, size_t n, int with_zero, double *lo,
+                    double *hi)
+{
+    double a = with_zero ? 0.0 : HUGE_VAL, b = with_zero ? 0.0 : -HUGE_VAL;
+    double pad;
     size_t i;
 
     for (i = 0; i < n; i++) {
@@ -95,6 +122,9 @@ static void range(const double *y, size_t n, double *lo, double *hi)
             b = fmax(b, y[i]);
         }
     }
+    if (!(a <= b)) {
+        a = b = 0.0;
+    }
     if (b - a < 1e-9 * fmax(1.0, fmax(fabs(a), fabs(b)))) {
         a -= 1.0;
         b += 1.0;
@@ -102,6 +132,11 @@ static void range(const double *y, size_t n, double *lo, double *hi)
     pad = 0.08 * (b - a);
     *lo = a - pad;
     *hi = b + pad;
+}
+
+static void range(const double *y, size_t n, double *lo, double *hi)
+{
+    range_z(y, n, 1, lo, hi);
 }
 
 /* Whether some finite y[i], i < n, lies outside [lo, hi]. */
@@ -169,10 +204,18 @@ static void panel_note(const sim_ctx *c, int p, char *note, size_t cap,
     const bike_sim_plot_info *info = c->info;
     const bike_sim_result *r = c->r;
     double lim = info->torque_limit, lo, hi;
-    int has_lim = (p == 4) && (lim > 0.0) && isfinite(lim);
+    int has_lim = (p == P_TORQUE) && (lim > 0.0) && isfinite(lim);
 
     note[0] = '\0';
-    if ((p < 2) && info->unstable) {
+    if (p == P_SPEED) {
+        /* The speed's own range (it changes little), not from 0. */
+        range_z(c->y[p], r->n, 0, &lo, &hi);
+        if (hi - lo < 0.02 * fmax(1.0, fabs(hi))) {
+            double mid = 0.5 * (lo + hi), half = 0.01 * fmax(1.0, fabs(hi));
+            lo = mid - half;
+            hi = mid + half;
+        }
+    } else if ((p < 2) && info->unstable) {
         range(c->y[p], r->n, &lo, &hi);
         if ((hi > BIKE_REPORT_SIM_CLIP_DEG) ||
             (lo < -BIKE_REPORT_SIM_CLIP_DEG)) {
@@ -201,12 +244,15 @@ static void panel(const sim_ctx *c, int p)
 {
     const bike_sim_plot_info *info = c->info;
     const bike_sim_result *r = c->r;
-    double h = (VP_TOP - VP_BOTTOM - (NPANEL - 1) * VP_GAP) / NPANEL;
+    int np = c->npanel;
+    double h = (VP_TOP - VP_BOTTOM - (np - 1) * VP_GAP) / np;
     double top = VP_TOP - p * (h + VP_GAP), lo, hi, ytick;
     double tmax = (info->duration > 0.0) ? info->duration
                                          : r->t[r->n - 1];
     double lim = info->torque_limit;
-    int has_lim = (p == 4) && (lim > 0.0) && isfinite(lim);
+    int has_lim = (p == P_TORQUE) && (lim > 0.0) && isfinite(lim);
+    double t_end = r->failed ? r->fail_time
+                             : (r->ended ? r->end_time : nan(""));
     char note[128];
 
     plvpor(VP_LEFT, c->right, top - h, top);
@@ -220,8 +266,8 @@ static void panel(const sim_ctx *c, int p)
         hline(0.0, tmax, lim, BIKE_COL_GREY, 2);
         hline(0.0, tmax, -lim, BIKE_COL_GREY, 2);
     }
-    if (r->failed && isfinite(r->fail_time)) {
-        vline(r->fail_time, lo, hi, BIKE_COL_VERMILLION, 2);
+    if (isfinite(t_end)) {
+        vline(t_end, lo, hi, BIKE_COL_VERMILLION, 2);
     }
     plcol0(PANEL_COL[p]);
     plwidth(2.0);
@@ -236,7 +282,7 @@ static void panel(const sim_ctx *c, int p)
     plcol0(BIKE_COL_FG);
     plschr(0.0, CHR_TICK);
     plsyax(4, 0); /* wider numbers get a common exponent */
-    plbox((p == NPANEL - 1) ? "bcnst" : "bcst", 0.0, 0, "bcnstv", ytick, 0);
+    plbox((p == np - 1) ? "bcnst" : "bcst", 0.0, 0, "bcnstv", ytick, 0);
     plmtex("l", 4.4, 0.5, 0.5, PANEL_UNIT[p]);
     /* The panel's name and symbol right of it, in the curve's colour. */
     plschr(0.0, CHR_NAME);
@@ -265,7 +311,7 @@ static int draw_sim(void *ctx)
         /* The names and notes right of the panels set their width. */
         double need = 0.0, lo, hi;
         char note[128];
-        for (p = 0; p < NPANEL; p++) {
+        for (p = 0; p < c->npanel; p++) {
             plschr(0.0, CHR_NAME);
             need = fmax(need, bike_plot_text_width(PANEL_NAME[p]));
             need = fmax(need, bike_plot_text_width(PANEL_SYM[p]));
@@ -278,7 +324,7 @@ static int draw_sim(void *ctx)
         plschr(0.0, BIKE_PLOT_CHR);
         c->right = 1.0 - VP_MARGIN - 0.015 - need;
     }
-    for (p = 0; p < NPANEL; p++) {
+    for (p = 0; p < c->npanel; p++) {
         panel(c, p);
     }
     if (snprintf(title, sizeof(title), "Time response: %s, v = %.4g m/s",
@@ -290,12 +336,21 @@ static int draw_sim(void *ctx)
     plschr(0.0, CHR_TITLE);
     plmtex("t", 2.5, 0.5, 0.5, title); /* clear of the law line */
     plschr(0.0, CHR_NAME);
-    if (c->r->failed && isfinite(c->r->fail_time)) {
-        /* The law line says where a failed run stopped (the dashed line). */
+    if ((c->r->failed && isfinite(c->r->fail_time)) ||
+        (c->r->ended && isfinite(c->r->end_time))) {
+        /* The law line says where a run stopped (the dashed line). */
         char law[512];
-        (void)snprintf(law, sizeof(law), "%s; the run stopped at t = %.3f s "
-                                         "(dashed)",
-                       info->control, c->r->fail_time);
+        if (c->r->failed) {
+            (void)snprintf(law, sizeof(law),
+                           "%s; the run stopped at t = %.3f s (dashed)",
+                           info->control, c->r->fail_time);
+        } else {
+            (void)snprintf(law, sizeof(law), "%s; %s at t = %.3f s (dashed)",
+                           info->control,
+                           (info->end_note != NULL) ? info->end_note
+                                                    : "the run ended",
+                           c->r->end_time);
+        }
         plmtex("t", 0.75, 0.5, 0.5, law);
     } else {
         plmtex("t", 0.75, 0.5, 0.5, info->control);
@@ -320,9 +375,11 @@ int bike_report_sim_plot(bike_out *out, const char *name,
     memset(&c, 0, sizeof(c));
     c.info = info;
     c.r = r;
+    c.speed_col = out_column(r, "forward_speed");
+    c.npanel = (c.speed_col >= 0) ? NPANEL : NPANEL - 1;
     c.tt = malloc(r->n * sizeof(double));
     st = (c.tt == NULL) ? BIKE_ENOMEM : BIKE_OK;
-    for (p = 0; p < NPANEL; p++) {
+    for (p = 0; p < c.npanel; p++) {
         c.y[p] = malloc(r->n * sizeof(double));
         if (c.y[p] == NULL) {
             st = BIKE_ENOMEM;
@@ -335,8 +392,8 @@ int bike_report_sim_plot(bike_out *out, const char *name,
     c.nview = r->n;
     for (i = 0; i < r->n; i++) {
         c.tt[i] = r->t[i];
-        for (p = 0; p < NPANEL; p++) {
-            c.y[p][i] = value(r, i, p);
+        for (p = 0; p < c.npanel; p++) {
+            c.y[p][i] = value(&c, i, p);
         }
         if (info->unstable && !c.clipped &&
             ((fabs(c.y[0][i]) > BIKE_REPORT_SIM_CLIP_DEG) ||
@@ -345,8 +402,11 @@ int bike_report_sim_plot(bike_out *out, const char *name,
             c.nview = i + 1;
         }
     }
-    st = bike_plot_save(out, name, BIKE_PLOT_WIDTH, BIKE_PLOT_HEIGHT, 1, 1,
-                        draw_sim, &c, err);
+    st = bike_plot_save(out, name, BIKE_PLOT_WIDTH,
+                        (c.npanel == NPANEL)
+                            ? (int)(SPEED_HEIGHT * BIKE_PLOT_HEIGHT)
+                            : BIKE_PLOT_HEIGHT,
+                        1, 1, draw_sim, &c, err);
 done:
     free(c.tt);
     for (p = 0; p < NPANEL; p++) {

@@ -320,7 +320,7 @@ wrap "$D/benchmark.json" '{"speed": 2, "x0": [1, 2]}' > "$TMP/x.json"
 req "x0 of 2 numbers" 400 POST /api/sim "$TMP/x.json"
 wrap "$D/benchmark.json" '{"speed": 0.5, "control": "none", "duration": 60, "step": 0.01}' > "$TMP/x.json"
 req "an exploding response is an outcome" 200 POST /api/sim "$TMP/x.json"
-py "... with failed and the rows before" "b['failed'] is True and b['rows'] > 0 and b['decays'] is False"
+py "... ended (not failed) with the rows before" "b['failed'] is False and b['ended'] is True and b['end_time'] > 0 and b['rows'] > 0 and b['decays'] is False"
 wrap "$D/benchmark.json" '{"speed": 2, "feedback": "roll-rate"}' > "$TMP/g.json"
 req "gains at 2 m/s" 200 POST /api/gains "$TMP/g.json"
 "$BIKE" gains "$D/benchmark.json" --speed 2 --feedback roll-rate --json > "$TMP/cli_g.json" 2> /dev/null

@@ -1,8 +1,10 @@
 #!/bin/sh
 # CLI checks of `bikedesign sim`: --help, --json keys and values, exit
-# codes (0 ok, 1 integration failed, 2 bad input), files under --out, and
-# nothing written on bad input.  Benchmark: Meijaard et al. 2007 (stable
-# from 4.292 to 6.024 m/s); seed lab grid 0 to 5 s every 0.01 s.
+# codes (0 ok, also for a diverging or falling bicycle, 1 integration
+# failed, 2 bad input), files under --out, and nothing written on bad
+# input; the linear and the nonlinear model (--model).  Benchmark: Meijaard
+# et al. 2007 (stable from 4.292 to 6.024 m/s); seed lab grid 0 to 5 s
+# every 0.01 s.
 . "$(dirname "$0")/lib.sh"
 D="$(cd "$(dirname "$0")/../.." && pwd)/designs/benchmark.json"
 
@@ -54,16 +56,117 @@ assert abs(float(rows[0][1]) - math.radians(1)) < 1e-15
 assert float(rows[-1][0]) == 2.0
 " && ok csv-values || not_ok csv-values "x0 or last time wrong"
 
-# Integration failure: at rest the bicycle falls past 1e6 rad: exit 1, the
-# rows so far still written, fail_time reported.
-expect_exit blowup 1 "$BIKE" sim "$D" --speed 0 --duration 10 --json --out "$TMP/b"
-expect_err blowup-msg "blew up"
-[ "$(json_get "['failed']")" = true ] && ok blowup-failed || not_ok blowup-failed "false"
-python3 -c "import json; d=json.load(open('$TMP/out')); assert 2 < d['fail_time'] < 4" \
-    && ok blowup-time || not_ok blowup-time "$(json_get "['fail_time']")"
-[ -s "$TMP/b/simulation.csv" ] && [ -s "$TMP/b/simulation.png" ] && ok blowup-files || not_ok blowup-files "missing"
+# Issue 16 item 14: an unstable linear response is a result, the same way
+# for one physics: at rest the bicycle's linear response passes 1e6 (the
+# run stops there), at 2 m/s it stays below the bound over 5 s, at 1 m/s
+# over 100 s it passes it; each exits 0 with the warning that the
+# small-angle model is far outside its range, and from when (|roll| or
+# |steer| past 90 deg), the rows so far still written.
+expect_exit diverge-0 0 "$BIKE" sim "$D" --speed 0 --duration 10 --json --out "$TMP/b"
+expect_err diverge-0-msg "warning: the response diverges: the small-angle (linear) model is far outside its range from t = "
+expect_err diverge-0-stop "the run stopped at t = "
+python3 -c "
+import json; d=json.load(open('$TMP/out'))
+assert d['failed'] is False and d['diverged'] is True and d['ended'] is True
+assert d['stable'] is False and d['linear_stable'] is False
+assert 0.5 < d['out_of_range_time'] < 2 and 2 < d['end_time'] < 4, d
+assert len(d['warnings']) == 1 and 'far outside its range' in d['warnings'][0]
+" && ok diverge-0-json || not_ok diverge-0-json "$(head -c 300 "$TMP/out")"
+[ -s "$TMP/b/simulation.csv" ] && [ -s "$TMP/b/simulation.png" ] && ok diverge-0-files || not_ok diverge-0-files "missing"
 n=$(grep -vc '^[t#]' "$TMP/b/simulation.csv")
-[ "$n" -gt 100 ] && [ "$n" -lt 1001 ] && ok blowup-rows || not_ok blowup-rows "$n"
+[ "$n" -gt 100 ] && [ "$n" -lt 1001 ] && ok diverge-0-rows || not_ok diverge-0-rows "$n"
+for c in "2" "1 --duration 100"; do
+    # shellcheck disable=SC2086
+    expect_exit "diverge-$c" 0 "$BIKE" sim "$D" --speed $c --json
+    expect_err "diverge-$c-msg" "far outside its range"
+    python3 -c "
+import json; d=json.load(open('$TMP/out'))
+assert d['failed'] is False and d['diverged'] is True and d['stable'] is False
+assert d['out_of_range_time'] < 2, d['out_of_range_time']
+" && ok "diverge-$c-json" || not_ok "diverge-$c-json" "$(head -c 300 "$TMP/out")"
+done
+# A decaying run has no warning.
+expect_exit no-warning 0 "$BIKE" sim "$D" --speed 5 --json
+[ "$(json_get "['warnings']")" = "[]" ] && ! grep -q warning "$TMP/err" \
+    && ok no-warning-empty || not_ok no-warning-empty "$(json_get "['warnings']")"
+
+# Issue 16 item 13: "stable" describes the run.  Roll-rate feedback -20 at
+# 2 m/s is stable without a torque limit, but a 2 N m limit lets the
+# response diverge (peak roll ~1.5e4 rad): the run is not stable, the
+# linear closed loop is (linear_stable), and the text says the limit did it.
+expect_exit limit-diverges 0 "$BIKE" sim "$D" --speed 2 --control roll-rate:-20 --torque-limit 2 --json
+expect_err limit-diverges-msg "steer torque limit of 2 N m makes the response diverge"
+python3 -c "
+import json; d=json.load(open('$TMP/out'))
+assert d['stable'] is False and d['linear_stable'] is True
+assert d['limit_diverges'] is True and d['decays'] is False
+assert d['peak_roll'] > 1e3 and d['peak_steer_torque'] == 2
+" && ok limit-diverges-json || not_ok limit-diverges-json "$(head -c 300 "$TMP/out")"
+expect_exit limit-holds 0 "$BIKE" sim "$D" --speed 2 --control roll-rate:-20 --json
+[ "$(json_get "['stable']")" = true ] && [ "$(json_get "['limit_diverges']")" = false ] \
+    && ok limit-holds-stable || not_ok limit-holds-stable "$(json_get "['stable']")"
+
+# ---- the nonlinear model (issue 11) ------------------------------------
+# Meijaard et al. 2007 section 6: upright at 4.6 m/s, roll rate 0.5 rad/s
+# (28.6479 deg/s), 5 s: inside the stable range the lean dies out, the
+# forward speed changes only a little (4.55 to 4.7 m/s in their Fig. 5);
+# total energy is conserved (no inputs) and the front wheel stays on the
+# ground.
+expect_exit nl-classic 0 "$BIKE" sim "$D" --model nonlinear --speed 4.6 --x0 0,0,28.6479,0 --duration 5 --out "$TMP/nl" --json
+python3 -c "
+import json; d=json.load(open('$TMP/out'))
+assert d['model'] == 'nonlinear' and d['hold_speed'] is False
+assert d['fell'] is False and d['fall_time'] is None and d['failed'] is False
+assert d['decays'] is True and d['stable'] is True and d['rows'] == 501
+assert 0 < d['energy_drift'] < 1e-8, d['energy_drift']
+assert 0 <= d['max_contact_residual'] < 1e-9, d['max_contact_residual']
+lo, hi = d['speed_range']
+assert 4.55 < lo <= 4.6 + 1e-12 and 4.6 < hi < 4.7, d['speed_range']
+assert abs(d['x0'][2] - 0.5) < 1e-6
+" && ok nl-classic-json || not_ok nl-classic-json "$(head -c 400 "$TMP/out")"
+for f in simulation.csv simulation.png simulation.svg simulation_path.png simulation_path.svg summary.json; do
+    [ -s "$TMP/nl/$f" ] && ok "nl-file-$f" || not_ok "nl-file-$f" "missing"
+done
+[ "$(head -n 1 "$TMP/nl/simulation.csv")" = "t,phi,delta,phi_dot,delta_dot,T_delta,T_phi,forward_speed,yaw,pitch,rear_x,rear_y,front_x,front_y,kinetic_energy,potential_energy,total_energy,input_work,T_drive,contact_residual" ] \
+    && ok nl-csv-header || not_ok nl-csv-header "$(head -n 1 "$TMP/nl/simulation.csv")"
+python3 -c "
+import csv
+rows = list(csv.DictReader(open('$TMP/nl/simulation.csv')))
+assert len(rows) == 501
+r0, r1 = rows[0], rows[-1]
+assert float(r0['forward_speed']) == 4.6 and float(r0['rear_x']) == 0
+assert abs(float(r0['front_x']) - 1.02) < 1e-12   # the wheelbase w
+e = [float(r['total_energy']) for r in rows]
+assert max(abs(x - e[0]) for x in e) < 1e-8 * e[0]
+k = float(r1['kinetic_energy']) + float(r1['potential_energy'])
+assert abs(k - float(r1['total_energy'])) < 1e-9 * k
+assert 15 < float(r1['rear_x']) < 23.1
+" && ok nl-csv-values || not_ok nl-csv-values "see the CSV"
+# The speed held by the rear drive: constant, the drive's work counted.
+expect_exit nl-hold 0 "$BIKE" sim "$D" --model nonlinear --hold-speed --speed 4.6 --x0 0,0,28.6479,0 --json
+python3 -c "
+import json; d=json.load(open('$TMP/out'))
+assert d['hold_speed'] is True and abs(d['final_speed'] - 4.6) < 1e-9
+assert d['energy_drift'] < 1e-8
+" && ok nl-hold-json || not_ok nl-hold-json "$(head -c 300 "$TMP/out")"
+# A bicycle that falls over is a result: at rest it falls within about a
+# second (exit 0, fell, the time, the rows before it written).
+expect_exit nl-falls 0 "$BIKE" sim "$D" --model nonlinear --speed 0 --json --out "$TMP/nlf"
+python3 -c "
+import json; d=json.load(open('$TMP/out'))
+assert d['fell'] is True and d['failed'] is False and d['stable'] is False
+assert 0.5 < d['fall_time'] < 2 and 'fell over' in d['end_message']
+assert d['final_time'] <= d['fall_time']
+" && ok nl-falls-json || not_ok nl-falls-json "$(head -c 300 "$TMP/out")"
+[ -s "$TMP/nlf/simulation_path.png" ] && ok nl-falls-files || not_ok nl-falls-files "missing"
+# Control laws drive the nonlinear model too (roll-rate feedback at 2 m/s
+# holds it up; the work of the steer torque keeps the energy balance).
+expect_exit nl-control 0 "$BIKE" sim "$D" --model nonlinear --speed 2 --control roll-rate:-25 --json
+python3 -c "
+import json; d=json.load(open('$TMP/out'))
+assert d['fell'] is False and d['decays'] is True and d['peak_steer_torque'] > 0
+assert d['energy_drift'] < 1e-6
+" && ok nl-control-json || not_ok nl-control-json "$(head -c 300 "$TMP/out")"
 
 # Bad input: exit 2, a message naming the option, nothing written.
 bad() {
@@ -90,6 +193,11 @@ bad rtol "--rtol" "$D" --speed 5 --rtol -1
 bad atol "--atol" "$D" --speed 5 --atol 0
 bad option "unknown option" "$D" --speed 5 --wobble
 bad no-file "no design file" --speed 5
+bad model "--model: needs linear or nonlinear" "$D" --speed 5 --model exact
+bad hold-linear "--hold-speed needs --model nonlinear" "$D" --speed 5 --hold-speed
+bad nl-roll "--x0 95,0,0,0: the nonlinear model cannot start there: roll 95 deg" "$D" --speed 5 --model nonlinear --x0 95,0,0,0
+bad nl-steer "front wheel cannot touch the ground" "$D" --speed 5 --model nonlinear --x0 80,90,0,0
+bad nl-x0-nan "--x0" "$D" --speed 5 --model nonlinear --x0 nan,0,0,0
 bad missing-file "nope.json" "$TMP/nope.json" --speed 5
 printf '{"w": 1.02}' > "$TMP/broken.json"
 bad broken-design "broken.json" "$TMP/broken.json" --speed 5

@@ -1,0 +1,37 @@
+/* bike_report_nonlinear.h: the figures of nonlinear runs (`sim --model
+ * nonlinear`, the search's nonlinear verification, `analyze`'s classic
+ * comparison).
+ *
+ *  - The top view of the rear and front contact paths (NAME.png/.svg):
+ *    the ground seen from above with equal scales on both axes, x forward
+ *    (the start heading) to the right and y (to the right of it) pointing
+ *    down the page, as seen from above with z down; the start marked by a
+ *    circle, the end by a cross when the bicycle fell over (a dot
+ *    otherwise), a legend.  Reads the output columns rear_x, rear_y,
+ *    front_x, front_y (bike_sim_whipple.h).
+ *  - The linear and nonlinear responses overlaid (NAME.png/.svg): roll and
+ *    steer angle [deg], roll and steer rate [deg/s] and forward speed
+ *    [m/s] over one time axis, the linear model dashed (its speed is the
+ *    constant it was linearized at), the nonlinear one solid, a legend;
+ *    the panels of a run that fell stop there (marked).
+ */
+#ifndef BIKE_REPORT_NONLINEAR_H
+#define BIKE_REPORT_NONLINEAR_H
+
+#include "bike_err.h"
+#include "bike_io.h"
+#include "bike_sim.h"
+
+/* The top view of r's contact paths; title and subtitle on top. */
+int bike_report_path_plot(bike_out *out, const char *name, const char *title,
+                          const char *subtitle, const bike_sim_result *r,
+                          bike_err *err);
+
+/* The overlay of the linear run lin (at speed v [m/s]) and the nonlinear
+ * run nl (with a forward_speed output); both need rows. */
+int bike_report_overlay_plot(bike_out *out, const char *name,
+                             const char *title, const char *subtitle,
+                             const bike_sim_result *lin, double v,
+                             const bike_sim_result *nl, bike_err *err);
+
+#endif
