@@ -19,6 +19,7 @@
 
 typedef struct fixture {
     bike_search_file *sf;
+    bike_params p;
     bike_model m;
     bike_stable_set set;
     bike_search_eval ev;
@@ -36,6 +37,7 @@ static int setup(void **state)
     }
     f->sf = calloc(1, sizeof(*f->sf));
     bike_params_benchmark(&p);
+    f->p = p;
     if ((f->sf == NULL) || (bike_model_from_params(&p, &f->m, &err) !=
                             BIKE_OK) ||
         (bike_eig_stable_exact(&f->m, 0.0, HUGE_VAL, &f->set, &err) !=
@@ -43,6 +45,7 @@ static int setup(void **state)
         return -1;
     }
     f->sf->cfg.cruise_speed = 6.0;
+    f->sf->base.p = p; /* the base design of the kick comparison */
     f->ev.feasible = 1;
     f->ev.lowest = f->set.iv[0].lo;
     f->ev.upper = f->set.iv[0].hi;
@@ -75,17 +78,22 @@ static void count_failure(void *ctx, const bike_check *c)
 
 /* The default plan: a response inside the range (the middle of [4.292,
  * 6.0]) decays, one just below (0.9 x 4.292) does not; both gains exist.
- * Every check passes. */
+ * The nonlinear bicycle returns upright from the lab's x0 inside the
+ * range; the largest recovered kick is found at the quartiles of [4.292,
+ * 6.0], bracketed within 1%, the same for winner and base (the same
+ * design here); just below the range the weave grows.  Every check
+ * passes. */
 static void test_default_plan_passes(void **state)
 {
     fixture *f = *state;
     bike_err err;
+    size_t i;
     int nfail = 0;
 
     gain(f->sf, "roll-rate", 2.0);
     gain(f->sf, "roll-angle", 8.0);
-    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->m, &f->set, &f->v,
-                                     &err),
+    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->p, &f->m, &f->set,
+                                     &f->v, &err),
                      BIKE_OK);
     assert_close(f->set.iv[0].lo, 4.292382, 1e-6, 0.0);
     assert_int_equal(f->v.nsim, 2);
@@ -102,10 +110,54 @@ static void test_default_plan_passes(void **state)
     assert_string_equal(f->v.gain[1].name, "gains_rollangle_8ms");
     assert_true(f->v.gain[0].ok && f->v.gain[1].ok);
     assert_true(f->v.gain[0].g.gain < 0.0);
+    /* The nonlinear evidence. */
+    assert_true(f->v.nonlinear);
+    assert_int_equal(f->v.nnl, 1);
+    assert_string_equal(f->v.nl[0].name, "nl_inside");
+    assert_close(f->v.nl[0].speed, f->v.sim[0].r.speed, 0.0, 0.0);
+    assert_true(f->v.nl[0].read.returns);
+    assert_true(f->v.nl[0].nl.nonlinear && !f->v.nl[0].lin.nonlinear);
+    assert_true(f->v.nl[0].nl.energy_drift < 1e-6);
+    assert_int_equal(f->v.nkick, BIKE_VERIFY_MAX_KICKS);
+    for (i = 0; i < f->v.nkick; i++) {
+        const bike_verify_kick *k = &f->v.kick[i];
+        print_message("kick at %.4f m/s: largest %.4g rad/s (not %.4g), "
+                      "%zu runs of %.3g s\n",
+                      k->speed, k->winner.largest, k->winner.smallest_not,
+                      k->winner.runs, k->winner.duration);
+        assert_close(k->speed,
+                     f->set.iv[0].lo + (6.0 - f->set.iv[0].lo) *
+                                           (double)(i + 1) / 4.0,
+                     1e-15, 0.0);
+        assert_true(k->winner.linear_stable);
+        assert_true(k->have_base);
+        assert_close(k->base.largest, k->winner.largest, 0.0, 0.0);
+        assert_true(k->winner.largest > BIKE_NL_KICK_MIN);
+        assert_true(!k->winner.at_least);
+        assert_true(k->winner.smallest_not - k->winner.largest <=
+                    BIKE_NL_KICK_RTOL * k->winner.smallest_not);
+        assert_true(k->winner.ok.returns && !k->winner.bad.returns);
+    }
+    assert_int_equal(f->v.nedge, 2);
+    assert_string_equal(f->v.edge[0].name, "nl_below");
+    assert_string_equal(f->v.edge[1].name, "nl_above");
+    print_message("below at %.4g m/s: returns %d, fell %d at %.3g s, peak "
+                  "%.3g deg; above at %.4g m/s for %.3g s: fell %d at %.3g "
+                  "s, peak %.3g deg\n",
+                  f->v.edge[0].speed, f->v.edge[0].read.returns,
+                  f->v.edge[0].read.fell, f->v.edge[0].read.fall_time,
+                  f->v.edge[0].read.peak_roll * 57.2958, f->v.edge[1].speed,
+                  f->v.edge[1].nl.duration, f->v.edge[1].read.fell,
+                  f->v.edge[1].read.fall_time,
+                  f->v.edge[1].read.peak_roll * 57.2958);
+    assert_false(f->v.edge[0].read.returns);
+    assert_false(f->v.edge[1].read.returns);
     assert_true(f->v.passed);
+    assert_true(f->v.requirements_met);
     assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_RANGE));
     assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_LINEAR));
     assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_GAIN));
+    assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_NONLINEAR));
     bike_verify_failures(&f->v, count_failure, &nfail);
     assert_int_equal(nfail, 0);
 }
@@ -127,21 +179,24 @@ static void keep_reason(void *ctx, const bike_check *c)
 
 /* Listed speeds and a gain that cannot be had: the responses agree, a
  * gain inside the stable set is not run (no control needed), and the
- * missing roll-angle gain at 2 m/s fails the gain part of the verdict,
- * with its reason, and the verdict as a whole. */
-static void test_missing_gain_fails_gain_part(void **state)
+ * missing roll-angle gain at 2 m/s is a requirement the design does not
+ * meet (issue 16 item 16), with its reason: the verification itself
+ * passes.  Without the nonlinear evidence ("nonlinear": false) nothing
+ * nonlinear is run. */
+static void test_missing_gain_is_a_requirement(void **state)
 {
     fixture *f = *state;
     bike_err err;
-    reasons r = {0, BIKE_CHECK_RANGE, ""};
+    reasons r = {0, BIKE_CHECK_RANGE, ""}, rv = {0, BIKE_CHECK_RANGE, ""};
 
     f->sf->nsim = 2;
     f->sf->sim_speeds[0] = 5.0;
     f->sf->sim_speeds[1] = 2.5;
+    f->sf->no_nonlinear = 1;
     gain(f->sf, "roll-rate", 5.0);
     gain(f->sf, "roll-angle", 2.0);
-    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->m, &f->set, &f->v,
-                                     &err),
+    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->p, &f->m, &f->set,
+                                     &f->v, &err),
                      BIKE_OK);
     assert_string_equal(f->v.sim[0].name, "sim_5ms");
     assert_string_equal(f->v.sim[1].name, "sim_2p5ms");
@@ -149,15 +204,58 @@ static void test_missing_gain_fails_gain_part(void **state)
     assert_true(f->v.gain[0].self_stable && f->v.gain[0].ok);
     assert_false(f->v.gain[1].self_stable || f->v.gain[1].ok);
     assert_int_equal(f->v.gain[1].g.outcome, BIKE_RLOCUS_NONE_STABLE);
-    assert_false(f->v.passed);
+    assert_int_equal(f->v.gain[1].check.kind, BIKE_CHECK_REQUIREMENT);
+    assert_false(f->v.nonlinear);
+    assert_int_equal(f->v.nnl + f->v.nkick + f->v.nedge, 0);
+    assert_true(f->v.passed);
+    assert_false(f->v.requirements_met);
     assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_RANGE));
     assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_LINEAR));
-    assert_false(bike_verify_kind_passed(&f->v, BIKE_CHECK_GAIN));
+    assert_true(bike_verify_kind_passed(&f->v, BIKE_CHECK_GAIN));
+    assert_false(bike_verify_kind_passed(&f->v, BIKE_CHECK_REQUIREMENT));
     bike_verify_failures(&f->v, keep_reason, &r);
     assert_int_equal(r.n, 1);
-    assert_int_equal(r.kind, BIKE_CHECK_GAIN);
+    assert_int_equal(r.kind, BIKE_CHECK_REQUIREMENT);
     assert_string_equal(r.text,
                         "roll-angle feedback at 2 m/s: no gain stabilizes");
+    bike_verify_failures_of(&f->v, 0, keep_reason, &rv);
+    assert_int_equal(rv.n, 0);
+    r.n = 0;
+    bike_verify_failures_of(&f->v, 1, keep_reason, &r);
+    assert_int_equal(r.n, 1);
+}
+
+/* A winner whose nonlinear bicycle does not return upright from the lab's
+ * x0 inside its stable range fails verification, and the reason says so:
+ * listed speed 6.0 m/s, just inside the benchmark's range (capsize speed
+ * 6.024 m/s, Meijaard et al. 2007 Table 2), where the capsize mode decays
+ * at only about 0.003/s: the run of 30 s (the rule's longest) keeps more
+ * than a tenth of its lean. */
+static void test_nonlinear_fails(void **state)
+{
+    fixture *f = *state;
+    bike_err err;
+    reasons r = {0, BIKE_CHECK_RANGE, ""};
+
+    f->sf->nsim = 1;
+    f->sf->sim_speeds[0] = 6.0;
+    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->p, &f->m, &f->set,
+                                     &f->v, &err),
+                     BIKE_OK);
+    assert_true(f->v.sim[0].expect_stable && f->v.sim[0].agrees);
+    assert_int_equal(f->v.nnl, 1);
+    assert_string_equal(f->v.nl[0].name, "nl_6ms");
+    print_message("6 m/s: %s\n", f->v.nl[0].check.reason);
+    assert_false(f->v.nl[0].read.returns);
+    assert_false(f->v.passed);
+    assert_false(bike_verify_kind_passed(&f->v, BIKE_CHECK_NONLINEAR));
+    bike_verify_failures_of(&f->v, 0, keep_reason, &r);
+    assert_int_equal(r.n, 1);
+    assert_int_equal(r.kind, BIKE_CHECK_NONLINEAR);
+    assert_non_null(strstr(r.text, "does not return upright"));
+    /* The kick is measured at the listed inside speed only. */
+    assert_int_equal(f->v.nkick, 1);
+    assert_int_equal(f->v.nedge, 0);
 }
 
 /* No stable interval and no listed speed: nothing to verify is a failed
@@ -171,7 +269,8 @@ static void test_nothing_to_verify(void **state)
 
     none.n = 0;
     f->ev.feasible = 0;
-    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->m, &none, &f->v,
+    f->sf->no_nonlinear = 1;
+    assert_int_equal(bike_verify_run(f->sf, &f->ev, &f->p, &f->m, &none, &f->v,
                                      &err),
                      BIKE_OK);
     assert_int_equal(f->v.nsim, 0);
@@ -190,8 +289,10 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_default_plan_passes, setup,
                                         teardown),
-        cmocka_unit_test_setup_teardown(test_missing_gain_fails_gain_part,
+        cmocka_unit_test_setup_teardown(test_missing_gain_is_a_requirement,
                                         setup, teardown),
+        cmocka_unit_test_setup_teardown(test_nonlinear_fails, setup,
+                                        teardown),
         cmocka_unit_test_setup_teardown(test_nothing_to_verify, setup,
                                         teardown),
     };

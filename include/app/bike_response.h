@@ -113,10 +113,12 @@ int bike_response_run(const bike_model *m, const bike_sim_opts *o,
 
 /* The same with the nonlinear Whipple model of p (m is its linear model,
  * for the eigenvalues), the forward speed free (a state) or held by the
- * drive.  A start the model cannot make (no front contact) is BIKE_EINVAL
- * with err naming x0 and the rule. */
+ * drive, the fall counted where |roll| reaches fall_roll [rad] (0: 90 deg)
+ * or |steer| reaches fall_steer [rad] (0: never; bike_sim_whipple_set_fall).  A start the model cannot make (no front
+ * contact) is BIKE_EINVAL with err naming x0 and the rule. */
 int bike_response_run_nonlinear(const bike_model *m, const bike_params *p,
-                                int hold_speed, const bike_sim_opts *o,
+                                int hold_speed, double fall_roll,
+                                double fall_steer, const bike_sim_opts *o,
                                 bike_response *s, bike_err *err);
 
 void bike_response_free(bike_response *s);

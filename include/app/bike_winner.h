@@ -23,6 +23,10 @@
 #define BIKE_WINNER_PLOT_VMAX 10.0
 #define BIKE_WINNER_PLOT_POINTS 1001
 
+/* What an infeasible winner fails (issue 16 item 16): one sentence per
+ * constraint row it violates or for the objective it misses. */
+#define BIKE_WINNER_MAX_UNMET 8
+
 typedef struct bike_winner {
     const bike_search_file *sf;     /* the config (not owned) */
     const char *cfg_path;           /* its file (not owned) */
@@ -35,6 +39,11 @@ typedef struct bike_winner {
     bike_speeds_grid base_grid;     /* eigenvalues for the figure */
     bike_speeds_grid best_grid;
     bike_verify v;                  /* the verification and its verdict */
+    size_t nunmet;                  /* when no design met the objective and
+                                       every constraint: what the winner
+                                       (the best candidate) fails */
+    char unmet[BIKE_WINNER_MAX_UNMET][512]; /* e.g. "mass_centre: x_T =
+                                       1.18 m > w = 1 m (0 < x_T < w)" */
 } bike_winner;
 
 int bike_winner_run(const bike_search_file *sf, const char *cfg_path,

@@ -75,10 +75,11 @@ enum {
     BIKE_SIM_WHIPPLE_NOUT
 };
 
-/* Events: the fall (an outcome), roll rate and steer rate blow-ups
- * (failures). */
+/* Events: the fall and, when set, the handlebar's limit (outcomes), roll
+ * rate and steer rate blow-ups (failures). */
 enum {
     BIKE_SIM_WHIPPLE_EV_FALL,
+    BIKE_SIM_WHIPPLE_EV_STEER,
     BIKE_SIM_WHIPPLE_EV_ROLL_RATE,
     BIKE_SIM_WHIPPLE_EV_STEER_RATE,
     BIKE_SIM_WHIPPLE_NEVENT
@@ -89,6 +90,12 @@ typedef struct bike_sim_whipple {
     bike_sim_event_def ev[BIKE_SIM_WHIPPLE_NEVENT];
     char fall_what[96];
     char blowup_what[128];
+    double fall_roll;     /* |roll| at which the fall event fires [rad]:
+                             BIKE_SIM_WHIPPLE_FALL_ROLL unless set lower
+                             (bike_sim_whipple_set_fall) */
+    double fall_steer;    /* |steer| at which it does [rad]; HUGE_VAL:
+                             never (unless set) */
+    char steer_what[96];
     bike_err refusal;     /* the model's message of the last refused state */
     int refused_status;   /* its status (BIKE_EINVAL: no contact) */
     double refused_roll, refused_steer; /* its roll and steer [rad] */
@@ -100,6 +107,14 @@ typedef struct bike_sim_whipple {
 int bike_sim_whipple_system(const bike_params *p, int hold_speed,
                             bike_sim_whipple *ws, bike_sim_system *sys,
                             bike_err *err);
+
+/* Lets the fall event fire at |roll| = roll [rad], 0 < roll <= 90 deg,
+ * and, when steer > 0, a second one at |steer| = steer [rad] (else
+ * BIKE_EINVAL): a caller that only needs to know that the bicycle fell
+ * (the verification's "returns upright" rule) stops there rather than
+ * follow the tumble to the ground. */
+int bike_sim_whipple_set_fall(bike_sim_whipple *ws, double roll,
+                              double steer, bike_err *err);
 
 /* The initial state x[BIKE_SIM_WHIPPLE_NX] of options o (what the system's
  * init does; for callers that check a start before they run).  BIKE_OK or

@@ -26,6 +26,8 @@
  *                          "gains": [["roll-rate", 2], ["roll-angle", 8]]
  *                          (the default; [] for none).  A gain is chosen
  *                          only where the winner is not self-stable.
+ *                          "nonlinear": true (the default) | false: the
+ *                          nonlinear model's evidence (bike_verify.h).
  * Unknown, duplicate or missing keys, wrong types, non-finite numbers and
  * every rule of bike_search_check_config are errors (BIKE_EINVAL) whose
  * message names the file and the key.
@@ -60,6 +62,7 @@ typedef struct bike_search_file {
     double sim_speeds[BIKE_IO_SEARCH_MAX_VERIFY];
     size_t ngains;            /* default 2: see above */
     bike_search_gain_spec gains[BIKE_IO_SEARCH_MAX_VERIFY];
+    int no_nonlinear;         /* "verify": {"nonlinear": false} */
 } bike_search_file;
 
 int bike_io_parse_search(const char *text, size_t len, const char *path,

@@ -216,7 +216,8 @@ int bike_response_run(const bike_model *m, const bike_sim_opts *o,
 }
 
 int bike_response_run_nonlinear(const bike_model *m, const bike_params *p,
-                                int hold_speed, const bike_sim_opts *o,
+                                int hold_speed, double fall_roll,
+                                double fall_steer, const bike_sim_opts *o,
                                 bike_response *s, bike_err *err)
 {
     bike_sim_whipple ws;
@@ -229,6 +230,11 @@ int bike_response_run_nonlinear(const bike_model *m, const bike_params *p,
         return st;
     }
     st = bike_sim_whipple_system(p, hold_speed, &ws, &sys, err);
+    if ((st == BIKE_OK) && ((fall_roll > 0.0) || (fall_steer > 0.0))) {
+        st = bike_sim_whipple_set_fall(
+            &ws, (fall_roll > 0.0) ? fall_roll : BIKE_SIM_WHIPPLE_FALL_ROLL,
+            fall_steer, err);
+    }
     if (st != BIKE_OK) {
         return st;
     }

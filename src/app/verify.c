@@ -2,6 +2,8 @@
  * bike_verify.h). */
 #include "bike_verify.h"
 
+#include "bike_numeric.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -69,6 +71,19 @@ static int verify_sim(const bike_model *m, const bike_stable_set *set,
     return BIKE_OK;
 }
 
+/* The top of the verified interval: the cruise speed when it lies inside,
+ * else the upper end, else (unbounded) a multiple of the lower end. */
+static double verified_top(const bike_search_file *sf, const bike_verify *vf)
+{
+    double top = fmin(vf->hi, sf->cfg.cruise_speed);
+
+    if (!(top > vf->lo)) {
+        top = isfinite(vf->hi) ? vf->hi
+                               : BIKE_VERIFY_INSIDE_UNBOUNDED_FACTOR * vf->lo;
+    }
+    return top;
+}
+
 /* The time responses of the plan: the listed speeds, or inside the range
  * and just below it. */
 static int verify_sims(const bike_search_file *sf, const bike_model *m,
@@ -87,12 +102,7 @@ static int verify_sims(const bike_search_file *sf, const bike_model *m,
                             "listed in verify.sim_speeds", vf, err);
         }
     } else if (vf->have_range) {
-        double top = fmin(vf->hi, sf->cfg.cruise_speed);
-        if (!(top > vf->lo)) {
-            top = isfinite(vf->hi)
-                      ? vf->hi
-                      : BIKE_VERIFY_INSIDE_UNBOUNDED_FACTOR * vf->lo;
-        }
+        double top = verified_top(sf, vf);
         st = verify_sim(m, set, 0.5 * (vf->lo + top), "sim_inside",
                         "inside the stable range", vf, err);
         if ((st == BIKE_OK) && (vf->lo > 0.0)) {
@@ -138,7 +148,13 @@ static int verify_gain(const bike_search_gain_spec *spec, const bike_model *m,
     }
     g->ok = (g->g.outcome == BIKE_RLOCUS_CHOSEN) && g->g.have_sim &&
             g->g.sim.decays && !g->g.sim.failed;
-    check_set(&g->check, BIKE_CHECK_GAIN, g->ok);
+    /* No gain at all is a property of the design (a requirement it does
+     * not meet); a chosen gain whose loop does not decay is a failed
+     * verification (the simulation contradicts its eigenvalues). */
+    check_set(&g->check,
+              (g->g.outcome == BIKE_RLOCUS_CHOSEN) ? BIKE_CHECK_GAIN
+                                                   : BIKE_CHECK_REQUIREMENT,
+              g->ok);
     if (!g->ok) {
         (void)snprintf(g->check.reason, sizeof(g->check.reason),
                        "%s feedback at %g m/s: %s",
@@ -150,9 +166,172 @@ static int verify_gain(const bike_search_gain_spec *spec, const bike_model *m,
     return BIKE_OK;
 }
 
+/* ---- the nonlinear evidence --------------------------------------------- */
+
+static const double DEG = BIKE_PI / 180.0;
+
+/* The linear and the nonlinear response from the lab's x0 at v for
+ * duration s into n. */
+static int nl_pair(const bike_params *p, const bike_model *m, double v,
+                   double duration, const char *name, const char *role,
+                   bike_verify_nl *n, bike_err *err)
+{
+    bike_sim_opts o;
+    int st;
+
+    bike_sim_defaults(&o);
+    o.speed = v;
+    o.duration = duration;
+    (void)snprintf(n->name, sizeof(n->name), "%s", name);
+    n->role = role;
+    n->speed = v;
+    st = bike_response_run(m, &o, &n->lin, err);
+    if (st == BIKE_OK) {
+        st = bike_nl_run(m, p, v, o.x0, duration, &n->nl, err);
+    }
+    if (st == BIKE_OK) {
+        bike_nl_read(&n->nl, &n->read);
+    }
+    return st;
+}
+
+/* The inside check of n: returns upright, or why not. */
+static void nl_check(bike_verify_nl *n)
+{
+    const bike_nl_reading *r = &n->read;
+
+    check_set(&n->check, BIKE_CHECK_NONLINEAR, r->returns);
+    if (r->returns) {
+        return;
+    }
+    if (r->fell) {
+        (void)snprintf(n->check.reason, sizeof(n->check.reason),
+                       "the nonlinear bicycle at %.4g m/s (%s) falls over "
+                       "from the lab's x0 at t = %.3g s",
+                       n->speed, n->role, r->fall_time);
+    } else if (r->failed) {
+        char why[128];
+        (void)snprintf(why, sizeof(why), "%s", n->nl.fail_msg);
+        (void)snprintf(n->check.reason, sizeof(n->check.reason),
+                       "the nonlinear run at %.4g m/s (%s) failed: %s",
+                       n->speed, n->role, why);
+    } else {
+        (void)snprintf(n->check.reason, sizeof(n->check.reason),
+                       "the nonlinear bicycle at %.4g m/s (%s) does not "
+                       "return upright from the lab's x0 within %.3g s: "
+                       "its lean over the last %g s, %.3g deg, is more than "
+                       "%g of its peak %.3g deg",
+                       n->speed, n->role, n->nl.duration, BIKE_NL_TAIL,
+                       r->tail_roll / DEG, BIKE_NL_UPRIGHT_FRACTION,
+                       r->peak_roll / DEG);
+    }
+}
+
+/* Just above the range: long enough for the linear growth from the lab's
+ * 5 deg to reach the rule's fall angle twice over. */
+static double above_duration(const bike_model *m, double v)
+{
+    double A[16], re[4], im[4], g = -HUGE_VAL;
+    bike_eig_ws *ws = bike_eig_ws_alloc();
+    int j, st = BIKE_EFAIL;
+
+    if (ws != NULL) {
+        bike_model_A(m, v, A);
+        st = bike_eig_values(ws, A, re, im);
+        bike_eig_ws_free(ws);
+    }
+    if (st != BIKE_OK) {
+        return BIKE_NL_DURATION;
+    }
+    for (j = 0; j < 4; j++) {
+        g = fmax(g, re[j]);
+    }
+    if (!(g > 0.0)) {
+        return BIKE_NL_DURATION;
+    }
+    return fmin(BIKE_VERIFY_EDGE_MAX,
+                fmax(BIKE_NL_DURATION,
+                     2.0 * log(BIKE_NL_FALL_DEG / 5.0) / g));
+}
+
+static int verify_nonlinear(const bike_search_file *sf, const bike_params *p,
+                            const bike_model *m, const bike_stable_set *set,
+                            bike_verify *vf, bike_err *err)
+{
+    double kspeed[BIKE_VERIFY_MAX_KICKS];
+    size_t i, nk = 0;
+    bike_model mb;
+    int st = BIKE_OK, base_ok;
+
+    vf->nonlinear = 1;
+    /* The inside speeds: of the linear responses inside the set. */
+    for (i = 0; (i < vf->nsim) && (st == BIKE_OK); i++) {
+        const bike_verify_sim *s = &vf->sim[i];
+        char name[64];
+        if (!s->expect_stable) {
+            continue;
+        }
+        (void)snprintf(name, sizeof(name), "nl_%s", s->name + 4);
+        st = nl_pair(p, m, s->r.speed, bike_nl_duration(m, s->r.speed), name,
+                     s->role, &vf->nl[vf->nnl], err);
+        if (st == BIKE_OK) {
+            nl_check(&vf->nl[vf->nnl]);
+        }
+        vf->nnl++;
+    }
+    /* The kick speeds. */
+    if (sf->nsim > 0) {
+        for (i = 0; (i < sf->nsim) && (nk < BIKE_VERIFY_MAX_KICKS); i++) {
+            if (in_set(set, sf->sim_speeds[i])) {
+                kspeed[nk++] = sf->sim_speeds[i];
+            }
+        }
+    } else if (vf->have_range) {
+        double top = verified_top(sf, vf);
+        for (nk = 0; nk < BIKE_VERIFY_MAX_KICKS; nk++) {
+            kspeed[nk] = vf->lo + (top - vf->lo) * (double)(nk + 1) /
+                                      (double)(BIKE_VERIFY_MAX_KICKS + 1);
+        }
+    }
+    base_ok = (bike_params_check(&sf->base.p, NULL) == BIKE_OK) &&
+              (bike_model_from_params(&sf->base.p, &mb, NULL) == BIKE_OK);
+    for (i = 0; (i < nk) && (st == BIKE_OK); i++) {
+        bike_verify_kick *k = &vf->kick[vf->nkick++];
+        k->speed = kspeed[i];
+        st = bike_nl_kick_run(m, p, kspeed[i], &k->winner, err);
+        if ((st == BIKE_OK) && base_ok) {
+            bike_err e2;
+            k->have_base = (bike_nl_kick_run(&mb, &sf->base.p, kspeed[i],
+                                             &k->base, &e2) == BIKE_OK);
+        }
+    }
+    /* Just below and just above the range. */
+    if ((st == BIKE_OK) && vf->have_range && (sf->nsim == 0)) {
+        if (vf->lo > 0.0) {
+            double v = BIKE_VERIFY_BELOW_FACTOR * vf->lo;
+            st = nl_pair(p, m, v, BIKE_NL_DURATION, "nl_below",
+                         "just below the lowest stable speed",
+                         &vf->edge[vf->nedge++], err);
+        }
+        if ((st == BIKE_OK) && isfinite(vf->hi)) {
+            double v = BIKE_VERIFY_ABOVE_FACTOR * vf->hi;
+            st = nl_pair(p, m, v, above_duration(m, v), "nl_above",
+                         "just above the upper end of the stable range",
+                         &vf->edge[vf->nedge++], err);
+        }
+    }
+    return st;
+}
+
+int bike_check_kind_verifies(bike_check_kind k)
+{
+    return k != BIKE_CHECK_REQUIREMENT;
+}
+
 int bike_verify_run(const bike_search_file *sf, const bike_search_eval *ev,
-                    const bike_model *m, const bike_stable_set *set,
-                    bike_verify *vf, bike_err *err)
+                    const bike_params *p, const bike_model *m,
+                    const bike_stable_set *set, bike_verify *vf,
+                    bike_err *err)
 {
     size_t i;
     int st;
@@ -171,6 +350,9 @@ int bike_verify_run(const bike_search_file *sf, const bike_search_eval *ev,
     for (i = 0; (i < sf->ngains) && (st == BIKE_OK); i++) {
         st = verify_gain(&sf->gains[i], m, set, vf, err);
     }
+    if ((st == BIKE_OK) && !sf->no_nonlinear) {
+        st = verify_nonlinear(sf, p, m, set, vf, err);
+    }
     if (st != BIKE_OK) {
         return st;
     }
@@ -180,9 +362,14 @@ int bike_verify_run(const bike_search_file *sf, const bike_search_eval *ev,
                        "the winner has no self-stable speed to verify");
     }
     vf->passed = 1;
+    vf->requirements_met = 1;
     for (i = 0; i < BIKE_CHECK_NKINDS; i++) {
-        vf->passed = vf->passed &&
-                     bike_verify_kind_passed(vf, (bike_check_kind)i);
+        int ok = bike_verify_kind_passed(vf, (bike_check_kind)i);
+        if (bike_check_kind_verifies((bike_check_kind)i)) {
+            vf->passed = vf->passed && ok;
+        } else {
+            vf->requirements_met = vf->requirements_met && ok;
+        }
     }
     return BIKE_OK;
 }
@@ -200,6 +387,14 @@ void bike_verify_free(bike_verify *vf)
     for (i = 0; i < vf->ngain; i++) {
         bike_gain_free(&vf->gain[i].g);
     }
+    for (i = 0; i < vf->nnl; i++) {
+        bike_response_free(&vf->nl[i].lin);
+        bike_response_free(&vf->nl[i].nl);
+    }
+    for (i = 0; i < vf->nedge; i++) {
+        bike_response_free(&vf->edge[i].lin);
+        bike_response_free(&vf->edge[i].nl);
+    }
 }
 
 /* Calls fn for every check of v, in order. */
@@ -214,6 +409,9 @@ static void each_check(const bike_verify *v,
     }
     for (i = 0; i < v->ngain; i++) {
         fn(ctx, &v->gain[i].check);
+    }
+    for (i = 0; i < v->nnl; i++) {
+        fn(ctx, &v->nl[i].check);
     }
 }
 
@@ -244,13 +442,16 @@ int bike_verify_kind_passed(const bike_verify *v, bike_check_kind k)
 typedef struct fail_ctx {
     void (*fn)(void *ctx, const bike_check *c);
     void *ctx;
+    int which; /* -1 all, 0 verifying kinds, 1 requirements */
 } fail_ctx;
 
 static void fail_one(void *ctx, const bike_check *c)
 {
     fail_ctx *f = ctx;
 
-    if (!c->passed) {
+    if (!c->passed &&
+        ((f->which < 0) ||
+         ((f->which == 0) == bike_check_kind_verifies(c->kind)))) {
         f->fn(f->ctx, c);
     }
 }
@@ -263,5 +464,18 @@ void bike_verify_failures(const bike_verify *v,
 
     f.fn = fn;
     f.ctx = ctx;
+    f.which = -1;
+    each_check(v, fail_one, &f);
+}
+
+void bike_verify_failures_of(const bike_verify *v, int requirements,
+                             void (*fn)(void *ctx, const bike_check *c),
+                             void *ctx)
+{
+    fail_ctx f;
+
+    f.fn = fn;
+    f.ctx = ctx;
+    f.which = requirements ? 1 : 0;
     each_check(v, fail_one, &f);
 }

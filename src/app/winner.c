@@ -5,6 +5,7 @@
 #include "bike_model.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -48,6 +49,130 @@ static void best_design(const bike_search_file *sf, const char *cfg_path,
                    cfg_path, sf->cfg.seed, sf->base.name);
 }
 
+/* The goal text of row name (the rule with the config's values). */
+static const char *goal_text(const bike_search_goal *g, size_t n,
+                             const char *name)
+{
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        if (strcmp(g[i].name, name) == 0) {
+            return g[i].text;
+        }
+    }
+    return name;
+}
+
+static void add_unmet(bike_winner *w, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* One more sentence of what the winner fails (printf-style; cut at the
+ * buffer's size). */
+static void add_unmet(bike_winner *w, const char *fmt, ...)
+{
+    va_list ap;
+
+    if (w->nunmet >= BIKE_WINNER_MAX_UNMET) {
+        return;
+    }
+    va_start(ap, fmt);
+    (void)vsnprintf(w->unmet[w->nunmet++], sizeof(w->unmet[0]), fmt, ap);
+    va_end(ap);
+}
+
+/* What the infeasible best candidate fails, row by row. */
+static void find_unmet(bike_winner *w)
+{
+    const bike_search_candidate *c = &w->r->top[0];
+    const bike_search_config *cfg = &w->sf->cfg;
+    const bike_search_constraint_def *rows;
+    const bike_search_objective_def *obj = bike_search_objective_of(cfg);
+    bike_search_goal goals[BIKE_SEARCH_MAX_GOALS];
+    bike_search_eval ev = c->ev; /* the rows may fill fields of it */
+    bike_search_cand cand;
+    bike_interval iv;
+    bike_model m;
+    bike_err err;
+    size_t i, n, ng;
+    int have_iv = isfinite(ev.lowest), have_m;
+
+    if (c->ev.feasible) {
+        return;
+    }
+    ng = bike_search_goals(cfg, goals, BIKE_SEARCH_MAX_GOALS);
+    if (ng > BIKE_SEARCH_MAX_GOALS) {
+        ng = BIKE_SEARCH_MAX_GOALS;
+    }
+    have_m = (bike_model_from_params(&c->p, &m, NULL) == BIKE_OK);
+    memset(&cand, 0, sizeof(cand));
+    cand.cfg = cfg;
+    cand.ws = bike_eig_ws_alloc();
+    cand.p = &c->p;
+    cand.m = have_m ? &m : NULL;
+    cand.ev = &ev;
+    iv.lo = ev.lowest;
+    iv.hi = ev.upper;
+    rows = bike_search_constraints(&n);
+    for (i = 0; i < n; i++) {
+        const bike_search_constraint_def *r = &rows[i];
+        int needs_iv = (r->stage == BIKE_SSTAGE_INTERVAL) ||
+                       (r->stage == BIKE_SSTAGE_CHOSEN);
+        double v;
+        if (!bike_search_constraint_on(r, cfg) || (r->violation == NULL) ||
+            (needs_iv && !have_iv) ||
+            ((r->stage == BIKE_SSTAGE_CHOSEN) &&
+             (!have_m || (cand.ws == NULL)))) {
+            continue;
+        }
+        v = r->violation(&cand, needs_iv ? &iv : NULL);
+        if (!(v > 0.0)) {
+            continue;
+        }
+        if (r->stage == BIKE_SSTAGE_GATE) {
+            if (bike_params_check(&c->p, &err) != BIKE_OK) {
+                add_unmet(w, "%s: %s", r->name, err.msg);
+            } else {
+                add_unmet(w, "%s: %s", r->name, r->text);
+            }
+        } else if (strcmp(r->name, "mass_centre") == 0) {
+            if (ev.xT >= c->p.w) {
+                add_unmet(w, "%s: x_T = %.4g m >= w = %.4g m (0 < x_T < w: "
+                             "the total mass centre must lie between the "
+                             "wheel contacts)",
+                          r->name, ev.xT, c->p.w);
+            } else {
+                add_unmet(w, "%s: x_T = %.4g m <= 0 (0 < x_T < w: the total "
+                             "mass centre must lie between the wheel "
+                             "contacts)",
+                          r->name, ev.xT);
+            }
+        } else {
+            add_unmet(w, "%s: %s, violated by %g", r->name,
+                      goal_text(goals, ng, r->name), v);
+        }
+    }
+    if (obj != NULL) {
+        if (!have_iv) {
+            add_unmet(w, "objective %s: %s: the design has no self-stable "
+                         "speed interval",
+                      obj->name, goal_text(goals, ng, obj->name));
+        } else {
+            double value, gap;
+            obj->interval(&cand, &iv, &value, &gap);
+            if (gap > 0.0) {
+                add_unmet(w, "objective %s: %s: its stable interval [%.6g, "
+                             "%.6g] m/s misses it by %.3g m/s",
+                          obj->name, goal_text(goals, ng, obj->name), iv.lo,
+                          iv.hi, gap);
+            }
+        }
+    }
+    bike_eig_ws_free(cand.ws);
+}
+
 int bike_winner_run(const bike_search_file *sf, const char *cfg_path,
                     const bike_search_result *r, double seconds,
                     bike_winner *w, bike_err *err)
@@ -70,14 +195,17 @@ int bike_winner_run(const bike_search_file *sf, const char *cfg_path,
         st = bike_model_from_params(&w->best.p, &m, err);
     }
     if (st == BIKE_OK) {
-        st = bike_verify_run(sf, &r->top[0].ev, &m, &w->best_set, &w->v,
-                             err);
+        st = bike_verify_run(sf, &r->top[0].ev, &w->best.p, &m, &w->best_set,
+                             &w->v, err);
     }
     if (st == BIKE_OK) {
         st = grid(&sf->base.p, &w->base_grid, err);
     }
     if (st == BIKE_OK) {
         st = grid(&w->best.p, &w->best_grid, err);
+    }
+    if (st == BIKE_OK) {
+        find_unmet(w);
     }
     return st;
 }

@@ -339,7 +339,7 @@ int bike_cmd_sim(int argc, char **argv)
     /* The run, the eigenvalues of the linear closed loop (torque limit
      * ignored), the table, the figure and the summary. */
     st = a.nonlinear ? bike_response_run_nonlinear(&m, &d.p, a.hold_speed,
-                                                   &a.o, &s, &err)
+                                                   0.0, 0.0, &a.o, &s, &err)
                      : bike_response_run(&m, &a.o, &s, &err);
     if (st != BIKE_OK) {
         bike_cli_error("sim", "%s: %s", a.path, err.msg);

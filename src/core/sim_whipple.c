@@ -125,10 +125,14 @@ static int outputs(double t, const double *x, const double u[BIKE_SIM_NINPUT],
 
 static int events(double t, const double *x, double *g, void *params)
 {
+    const bike_sim_whipple *ws = params;
+
     (void)t;
-    (void)params;
-    g[BIKE_SIM_WHIPPLE_EV_FALL] =
-        BIKE_SIM_WHIPPLE_FALL_ROLL - fabs(x[BIKE_WHIPPLE_ROLL]);
+    g[BIKE_SIM_WHIPPLE_EV_FALL] = ws->fall_roll - fabs(x[BIKE_WHIPPLE_ROLL]);
+    g[BIKE_SIM_WHIPPLE_EV_STEER] =
+        isfinite(ws->fall_steer)
+            ? ws->fall_steer - fabs(x[BIKE_WHIPPLE_STEER])
+            : 1.0;
     g[BIKE_SIM_WHIPPLE_EV_ROLL_RATE] =
         BIKE_SIM_BLOWUP - fabs(x[BIKE_WHIPPLE_ROLL_RATE]);
     g[BIKE_SIM_WHIPPLE_EV_STEER_RATE] =
@@ -153,6 +157,26 @@ static void refusal(char *msg, size_t cap, void *params)
                        "for a bicycle lying on its side)",
                        ws->refused_roll * r2d, ws->refused_steer * r2d);
     }
+}
+
+int bike_sim_whipple_set_fall(bike_sim_whipple *ws, double roll,
+                              double steer, bike_err *err)
+{
+    if (!(roll > 0.0) || !(roll <= BIKE_SIM_WHIPPLE_FALL_ROLL) ||
+        isnan(steer)) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "fall: the roll must be > 0 and at most 90 deg, "
+                            "the steer a number");
+    }
+    ws->fall_roll = roll;
+    (void)snprintf(ws->fall_what, sizeof(ws->fall_what),
+                   "the bicycle fell over: |roll| reached %.4g deg",
+                   roll * 180.0 / BIKE_PI);
+    ws->fall_steer = (steer > 0.0) ? steer : HUGE_VAL;
+    (void)snprintf(ws->steer_what, sizeof(ws->steer_what),
+                   "the bicycle fell over: |steer| reached %.4g deg",
+                   steer * 180.0 / BIKE_PI);
+    return BIKE_OK;
 }
 
 int bike_sim_whipple_start(const bike_sim_whipple *ws, const bike_sim_opts *o,
@@ -203,6 +227,10 @@ int bike_sim_whipple_system(const bike_params *p, int hold_speed,
         return st;
     }
     ws->w.hold_speed = hold_speed ? 1 : 0;
+    ws->fall_roll = BIKE_SIM_WHIPPLE_FALL_ROLL;
+    ws->fall_steer = HUGE_VAL;
+    (void)snprintf(ws->steer_what, sizeof(ws->steer_what),
+                   "the bicycle fell over: the handlebar passed its limit");
     (void)snprintf(ws->fall_what, sizeof(ws->fall_what),
                    "the bicycle fell over: |roll| reached 90 deg");
     (void)snprintf(ws->blowup_what, sizeof(ws->blowup_what),
@@ -210,6 +238,8 @@ int bike_sim_whipple_system(const bike_params *p, int hold_speed,
                    BIKE_SIM_BLOWUP);
     ws->ev[BIKE_SIM_WHIPPLE_EV_FALL].what = ws->fall_what;
     ws->ev[BIKE_SIM_WHIPPLE_EV_FALL].fails = 0;
+    ws->ev[BIKE_SIM_WHIPPLE_EV_STEER].what = ws->steer_what;
+    ws->ev[BIKE_SIM_WHIPPLE_EV_STEER].fails = 0;
     for (k = BIKE_SIM_WHIPPLE_EV_ROLL_RATE; k < BIKE_SIM_WHIPPLE_NEVENT;
          k++) {
         ws->ev[k].what = ws->blowup_what;

@@ -160,7 +160,8 @@ static const char *const OPT_KEYS[] = {
     "global", "local",    "starts", "max_evals", "local_fraction",
     "xtol_rel", "ftol_abs", "seed", "top",       "distinct",
     "threads", NULL};
-static const char *const VER_KEYS[] = {"sim_speeds", "gains", NULL};
+static const char *const VER_KEYS[] = {"sim_speeds", "gains", "nonlinear",
+                                       NULL};
 
 /* The folder of path joined with rel (rel unchanged when absolute). */
 static int resolve(const char *path, const char *rel, char *dst, size_t cap)
@@ -332,6 +333,13 @@ static int parse_verify(parser *ps, const cJSON *ver, bike_search_file *f)
             g->speed = e->child->next->valuedouble;
             f->ngains++;
         }
+    }
+    it = cJSON_GetObjectItemCaseSensitive(ver, "nonlinear");
+    if (it != NULL) {
+        if (!cJSON_IsBool(it)) {
+            return fail(ps, "verify.nonlinear", "must be true or false");
+        }
+        f->no_nonlinear = cJSON_IsFalse(it);
     }
     return BIKE_OK;
 }
