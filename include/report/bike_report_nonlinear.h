@@ -13,14 +13,19 @@
  *    steer angle [deg], roll and steer rate [deg/s] and forward speed
  *    [m/s] over one time axis, the linear model dashed (its speed is the
  *    constant it was linearized at), the nonlinear one solid, a legend;
- *    the panels of a run that fell stop there (marked).
+ *    the panels of a run that fell stop there (marked); the angle axes
+ *    stop at +-90 deg, and a linear response that passes them sets no
+ *    axis from there on (its curves leave the panels).
  */
 #ifndef BIKE_REPORT_NONLINEAR_H
 #define BIKE_REPORT_NONLINEAR_H
 
+#include "bike_doc.h"
 #include "bike_err.h"
 #include "bike_io.h"
+#include "bike_io_json.h"
 #include "bike_sim.h"
+#include "bike_winner.h"
 
 /* The top view of r's contact paths; title and subtitle on top. */
 int bike_report_path_plot(bike_out *out, const char *name, const char *title,
@@ -33,5 +38,26 @@ int bike_report_overlay_plot(bike_out *out, const char *name,
                              const char *title, const char *subtitle,
                              const bike_sim_result *lin, double v,
                              const bike_sim_result *nl, bike_err *err);
+
+/* ---- the search's nonlinear verification (report_search_nl.c) -------- */
+
+/* The files of w->v's nonlinear evidence: for each nonlinear response
+ * (nl_inside, nl_<v>ms, nl_below, nl_above) NAME.csv (its rows),
+ * NAME.png/.svg (the overlay with the linear response) and
+ * NAME_path.png/.svg (the contact paths).  Nothing without evidence. */
+int bike_report_search_nl_files(bike_out *out, const bike_winner *w,
+                                bike_err *err);
+
+/* The report's section on it: the rule, each response read by it, the
+ * largest recovered kicks of winner and base side by side, and what
+ * happens just below and above the stable range.  Nothing without
+ * evidence. */
+void bike_report_search_nl_section(bike_doc *d, const bike_winner *w);
+
+/* Its summary.json object (null without evidence). */
+bike_json *bike_report_search_nl_json(const bike_winner *w);
+
+/* The rule of bike_nonlinear.h in one sentence (documents, JSON). */
+const char *bike_report_nl_rule(char *buf, size_t cap);
 
 #endif

@@ -38,15 +38,22 @@ static const char ABOUT[] =
     "sim_speeds) and the\ngains of verify.gains (default "
     "roll-rate at 2 m/s, roll-angle at 8 m/s)\nwhere the winner "
     "is not self-stable (gains_<feedback>_<v>ms_rootlocus.*,\n"
-    "_gains.*, _simulation.*).  A winner that fails verification "
-    "is reported\nas such (summary.json \"verification\": "
-    "{\"passed\": false}).";
+    "_gains.*, _simulation.*); the nonlinear bicycle from the "
+    "lab's x0 inside\nthe range and just below and above it "
+    "(nl_inside.*, nl_below.*,\nnl_above.*, each with _path.*) and "
+    "the largest roll-rate kick it recovers\nfrom, beside the base "
+    "design's.  A winner that fails verification is\nreported as "
+    "such (summary.json \"verification\": {\"passed\": false}).";
 
 static const char EPILOGUE[] =
-    "Exit: 0 a self-stable design was found and verified, 1 none "
-    "was found or\nthe winner failed its verification (the results "
-    "are written and report.md\nsays why), 2 bad usage or input "
-    "(nothing is written).";
+    "Exit: 0 a self-stable design was found and verified (a "
+    "requirement it\ndoes not meet, e.g. no gain within the "
+    "bandwidth at a listed speed, is a\nwarning: a property of the "
+    "design, not a failed verification), 1 none\nwas found (the "
+    "constraint or objective the best candidate fails is\nnamed) or "
+    "the winner failed its verification (the results are written\n"
+    "and report.md says why), 2 bad usage or input (nothing is "
+    "written).";
 
 typedef struct search_args {
     unsigned formats; /* figure formats (BIKE_PLOT_*) */
@@ -176,7 +183,17 @@ static int write_all(bike_out *out, const bike_winner *w, bike_err *err)
     return st;
 }
 
-/* The lines on the terminal; the exit code of the result. */
+/* One reason of the verdict on stderr. */
+static void print_reason(void *ctx, const bike_check *c)
+{
+    (void)ctx;
+    fprintf(stderr, "  %s\n", c->reason);
+}
+
+/* The lines on the terminal; the exit code of the result (README "Search
+ * verdicts"): 0 a feasible winner that passed verification, also when it
+ * misses a requirement (a warning), 1 no feasible design or a failed
+ * verification. */
 static int print_human(FILE *h, const search_args *a, const bike_winner *w)
 {
     const bike_search_result *r = w->r;
@@ -198,6 +215,9 @@ static int print_human(FILE *h, const search_args *a, const bike_winner *w)
         fprintf(h, "no design met the objective and the constraints (best "
                    "score %.6g)\n",
                 r->top[0].ev.score);
+        for (n = 0; n < w->nunmet; n++) {
+            fprintf(h, "  it fails %s\n", w->unmet[n]);
+        }
         code = BIKE_EXIT_FAIL;
     }
     for (n = 0; n < c->nvars; n++) {
@@ -207,14 +227,23 @@ static int print_human(FILE *h, const search_args *a, const bike_winner *w)
         }
     }
     if (w->v.passed) {
-        fprintf(h, "verification passed (%zu time responses, %zu gains: see "
-                   "%s/report.md)\n",
-                w->v.nsim, w->v.ngain, a->outdir);
+        fprintf(h, "verification passed (%zu time responses, %zu gains%s: "
+                   "see %s/report.md)\n",
+                w->v.nsim, w->v.ngain,
+                w->v.nonlinear ? ", the nonlinear bicycle" : "", a->outdir);
     } else {
         bike_cli_error("search", "%s: the winner FAILED verification (see "
                                  "%s/report.md)",
                        a->path, a->outdir);
+        bike_verify_failures_of(&w->v, 0, print_reason, NULL);
         code = BIKE_EXIT_FAIL; /* the results stay written, with the why */
+    }
+    if (!w->v.requirements_met) {
+        /* A property of the design, not a failed verification: exit 0. */
+        bike_cli_error("search", "%s: warning: requirements not met (see "
+                                 "%s/report.md)",
+                       a->path, a->outdir);
+        bike_verify_failures_of(&w->v, 1, print_reason, NULL);
     }
     fprintf(h, "wrote %s/best.json\n", a->outdir);
     return code;

@@ -22,15 +22,19 @@ static const double RAD2DEG = 180.0 / BIKE_PI;
 /* Layout (normalized subpage coordinates) and text sizes. */
 static const double PATH_LEFT = 0.10, PATH_MARGIN = 0.012, PATH_GAP = 0.03;
 static const double PATH_BOTTOM = 0.10, PATH_TOP = 0.86;
-static const double OV_LEFT = 0.095, OV_RIGHT = 0.80;
-static const double OV_BOTTOM = 0.075, OV_TOP = 0.905, OV_GAP = 0.014;
+static const double OV_LEFT = 0.095, OV_RIGHT = 0.80, OV_MARGIN = 0.012;
+static const double OV_BOTTOM = 0.14, OV_TOP = 0.905, OV_GAP = 0.014;
 static const double CHR_TITLE = 1.15, CHR_SUB = 0.95, CHR_LABEL = 1.0;
 static const double CHR_TICK = 0.85, CHR_NAME = 0.95;
 /* The data box of the top view is padded by this fraction of its larger
  * side, and is at least MIN_SIDE metres wide and high. */
 static const double PATH_PAD = 0.06, PATH_MIN_SIDE = 1.0;
-/* The overlay figure is this much taller than the default page. */
-static const double OV_HEIGHT = 1.25;
+/* The overlay figure is this much taller than the default page; its time
+ * axis goes this far past a fall; its angle axes stop at +-OV_CLIP_DEG. */
+static const double OV_HEIGHT = 1.25, OV_AFTER_FALL = 1.1;
+static const double OV_CLIP_DEG = 90.0;
+/* Height of the time axis's tick labels (normalized page units). */
+static const double OV_TICKS = 0.035;
 
 /* The output column named name, or -1. */
 static long column(const bike_sim_result *r, const char *name)
@@ -208,6 +212,8 @@ typedef struct ov_ctx {
     double v;          /* the linear model's speed [m/s] */
     long speed_col;    /* of nl */
     double tmax;
+    double lin_clip;   /* the linear run's angles pass +-OV_CLIP_DEG here
+                          (HUGE_VAL: never); its later values set no axis */
     double *buf[2];    /* scratch: panel values of lin and nl */
 } ov_ctx;
 
@@ -254,7 +260,8 @@ static void ov_panel(ov_ctx *c, int p)
     runs[1] = c->nl;
     for (w = 0; w < 2; w++) {
         ov_values(c, w, p, c->buf[w]);
-        for (i = 0; i < runs[w]->n; i++) {
+        double tw = w ? c->tmax : fmin(c->tmax, c->lin_clip);
+        for (i = 0; (i < runs[w]->n) && (runs[w]->t[i] <= tw); i++) {
             if (isfinite(c->buf[w][i])) {
                 lo = fmin(lo, c->buf[w][i]);
                 hi = fmax(hi, c->buf[w][i]);
@@ -264,6 +271,11 @@ static void ov_panel(ov_ctx *c, int p)
     if (p < 4) {
         lo = fmin(lo, 0.0);
         hi = fmax(hi, 0.0);
+    }
+    if (p < 2) {
+        /* A diverging linear response leaves the axis (clipped). */
+        lo = fmax(lo, -OV_CLIP_DEG);
+        hi = fmin(hi, OV_CLIP_DEG);
     }
     if (!(lo <= hi)) {
         lo = -1.0;
@@ -330,14 +342,16 @@ static int draw_overlay(void *ctx)
     }
     plvpor(OV_LEFT, OV_RIGHT, OV_BOTTOM, OV_TOP);
     plwind(0.0, 1.0, 0.0, 1.0);
+    plschr(0.0, CHR_LABEL);
+    plmtex("b", 2.6, 0.5, 0.5, "time t [s]");
+    /* The titles across the page (they are wider than the panels). */
+    plvpor(0.0, 1.0, OV_BOTTOM, OV_TOP);
     plschr(0.0, CHR_TITLE);
     plmtex("t", 2.6, 0.5, 0.5, c->title);
     plschr(0.0, CHR_SUB);
     if (c->subtitle != NULL) {
         plmtex("t", 0.8, 0.5, 0.5, c->subtitle);
     }
-    plschr(0.0, CHR_LABEL);
-    plmtex("b", 2.6, 0.5, 0.5, "time t [s]");
     e[ne].kind = BIKE_LEGEND_LINE;
     e[ne].col = BIKE_COL_BLUE;
     e[ne++].label = "nonlinear (Whipple)";
@@ -351,9 +365,11 @@ static int draw_overlay(void *ctx)
         e[ne].col = BIKE_COL_VERMILLION;
         e[ne++].label = endlab;
     }
+    /* The legend in the bottom right corner, below the panel names. */
     plvpor(0.0, 1.0, 0.0, 1.0);
     plschr(0.0, BIKE_PLOT_LEGEND_CHR);
-    (void)bike_plot_legend(OV_RIGHT + 0.085, OV_TOP, e, ne);
+    (void)bike_plot_legend(1.0 - OV_MARGIN - bike_plot_legend_width(e, ne),
+                           OV_BOTTOM - OV_TICKS, e, ne);
     plschr(0.0, BIKE_PLOT_CHR);
     return BIKE_OK;
 }
@@ -379,9 +395,20 @@ int bike_report_overlay_plot(bike_out *out, const char *name,
                             "%s: needs rows of a linear and a nonlinear run",
                             name);
     }
-    c.tmax = fmax(lin->t[lin->n - 1], nl->t[nl->n - 1]);
+    /* The time axis: the nonlinear run (to where it fell), the linear one
+     * no further. */
+    c.tmax = nl->ended ? OV_AFTER_FALL * nl->t[nl->n - 1]
+                       : fmax(lin->t[lin->n - 1], nl->t[nl->n - 1]);
     if (!(c.tmax > 0.0)) {
         c.tmax = 1.0;
+    }
+    c.lin_clip = HUGE_VAL;
+    for (n = 0; n < lin->n; n++) {
+        if ((fabs(lin->x[4 * n]) * RAD2DEG > OV_CLIP_DEG) ||
+            (fabs(lin->x[4 * n + 1]) * RAD2DEG > OV_CLIP_DEG)) {
+            c.lin_clip = lin->t[n];
+            break;
+        }
     }
     n = (lin->n > nl->n) ? lin->n : nl->n;
     c.buf[0] = malloc(n * sizeof(double));

@@ -4,6 +4,7 @@
 
 #include "bike_numeric.h"
 #include "bike_report.h"
+#include "bike_report_nonlinear.h"
 #include "bike_report_response.h"
 #include "bike_sim.h"
 #include "bike_text.h"
@@ -66,6 +67,9 @@ static int verification_files(bike_out *out, const bike_winner *w,
             st = bike_report_gain_files(out, v->gain[i].name, w->best.name,
                                         &v->gain[i].g, err);
         }
+    }
+    if (st == BIKE_OK) {
+        st = bike_report_search_nl_files(out, w, err);
     }
     return st;
 }
@@ -187,6 +191,15 @@ static void result(bike_doc *d, const bike_winner *w)
                            "constraint.");
         bike_doc_printf(p, " The best candidate is shown (score %.6g).",
                         c->ev.score);
+        if (w->nunmet > 0) {
+            bike_doc_list *l = bike_doc_list_new(d);
+            size_t k;
+            bike_doc_printf(p, "  It fails:");
+            for (k = 0; k < w->nunmet; k++) {
+                bike_doc_printf(bike_doc_item(l), "%s", w->unmet[k]);
+            }
+            p = NULL;
+        }
     }
     t = bike_doc_table_head(d, NULL, "", "base", "winner",
                             (const char *)NULL);
@@ -293,7 +306,10 @@ static const char *fmt_num(char *buf, size_t cap, const char *fmt, double x)
 
 static const char *outcome_words(const bike_response *s)
 {
-    return s->failed ? "blew up" : (s->decays ? "decays" : "does not decay");
+    return s->failed ? "blew up"
+                     : (s->diverged ? "diverges"
+                                    : (s->decays ? "decays"
+                                                 : "does not decay"));
 }
 
 /* The predicted (eigenvalues) against the measured (simulation) table. */
@@ -361,6 +377,9 @@ static void add_reason(void *ctx, const bike_check *c)
     bike_doc_printf(ctx, " %s;", c->reason);
 }
 
+/* The verdict (README "Search verdicts"): verification passed or FAILED
+ * (with the reasons), and apart from it the requirements the design does
+ * not meet. */
 static void verdict(bike_doc *d, const bike_verify *v)
 {
     bike_doc_inline *p = bike_doc_para(d);
@@ -368,13 +387,26 @@ static void verdict(bike_doc *d, const bike_verify *v)
     if (v->passed) {
         bike_doc_strong(p, "Verification passed");
         bike_doc_printf(p, ": every response does what the eigenvalues "
-                           "predict and every gain that is needed exists "
-                           "and stabilizes.");
+                           "predict, every chosen gain's closed loop "
+                           "decays%s.",
+                        v->nonlinear ? ", and the nonlinear bicycle returns "
+                                       "upright from the lab's x0 inside "
+                                       "the stable range"
+                                     : "");
     } else {
         bike_doc_strong(p, "Verification FAILED");
         bike_doc_printf(p, ":");
-        bike_verify_failures(v, add_reason, p);
+        bike_verify_failures_of(v, 0, add_reason, p);
         bike_doc_printf(p, " see below.");
+    }
+    if (!v->requirements_met) {
+        p = bike_doc_para(d);
+        bike_doc_strong(p, "Requirements not met");
+        bike_doc_printf(p, ":");
+        bike_verify_failures_of(v, 1, add_reason, p);
+        bike_doc_printf(p, " a property of the design that the plan asks "
+                           "for, not a failed verification (the evidence "
+                           "stands; the search exits 0 with a warning).");
     }
     if (v->nsim == 0) {
         bike_doc_printf(bike_doc_para(d), "No time response: the winner has "
@@ -469,7 +501,7 @@ static void gain_section(bike_doc *d, const bike_verify_gain *g,
     } else {
         p = bike_doc_para(d);
         bike_doc_strong(p, "No gain");
-        bike_doc_printf(p, " (verification failed): %s.",
+        bike_doc_printf(p, " (a requirement not met): %s.",
                         bike_gain_outcome_text(g->g.outcome));
     }
     (void)snprintf(alt, sizeof(alt), "Root locus, %s feedback at %g m/s", fb,
@@ -508,6 +540,7 @@ static void verification(bike_doc *d, const bike_winner *w)
     for (i = 0; i < v->ngain; i++) {
         gain_section(d, &v->gain[i], &w->best_set);
     }
+    bike_report_search_nl_section(d, w);
 }
 
 bike_doc *bike_report_search_doc(const bike_winner *w)

@@ -2,6 +2,8 @@
  * what --json prints (see bike_report_search.h). */
 #include "bike_report_search.h"
 
+#include "bike_report_nonlinear.h"
+
 #include <math.h>
 #include <stdio.h>
 
@@ -117,12 +119,24 @@ static bike_json *gain_json(const bike_verify_gain *g)
     return j;
 }
 
-static bike_json *verification_json(const bike_verify *v)
+static void push_reason(void *ctx, const bike_check *c)
 {
+    (void)bike_json_push(ctx, bike_json_str(c->reason));
+}
+
+static bike_json *verification_json(const bike_winner *w)
+{
+    const bike_verify *v = &w->v;
     bike_json *o = bike_json_object(), *arr;
     size_t i;
 
     bike_json_put_bool(o, "passed", v->passed);
+    bike_verify_failures_of(v, 0, push_reason,
+                            bike_json_put(o, "failures", bike_json_array()));
+    bike_json_put_bool(o, "requirements_met", v->requirements_met);
+    bike_verify_failures_of(v, 1, push_reason,
+                            bike_json_put(o, "unmet_requirements",
+                                          bike_json_array()));
     arr = bike_json_put(o, "simulations", bike_json_array());
     for (i = 0; i < v->nsim; i++) {
         const bike_verify_sim *s = &v->sim[i];
@@ -136,6 +150,7 @@ static bike_json *verification_json(const bike_verify *v)
     for (i = 0; i < v->ngain; i++) {
         (void)bike_json_push(arr, gain_json(&v->gain[i]));
     }
+    bike_json_put(o, "nonlinear", bike_report_search_nl_json(w));
     return o;
 }
 
@@ -227,10 +242,19 @@ bike_json *bike_report_search_json(const bike_winner *w, const char *outdir)
     bike_json_put(o, "variables", variables_json(w));
     bike_json_put(o, "top", top_json(w));
     bike_json_put(o, "start_results", starts_json(w->r));
-    bike_json_put(o, "verification", verification_json(&w->v));
+    bike_json_put(o, "verification", verification_json(w));
     bike_json_put(o, "objective", objective_json(&w->sf->cfg));
     bike_json_put(o, "constraints", constraints_json(&w->sf->cfg));
     bike_json_put_bool(o, "verified", w->v.passed);
+    bike_json_put_bool(o, "requirements_met", w->v.requirements_met);
+    {
+        bike_json *a = bike_json_put(o, "unmet_constraints",
+                                     bike_json_array());
+        size_t k;
+        for (k = 0; k < w->nunmet; k++) {
+            (void)bike_json_push(a, bike_json_str(w->unmet[k]));
+        }
+    }
     bike_json_put(o, "bound_variables", bound_json(w));
     if (outdir != NULL) {
         (void)snprintf(bp, sizeof(bp), "%s/best.json", outdir);

@@ -3,6 +3,7 @@
 . "$(dirname "$0")/lib.sh"
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cp "$root/designs/benchmark.json" "$TMP/benchmark.json"
+cp "$root/designs/tms.json" "$TMP/tms.json"
 mkdir -p "$TMP/s"
 
 bad() { # bad NAME KEY JSON
@@ -93,28 +94,76 @@ elif grep -q "TODO" "$TMP/res/report.md"; then not_ok "report has no TODO" "TODO
 else ok "report has no TODO"; fi
 for t in "Verification passed" "sim_inside.png" "sim_below.png" \
     "gains_rollrate_2ms_rootlocus.png" "Chosen gain" "peak steer torque" \
-    "steers into the fall"; do
+    "steers into the fall" "### The nonlinear bicycle" "nl_inside.png" \
+    "The largest roll-rate kick it recovers from" "nl_below.png" \
+    "nl_above.png" "returns upright"; do
     grep -qF "$t" "$TMP/res/report.md" && ok "report: $t" ||
         not_ok "report: $t" "missing"
 done
+# Issue 11: the nonlinear evidence.  The winner returns upright from the
+# lab's x0 inside its range; the largest recovered kicks of winner and base
+# (the benchmark) are bracketed at the quartiles of the verified interval;
+# the files of each nonlinear response are written.
+for f in nl_inside.csv nl_inside.png nl_inside_path.png nl_below.png \
+    nl_below_path.png nl_above.png nl_above_path.png; do
+    [ -s "$TMP/res/$f" ] && ok "wrote $f" || not_ok "wrote $f" missing
+done
+if python3 - "$TMP/res/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+v = s["verification"]
+assert v["requirements_met"] is True and v["failures"] == [], v["failures"]
+n = v["nonlinear"]
+assert n["fall_roll_deg"] == 60 and "returns upright" in n["rule"]
+r = n["responses"]
+assert [x["name"] for x in r] == ["nl_inside"], r
+assert r[0]["returns_upright"] and r[0]["passed"] and not r[0]["fell"]
+assert r[0]["energy_drift"] < 1e-6 and r[0]["max_contact_residual"] < 1e-8
+assert len(n["kicks"]) == 3
+lo = s["lowest_stable_speed"]
+for k in n["kicks"]:
+    w, b = k["winner"], k["base"]
+    assert lo < k["speed"] < 6.0
+    assert w["linear_stable"] and w["largest_kick"] > 0.01
+    if not w["at_least"]:
+        assert w["smallest_not_returning"] - w["largest_kick"] <= 0.01 * w["smallest_not_returning"] + 1e-12
+    assert b is not None and b["runs"] >= 1
+# the base (the benchmark) is self-stable on [4.292, 6.024] m/s (Meijaard
+# et al. 2007 Table 2); where its linear model is not, no kick returns
+for k in n["kicks"]:
+    b = k["base"]
+    assert b["linear_stable"] == (4.292383 < k["speed"] < 6.024262), k
+    if not b["linear_stable"]:
+        assert b["largest_kick"] == 0, k
+e = {x["name"]: x for x in n["edges"]}
+assert set(e) == {"nl_below", "nl_above"}
+assert not e["nl_below"]["returns_upright"] and not e["nl_above"]["returns_upright"]
+PY
+then ok "summary.json nonlinear"; else not_ok "summary.json nonlinear" "see above"; fi
 
 # Listed speeds, a gain inside the stable range (no control needed) and
-# one that cannot be had (roll-angle feedback at 2 m/s): the failure is
-# reported, not hidden.
+# one that cannot be had (roll-angle feedback at 2 m/s): issue 16 item 16,
+# a gain the design cannot have is a requirement not met, not a failed
+# verification: exit 0, a warning naming it, "verified" true and
+# "requirements_met" false; the report says both.
 cat > "$TMP/s/plan.json" <<'JSON'
 {
   "base": "../benchmark.json",
   "variables": {"c": [0.07, 0.09]},
   "optimizer": {"starts": 1, "max_evals": 200},
   "verify": {"sim_speeds": [5.0, 2.5],
-             "gains": [["roll-rate", 5.0], ["roll-angle", 2.0]]}
+             "gains": [["roll-rate", 5.0], ["roll-angle", 2.0]],
+             "nonlinear": false}
 }
 JSON
-expect_exit "search with a verification plan" 1 "$BIKE" search \
+expect_exit "search with a verification plan" 0 "$BIKE" search \
     "$TMP/s/plan.json" --out "$TMP/plan" --json --quiet
-[ "$(json_get '["verified"]')" = "false" ] && ok "plan: not verified" ||
-    not_ok "plan: not verified" "$(json_get '["verified"]')"
-expect_err "plan: failure on stderr" "FAILED verification"
+[ "$(json_get '["verified"]')" = "true" ] && ok "plan: verified" ||
+    not_ok "plan: verified" "$(json_get '["verified"]')"
+[ "$(json_get '["requirements_met"]')" = "false" ] && ok "plan: requirements not met" ||
+    not_ok "plan: requirements not met" "$(json_get '["requirements_met"]')"
+expect_err "plan: warning on stderr" "warning: requirements not met"
+expect_err "plan: the requirement on stderr" "roll-angle feedback at 2 m/s: no gain stabilizes"
 for f in sim_5ms.png sim_2p5ms.png gains_rollangle_2ms_rootlocus.png; do
     [ -s "$TMP/plan/$f" ] && ok "plan: wrote $f" || not_ok "plan: wrote $f" missing
 done
@@ -123,7 +172,10 @@ done
 if python3 - "$TMP/plan/summary.json" <<'PY'
 import json, sys
 v = json.load(open(sys.argv[1]))["verification"]
-assert v["passed"] is False
+assert v["passed"] is True and v["failures"] == []
+assert v["requirements_met"] is False
+assert v["unmet_requirements"] == ["roll-angle feedback at 2 m/s: no gain stabilizes"]
+assert v["nonlinear"] is None
 sims = {x["name"]: x for x in v["simulations"]}
 assert sims["sim_5ms"]["expected_stable"] and sims["sim_5ms"]["agrees"]
 assert not sims["sim_2p5ms"]["expected_stable"] and sims["sim_2p5ms"]["agrees"]
@@ -133,8 +185,55 @@ ra = g["gains_rollangle_2ms"]
 assert not ra["self_stable"] and not ra["ok"] and ra["gain"] is None
 PY
 then ok "plan: summary.json"; else not_ok "plan: summary.json" "see above"; fi
-grep -qF "Verification FAILED" "$TMP/plan/report.md" && ok "plan: report says FAILED" ||
-    not_ok "plan: report says FAILED" missing
+grep -qF "**Verification passed**" "$TMP/plan/report.md" && ok "plan: report says passed" ||
+    not_ok "plan: report says passed" missing
+grep -qF "**Requirements not met**: roll-angle feedback at 2 m/s: no gain stabilizes" "$TMP/plan/report.md" &&
+    ok "plan: report names the requirement" || not_ok "plan: report names the requirement" missing
+! grep -q "nl_" "$TMP/plan/report.md" && [ ! -e "$TMP/plan/nl_5ms.png" ] &&
+    ok "plan: no nonlinear evidence when off" || not_ok "plan: no nonlinear evidence when off" "found"
+
+# A winner that fails verification (issue 11): at 6.0 m/s, just inside the
+# benchmark's capsize speed 6.024 m/s, its nonlinear bicycle does not
+# return upright from the lab's x0 (the capsize mode decays at 0.003/s):
+# exit 1, the reason on stderr and in the report.
+cat > "$TMP/s/nlfail.json" <<'JSON'
+{
+  "base": "../benchmark.json",
+  "variables": {"c": [0.08, 0.0801]},
+  "optimizer": {"starts": 1, "max_evals": 50},
+  "verify": {"sim_speeds": [6.0], "gains": []}
+}
+JSON
+expect_exit "nonlinear failure exits 1" 1 "$BIKE" search "$TMP/s/nlfail.json" \
+    --out "$TMP/nlfail" --json --quiet
+expect_err "nonlinear failure: FAILED" "FAILED verification"
+expect_err "nonlinear failure: the reason" "does not return upright from the lab's x0"
+[ "$(json_get '["verified"]')" = "false" ] && ok "nonlinear failure: not verified" ||
+    not_ok "nonlinear failure: not verified" "$(json_get '["verified"]')"
+grep -qF "Does not return upright (verification failed)" "$TMP/nlfail/report.md" &&
+    ok "nonlinear failure: report says why" || not_ok "nonlinear failure: report says why" missing
+
+# No design meets the constraints (issue 16 item 16): the two-mass-skate
+# has its rear mass behind the rear contact's mirror, x_T = (10 x 1.2 +
+# 1 x 1.02) / 11 = 1.1836 m > w = 1 m (Kooijman et al. 2011 Table S1), and
+# varying the steer axis tilt cannot move it: exit 1, the constraint named.
+cat > "$TMP/s/tms.json" <<'JSON'
+{
+  "base": "../tms.json",
+  "variables": {"lambda": [0.05, 0.2]},
+  "optimizer": {"starts": 1, "max_evals": 100}
+}
+JSON
+expect_exit "infeasible search exits 1" 1 "$BIKE" search "$TMP/s/tms.json" \
+    --out "$TMP/tms" --json --quiet
+expect_err "infeasible: names the constraint" "it fails mass_centre: x_T = 1.184 m >= w = 1 m"
+python3 -c "
+import json; d = json.load(open('$TMP/out'))
+assert d['feasible'] is False
+assert any(u.startswith('mass_centre: x_T = 1.184 m >= w = 1 m') for u in d['unmet_constraints']), d['unmet_constraints']
+" && ok "infeasible: unmet_constraints" || not_ok "infeasible: unmet_constraints" "$(head -c 300 "$TMP/out")"
+grep -qF "mass_centre: x_T = 1.184 m >= w = 1 m" "$TMP/tms/report.md" &&
+    ok "infeasible: report names it" || not_ok "infeasible: report names it" missing
 grep -qF "needs no control" "$TMP/plan/report.md" && ok "plan: report says self-stable" ||
     not_ok "plan: report says self-stable" missing
 
