@@ -21,6 +21,7 @@
 #include "bike_io.h"
 #include "bike_response.h"
 #include "bike_speeds.h"
+#include "bike_verify.h"
 
 /* The seed lab's choices: eigenvalues over 0-10 m/s at 1001 speeds,
  * roll-rate feedback at 2 m/s and roll-angle feedback at 8 m/s, 5 s
@@ -31,6 +32,13 @@
 #define BIKE_ANALYZE_RATE_SPEED 2.0
 #define BIKE_ANALYZE_ANGLE_SPEED 8.0
 #define BIKE_ANALYZE_DURATION 5.0
+/* The classic comparison of the linear and the nonlinear model, Meijaard
+ * et al. 2007 section 6 (after Basu-Mandal et al. 2007): upright, straight
+ * running at 4.6 m/s, an initial roll rate of 0.5 rad/s, 5 s, no torques,
+ * forward speed free in the nonlinear model. */
+#define BIKE_ANALYZE_CLASSIC_SPEED 4.6
+#define BIKE_ANALYZE_CLASSIC_ROLL_RATE 0.5
+#define BIKE_ANALYZE_CLASSIC_DURATION 5.0
 
 typedef struct bike_analyze_opts {
     double from, to;     /* speed range [m/s], 0 <= from < to */
@@ -100,6 +108,12 @@ typedef struct bike_analysis {
     bike_analyze_regime reg[BIKE_ANALYZE_MAX_REGIMES];
     size_t ngain;
     bike_analyze_gain gain[BIKE_ANALYZE_NGAINS];
+    /* The nonlinear Whipple bicycle (bike_verify_design: the lab's x0
+     * inside and just outside the first stable interval, the largest
+     * recovered kick at its quartiles) and the classic comparison: */
+    bike_stable_set set;     /* exact stable set over [0, inf) */
+    bike_verify nl;          /* the nonlinear evidence (owned) */
+    bike_response classic_lin, classic_nl; /* (owned) */
     /* Set by the report layer when it writes the figures: */
     char eig_plot[64];       /* "" when not drawn */
     char geom_plot[64];      /* "" when not drawn */

@@ -149,6 +149,7 @@ typedef struct bike_verify {
     bike_verify_nl nl[BIKE_VERIFY_MAX];
     size_t nkick;
     bike_verify_kick kick[BIKE_VERIFY_MAX_KICKS];
+    int have_base;      /* the kicks compare with a base design */
     size_t nedge;       /* below and above the range */
     bike_verify_nl edge[2];
     int passed;         /* every verification check passed */
@@ -162,6 +163,14 @@ int bike_verify_run(const bike_search_file *sf, const bike_search_eval *ev,
                     const bike_params *p, const bike_model *m,
                     const bike_stable_set *set, bike_verify *v,
                     bike_err *err);
+
+/* The same evidence for one design on its own (`analyze`): the default
+ * plan (a linear response inside its first stable interval and just
+ * below it, the nonlinear bicycle there, the kicks at the quartiles of
+ * the interval, just below and above it), no gains, no base design. */
+int bike_verify_design(const bike_params *p, const bike_model *m,
+                       const bike_stable_set *set, bike_verify *v,
+                       bike_err *err);
 
 void bike_verify_free(bike_verify *v);
 

@@ -25,7 +25,7 @@
 #include "bike_io.h"
 #include "bike_io_json.h"
 #include "bike_sim.h"
-#include "bike_winner.h"
+#include "bike_verify.h"
 
 /* The top view of r's contact paths; title and subtitle on top. */
 int bike_report_path_plot(bike_out *out, const char *name, const char *title,
@@ -39,23 +39,25 @@ int bike_report_overlay_plot(bike_out *out, const char *name,
                              const bike_sim_result *lin, double v,
                              const bike_sim_result *nl, bike_err *err);
 
-/* ---- the search's nonlinear verification (report_search_nl.c) -------- */
+/* ---- the nonlinear evidence of a design (report_search_nl.c) ------- */
 
-/* The files of w->v's nonlinear evidence: for each nonlinear response
- * (nl_inside, nl_<v>ms, nl_below, nl_above) NAME.csv (its rows),
- * NAME.png/.svg (the overlay with the linear response) and
- * NAME_path.png/.svg (the contact paths).  Nothing without evidence. */
-int bike_report_search_nl_files(bike_out *out, const bike_winner *w,
-                                bike_err *err);
+/* The files of v's nonlinear evidence (bike_verify.h; design names the
+ * design in the titles): for each nonlinear response (nl_inside,
+ * nl_<v>ms, nl_below, nl_above) NAME.csv (its rows), NAME.png/.svg (the
+ * overlay with the linear response) and NAME_path.png/.svg (the contact
+ * paths).  Nothing without evidence. */
+int bike_report_nl_files(bike_out *out, const bike_verify *v,
+                         const char *design, bike_err *err);
 
 /* The report's section on it: the rule, each response read by it, the
- * largest recovered kicks of winner and base side by side, and what
- * happens just below and above the stable range.  Nothing without
- * evidence. */
-void bike_report_search_nl_section(bike_doc *d, const bike_winner *w);
+ * largest recovered kicks (of the design and, unless base is NULL, the
+ * base design side by side), and what happens just below and above the
+ * stable range.  Nothing without evidence. */
+void bike_report_nl_section(bike_doc *d, const bike_verify *v,
+                            const char *design, const char *base);
 
 /* Its summary.json object (null without evidence). */
-bike_json *bike_report_search_nl_json(const bike_winner *w);
+bike_json *bike_report_nl_json(const bike_verify *v);
 
 /* The rule of bike_nonlinear.h in one sentence (documents, JSON). */
 const char *bike_report_nl_rule(char *buf, size_t cap);

@@ -194,6 +194,28 @@ static int regimes(bike_analysis *a, const bike_model *m, bike_err *err)
     return st;
 }
 
+/* Meijaard et al. 2007 section 6: the linear and the nonlinear bicycle
+ * from upright at 4.6 m/s with a 0.5 rad/s roll rate for 5 s. */
+static int classic(bike_analysis *a, const bike_model *m, bike_err *err)
+{
+    bike_sim_opts o;
+    int st;
+
+    bike_sim_defaults(&o);
+    o.speed = BIKE_ANALYZE_CLASSIC_SPEED;
+    o.duration = BIKE_ANALYZE_CLASSIC_DURATION;
+    o.x0[0] = 0.0;
+    o.x0[1] = 0.0;
+    o.x0[2] = BIKE_ANALYZE_CLASSIC_ROLL_RATE;
+    o.x0[3] = 0.0;
+    st = bike_response_run(m, &o, &a->classic_lin, err);
+    if (st == BIKE_OK) {
+        st = bike_response_run_nonlinear(m, &a->d.p, 0, 0.0, 0.0, &o,
+                                         &a->classic_nl, err);
+    }
+    return st;
+}
+
 int bike_analyze_run(const bike_design *d, const char *path,
                      const bike_model *m, const bike_analyze_opts *o,
                      bike_analysis *a, bike_err *err)
@@ -231,6 +253,15 @@ int bike_analyze_run(const bike_design *d, const char *path,
         st = gain_at(a, m, BIKE_RLOCUS_ROLL_ANGLE, o->angle_speed,
                      &a->gain[a->ngain++], err);
     }
+    if (st == BIKE_OK) {
+        st = bike_eig_stable_exact(m, 0.0, HUGE_VAL, &a->set, err);
+    }
+    if (st == BIKE_OK) {
+        st = bike_verify_design(&a->d.p, m, &a->set, &a->nl, err);
+    }
+    if (st == BIKE_OK) {
+        st = classic(a, m, err);
+    }
     return st;
 }
 
@@ -250,6 +281,9 @@ void bike_analyze_free(bike_analysis *a)
     for (i = 0; i < a->ngain; i++) {
         bike_gain_free(&a->gain[i].g);
     }
+    bike_verify_free(&a->nl);
+    bike_response_free(&a->classic_lin);
+    bike_response_free(&a->classic_nl);
 }
 
 /* ---- readings ---------------------------------------------------------- */

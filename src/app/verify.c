@@ -6,6 +6,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* Whether v lies strictly inside an interval of s. */
@@ -77,7 +78,7 @@ static double verified_top(const bike_search_file *sf, const bike_verify *vf)
 {
     double top = fmin(vf->hi, sf->cfg.cruise_speed);
 
-    if (!(top > vf->lo)) {
+    if (!(top > vf->lo) || !isfinite(top)) {
         top = isfinite(vf->hi) ? vf->hi
                                : BIKE_VERIFY_INSIDE_UNBOUNDED_FACTOR * vf->lo;
     }
@@ -255,8 +256,9 @@ static double above_duration(const bike_model *m, double v)
 }
 
 static int verify_nonlinear(const bike_search_file *sf, const bike_params *p,
-                            const bike_model *m, const bike_stable_set *set,
-                            bike_verify *vf, bike_err *err)
+                            const bike_params *base, const bike_model *m,
+                            const bike_stable_set *set, bike_verify *vf,
+                            bike_err *err)
 {
     double kspeed[BIKE_VERIFY_MAX_KICKS];
     size_t i, nk = 0;
@@ -293,15 +295,16 @@ static int verify_nonlinear(const bike_search_file *sf, const bike_params *p,
                                       (double)(BIKE_VERIFY_MAX_KICKS + 1);
         }
     }
-    base_ok = (bike_params_check(&sf->base.p, NULL) == BIKE_OK) &&
-              (bike_model_from_params(&sf->base.p, &mb, NULL) == BIKE_OK);
+    vf->have_base = (base != NULL);
+    base_ok = (base != NULL) && (bike_params_check(base, NULL) == BIKE_OK) &&
+              (bike_model_from_params(base, &mb, NULL) == BIKE_OK);
     for (i = 0; (i < nk) && (st == BIKE_OK); i++) {
         bike_verify_kick *k = &vf->kick[vf->nkick++];
         k->speed = kspeed[i];
         st = bike_nl_kick_run(m, p, kspeed[i], &k->winner, err);
         if ((st == BIKE_OK) && base_ok) {
             bike_err e2;
-            k->have_base = (bike_nl_kick_run(&mb, &sf->base.p, kspeed[i],
+            k->have_base = (bike_nl_kick_run(&mb, base, kspeed[i],
                                              &k->base, &e2) == BIKE_OK);
         }
     }
@@ -322,6 +325,8 @@ static int verify_nonlinear(const bike_search_file *sf, const bike_params *p,
     }
     return st;
 }
+
+static void verdict(bike_verify *vf);
 
 int bike_check_kind_verifies(bike_check_kind k)
 {
@@ -351,11 +356,49 @@ int bike_verify_run(const bike_search_file *sf, const bike_search_eval *ev,
         st = verify_gain(&sf->gains[i], m, set, vf, err);
     }
     if ((st == BIKE_OK) && !sf->no_nonlinear) {
-        st = verify_nonlinear(sf, p, m, set, vf, err);
+        st = verify_nonlinear(sf, p, &sf->base.p, m, set, vf, err);
     }
     if (st != BIKE_OK) {
         return st;
     }
+    verdict(vf);
+    return BIKE_OK;
+}
+
+int bike_verify_design(const bike_params *p, const bike_model *m,
+                       const bike_stable_set *set, bike_verify *vf,
+                       bike_err *err)
+{
+    bike_search_file *sf = calloc(1, sizeof(*sf));
+    int st;
+
+    memset(vf, 0, sizeof(*vf));
+    if (sf == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "out of memory");
+    }
+    /* The default plan, no gains, the interval's own top. */
+    sf->cfg.cruise_speed = HUGE_VAL;
+    if (set->n > 0) {
+        vf->have_range = 1;
+        vf->lo = set->iv[0].lo;
+        vf->hi = set->iv[0].hi;
+    }
+    st = verify_sims(sf, m, set, vf, err);
+    if (st == BIKE_OK) {
+        st = verify_nonlinear(sf, p, NULL, m, set, vf, err);
+    }
+    free(sf);
+    if (st == BIKE_OK) {
+        verdict(vf);
+    }
+    return st;
+}
+
+/* The verdict of vf from its checks. */
+static void verdict(bike_verify *vf)
+{
+    size_t i;
+
     check_set(&vf->range, BIKE_CHECK_RANGE, vf->have_range || (vf->nsim > 0));
     if (!vf->range.passed) {
         (void)snprintf(vf->range.reason, sizeof(vf->range.reason),
@@ -371,7 +414,6 @@ int bike_verify_run(const bike_search_file *sf, const bike_search_eval *ev,
             vf->requirements_met = vf->requirements_met && ok;
         }
     }
-    return BIKE_OK;
 }
 
 void bike_verify_free(bike_verify *vf)

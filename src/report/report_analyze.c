@@ -6,8 +6,10 @@
 #include "bike_numeric.h"
 #include "bike_params.h"
 #include "bike_report.h"
+#include "bike_report_nonlinear.h"
 #include "bike_report_response.h"
 #include "bike_report_rlocus.h"
+#include "bike_report_sim.h"
 #include "bike_text.h"
 
 #include <math.h>
@@ -68,6 +70,39 @@ static int gain_files(bike_out *out, const bike_analysis *a,
                                       g->meas.failed, &g->g.sim, err);
 }
 
+/* The classic comparison (Meijaard et al. 2007 section 6): classic.csv
+ * (the nonlinear rows), classic.png (overlay), classic_path.png. */
+static int classic_files(bike_out *out, const bike_analysis *a,
+                         bike_err *err)
+{
+    char title[256], sub[256];
+    int st;
+
+    st = bike_report_sim_csv(out, "classic.csv", &a->classic_nl.run, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    (void)snprintf(title, sizeof(title),
+                   "Linear and nonlinear response: %s, v0 = %g m/s",
+                   a->d.name, BIKE_ANALYZE_CLASSIC_SPEED);
+    (void)snprintf(sub, sizeof(sub),
+                   "Meijaard et al. 2007 sec. 6: upright, roll rate %g "
+                   "rad/s, no torques",
+                   BIKE_ANALYZE_CLASSIC_ROLL_RATE);
+    st = bike_report_overlay_plot(out, "classic", title, sub,
+                                  &a->classic_lin.run,
+                                  BIKE_ANALYZE_CLASSIC_SPEED,
+                                  &a->classic_nl.run, err);
+    if (st == BIKE_OK) {
+        (void)snprintf(title, sizeof(title),
+                       "Contact paths seen from above: %s, v0 = %g m/s",
+                       a->d.name, BIKE_ANALYZE_CLASSIC_SPEED);
+        st = bike_report_path_plot(out, "classic_path", title, sub,
+                                   &a->classic_nl.run, err);
+    }
+    return st;
+}
+
 int bike_report_analyze_files(bike_out *out, bike_analysis *a, bike_err *err)
 {
     bike_err gerr;
@@ -85,6 +120,12 @@ int bike_report_analyze_files(bike_out *out, bike_analysis *a, bike_err *err)
     }
     for (i = 0; (i < a->ngain) && (st == BIKE_OK); i++) {
         st = gain_files(out, a, &a->gain[i], err);
+    }
+    if (st == BIKE_OK) {
+        st = bike_report_nl_files(out, &a->nl, a->d.name, err);
+    }
+    if (st == BIKE_OK) {
+        st = classic_files(out, a, err);
     }
     if (st != BIKE_OK) {
         return st;
@@ -474,6 +515,87 @@ static void intro(bike_doc *d, const bike_analysis *a)
     bike_doc_printf(p, ".");
 }
 
+/* The largest |roll| of r and the largest |linear - nonlinear| roll
+ * difference over the rows both runs share (the same output times). */
+static void classic_diff(const bike_analysis *a, double *peak_lin,
+                         double *peak_nl, double *diff)
+{
+    const bike_sim_result *l = &a->classic_lin.run, *n = &a->classic_nl.run;
+    size_t i, k = (l->n < n->n) ? l->n : n->n;
+
+    *peak_lin = 0.0;
+    *peak_nl = 0.0;
+    *diff = 0.0;
+    for (i = 0; i < l->n; i++) {
+        *peak_lin = fmax(*peak_lin, fabs(l->x[4 * i]));
+    }
+    for (i = 0; i < n->n; i++) {
+        *peak_nl = fmax(*peak_nl, fabs(n->x[4 * i]));
+    }
+    for (i = 0; i < k; i++) {
+        if (fabs(l->t[i] - n->t[i]) > 1e-9 * fmax(1.0, n->t[i])) {
+            *diff = nan("");
+            return;
+        }
+        *diff = fmax(*diff, fabs(l->x[4 * i] - n->x[4 * i]));
+    }
+}
+
+/* Beyond the linear model: the classic comparison and the nonlinear
+ * evidence (bike_report_nonlinear.h). */
+static void nonlinear_section(bike_doc *d, const bike_analysis *a)
+{
+    const bike_response *nl = &a->classic_nl, *lin = &a->classic_lin;
+    bike_doc_inline *p;
+    double pl, pn, diff;
+
+    bike_doc_heading(d, 2, "Beyond the linear model");
+    bike_doc_heading(d, 3, "Linear and nonlinear, Meijaard et al. 2007 "
+                           "section 6");
+    bike_doc_figure(d, "classic", "Linear and nonlinear response at 4.6 m/s",
+                    NULL);
+    classic_diff(a, &pl, &pn, &diff);
+    p = bike_doc_para(d);
+    bike_doc_printf(p, "The case of Meijaard et al. 2007 section 6: from "
+                       "upright, straight running at %g m/s with a roll "
+                       "rate of %g rad/s, no torques, %g s; the linear "
+                       "model at the constant speed (dashed), the "
+                       "nonlinear Whipple bicycle with its forward speed "
+                       "free (solid).  ",
+                    BIKE_ANALYZE_CLASSIC_SPEED, BIKE_ANALYZE_CLASSIC_ROLL_RATE,
+                    BIKE_ANALYZE_CLASSIC_DURATION);
+    if (nl->fell) {
+        bike_doc_printf(p, "The nonlinear bicycle falls over at t = %.3g s; "
+                           "the linear model's roll peaks at %.3g deg.",
+                        nl->fall_time, pl * 180.0 / BIKE_PI);
+    } else {
+        bike_doc_printf(p, "Peak |roll| %.3g deg linear, %.3g deg "
+                           "nonlinear",
+                        pl * 180.0 / BIKE_PI, pn * 180.0 / BIKE_PI);
+        if (isfinite(diff)) {
+            bike_doc_printf(p, "; they differ by at most %.3g deg (%.2g%% "
+                               "of the peak)",
+                            diff * 180.0 / BIKE_PI,
+                            (pn > 0.0) ? 100.0 * diff / pn : 0.0);
+        }
+        bike_doc_printf(p, ".  The linear model %s; its slowest mode "
+                           "%+.4f 1/s.",
+                        lin->decays ? "decays" : "does not decay",
+                        lin->max_re);
+    }
+    bike_doc_printf(p, "  The forward speed of the nonlinear bicycle stays "
+                       "between %.4f and %.4f m/s (it changes as energy "
+                       "moves between the forward motion and the lean); "
+                       "energy drift %.2g, front contact residual %.2g m (",
+                    nl->speed_min, nl->speed_max, nl->energy_drift,
+                    nl->max_residual);
+    bike_doc_code(p, "classic.csv");
+    bike_doc_printf(p, ", the contact paths from above: ");
+    bike_doc_code(p, "classic_path.png");
+    bike_doc_printf(p, ").");
+    bike_report_nl_section(d, &a->nl, a->d.name, NULL);
+}
+
 bike_doc *bike_report_analyze_doc(const bike_analysis *a)
 {
     bike_doc *d = bike_doc_new(a->d.name);
@@ -512,6 +634,7 @@ bike_doc *bike_report_analyze_doc(const bike_analysis *a)
             gain_section(d, &a->gain[i]);
         }
     }
+    nonlinear_section(d, a);
     bike_doc_heading(d, 2, "Geometry");
     if (a->geom_plot[0] != '\0') {
         bike_doc_figure(d, a->geom_plot, "geometry", NULL);
@@ -596,6 +719,31 @@ static bike_json *gains_json(const bike_analysis *a)
     return arr;
 }
 
+/* The classic comparison in summary.json. */
+static bike_json *classic_json(const bike_analysis *a)
+{
+    const bike_response *nl = &a->classic_nl;
+    bike_json *o = bike_json_object();
+    double pl, pn, diff;
+
+    classic_diff(a, &pl, &pn, &diff);
+    bike_json_put_num(o, "speed", BIKE_ANALYZE_CLASSIC_SPEED);
+    bike_json_put_num(o, "roll_rate", BIKE_ANALYZE_CLASSIC_ROLL_RATE);
+    bike_json_put_num(o, "duration", BIKE_ANALYZE_CLASSIC_DURATION);
+    bike_json_put_bool(o, "fell", nl->fell);
+    bike_json_put_num(o, "peak_roll_linear", pl);
+    bike_json_put_num(o, "peak_roll_nonlinear", pn);
+    bike_json_put_num(o, "max_roll_difference", diff);
+    bike_json_put(o, "speed_range",
+                  bike_json_nums((const double[]){nl->speed_min,
+                                                  nl->speed_max},
+                                 2));
+    bike_json_put_num(o, "energy_drift", nl->energy_drift);
+    bike_json_put_num(o, "max_contact_residual", nl->max_residual);
+    bike_json_put_str(o, "plot", "classic");
+    return o;
+}
+
 bike_json *bike_report_analyze_json(const bike_analysis *a,
                                     const char *outdir)
 {
@@ -633,6 +781,12 @@ bike_json *bike_report_analyze_json(const bike_analysis *a,
         bike_json_put_str(r, "plot", g->plot);
     }
     bike_json_put(o, "gains", gains_json(a));
+    bike_json_put(o, "classic", classic_json(a));
+    bike_json_put(o, "nonlinear", bike_report_nl_json(&a->nl));
+    bike_json_put_bool(o, "nonlinear_returns_upright",
+                       a->nl.nonlinear &&
+                           bike_verify_kind_passed(&a->nl,
+                                                   BIKE_CHECK_NONLINEAR));
     if (a->geom_error[0] != '\0') {
         char msg[BIKE_ERR_MSG + 32];
         (void)snprintf(msg, sizeof(msg), "- Geometry drawing: %s.\n",

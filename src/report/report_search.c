@@ -69,7 +69,7 @@ static int verification_files(bike_out *out, const bike_winner *w,
         }
     }
     if (st == BIKE_OK) {
-        st = bike_report_search_nl_files(out, w, err);
+        st = bike_report_nl_files(out, &w->v, w->best.name, err);
     }
     return st;
 }
@@ -540,7 +540,7 @@ static void verification(bike_doc *d, const bike_winner *w)
     for (i = 0; i < v->ngain; i++) {
         gain_section(d, &v->gain[i], &w->best_set);
     }
-    bike_report_search_nl_section(d, w);
+    bike_report_nl_section(d, &w->v, w->best.name, w->sf->base.name);
 }
 
 bike_doc *bike_report_search_doc(const bike_winner *w)

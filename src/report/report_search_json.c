@@ -150,7 +150,7 @@ static bike_json *verification_json(const bike_winner *w)
     for (i = 0; i < v->ngain; i++) {
         (void)bike_json_push(arr, gain_json(&v->gain[i]));
     }
-    bike_json_put(o, "nonlinear", bike_report_search_nl_json(w));
+    bike_json_put(o, "nonlinear", bike_report_nl_json(&w->v));
     return o;
 }
 

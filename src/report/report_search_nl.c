@@ -31,7 +31,7 @@ const char *bike_report_nl_rule(char *buf, size_t cap)
 
 /* ---- files -------------------------------------------------------------- */
 
-static int nl_files(bike_out *out, const bike_winner *w,
+static int nl_files(bike_out *out, const char *design,
                     const bike_verify_nl *n, bike_err *err)
 {
     char name[96], title[256], sub[256];
@@ -44,7 +44,7 @@ static int nl_files(bike_out *out, const bike_winner *w,
     }
     (void)snprintf(title, sizeof(title),
                    "Linear and nonlinear response: %s, v0 = %.4g m/s",
-                   w->best.name, n->speed);
+                   design, n->speed);
     (void)snprintf(sub, sizeof(sub),
                    "%s; from x0 = [5 deg, -2 deg, 0, 0]", n->role);
     st = bike_report_overlay_plot(out, n->name, title, sub, &n->lin.run,
@@ -53,24 +53,23 @@ static int nl_files(bike_out *out, const bike_winner *w,
         (void)snprintf(name, sizeof(name), "%s_path", n->name);
         (void)snprintf(title, sizeof(title),
                        "Contact paths seen from above: %s, v0 = %.4g m/s",
-                       w->best.name, n->speed);
+                       design, n->speed);
         st = bike_report_path_plot(out, name, title, sub, &n->nl.run, err);
     }
     return st;
 }
 
-int bike_report_search_nl_files(bike_out *out, const bike_winner *w,
-                                bike_err *err)
+int bike_report_nl_files(bike_out *out, const bike_verify *v,
+                         const char *design, bike_err *err)
 {
-    const bike_verify *v = &w->v;
     size_t i;
     int st = BIKE_OK;
 
     for (i = 0; (i < v->nnl) && (st == BIKE_OK); i++) {
-        st = nl_files(out, w, &v->nl[i], err);
+        st = nl_files(out, design, &v->nl[i], err);
     }
     for (i = 0; (i < v->nedge) && (st == BIKE_OK); i++) {
-        st = nl_files(out, w, &v->edge[i], err);
+        st = nl_files(out, design, &v->edge[i], err);
     }
     return st;
 }
@@ -171,9 +170,9 @@ static void kick_cell(bike_doc_table *t, const bike_nl_kick *k)
                                                  : "does not return"));
 }
 
-static void kicks_table(bike_doc *d, const bike_winner *w)
+static void kicks_table(bike_doc *d, const bike_verify *v,
+                        const char *design, const char *base)
 {
-    const bike_verify *v = &w->v;
     bike_doc_table *t;
     bike_doc_inline *p;
     size_t i;
@@ -187,23 +186,35 @@ static void kicks_table(bike_doc *d, const bike_winner *w)
                        "that does not (within %g%%; the kicks tried are "
                        "%g rad/s, then %g rad/s doubled up to %g rad/s).  "
                        "In brackets the smallest kick that did not return "
-                       "and what it did.  Winner (",
+                       "and what it did.  ",
                     100.0 * BIKE_NL_KICK_RTOL, BIKE_NL_KICK_MIN,
                     BIKE_NL_KICK_FIRST, BIKE_NL_KICK_MAX);
-    bike_doc_code(p, "%s", w->best.name);
-    bike_doc_printf(p, ") and base design (");
-    bike_doc_code(p, "%s", w->sf->base.name);
-    bike_doc_printf(p, ") at the same speeds.");
-    t = bike_doc_table_head(d, NULL, "speed [m/s]",
-                            "winner: largest kick [rad/s]",
-                            "base: largest kick [rad/s]", "run [s]",
-                            (const char *)NULL);
+    if (base == NULL) {
+        bike_doc_printf(p, "The design ");
+        bike_doc_code(p, "%s", design);
+        bike_doc_printf(p, " at the quartiles of its stable interval.");
+        t = bike_doc_table_head(d, NULL, "speed [m/s]",
+                                "largest kick [rad/s]", "run [s]",
+                                (const char *)NULL);
+    } else {
+        bike_doc_printf(p, "Winner (");
+        bike_doc_code(p, "%s", design);
+        bike_doc_printf(p, ") and base design (");
+        bike_doc_code(p, "%s", base);
+        bike_doc_printf(p, ") at the same speeds.");
+        t = bike_doc_table_head(d, NULL, "speed [m/s]",
+                                "winner: largest kick [rad/s]",
+                                "base: largest kick [rad/s]", "run [s]",
+                                (const char *)NULL);
+    }
     for (i = 0; i < v->nkick; i++) {
         const bike_verify_kick *k = &v->kick[i];
         bike_doc_row(t);
         bike_doc_cellf(t, "%.4f", k->speed);
         kick_cell(t, &k->winner);
-        if (k->have_base) {
+        if (base == NULL) {
+            /* one design: no base column */
+        } else if (k->have_base) {
             kick_cell(t, &k->base);
         } else {
             bike_doc_cellf(t, "not simulated (the base design cannot be "
@@ -248,9 +259,9 @@ static void edge_para(bike_doc *d, const bike_verify_nl *n)
                     n->nl.speed_max);
 }
 
-void bike_report_search_nl_section(bike_doc *d, const bike_winner *w)
+void bike_report_nl_section(bike_doc *d, const bike_verify *v,
+                            const char *design, const char *base)
 {
-    const bike_verify *v = &w->v;
     bike_doc_inline *p;
     char rule[640];
     size_t i;
@@ -263,7 +274,7 @@ void bike_report_search_nl_section(bike_doc *d, const bike_winner *w)
     bike_doc_printf(p, "The same design as the nonlinear Whipple-Carvallo "
                        "bicycle (knife-edge wheels rolling on level ground, "
                        "Kane's equations; README: \"The nonlinear "
-                       "model\"), which the eigenvalues that chose it do "
+                       "model\"), which the linear eigenvalues do "
                        "not know.  The rule: %s.",
                     bike_report_nl_rule(rule, sizeof(rule)));
     if (v->nnl == 0) {
@@ -275,7 +286,7 @@ void bike_report_search_nl_section(bike_doc *d, const bike_winner *w)
         nl_para(d, &v->nl[i], 1);
     }
     if (v->nkick > 0) {
-        kicks_table(d, w);
+        kicks_table(d, v, design, base);
     }
     for (i = 0; i < v->nedge; i++) {
         edge_para(d, &v->edge[i]);
@@ -322,9 +333,8 @@ static bike_json *kick_json(const bike_nl_kick *k)
     return o;
 }
 
-bike_json *bike_report_search_nl_json(const bike_winner *w)
+bike_json *bike_report_nl_json(const bike_verify *v)
 {
-    const bike_verify *v = &w->v;
     bike_json *o, *a;
     char rule[640];
     size_t i;
@@ -347,7 +357,7 @@ bike_json *bike_report_search_nl_json(const bike_winner *w)
         bike_json *k = bike_json_push(a, bike_json_object());
         bike_json_put_num(k, "speed", v->kick[i].speed);
         bike_json_put(k, "winner", kick_json(&v->kick[i].winner));
-        bike_json_put(k, "base", v->kick[i].have_base
+        bike_json_put(k, "base", (v->have_base && v->kick[i].have_base)
                                      ? kick_json(&v->kick[i].base)
                                      : bike_json_null());
     }

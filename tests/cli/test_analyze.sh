@@ -130,6 +130,44 @@ assert abs(m[3]["re"] + 14.078390) < 1e-5, m[3]
 assert abs(m[0]["frequency_hz"] - 4.464868 / (2 * 3.141592653589793)) < 1e-5
 PY
 
+# Issue 11 item 6: the classic comparison of Meijaard et al. 2007 section 6
+# (upright at 4.6 m/s, roll rate 0.5 rad/s, 5 s): inside the stable range
+# the lean dies out and the forward speed changes only a little (a
+# published re-plot of their Fig. 5 uses a speed axis of about 4.55 to 4.7
+# m/s); no torques, so energy is conserved and the front wheel stays on
+# the ground.  And item 5: the nonlinear evidence of the design on its own.
+for f in classic.png classic.csv classic_path.png nl_inside.png nl_below.png nl_above.png; do
+    [ -s "$TMP/res/$f" ] && ok "analyze_file_$f" || not_ok "analyze_file_$f" "missing"
+done
+for t in "### Linear and nonlinear, Meijaard et al. 2007 section 6" "](classic.png)" \
+    "### The nonlinear bicycle" "The largest roll-rate kick it recovers from" \
+    "just above the upper end of the stable range"; do
+    grep -qF "$t" "$TMP/res/report.md" && ok "analyze_md: $t" || not_ok "analyze_md: $t" missing
+done
+python3 - "$TMP/res/summary.json" <<'PY' && ok analyze_classic_json || not_ok analyze_classic_json "see above"
+import json, sys
+a = json.load(open(sys.argv[1]))
+c = a["classic"]
+assert c["speed"] == 4.6 and c["roll_rate"] == 0.5 and not c["fell"], c
+lo, hi = c["speed_range"]
+assert 4.55 <= lo <= 4.6 + 1e-12 and 4.6 < hi <= 4.7, c["speed_range"]
+assert c["energy_drift"] < 1e-8 and c["max_contact_residual"] < 1e-10, c
+# same physics to first order: peaks within 10%, curves within a fifth
+assert abs(c["peak_roll_linear"] - c["peak_roll_nonlinear"]) < 0.1 * c["peak_roll_linear"]
+assert c["max_roll_difference"] < 0.2 * c["peak_roll_nonlinear"], c
+n = a["nonlinear"]
+assert a["nonlinear_returns_upright"] is True
+assert [r["name"] for r in n["responses"]] == ["nl_inside"] and n["responses"][0]["returns_upright"]
+assert len(n["kicks"]) == 3 and all(k["base"] is None for k in n["kicks"]), n["kicks"]
+lo, hi = a["stable_intervals"][0]
+for k in n["kicks"]:
+    w = k["winner"]
+    assert lo < k["speed"] < hi and w["linear_stable"] and 0.01 < w["largest_kick"] < 8
+    assert w["smallest_not_returning"] > w["largest_kick"]
+e = {x["name"]: x for x in n["edges"]}
+assert not e["nl_below"]["returns_upright"] and e["nl_above"]["fell"], e
+PY
+
 for f in report.md summary.json eigenvalues.png eigenvalues.csv geometry.png; do
     [ -s "$TMP/res/$f" ] && ok "analyze_file_$f" || not_ok "analyze_file_$f" "missing"
 done
