@@ -289,8 +289,8 @@ static int check_nonlinear(const sim_args *a, const bike_design *d)
     }
     if (bike_sim_whipple_start(&ws, &a->o, x, &err) != BIKE_OK) {
         /* err: "x0: the nonlinear model cannot start there: ..." */
-        bike_cli_error("sim", "--x0 %g,%g,%g,%g: %s", a->x0deg[0],
-                       a->x0deg[1], a->x0deg[2], a->x0deg[3],
+        bike_cli_error("sim", "%s: --x0 %g,%g,%g,%g: %s", a->path,
+                       a->x0deg[0], a->x0deg[1], a->x0deg[2], a->x0deg[3],
                        (strncmp(err.msg, "x0: ", 4) == 0) ? err.msg + 4
                                                           : err.msg);
         return BIKE_EXIT_USAGE;

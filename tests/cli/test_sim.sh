@@ -196,7 +196,7 @@ bad no-file "no design file" --speed 5
 bad model "--model: needs linear or nonlinear" "$D" --speed 5 --model exact
 bad hold-linear "--hold-speed needs --model nonlinear" "$D" --speed 5 --hold-speed
 bad nl-roll "--x0 95,0,0,0: the nonlinear model cannot start there: roll 95 deg" "$D" --speed 5 --model nonlinear --x0 95,0,0,0
-bad nl-steer "front wheel cannot touch the ground" "$D" --speed 5 --model nonlinear --x0 80,90,0,0
+bad nl-steer "$D: --x0 80,90,0,0: the nonlinear model cannot start there: roll 80 deg, steer 90 deg: no contact, the front wheel cannot touch the ground" "$D" --speed 5 --model nonlinear --x0 80,90,0,0
 bad nl-x0-nan "--x0" "$D" --speed 5 --model nonlinear --x0 nan,0,0,0
 bad missing-file "nope.json" "$TMP/nope.json" --speed 5
 printf '{"w": 1.02}' > "$TMP/broken.json"
