@@ -8,7 +8,10 @@
  * by bike_sim_run.  The nonlinear run goes through the same driver
  * (bike_sim_integrate of the model as a system, src/core/sim_whipple.c,
  * with its outputs: solved pitch, energies, contact points), as `sim
- * --model nonlinear` does.  Each figure is the best of BATCHES
+ * --model nonlinear` does.  And the search's largest recovered roll-rate
+ * kick at one speed (bike_nl_kick_run, src/app/nonlinear.c: doubling
+ * then bisection, each run as long as the rule asks) of the benchmark at
+ * KICK_SPEED m/s, inside its stable range.  Each figure is the best of BATCHES
  * batches of at least MIN_SECONDS each (clock_gettime, CLOCK_MONOTONIC),
  * one thread. */
 #define _POSIX_C_SOURCE 200809L
@@ -18,6 +21,7 @@
 #include <time.h>
 
 #include "bike_model.h"
+#include "bike_nonlinear.h"
 #include "bike_params.h"
 #include "bike_sim.h"
 #include "bike_sim_whipple.h"
@@ -26,6 +30,8 @@
 static const double MIN_SECONDS = 0.2;
 static const int BATCHES = 5;
 static const double TARGET_RUN = 10e-3; /* [s], issue 11 */
+static const double TARGET_KICK = 0.5;  /* [s], issue 11 */
+static const double KICK_SPEED = 5.0;   /* [m/s] */
 static volatile double sink;
 
 typedef struct ctx {
@@ -35,6 +41,8 @@ typedef struct ctx {
     bike_sim_whipple ws;       /* the model as a system */
     bike_sim_system sys;
     size_t rows;               /* of the last nonlinear run */
+    bike_params p;
+    bike_nl_kick kick;         /* of the last bisection */
 } ctx;
 
 typedef void (*job)(ctx *c);
@@ -102,6 +110,14 @@ static void job_run_linear(ctx *c)
     bike_sim_result_free(&r);
 }
 
+static void job_kick(ctx *c)
+{
+    bike_err err;
+
+    (void)bike_nl_kick_run(&c->m, &c->p, KICK_SPEED, &c->kick, &err);
+    sink += c->kick.largest;
+}
+
 /* Seconds per call: the best batch. */
 static double timeit(ctx *c, job f)
 {
@@ -132,9 +148,10 @@ int main(void)
     static ctx c;
     bike_params p;
     bike_err err;
-    double t_rhs, t_eval, t_lin, t_nl, t_lin_run;
+    double t_rhs, t_eval, t_lin, t_nl, t_lin_run, t_kick;
 
     bike_params_benchmark(&p);
+    c.p = p;
     if ((bike_whipple_init(&c.w, &p, &err) != BIKE_OK) ||
         (bike_model_from_params(&p, &c.m, &err) != BIKE_OK) ||
         (bike_sim_whipple_system(&p, 0, &c.ws, &c.sys, &err) != BIKE_OK)) {
@@ -157,6 +174,7 @@ int main(void)
     t_lin = timeit(&c, job_linearize);
     t_nl = timeit(&c, job_run_nonlinear);
     t_lin_run = timeit(&c, job_run_linear);
+    t_kick = timeit(&c, job_kick);
 
     printf("\nbikedesign bench: nonlinear Whipple bicycle (src/core/"
            "whipple.c), benchmark bicycle\n");
@@ -178,5 +196,11 @@ int main(void)
            1e3 * t_lin_run);
     printf("target (issue 11): nonlinear 5 s run < %.0f ms: %s\n",
            1e3 * TARGET_RUN, (t_nl < TARGET_RUN) ? "met" : "NOT met");
+    printf("largest recovered roll-rate kick at %g m/s (bike_nl_kick_run: "
+           "%zu runs of %.3g s, bracket [%.4g, %.4g] rad/s): %8.1f ms\n",
+           KICK_SPEED, c.kick.runs, c.kick.duration, c.kick.largest,
+           c.kick.smallest_not, 1e3 * t_kick);
+    printf("target (issue 11): kick bisection at one speed < %.1f s: %s\n",
+           TARGET_KICK, (t_kick < TARGET_KICK) ? "met" : "NOT met");
     return (sink == 12345.678) ? 2 : 0;
 }
