@@ -29,7 +29,12 @@ static const char ABOUT[] =
     "roll-steer phase read from the eigenvalues and\neigenvectors, "
     "steer-torque feedback gains from the root locus\n(roll rate at "
     "--rate-speed, roll angle at --angle-speed) with\nclosed-loop "
-    "simulations, the geometry drawing, and report.md.";
+    "simulations, the geometry drawing, and report.md.\nBeyond the "
+    "linear model: the nonlinear Whipple bicycle overlaid on it\nfor "
+    "Meijaard et al. 2007 section 6 (upright at 4.6 m/s, roll\nrate "
+    "0.5 rad/s, 5 s: classic.*), from the lab's x0 inside and\njust "
+    "outside the stable range (nl_*.*), and the largest roll-rate\nkick "
+    "it recovers from.";
 
 static const char EPILOGUE[] =
     "Exit: 0 ok, 1 the work failed, 2 bad usage or input.";

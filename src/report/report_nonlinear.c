@@ -357,7 +357,7 @@ static int draw_overlay(void *ctx)
     e[ne++].label = "nonlinear (Whipple)";
     e[ne].kind = BIKE_LEGEND_DASH;
     e[ne].col = BIKE_COL_SKY;
-    e[ne++].label = "linear (benchmark)";
+    e[ne++].label = "linear (small angles)";
     if (c->nl->ended && isfinite(c->nl->end_time)) {
         (void)snprintf(endlab, sizeof(endlab), "fell over, t = %.3g s",
                        c->nl->end_time);

@@ -204,7 +204,8 @@ static void kicks_table(bike_doc *d, const bike_verify *v,
         bike_doc_printf(p, ") at the same speeds.");
         t = bike_doc_table_head(d, NULL, "speed [m/s]",
                                 "winner: largest kick [rad/s]",
-                                "base: largest kick [rad/s]", "run [s]",
+                                "base: largest kick [rad/s]",
+                                "winner's run [s]",
                                 (const char *)NULL);
     }
     for (i = 0; i < v->nkick; i++) {
