@@ -5,8 +5,13 @@
  * BIKE_SIM_ATOL; Dormand-Prince 5(4), output every BIKE_SIM_STEP as
  * bike_sim_run does) from Meijaard et al. 2007's Section 6 case (upright
  * at 4.6 m/s, roll rate 0.5 rad/s), beside the linear run of the same case
- * by bike_sim_run.  The nonlinear run uses tests/whipple_ode.h until the
- * generic system driver exists.  Each figure is the best of BATCHES
+ * by bike_sim_run.  The nonlinear run goes through the same driver
+ * (bike_sim_integrate of the model as a system, src/core/sim_whipple.c,
+ * with its outputs: solved pitch, energies, contact points), as `sim
+ * --model nonlinear` does.  And the search's largest recovered roll-rate
+ * kick at one speed (bike_nl_kick_run, src/app/nonlinear.c: doubling
+ * then bisection, each run as long as the rule asks) of the benchmark at
+ * KICK_SPEED m/s, inside its stable range.  Each figure is the best of BATCHES
  * batches of at least MIN_SECONDS each (clock_gettime, CLOCK_MONOTONIC),
  * one thread. */
 #define _POSIX_C_SOURCE 200809L
@@ -16,21 +21,28 @@
 #include <time.h>
 
 #include "bike_model.h"
+#include "bike_nonlinear.h"
 #include "bike_params.h"
 #include "bike_sim.h"
+#include "bike_sim_whipple.h"
 #include "bike_whipple.h"
-#include "whipple_ode.h"
 
 static const double MIN_SECONDS = 0.2;
 static const int BATCHES = 5;
 static const double TARGET_RUN = 10e-3; /* [s], issue 11 */
+static const double TARGET_KICK = 0.5;  /* [s], issue 11 */
+static const double KICK_SPEED = 5.0;   /* [m/s] */
 static volatile double sink;
 
 typedef struct ctx {
     bike_whipple w;
     bike_model m;
     double x[BIKE_WHIPPLE_NX]; /* a leaned, steered, turning state */
-    wode_stats stats;          /* of the last nonlinear run */
+    bike_sim_whipple ws;       /* the model as a system */
+    bike_sim_system sys;
+    size_t rows;               /* of the last nonlinear run */
+    bike_params p;
+    bike_nl_kick kick;         /* of the last bisection */
 } ctx;
 
 typedef void (*job)(ctx *c);
@@ -67,27 +79,20 @@ static void job_linearize(ctx *c)
     sink += K2[1];
 }
 
-static int nl_rhs(double t, const double *x, double *dx, void *w)
-{
-    return bike_whipple_rhs(w, t, x, NULL, dx, NULL);
-}
-
 static void job_run_nonlinear(ctx *c)
 {
-    double x[BIKE_WHIPPLE_NX];
-    wode_opts o;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
 
-    (void)bike_whipple_upright(&c->w, 4.6, x, NULL);
-    x[BIKE_WHIPPLE_ROLL_RATE] = 0.5;
-    o.duration = BIKE_SIM_DURATION;
-    o.step = BIKE_SIM_STEP;
-    o.rtol = BIKE_SIM_RTOL;
-    o.atol = BIKE_SIM_ATOL;
-    o.table = ARKODE_DORMAND_PRINCE_7_4_5;
-    o.max_steps = BIKE_SIM_MAX_STEPS;
-    (void)wode_run(BIKE_WHIPPLE_NX, nl_rhs, &c->w, x, &o, NULL, NULL,
-                   &c->stats);
-    sink += x[BIKE_WHIPPLE_ROLL];
+    bike_sim_defaults(&o);
+    o.speed = 4.6;
+    o.x0[0] = o.x0[1] = o.x0[3] = 0.0;
+    o.x0[2] = 0.5;
+    (void)bike_sim_integrate(&c->sys, &o, &r, &err);
+    c->rows = r.n;
+    sink += r.x[4 * (r.n - 1)];
+    bike_sim_result_free(&r);
 }
 
 static void job_run_linear(ctx *c)
@@ -103,6 +108,14 @@ static void job_run_linear(ctx *c)
     (void)bike_sim_run(&c->m, &o, &r, &err);
     sink += r.x[4 * (r.n - 1)];
     bike_sim_result_free(&r);
+}
+
+static void job_kick(ctx *c)
+{
+    bike_err err;
+
+    (void)bike_nl_kick_run(&c->m, &c->p, KICK_SPEED, &c->kick, &err);
+    sink += c->kick.largest;
 }
 
 /* Seconds per call: the best batch. */
@@ -135,11 +148,13 @@ int main(void)
     static ctx c;
     bike_params p;
     bike_err err;
-    double t_rhs, t_eval, t_lin, t_nl, t_lin_run;
+    double t_rhs, t_eval, t_lin, t_nl, t_lin_run, t_kick;
 
     bike_params_benchmark(&p);
+    c.p = p;
     if ((bike_whipple_init(&c.w, &p, &err) != BIKE_OK) ||
-        (bike_model_from_params(&p, &c.m, &err) != BIKE_OK)) {
+        (bike_model_from_params(&p, &c.m, &err) != BIKE_OK) ||
+        (bike_sim_whipple_system(&p, 0, &c.ws, &c.sys, &err) != BIKE_OK)) {
         fprintf(stderr, "bench_whipple: %s\n", err.msg);
         return 1;
     }
@@ -159,6 +174,7 @@ int main(void)
     t_lin = timeit(&c, job_linearize);
     t_nl = timeit(&c, job_run_nonlinear);
     t_lin_run = timeit(&c, job_run_linear);
+    t_kick = timeit(&c, job_kick);
 
     printf("\nbikedesign bench: nonlinear Whipple bicycle (src/core/"
            "whipple.c), benchmark bicycle\n");
@@ -173,12 +189,18 @@ int main(void)
     printf("5 s run, 4.6 m/s, roll rate 0.5 rad/s, rtol %g, atol %g, "
            "output every %g s:\n",
            BIKE_SIM_RTOL, BIKE_SIM_ATOL, BIKE_SIM_STEP);
-    printf("  nonlinear (11 states, Dormand-Prince 5(4)): %8.3f ms  (%ld "
-           "steps, %ld right-hand sides)\n",
-           1e3 * t_nl, c.stats.steps, c.stats.rhs_evals);
+    printf("  nonlinear, bike_sim_integrate (12 states: 11 + the inputs' "
+           "work; %zu rows with outputs): %8.3f ms\n",
+           c.rows, 1e3 * t_nl);
     printf("  linear, bike_sim_run (4 states):            %8.3f ms\n",
            1e3 * t_lin_run);
     printf("target (issue 11): nonlinear 5 s run < %.0f ms: %s\n",
            1e3 * TARGET_RUN, (t_nl < TARGET_RUN) ? "met" : "NOT met");
+    printf("largest recovered roll-rate kick at %g m/s (bike_nl_kick_run: "
+           "%zu runs of %.3g s, bracket [%.4g, %.4g] rad/s): %8.1f ms\n",
+           KICK_SPEED, c.kick.runs, c.kick.duration, c.kick.largest,
+           c.kick.smallest_not, 1e3 * t_kick);
+    printf("target (issue 11): kick bisection at one speed < %.1f s: %s\n",
+           TARGET_KICK, (t_kick < TARGET_KICK) ? "met" : "NOT met");
     return (sink == 12345.678) ? 2 : 0;
 }

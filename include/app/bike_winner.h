@@ -52,6 +52,10 @@ typedef struct bike_winner_costs {
     double sigma_max_speed[2]; /* where [m/s] (NAN without one) */
 } bike_winner_costs;
 
+/* What an infeasible winner fails (issue 16 item 16): one sentence per
+ * constraint row it violates or for the objective it misses. */
+#define BIKE_WINNER_MAX_UNMET 8
+
 typedef struct bike_winner {
     const bike_search_file *sf;     /* the config (not owned) */
     const char *cfg_path;           /* its file (not owned) */
@@ -76,6 +80,11 @@ typedef struct bike_winner {
     bike_stable_set base_margin;
     bike_search_prices prices;      /* of the bounds the winner sits on */
     bike_winner_costs costs;
+    size_t nunmet;                  /* when no design met the objective and
+                                       every constraint: what the winner
+                                       (the best candidate) fails */
+    char unmet[BIKE_WINNER_MAX_UNMET][512]; /* e.g. "mass_centre: x_T =
+                                       1.18 m > w = 1 m (0 < x_T < w)" */
 } bike_winner;
 
 int bike_winner_run(const bike_search_file *sf, const char *cfg_path,

@@ -156,7 +156,9 @@ static int simulate(const bike_analysis *a, const bike_model *m, double v,
         return bike_err_set(err, BIKE_EFAIL,
                             "simulation at %g m/s produced no rows", v);
     }
-    bike_analyze_measure(s->run.t, s->run.x, s->run.n, s->failed, meas);
+    /* "Stopped early": a failure or a divergence past the bound. */
+    bike_analyze_measure(s->run.t, s->run.x, s->run.n,
+                         s->failed || s->ended, meas);
     return BIKE_OK;
 }
 
@@ -185,7 +187,7 @@ static int gain_at(bike_analysis *a, const bike_model *m,
                             "simulation at %g m/s produced no rows", v);
     }
     bike_analyze_measure(g->g.sim.run.t, g->g.sim.run.x, g->g.sim.run.n,
-                         g->g.sim.failed, &g->meas);
+                         g->g.sim.failed || g->g.sim.ended, &g->meas);
     (void)snprintf(g->sim_plot, sizeof(g->sim_plot), "sim_%s", tag);
     return BIKE_OK;
 }
@@ -218,6 +220,28 @@ static int regimes(bike_analysis *a, const bike_model *m, bike_err *err)
         }
     }
     bike_eig_ws_free(ws);
+    return st;
+}
+
+/* Meijaard et al. 2007 section 6: the linear and the nonlinear bicycle
+ * from upright at 4.6 m/s with a 0.5 rad/s roll rate for 5 s. */
+static int classic(bike_analysis *a, const bike_model *m, bike_err *err)
+{
+    bike_sim_opts o;
+    int st;
+
+    bike_sim_defaults(&o);
+    o.speed = BIKE_ANALYZE_CLASSIC_SPEED;
+    o.duration = BIKE_ANALYZE_CLASSIC_DURATION;
+    o.x0[0] = 0.0;
+    o.x0[1] = 0.0;
+    o.x0[2] = BIKE_ANALYZE_CLASSIC_ROLL_RATE;
+    o.x0[3] = 0.0;
+    st = bike_response_run(m, &o, &a->classic_lin, err);
+    if (st == BIKE_OK) {
+        st = bike_response_run_nonlinear(m, &a->d.p, 0, 0.0, 0.0, &o,
+                                         &a->classic_nl, err);
+    }
     return st;
 }
 
@@ -265,6 +289,13 @@ int bike_analyze_run(const bike_design *d, const char *path,
         /* no derivatives is a gap of the report, not a failure */
         a->have_sens = (bike_sens_design(&d->p, o->from, o->to, &a->sens,
                                          NULL) == BIKE_OK);
+        st = bike_eig_stable_exact(m, 0.0, HUGE_VAL, &a->set, err);
+    }
+    if (st == BIKE_OK) {
+        st = bike_verify_design(&a->d.p, m, &a->set, &a->nl, err);
+    }
+    if (st == BIKE_OK) {
+        st = classic(a, m, err);
     }
     return st;
 }
@@ -288,6 +319,9 @@ void bike_analyze_free(bike_analysis *a)
     for (i = 0; i < a->ngain; i++) {
         bike_gain_free(&a->gain[i].g);
     }
+    bike_verify_free(&a->nl);
+    bike_response_free(&a->classic_lin);
+    bike_response_free(&a->classic_nl);
 }
 
 /* ---- readings ---------------------------------------------------------- */

@@ -33,7 +33,12 @@ static const char ABOUT[] =
     "simulations, the geometry drawing, and report.md.  For a design "
     "with an\n\"uncertainty\", the weave and capsize speeds with their "
     "uncertainty (first\norder and Monte Carlo, as `bikedesign eig`) and "
-    "the probability of\nself-stability.";
+    "the probability of\nself-stability.  Beyond the "
+    "linear model: the nonlinear Whipple bicycle overlaid on it\nfor "
+    "Meijaard et al. 2007 section 6 (upright at 4.6 m/s, roll\nrate "
+    "0.5 rad/s, 5 s: classic.*), from the lab's x0 inside and\njust "
+    "outside the stable range (nl_*.*), and the largest roll-rate\nkick "
+    "it recovers from.";
 
 static const char EPILOGUE[] =
     "Exit: 0 ok, 1 the work failed, 2 bad usage or input.";

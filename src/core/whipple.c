@@ -213,7 +213,16 @@ int bike_whipple_init(bike_whipple *m, const bike_params *p, bike_err *err)
     int st, why;
 
     memset(m, 0, sizeof(*m));
-    st = bike_params_check(p, err);
+    /* Every rule of bike_params_check but the triangle inequality of the
+     * principal moments: the equations need none of it, and whether a
+     * measured tensor that misses it is accepted is the design loader's
+     * decision ("measured", "allow_unphysical"), already taken, as for the
+     * linear model. */
+    {
+        bike_params_violation viol[BIKE_PARAMS_NBODIES];
+        size_t nviol = 0;
+        st = bike_params_check_measured(p, NULL, 1, viol, &nviol, err);
+    }
     if (st != BIKE_OK) {
         return st;
     }

@@ -4,6 +4,7 @@
 
 #include "bike_numeric.h"
 #include "bike_report.h"
+#include "bike_report_nonlinear.h"
 #include "bike_report_response.h"
 #include "bike_sim.h"
 #include "bike_text.h"
@@ -72,6 +73,9 @@ static int verification_files(bike_out *out, const bike_winner *w,
             st = bike_report_gain_files(out, v->gain[i].name, w->best.name,
                                         &v->gain[i].g, err);
         }
+    }
+    if (st == BIKE_OK) {
+        st = bike_report_nl_files(out, &w->v, w->best.name, err);
     }
     return st;
 }
@@ -295,6 +299,15 @@ static void result(bike_doc *d, const bike_winner *w)
         bike_doc_printf(p, " The best candidate is shown (score %.6g, "
                            "infeasible).",
                         c->ev.score);
+        if (w->nunmet > 0) {
+            bike_doc_list *l = bike_doc_list_new(d);
+            size_t k;
+            bike_doc_printf(p, "  It fails:");
+            for (k = 0; k < w->nunmet; k++) {
+                bike_doc_printf(bike_doc_item(l), "%s", w->unmet[k]);
+            }
+            p = NULL;
+        }
     }
     bike_text_free(&set);
     t = bike_doc_table_head(d, "-rr", "", "base", "winner",
@@ -644,20 +657,47 @@ static void gains_text(bike_doc *d, const bike_winner *w)
  * model agrees with the linearized predictions.  nl is the nonlinear
  * check's verdict (a bike_check of its own kind, its reason saying what
  * differed), NULL while the verification has none. */
-static void nonlinear_sentence(bike_doc_inline *p, const bike_check *nl)
+/* The nonlinear check's word on the linear predictions above: that the
+ * nonlinear bicycle returns upright from the lab's x0 at the speeds
+ * inside the range, with the smallest largest recovered kick, or the
+ * first reason it does not. */
+static void nonlinear_sentence(bike_doc_inline *p, const bike_verify *v)
 {
-    if (nl == NULL) {
+    size_t i, at = 0;
+    double least = HUGE_VAL;
+
+    if (!v->nonlinear) {
         bike_doc_printf(p, "  These are the linearized model's predictions; "
-                           "a check of a nonlinear model is listed here only "
-                           "when the verification has one.");
-    } else if (nl->passed) {
-        bike_doc_printf(p, "  The nonlinear model agrees with these "
-                           "linearized predictions.");
-    } else {
-        bike_doc_printf(p, "  The nonlinear model does not agree with "
-                           "these linearized predictions: %s.",
-                        nl->reason);
+                           "the nonlinear bicycle was not simulated.");
+        return;
     }
+    for (i = 0; i < v->nnl; i++) {
+        if (!v->nl[i].check.passed) {
+            bike_doc_printf(p, "  The nonlinear bicycle does not agree with "
+                               "these linearized predictions: %s.",
+                            v->nl[i].check.reason);
+            return;
+        }
+    }
+    for (i = 0; i < v->nkick; i++) {
+        if (v->kick[i].winner.linear_stable &&
+            (v->kick[i].winner.largest < least)) {
+            least = v->kick[i].winner.largest;
+            at = i;
+        }
+    }
+    bike_doc_printf(p, "  The nonlinear Whipple bicycle agrees: from the "
+                       "lab's x0 it returns upright at the %zu speed%s "
+                       "checked inside the range",
+                    v->nnl, (v->nnl == 1) ? "" : "s");
+    if (isfinite(least)) {
+        bike_doc_printf(p, ", and it recovers from roll-rate kicks up to "
+                           "%.3g rad/s at %.3g m/s (the smallest of the "
+                           "largest recovered kicks; Nonlinear evidence "
+                           "below)",
+                        least, v->kick[at].speed);
+    }
+    bike_doc_printf(p, ".");
 }
 
 static void discussion(bike_doc *d, const bike_winner *w)
@@ -855,7 +895,7 @@ static void discussion(bike_doc *d, const bike_winner *w)
     bike_doc_printf(p, ".");
     /* The verification has no nonlinear check yet: when it has one, its
      * verdict goes here instead of NULL. */
-    nonlinear_sentence(p, NULL);
+    nonlinear_sentence(p, &w->v);
 }
 
 /* ---- report.md: the verification --------------------------------------- */
@@ -888,7 +928,10 @@ static const char *fmt_num(char *buf, size_t cap, const char *fmt, double x)
 
 static const char *outcome_words(const bike_response *s)
 {
-    return s->failed ? "blew up" : (s->decays ? "decays" : "does not decay");
+    return s->failed ? "blew up"
+                     : (s->diverged ? "diverges"
+                                    : (s->decays ? "decays"
+                                                 : "does not decay"));
 }
 
 /* The predicted (eigenvalues) against the measured (simulation) table. */
@@ -956,6 +999,9 @@ static void add_reason(void *ctx, const bike_check *c)
     bike_doc_printf(ctx, " %s;", c->reason);
 }
 
+/* The verdict (README "Search verdicts"): verification passed or FAILED
+ * (with the reasons), and apart from it the requirements the design does
+ * not meet. */
 static void verdict(bike_doc *d, const bike_verify *v)
 {
     bike_doc_inline *p = bike_doc_para(d);
@@ -963,13 +1009,26 @@ static void verdict(bike_doc *d, const bike_verify *v)
     if (v->passed) {
         bike_doc_strong(p, "Verification passed");
         bike_doc_printf(p, ": every response does what the eigenvalues "
-                           "predict and every gain that is needed exists "
-                           "and stabilizes.");
+                           "predict, every chosen gain's closed loop "
+                           "decays%s.",
+                        v->nonlinear ? ", and the nonlinear bicycle returns "
+                                       "upright from the lab's x0 inside "
+                                       "the stable range"
+                                     : "");
     } else {
         bike_doc_strong(p, "Verification FAILED");
         bike_doc_printf(p, ":");
-        bike_verify_failures(v, add_reason, p);
+        bike_verify_failures_of(v, 0, add_reason, p);
         bike_doc_printf(p, " see below.");
+    }
+    if (!v->requirements_met) {
+        p = bike_doc_para(d);
+        bike_doc_strong(p, "Requirements not met");
+        bike_doc_printf(p, ":");
+        bike_verify_failures_of(v, 1, add_reason, p);
+        bike_doc_printf(p, " a property of the design that the plan asks "
+                           "for, not a failed verification (the evidence "
+                           "stands; the search exits 0 with a warning).");
     }
     if (v->nsim == 0) {
         bike_doc_printf(bike_doc_para(d), "No time response: the winner has "
@@ -1064,7 +1123,7 @@ static void gain_section(bike_doc *d, const bike_verify_gain *g,
     } else {
         p = bike_doc_para(d);
         bike_doc_strong(p, "No gain");
-        bike_doc_printf(p, " (verification failed): %s.",
+        bike_doc_printf(p, " (a requirement not met): %s.",
                         bike_gain_outcome_text(g->g.outcome));
     }
     (void)snprintf(alt, sizeof(alt), "Root locus, %s feedback at %g m/s", fb,
@@ -1103,6 +1162,7 @@ static void verification(bike_doc *d, const bike_winner *w)
     for (i = 0; i < v->ngain; i++) {
         gain_section(d, &v->gain[i], &w->best_set);
     }
+    bike_report_nl_section(d, &w->v, w->best.name, w->sf->base.name);
 }
 
 bike_doc *bike_report_search_doc(const bike_winner *w)
