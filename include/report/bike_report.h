@@ -199,10 +199,9 @@ double bike_plot_legend(double x0, double ytop, const bike_legend_entry *e,
 #define BIKE_PLOT_CLIP_FACTOR 5.0
 #define BIKE_PLOT_CLIP_MIN 5.0
 
-/* Default character height as a fraction of the page width (PLplot's own
- * default on a 1200 x 800 page, which it scales with the page's height
- * too), and the scale used for titles and labels (plschr). */
-#define BIKE_PLOT_CHR_PAGE (1.0 / 60.0)
+/* The scale of the default character height used for titles and labels
+ * (plschr); the default height itself is PLplot's for one 1200 x 800 page,
+ * kept for every page of that width (bike_plot_save). */
 #define BIKE_PLOT_CHR 0.85
 
 /* ---- eigenvalues over speed ------------------------------------------- */

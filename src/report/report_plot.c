@@ -985,15 +985,23 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
         plinit();
         plfontld(1);
         {
-            /* Text height follows the page width only (PLplot's default
-             * follows the page size): every figure 1200 px wide has the
-             * same text size, however tall. */
-            PLFLT sx0, sx1, sy0, sy1;
-            plgspa(&sx0, &sx1, &sy0, &sy1);
-            page_w_mm = (sx1 - sx0) * (double)nx;
-            page_h_mm = (sy1 - sy0) * (double)ny;
-            plschr((sx1 - sx0) * (double)nx * BIKE_PLOT_CHR_PAGE,
+            /* Text height follows the page width only: every figure 1200
+             * px wide has the same text size, however tall and however
+             * many panels.  PLplot's default character height (plinit)
+             * is proportional to (page width + page height) / sqrt(ny)
+             * (its subpage rule; measured: 7.06, 6.98, 7.76 mm for 1, 2,
+             * 4 panels of 1200 x 800 px), so it is rescaled to that of
+             * one 1200 x 800 panel of the same width, (5/3) width.  (The
+             * subpage size is not known before the first pladv.) */
+            PLFLT def, ht;
+            double rows = (ny > 1) ? sqrt((double)ny) : 1.0;
+            plgchr(&def, &ht);
+            (void)ht;
+            plschr(def * (5.0 / 3.0) * (double)width /
+                       (((double)width + (double)height) / rows),
                    BIKE_PLOT_CHR);
+            page_w_mm = 0.0;
+            page_h_mm = 0.0;
         }
         plcol0(BIKE_COL_FG);
         st = draw(ctx);
