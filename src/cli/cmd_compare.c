@@ -194,6 +194,14 @@ static int write_all(bike_out *out, const bike_compare *c,
     int st;
 
     bike_report_compare_figures(out, c, &f);
+    if (f.status != BIKE_OK) {
+        /* Out of memory, too many open files, a failed write: the
+         * command fails with the figure's message (exit 1). */
+        return bike_err_set(err, f.status, "%s",
+                            (f.ranges_error[0] != '\0')    ? f.ranges_error
+                            : (f.overlay_error[0] != '\0') ? f.overlay_error
+                                                           : f.geom_error);
+    }
     if (f.overlay_error[0] != '\0') {
         bike_cli_warn("compare", "warning: overlay plot: %s",
                       f.overlay_error);

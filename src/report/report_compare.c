@@ -21,6 +21,16 @@ int bike_report_compare_ranked(const bike_compare *c)
     return (c->rank != BIKE_RANK_NONE) || bike_compare_any_uncert(c);
 }
 
+/* Keeps the first failure of st that is the machine's in f->status;
+ * returns st. */
+static int machine(bike_compare_figures *f, int st)
+{
+    if ((f->status == BIKE_OK) && ((st == BIKE_ENOMEM) || (st == BIKE_EIO))) {
+        f->status = st;
+    }
+    return st;
+}
+
 void bike_report_compare_figures(bike_out *out, const bike_compare *c,
                                  bike_compare_figures *f)
 {
@@ -31,14 +41,16 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
     f->overlay_error[0] = '\0';
     f->geom_error[0] = '\0';
     f->ranges_error[0] = '\0';
+    f->status = BIKE_OK;
     f->ranges = bike_report_compare_ranked(c);
     if (f->ranges &&
-        (bike_report_stable_ranges(out, "stable_ranges", c, &err) !=
-         BIKE_OK)) {
+        (machine(f, bike_report_stable_ranges(out, "stable_ranges", c,
+                                              &err)) != BIKE_OK)) {
         (void)snprintf(f->ranges_error, sizeof(f->ranges_error), "%s",
                        err.msg);
     }
     if (ser == NULL) {
+        f->status = BIKE_ENOMEM;
         (void)snprintf(f->overlay_error, sizeof(f->overlay_error),
                        "out of memory");
     } else {
@@ -52,9 +64,9 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
             ser[i].t.mode = it->grid.mode;
             ser[i].set = it->sp.set;
         }
-        if (bike_report_eig_overlay(out, "eigenvalues_overlay",
-                                    "Eigenvalues vs speed",
-                                    ser, c->n, &err) != BIKE_OK) {
+        if (machine(f, bike_report_eig_overlay(out, "eigenvalues_overlay",
+                                               "Eigenvalues vs speed", ser,
+                                               c->n, &err)) != BIKE_OK) {
             (void)snprintf(f->overlay_error, sizeof(f->overlay_error), "%s",
                            err.msg);
         }
@@ -68,8 +80,8 @@ void bike_report_compare_figures(bike_out *out, const bike_compare *c,
         (void)snprintf(name, sizeof(name), "geometry_%zu", i + 1);
         (void)snprintf(title, sizeof(title), "Geometry of %s",
                        c->it[i].d.name);
-        if (bike_report_geometry(out, name, title, &c->it[i].d, 1, &err) !=
-            BIKE_OK) {
+        if (machine(f, bike_report_geometry(out, name, title, &c->it[i].d,
+                                            1, &err)) != BIKE_OK) {
             (void)snprintf(f->geom_error, sizeof(f->geom_error), "%s",
                            err.msg);
         }
