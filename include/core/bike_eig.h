@@ -41,7 +41,9 @@ int bike_eig_values(bike_eig_ws *ws, const double A[16], double re[4],
  * matrices are 4 x 4, bikedesign parallelizes itself, and OpenBLAS's own
  * threads each take a work buffer, so that under a memory limit they loop
  * on allocations that fail (and exit() waits for them).  Called once at
- * the start of the program. */
+ * the start of the program.  It cannot stop the threads OpenBLAS's
+ * library constructor has started already: the executable sees that
+ * none are started (src/cli/main.c). */
 void bike_eig_serial(void);
 
 /* Eigenvalues and right eigenvectors (column j of vre + i vim is the
