@@ -2,8 +2,8 @@
 # designs/run.sh BIKEDESIGN: the default runs (`make run`).  Runs every
 # search config of designs/searches/ into results/<name>/ and copies each
 # winner to designs/<name>_best.json; then analyzes the benchmark and the
-# two-mass-skate and compares them with the lowspeed winner, and compares
-# the measured bicycles.  A search that finds no stable design
+# two-mass-skate and compares them with the lowspeed winner, compares
+# the measured bicycles and runs the studies of designs/studies/.  A search that finds no stable design
 # (exit 1) is reported and the others still run; bad input (exit 2) stops.
 set -u
 bin=${1:-./bikedesign}
@@ -38,6 +38,15 @@ echo "== compare"
 echo "== compare measured"
 "$bin" compare designs/measured/*.json --rank lowest \
     --out results/measured > /dev/null || exit $?
+# The studies of designs/studies/: parameter sweeps and a map of the
+# benchmark, and the Pareto fronts of the default search (what the lowest
+# self-stable speed costs in cruise speed and in total mass).
+for cfg in designs/studies/*.json; do
+    name=$(basename "$cfg" .json)
+    echo "== study $name"
+    "$bin" study "$cfg" --out "results/$name" --quiet > /dev/null ||
+        exit $?
+done
 # designs/README.md: the gallery of every design, generated.
 "$bin" gallery --designs designs || exit $?
 exit "$status"
