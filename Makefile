@@ -89,7 +89,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCH_BIN = $(patsubst bench/%.c,$(BUILD)/bench/%,$(wildcard bench/*.c))
 
-.PHONY: all deps build test check-layers unit cli-test sanitize fuzz \
+.PHONY: all deps build test check-layers unit cli-test sanitize fuzz bench-build \
         fuzz-short bench run install clean golden screenshots
 
 all: build
@@ -214,6 +214,7 @@ sanitize:
 
 test: deps
 	@$(MAKE) --no-print-directory check-layers
+	@$(MAKE) --no-print-directory bench-build
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory cli-test
 	@$(MAKE) --no-print-directory sanitize
@@ -223,6 +224,9 @@ FUZZ_SECONDS ?= 60
 fuzz fuzz-short:
 	@$(MAKE) --no-print-directory -f fuzz/fuzz.mk \
 	  FUZZ_SECONDS=$(if $(filter fuzz-short,$@),20,$(FUZZ_SECONDS)) run
+
+# The benchmarks built (not run) by make test, so that they keep building.
+bench-build: $(BENCH_BIN)
 
 bench: build $(BENCH_BIN)
 	@mkdir -p results/bench

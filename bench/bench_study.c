@@ -160,7 +160,7 @@ static void bench_map(const bike_search_file *s)
     }
     /* The figure and the CSV, as the command writes them. */
     if ((mkdtemp(dir) == NULL) ||
-        (bike_out_open(dir, &out, &err) != BIKE_OK)) {
+        (bike_out_open(dir, "bench", 1, &out, &err) != BIKE_OK)) {
         fprintf(stderr, "bench_study: cannot make a scratch folder\n");
         exit(1);
     }
