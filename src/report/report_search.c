@@ -598,6 +598,8 @@ static const char *check_kind_words(int k)
         [BIKE_CHECK_RANGE] = "a self-stable range to verify",
         [BIKE_CHECK_LINEAR] = "the linear time responses",
         [BIKE_CHECK_GAIN] = "the stabilizing gains",
+        [BIKE_CHECK_NONLINEAR] = "the nonlinear bicycle returning upright",
+        [BIKE_CHECK_REQUIREMENT] = "the gains the plan asks for (requirements)",
     };
 
     return ((k >= 0) && (k < BIKE_CHECK_NKINDS) && (NAMES[k] != NULL))

@@ -9,7 +9,7 @@
 # (GLIBC_TUNABLES; an older CPU).  Every file the rule tracks, and every
 # design file run.sh writes, must be the same bytes in each run; the files
 # the rule leaves out must differ somewhere (else the runs proved nothing:
-# the last bits did change); the tracked files must stay under 8 MB; and
+# the last bits did change); the tracked files must stay under 5 MB; and
 # the rule must track every report of the folders it keeps, with every
 # figure the report shows.
 . "$(dirname "$0")/lib.sh"
@@ -51,10 +51,10 @@ git -C "$TMP/a" ls-files --others --exclude-standard -- results designs |
 grep '^results/' "$TMP/tracked" > "$TMP/tracked_results"
 n=$(wc -l < "$TMP/tracked_results")
 bytes=$(cd "$TMP/a" && xargs cat < "$TMP/tracked_results" | wc -c)
-if [ "$n" -gt 0 ] && [ "$bytes" -lt 8388608 ]; then
-    ok "tracked under results/: $n files, $bytes bytes (< 8 MB)"
+if [ "$n" -gt 0 ] && [ "$bytes" -lt 5242880 ]; then
+    ok "tracked under results/: $n files, $bytes bytes (< 5 MB)"
 else
-    not_ok "tracked under results/ under 8 MB" "$n files, $bytes bytes"
+    not_ok "tracked under results/ under 5 MB" "$n files, $bytes bytes"
 fi
 # Each report the rule keeps is tracked with every figure it shows, and
 # nothing bulky or full-precision is.
@@ -68,7 +68,7 @@ done
 [ -z "$missing" ] && ok "every figure of a tracked report is tracked" ||
     not_ok "every figure of a tracked report is tracked" "$missing"
 for want in results/lowspeed/report.md results/benchmark/report.md \
-    results/tms/report.md results/compare/compare.md; do
+    results/compare/compare.md; do
     grep -qx "$want" "$TMP/tracked_results" && ok "tracked: $want" ||
         not_ok "tracked: $want" "left out by results/.gitignore"
 done
