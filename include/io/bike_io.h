@@ -99,6 +99,10 @@ int bike_io_check_output(const char *path, const char *input, int force,
 /* Checks path (bike_io_check_output) and writes text there atomically;
  * without force an existing file is never replaced, even one created
  * while this writes (renameat2 RENAME_NOREPLACE). */
+/* Writes all len bytes of text to fd (again after EINTR and short
+ * writes); 0, or -1 with errno set. */
+int bike_io_write_all(int fd, const char *text, size_t len);
+
 int bike_io_write_output(const char *path, const char *input,
                          const char *text, size_t len, int force,
                          bike_err *err);

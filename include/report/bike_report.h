@@ -308,4 +308,8 @@ int bike_report_inertia_ellipse(double m, double Ixx, double Iyy,
                                 double Izz, double Ixz, double *a,
                                 double *b, double *angle);
 
+/* A 1, 2 or 5 times 10^k tick step giving at most 4 intervals over w
+ * (the panels of the time responses). */
+double bike_plot_tick_step(double w);
+
 #endif

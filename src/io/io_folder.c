@@ -325,23 +325,6 @@ int bike_folder_exists(bike_folder *f, const char *name, bike_err *err)
     return (r == 0) ? 1 : 0;
 }
 
-static int write_all(int fd, const char *text, size_t len)
-{
-    size_t off = 0;
-
-    while (off < len) {
-        ssize_t w = write(fd, text + off, len - off);
-        if (w < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            return -1;
-        }
-        off += (size_t)w;
-    }
-    return 0;
-}
-
 int bike_folder_write(bike_folder *f, const char *name, const char *text,
                       size_t len, int replace, bike_err *err)
 {
@@ -367,7 +350,7 @@ int bike_folder_write(bike_folder *f, const char *name, const char *text,
                           strerror(e));
         goto done;
     }
-    if ((write_all(fd, text, len) != 0) || (fsync(fd) != 0)) {
+    if ((bike_io_write_all(fd, text, len) != 0) || (fsync(fd) != 0)) {
         e = errno;
         close(fd);
         (void)unlinkat(dfd, tmp, 0);

@@ -129,8 +129,7 @@ static void sibling_name(const char *base, const char *tag, char *buf,
     }
 }
 
-/* Writes all of text to fd; 0 or -1 (errno set). */
-static int write_all(int fd, const char *text, size_t len)
+int bike_io_write_all(int fd, const char *text, size_t len)
 {
     size_t off = 0;
 
@@ -772,7 +771,7 @@ static int proof_append(const bike_out *out, const char *text, int create)
     if (fd < 0) {
         return -1;
     }
-    bad = write_all(fd, text, strlen(text));
+    bad = bike_io_write_all(fd, text, strlen(text));
     if (bad != 0) {
         int e = errno;
         close(fd);
@@ -1208,7 +1207,7 @@ static int marker_write(bike_out *out, bike_err *err)
     free(sorted);
     fd = openat(out->stage_fd, MARKER,
                 O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if ((fd < 0) || (write_all(fd, text, len) != 0) || (fsync(fd) != 0)) {
+    if ((fd < 0) || (bike_io_write_all(fd, text, len) != 0) || (fsync(fd) != 0)) {
         st = bike_err_set(err, BIKE_EIO, "%s/%s: cannot write: %s",
                           show(out->dir, sb, sizeof(sb)), MARKER,
                           strerror(errno));
@@ -1441,7 +1440,7 @@ static int write_tmp(int pfd, const char *tmp, const char *path,
         return bike_err_set(err, BIKE_EIO, "%s: cannot write: %s",
                             show(path, sb, sizeof(sb)), strerror(errno));
     }
-    if ((write_all(fd, text, len) != 0) || (fsync(fd) != 0)) {
+    if ((bike_io_write_all(fd, text, len) != 0) || (fsync(fd) != 0)) {
         int e = errno;
         close(fd);
         (void)unlinkat(pfd, tmp, 0);

@@ -232,20 +232,6 @@ static void ov_values(const ov_ctx *c, int which, int p, double *b)
     }
 }
 
-/* A 1, 2 or 5 times 10^k tick step giving at most 4 intervals over w. */
-static double ov_tick(double w)
-{
-    static const double NICE[3] = {1.0, 2.0, 5.0};
-    double base = pow(10.0, floor(log10(w / 4.0)));
-    int k;
-
-    for (k = 0; k < 3; k++) {
-        if (w / (NICE[k] * base) <= 4.0) {
-            return NICE[k] * base;
-        }
-    }
-    return 10.0 * base;
-}
 
 static void ov_panel(ov_ctx *c, int p)
 {
@@ -292,7 +278,7 @@ static void ov_panel(ov_ctx *c, int p)
     plvpor(OV_LEFT, OV_RIGHT, top - h, top);
     plwind(0.0, c->tmax, lo, hi);
     plcol0(BIKE_COL_LIGHTGREY);
-    plbox("g", 0.0, 0, "g", ov_tick(hi - lo), 0);
+    plbox("g", 0.0, 0, "g", bike_plot_tick_step(hi - lo), 0);
     if (p < 4) {
         PLFLT xs[2] = {0.0, c->tmax}, ys[2] = {0.0, 0.0};
         plcol0(BIKE_COL_GREY);
@@ -320,7 +306,7 @@ static void ov_panel(ov_ctx *c, int p)
     plschr(0.0, CHR_TICK);
     plsyax(5, 0);
     plbox((p == OV_NPANEL - 1) ? "bcnst" : "bcst", 0.0, 0, "bcnstv",
-          ov_tick(hi - lo), 0);
+          bike_plot_tick_step(hi - lo), 0);
     plmtex("l", 4.6, 0.5, 0.5, OV_UNIT[p]);
     plschr(0.0, CHR_NAME);
     plmtex("rv", 1.0, 0.55, 0.0, OV_NAME[p]);

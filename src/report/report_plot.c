@@ -1036,3 +1036,18 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
     }
     return BIKE_OK;
 }
+
+/* A 1, 2 or 5 times 10^k tick step giving at most 4 intervals over w. */
+double bike_plot_tick_step(double w)
+{
+    static const double NICE[3] = {1.0, 2.0, 5.0};
+    double base = pow(10.0, floor(log10(w / 4.0)));
+    int k;
+
+    for (k = 0; k < 3; k++) {
+        if (w / (NICE[k] * base) <= 4.0) {
+            return NICE[k] * base;
+        }
+    }
+    return 10.0 * base;
+}

@@ -155,20 +155,6 @@ static int outside(const double *y, size_t n, double lo, double hi)
     return 0;
 }
 
-/* A 1, 2 or 5 times 10^k tick step giving at most 4 intervals over w. */
-static double tick_step(double w)
-{
-    static const double NICE[3] = {1.0, 2.0, 5.0};
-    double base = pow(10.0, floor(log10(w / 4.0)));
-    int k;
-
-    for (k = 0; k < 3; k++) {
-        if (w / (NICE[k] * base) <= 4.0) {
-            return NICE[k] * base;
-        }
-    }
-    return 10.0 * base;
-}
 
 static void hline(double x0, double x1, double y, int col, int style)
 {
@@ -260,7 +246,7 @@ static void panel(const sim_ctx *c, int p)
 
     plvpor(VP_LEFT, c->right, top - h, top);
     panel_note(c, p, note, sizeof(note), &lo, &hi);
-    ytick = tick_step(hi - lo);
+    ytick = bike_plot_tick_step(hi - lo);
     plwind(0.0, tmax, lo, hi);
     plcol0(BIKE_COL_LIGHTGREY);
     plbox("g", 0.0, 0, "g", ytick, 0);
