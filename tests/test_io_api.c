@@ -107,8 +107,13 @@ static const struct {
     {p_eig, "{\"design\": %s, \"apply\": {\"c\": \"x\"}}",
      "request: \"apply.c\": must be a finite number"},
     {p_sim, "{\"design\": %s}", "request: \"speed\": missing key"},
-    {p_sim, "{\"design\": %s, \"speed\": 2, \"model\": \"nonlinear\"}",
-     "request: \"model\": 'nonlinear' is not available: only \"linear\""},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"model\": \"whipple\"}",
+     "request: \"model\": needs \"linear\" or \"nonlinear\""},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"hold_speed\": true}",
+     "request: \"hold_speed\": needs \"model\": \"nonlinear\""},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"model\": \"nonlinear\", "
+            "\"hold_speed\": 1}",
+     "request: \"hold_speed\": must be true or false"},
     {p_sim, "{\"design\": %s, \"speed\": 2, \"control\": \"yaw\"}",
      "request: \"control\": must be \"none\", \"roll-rate\" or "
      "\"roll-angle\""},

@@ -28,6 +28,8 @@
 #include "bike_search.h"
 #include "bike_sim.h"
 
+struct bike_json;
+
 /* ---- limits of a request ---------------------------------------------- */
 
 #define BIKE_API_MAX_BODY (256u * 1024u) /* bytes */
@@ -72,12 +74,17 @@ int bike_api_parse_eig(const char *text, size_t len, bike_api_eig_req *r,
 typedef struct bike_api_sim_req {
     bike_design d;
     bike_sim_opts o;  /* bike_sim_defaults, then the request */
+    int nonlinear;    /* "model": "nonlinear" */
+    int hold_speed;   /* nonlinear: the rear drive holds the speed */
 } bike_api_sim_req;
 
-/* {"design": {...}, "speed": V, "model": "linear", "control": "none" |
- * "roll-rate" | "roll-angle", "gain": K, "torque_limit": N | null,
- * "duration": 5, "step": 0.01, "x0": [rad, rad, rad/s, rad/s]}.  "model"
- * other than "linear" is refused: the nonlinear model is not built yet. */
+/* {"design": {...}, "speed": V, "model": "linear" | "nonlinear",
+ * "hold_speed": false, "control": "none" | "roll-rate" | "roll-angle",
+ * "gain": K, "torque_limit": N | null, "duration": 5, "step": 0.01,
+ * "x0": [rad, rad, rad/s, rad/s]}: the options of `bikedesign sim`
+ * (--model, --hold-speed, --control ...), with the same rules ("hold_speed"
+ * needs the nonlinear model).  Whether the nonlinear model can start at x0
+ * is the model's to say (bike_sim_whipple_start), not the parser's. */
 int bike_api_parse_sim(const char *text, size_t len, bike_api_sim_req *r,
                        bike_err *err);
 
@@ -183,18 +190,13 @@ typedef struct bike_api_eig_resp {
  * "design", "quantities", "total". */
 char *bike_api_eig_json(const bike_api_eig_resp *r);
 
-typedef struct bike_api_sim_resp {
-    const char *design;
-    const bike_sim_opts *o;
-    const bike_sim_result *res;
-    double peak[4], peak_torque;
-    int decays;
-    double re[4], im[4];        /* closed-loop eigenvalues */
-} bike_api_sim_resp;
-
-/* The CLI's sim keys ("final_state", "peak_steer_torque", "decays", ...)
- * and the rows: "t", "phi", "delta", "phi_dot", "delta_dot", "T_delta". */
-char *bike_api_sim_json(const bike_api_sim_resp *r);
+/* The summary of a run (the object `bikedesign sim --json` prints, built
+ * by the report layer; handed over: freed here) with the rows of res
+ * added: "t", "phi", "delta", "phi_dot", "delta_dot", "T_delta" and, when
+ * res has them (the nonlinear model, bike_sim_whipple.h), the outputs
+ * "forward_speed", "yaw", "rear_x", "rear_y", "front_x", "front_y" [m/s,
+ * rad, m].  Returns the text, or NULL when memory runs out. */
+char *bike_api_sim_json(struct bike_json *summary, const bike_sim_result *res);
 
 /* The CLI's gains keys ("gain", "stabilizing_gains",
  * "closed_loop_eigenvalues") and the locus, at most BIKE_API_MAX_LOCUS

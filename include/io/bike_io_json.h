@@ -50,6 +50,10 @@ bike_json *bike_json_push(bike_json *a, bike_json *child);
  * part of j is broken.  The caller frees it. */
 char *bike_json_text(const bike_json *j);
 
+/* The same on one line, unindented (cJSON_PrintUnformatted): for a line
+ * that scripts read, e.g. the first line of `serve --json`. */
+char *bike_json_line(const bike_json *j);
+
 void bike_json_free(bike_json *j);
 
 /* bike_json_text of j, then frees j. */

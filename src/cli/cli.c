@@ -75,8 +75,8 @@ static void usage(FILE *f)
     for (i = 0; i < NCOMMANDS; i++) {
         fprintf(f, "  %-11s %s\n", COMMANDS[i].name, COMMANDS[i].summary);
     }
-    fprintf(f, "\nEvery command takes --help and --version, every one but "
-               "serve --json.\nExit status: 0 ok, 1 the work failed (e.g. no "
+    fprintf(f, "\nEvery command takes --help, --version and --json.\n"
+               "Exit status: 0 ok, 1 the work failed (e.g. no "
                "stable design) or a\nfile could not be written, 2 bad usage or bad "
                "input.  A file or folder named by a relative path that does\nnot exist here is looked "
                "up in $BIKEDESIGN_DATA, then in the installed\ndata "

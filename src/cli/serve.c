@@ -15,6 +15,7 @@
 #include "bike_cli_opt.h"
 #include "bike_io_api.h"
 #include "bike_io_folder.h"
+#include "bike_io_json.h"
 #include "bike_serve.h"
 
 #include <arpa/inet.h>
@@ -32,7 +33,7 @@
 
 static const char USAGE[] =
     "bikedesign serve [--port 8000] [--host 127.0.0.1] [--designs DIR]\n"
-    "                        [--log]";
+    "                        [--log] [--json]";
 
 /* Worker threads of the daemon, connections, idle timeout [s] and the
  * memory of one connection's headers [bytes]. */
@@ -54,9 +55,12 @@ static const char ABOUT[] =
     "README.md (\"serve\") documents the API.";
 
 static const char EPILOGUE[] =
-    "The first line on stdout is the page's address.  Stop with "
-    "Ctrl-C.  Exit:\n0 stopped by a signal, 1 the server could not "
-    "start, 2 bad usage.";
+    "The first line on stdout is the page's address; with --json it "
+    "is one JSON\nobject {\"url\", \"host\", \"port\", \"designs\", "
+    "\"loopback\"} (port: the one bound,\nalso for --port 0), and a "
+    "server that cannot start prints the error object\nof every "
+    "command instead.  Stop with Ctrl-C.  Exit: 0 stopped by a "
+    "signal, 1\nthe server could not start, 2 bad usage.";
 
 /* --host H: an address of at most 255 characters. */
 static int parse_host(const char *s, void *target)
@@ -330,8 +334,8 @@ int bike_cmd_serve(int argc, char **argv)
     struct sigaction sa;
     unsigned char sigbyte = 0;
     bike_err err;
-    char url[128];
-    int fd, v6 = 0, sig = 0, code = BIKE_EXIT_OK;
+    char url[128], *line = NULL;
+    int fd, v6 = 0, sig = 0, json = 0, code = BIKE_EXIT_OK;
 
     memset(&ctx, 0, sizeof(ctx));
     {
@@ -355,6 +359,9 @@ int bike_cmd_serve(int argc, char **argv)
              .target = &dir, .rule = "needs a folder"},
             {.name = "--log", .kind = BIKE_OPT_FLAG,
              .help = "one line per request on stderr", .target = &ctx.log},
+            bike_cli_opt_json("print the address as one JSON object on "
+                              "stdout (see below)",
+                              &json),
         };
         const bike_cli_spec spec = {"serve", USAGE, ABOUT, EPILOGUE, opts,
                                     sizeof(opts) / sizeof(opts[0]), NULL,
@@ -410,8 +417,27 @@ int bike_cmd_serve(int argc, char **argv)
         code = BIKE_EXIT_FAIL;
         goto done;
     }
-    printf("bikedesign serve: %s (designs: %s)%s\n", url, dir,
-           so.loopback ? "" : " -- reachable from the network, no login");
+    if (json) {
+        bike_json *o = bike_json_object();
+        bike_json_put_str(o, "url", url);
+        bike_json_put_str(o, "host", host);
+        bike_json_put_num(o, "port", (double)so.port);
+        bike_json_put_str(o, "designs", dir);
+        bike_json_put_bool(o, "loopback", so.loopback);
+        line = bike_json_line(o); /* one line: scripts read the first */
+        bike_json_free(o);
+        if (line == NULL) {
+            bike_cli_error("serve", "out of memory");
+            MHD_stop_daemon(d);
+            code = BIKE_EXIT_FAIL;
+            goto done;
+        }
+        bike_cli_print_text(line);
+        free(line);
+    } else {
+        printf("bikedesign serve: %s (designs: %s)%s\n", url, dir,
+               so.loopback ? "" : " -- reachable from the network, no login");
+    }
     fflush(stdout);
     while (read(stop_pipe[0], &sigbyte, 1) != 1) {
         if (errno != EINTR) {

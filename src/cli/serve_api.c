@@ -2,19 +2,26 @@
  * checks every request shares, the route table, one handler per route,
  * and the one search that may run in the background.
  *
- * Handlers call the core directly (model, eig, sim, rlocus, search) and
- * the io layer for files (bike_io_folder.h) and JSON (bike_io_api.h); no
+ * Handlers go through the app layer as the CLI commands do (cli -> app ->
+ * core): eig through bike_speeds (as `eig`), sim through bike_response
+ * (as `sim`, linear or nonlinear), gains through bike_gain (as `gains`);
+ * their summaries are the report layer's (bike_report_json.h) where the
+ * CLI prints one (sim).  The search runs in the core (bike_search) on a
+ * thread of its own, cancellable.  Files go through the io layer
+ * (bike_io_folder.h), requests and answers through bike_io_api.h.  No
  * handler keeps state between requests except the designs this server
  * wrote (so that saving again replaces them) and the search. */
 #define _POSIX_C_SOURCE 200809L
 #include "bike_serve.h"
 
 #include "bike_eig.h"
+#include "bike_gain.h"
 #include "bike_io.h"
 #include "bike_io_api.h"
 #include "bike_io_folder.h"
 #include "bike_io_search.h"
 #include "bike_model.h"
+#include "bike_report_json.h"
 #include "bike_response.h"
 #include "bike_speeds.h"
 #include "bike_rlocus.h"
@@ -615,22 +622,38 @@ static void h_eig(bike_serve *s, const bike_serve_request *q,
     bike_speeds_grid_free(&g);
 }
 
+/* The message of a nonlinear run that could not start: "x0: ..." from
+ * the model (bike_sim_whipple_start) names the request's key, anything
+ * else (a design the model cannot take) the design. */
+static void nonlinear_error(bike_err *err)
+{
+    if (strncmp(err->msg, "x0: ", 4) == 0) {
+        char msg[BIKE_ERR_MSG];
+        (void)snprintf(msg, sizeof(msg), "request: \"x0\": %s",
+                       err->msg + 4);
+        (void)snprintf(err->msg, sizeof(err->msg), "%s", msg);
+    } else {
+        bike_err_prefix(err, "design");
+    }
+}
+
+/* As `bikedesign sim`: the run of the app layer (bike_response_run, or
+ * the nonlinear model), its summary as the CLI prints it (report layer)
+ * and the rows. */
 static void h_sim(bike_serve *s, const bike_serve_request *q,
                   bike_serve_response *r)
 {
     bike_api_sim_req *rq = malloc(sizeof(*rq));
-    bike_api_sim_resp rs;
-    bike_sim_result res;
-    bike_eig_ws *ws = NULL;
+    bike_response *res = calloc(1, sizeof(*res));
     bike_model m;
     bike_err err;
-    double A[16];
     int st;
 
     (void)s;
-    memset(&res, 0, sizeof(res));
-    if (rq == NULL) {
+    if ((rq == NULL) || (res == NULL)) {
         reply_error(r, 500, "out of memory");
+        free(rq);
+        free(res);
         return;
     }
     st = bike_api_parse_sim(q->body, q->body_len, rq, &err);
@@ -640,54 +663,43 @@ static void h_sim(bike_serve *s, const bike_serve_request *q,
             bike_err_prefix(&err, "design");
         }
     }
-    if (st != BIKE_OK) {
-        reply_status(r, st, &err);
-        free(rq);
-        return;
-    }
-    memset(&rs, 0, sizeof(rs));
-    ws = bike_eig_ws_alloc();
-    st = (ws == NULL) ? bike_err_set(&err, BIKE_ENOMEM, "out of memory")
-                      : bike_sim_closed_loop(&m, &rq->o, A, &err);
-    if ((st == BIKE_OK) && (bike_eig_values(ws, A, rs.re, rs.im) != 0)) {
-        st = bike_err_set(&err, BIKE_EFAIL, "design: the closed-loop "
-                                            "eigenvalues could not be "
-                                            "computed");
-    }
-    if (st == BIKE_OK) {
-        st = bike_sim_run(&m, &rq->o, &res, &err);
-        if (st == BIKE_EFAIL) {
-            st = BIKE_OK; /* a failed run is shown too: res->failed */
+    if ((st == BIKE_OK) && rq->nonlinear) {
+        st = bike_response_run_nonlinear(&m, &rq->d.p, rq->hold_speed, 0.0,
+                                         0.0, &rq->o, res, &err);
+        if (st == BIKE_EINVAL) {
+            nonlinear_error(&err);
         }
+    } else if (st == BIKE_OK) {
+        st = bike_response_run(&m, &rq->o, res, &err);
     }
     if (st != BIKE_OK) {
         reply_status(r, st, &err);
     } else {
-        double maxre = fmax(fmax(rs.re[0], rs.re[1]), fmax(rs.re[2], rs.re[3]));
-        rs.design = rq->d.name;
-        rs.o = &rq->o;
-        rs.res = &res;
-        bike_response_peaks(&res, maxre < 0.0, rs.peak, &rs.peak_torque,
-                            &rs.decays);
-        reply(r, 200, bike_api_sim_json(&rs));
+        /* A failed integration is shown too ("failed", its rows). */
+        reply(r, 200,
+              bike_api_sim_json(bike_report_json_sim(&rq->d, NULL, &rq->o,
+                                                     res, NULL),
+                                &res->run));
     }
-    bike_sim_result_free(&res);
-    bike_eig_ws_free(ws);
+    bike_response_free(res);
+    free(res);
     free(rq);
 }
 
+/* As `bikedesign gains`: the root locus and the chosen gain of the app
+ * layer (bike_gain_run, which also simulates the closed loop). */
 static void h_gains(bike_serve *s, const bike_serve_request *q,
                     bike_serve_response *r)
 {
     bike_api_gains_req rq;
     bike_rlocus_opts ro;
-    bike_rlocus_result *rr = calloc(1, sizeof(*rr));
+    bike_gain *g = calloc(1, sizeof(*g));
     bike_model m;
     bike_err err;
     int st;
 
     (void)s;
-    if (rr == NULL) {
+    if (g == NULL) {
         reply_error(r, 500, "out of memory");
         return;
     }
@@ -701,15 +713,16 @@ static void h_gains(bike_serve *s, const bike_serve_request *q,
     if (st == BIKE_OK) {
         bike_rlocus_defaults(&ro);
         ro.max_freq = rq.max_freq;
-        st = bike_rlocus_run(&m, rq.speed, rq.fb, &ro, rr, &err);
+        st = bike_gain_run(&m, rq.speed, rq.fb, &ro, BIKE_SIM_DURATION, g,
+                           &err);
     }
     if (st != BIKE_OK) {
         reply_status(r, st, &err);
     } else {
-        reply(r, 200, bike_api_gains_json(rr));
+        reply(r, 200, bike_api_gains_json(&g->rl));
     }
-    bike_rlocus_result_free(rr);
-    free(rr);
+    bike_gain_free(g);
+    free(g);
 }
 
 /* ---- the search --------------------------------------------------------- */

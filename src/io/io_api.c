@@ -1,6 +1,7 @@
 /* io_api.c: the JSON of the server's API (see bike_io_api.h): strict
  * request parsing with the loaders' messages, and the response texts. */
 #include "bike_io_api.h"
+#include "bike_io_json.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -322,7 +323,7 @@ int bike_api_parse_sim(const char *text, size_t len, bike_api_sim_req *r,
                        bike_err *err)
 {
     static const char *const KEYS[] = {
-        "design", "speed", "model",    "control", "gain",
+        "design", "speed", "model",    "hold_speed", "control", "gain",
         "torque_limit", "duration", "step", "x0", NULL};
     cJSON *root;
     const cJSON *it;
@@ -347,14 +348,26 @@ int bike_api_parse_sim(const char *text, size_t len, bike_api_sim_req *r,
     if (st == BIKE_OK) {
         st = get_str(root, "model", model, sizeof(model), err);
     }
-    if ((st == BIKE_OK) && (model[0] != '\0') &&
-        (strcmp(model, "linear") != 0)) {
-        char rule[160];
-        (void)snprintf(rule, sizeof(rule),
-                       "'%s' is not available: only \"linear\" (the "
-                       "nonlinear Whipple model is not built yet)",
-                       model);
-        st = fail(err, "model", rule);
+    if ((st == BIKE_OK) && (strcmp(model, "nonlinear") == 0)) {
+        r->nonlinear = 1;
+    } else if ((st == BIKE_OK) && (model[0] != '\0') &&
+               (strcmp(model, "linear") != 0)) {
+        /* The rule of `sim --model`. */
+        st = fail(err, "model", "needs \"linear\" or \"nonlinear\"");
+    }
+    it = cJSON_GetObjectItemCaseSensitive(root, "hold_speed");
+    if ((st == BIKE_OK) && (it != NULL)) {
+        if (!cJSON_IsBool(it)) {
+            st = fail(err, "hold_speed", "must be true or false");
+        } else {
+            r->hold_speed = cJSON_IsTrue(it);
+        }
+    }
+    if ((st == BIKE_OK) && r->hold_speed && !r->nonlinear) {
+        /* The rule of `sim --hold-speed`. */
+        st = fail(err, "hold_speed", "needs \"model\": \"nonlinear\" (the "
+                                     "linear model runs at a constant "
+                                     "speed)");
     }
     if (st == BIKE_OK) {
         st = get_str(root, "control", control, sizeof(control), err);
@@ -935,62 +948,48 @@ char *bike_api_eig_json(const bike_api_eig_resp *r)
     return finish(o);
 }
 
-char *bike_api_sim_json(const bike_api_sim_resp *r)
+/* x[0], x[stride], ... x[(n - 1) stride] as a JSON array. */
+static bike_json *strided(const double *x, size_t n, size_t stride)
+{
+    bike_json *a = bike_json_array();
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        (void)bike_json_push(a, bike_json_num(x[i * stride]));
+    }
+    return a;
+}
+
+char *bike_api_sim_json(bike_json *summary, const bike_sim_result *res)
 {
     static const char *const COLS[4] = {"phi", "delta", "phi_dot",
                                         "delta_dot"};
-    const bike_sim_result *s = r->res;
-    cJSON *o = cJSON_CreateObject();
-    double maxre = -HUGE_VAL;
-    size_t j;
+    /* The outputs of the nonlinear model the page draws. */
+    static const char *const OUTS[] = {"forward_speed", "yaw", "rear_x",
+                                       "rear_y", "front_x", "front_y"};
+    char *text;
+    size_t j, k;
 
-    cJSON_AddItemToObject(o, "design", str(r->design));
-    cJSON_AddStringToObject(o, "model", "linear");
-    cJSON_AddNumberToObject(o, "speed", r->o->speed);
-    cJSON_AddItemToObject(o, "control",
-                          str(bike_sim_control_name(r->o->control)));
-    cJSON_AddNumberToObject(o, "gain", r->o->gain);
-    cJSON_AddItemToObject(o, "torque_limit", (r->o->torque_limit > 0.0)
-                                                 ? num(r->o->torque_limit)
-                                                 : cJSON_CreateNull());
-    cJSON_AddNumberToObject(o, "duration", r->o->duration);
-    cJSON_AddNumberToObject(o, "step", r->o->step);
-    cJSON_AddItemToObject(o, "x0", array(r->o->x0, 4, 1));
-    cJSON_AddNumberToObject(o, "rows", (double)s->n);
-    cJSON_AddItemToObject(o, "final_state",
-                          (s->n > 0) ? array(s->x + 4 * (s->n - 1), 4, 1)
-                                     : cJSON_CreateNull());
-    cJSON_AddNumberToObject(o, "peak_roll", r->peak[0]);
-    cJSON_AddNumberToObject(o, "peak_steer", r->peak[1]);
-    cJSON_AddNumberToObject(o, "peak_roll_rate", r->peak[2]);
-    cJSON_AddNumberToObject(o, "peak_steer_rate", r->peak[3]);
-    cJSON_AddItemToObject(o, "peak_steer_torque", num(r->peak_torque));
-    cJSON_AddBoolToObject(o, "decays", r->decays);
-    for (j = 0; j < 4; j++) {
-        maxre = fmax(maxre, r->re[j]);
+    if (summary == NULL) {
+        return NULL;
     }
-    cJSON_AddItemToObject(o, "eigenvalues", complex_pairs(r->re, r->im, 4));
-    cJSON_AddItemToObject(o, "max_real_part", num(maxre));
-    cJSON_AddBoolToObject(o, "stable", maxre < 0.0);
-    cJSON_AddBoolToObject(o, "failed", s->failed);
-    cJSON_AddItemToObject(o, "fail_time", s->failed ? num(s->fail_time)
-                                                    : cJSON_CreateNull());
-    cJSON_AddItemToObject(o, "fail_message", s->failed
-                                                 ? str(s->fail_msg)
-                                                 : cJSON_CreateNull());
-    /* A response that grew past the bound ended there: an outcome. */
-    cJSON_AddBoolToObject(o, "ended", s->ended);
-    cJSON_AddItemToObject(o, "end_time", s->ended ? num(s->end_time)
-                                                  : cJSON_CreateNull());
-    cJSON_AddItemToObject(o, "end_message", s->ended
-                                                ? str(s->end_msg)
-                                                : cJSON_CreateNull());
-    cJSON_AddItemToObject(o, "t", array(s->t, s->n, 1));
+    bike_json_put(summary, "t", bike_json_nums(res->t, res->n));
     for (j = 0; j < 4; j++) {
-        cJSON_AddItemToObject(o, COLS[j], array(s->x + j, s->n, 4));
+        bike_json_put(summary, COLS[j], strided(res->x + j, res->n, 4));
     }
-    cJSON_AddItemToObject(o, "T_delta", array(s->u + 1, s->n, 2));
-    return finish(o);
+    bike_json_put(summary, "T_delta", strided(res->u + 1, res->n, 2));
+    for (j = 0; j < sizeof(OUTS) / sizeof(OUTS[0]); j++) {
+        for (k = 0; (k < res->nout) && (res->out_names != NULL); k++) {
+            if (strcmp(res->out_names[k], OUTS[j]) == 0) {
+                bike_json_put(summary, OUTS[j],
+                              strided(res->y + k, res->n, res->nout));
+                break;
+            }
+        }
+    }
+    text = bike_json_line(summary); /* unindented: a smaller answer */
+    bike_json_free(summary);
+    return text;
 }
 
 static cJSON *gain_set(const bike_rlocus_set *s)

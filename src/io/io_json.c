@@ -110,6 +110,11 @@ char *bike_json_text(const bike_json *j)
     return (j != NULL) ? cJSON_Print(cj(j)) : NULL;
 }
 
+char *bike_json_line(const bike_json *j)
+{
+    return (j != NULL) ? cJSON_PrintUnformatted(cj(j)) : NULL;
+}
+
 void bike_json_free(bike_json *j)
 {
     cJSON_Delete(cj(j));

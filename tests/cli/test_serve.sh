@@ -303,10 +303,34 @@ req "HTTP/1.0 without Host" 403 GET /api/designs - --http1.0 -H 'Host:'
 wrap "$D/benchmark.json" '{"speed": 2, "control": "roll-rate", "gain": -25}' > "$TMP/sim.json"
 req "sim with roll-rate feedback" 200 POST /api/sim "$TMP/sim.json"
 "$BIKE" sim "$D/benchmark.json" --speed 2 --control roll-rate:-25 --json > "$TMP/cli_sim.json" 2> /dev/null
-py "sim equals the CLI's (final state, peaks, eigenvalues)" "all(b[k] == j(T + '/cli_sim.json')[k] for k in ('final_state', 'peak_steer_torque', 'decays', 'rows', 'eigenvalues')) and len(b['t']) == 501 and b['t'][-1] == 5"
-wrap "$D/benchmark.json" '{"speed": 2, "model": "nonlinear"}' > "$TMP/x.json"
-req "the nonlinear model is refused for now" 400 POST /api/sim "$TMP/x.json"
-has "... clearly" 'only \"linear\"'
+py "sim: every key of sim --json but file equals the CLI's" "all(b[k] == v for k, v in j(T + '/cli_sim.json').items() if k != 'file') and len(b['t']) == 501 and b['t'][-1] == 5 and 'rear_x' not in b"
+# The nonlinear Whipple bicycle (the app layer's run, as sim --model
+# nonlinear).  MPRS07 (Meijaard et al. 2007) section 6, Fig. 5: from
+# upright at 4.6 m/s with a roll rate of 0.5 rad/s the benchmark's lean
+# and steer die out and the forward speed stays within about 4.55 to
+# 4.7 m/s; the IFToMM benchmark "uncontrolled bicycle" asks a relative
+# energy drift below 1e-3 (well-resolved codes about 1e-6).
+wrap "$D/benchmark.json" '{"speed": 4.6, "model": "nonlinear", "x0": [0, 0, 0.5, 0]}' > "$TMP/x.json"
+req "nonlinear sim at 4.6 m/s, roll rate 0.5 rad/s" 200 POST /api/sim "$TMP/x.json"
+py "... stays upright: fell false, decays, |roll| at 5 s below a quarter of its peak (MPRS07 Fig. 5)" "b['model'] == 'nonlinear' and b['fell'] is False and b['fall_time'] is None and b['stable'] is True and b['decays'] is True and abs(b['phi'][-1]) < 0.25 * b['peak_roll'] and b['rows'] == 501"
+py "... forward speed within 4.55 to 4.7 m/s (MPRS07 Fig. 5), energy drift below 1e-6" "4.55 < b['speed_range'][0] and b['speed_range'][1] < 4.7 and b['forward_speed'][0] == 4.6 and b['energy_drift'] < 1e-6"
+py "... the contact paths: rear from the origin, front a wheelbase ahead, forward over 5 s" "len(b['rear_x']) == len(b['front_y']) == len(b['yaw']) == 501 and b['rear_x'][0] == 0 and b['rear_y'][0] == 0 and abs(b['front_x'][0] - 1.02) < 1e-9 and 20 < b['rear_x'][-1] < 24"
+wrap "$D/benchmark.json" '{"speed": 2, "model": "nonlinear", "x0": [0, 0, 0.5, 0]}' > "$TMP/x.json"
+req "nonlinear sim at 2 m/s (below the weave speed)" 200 POST /api/sim "$TMP/x.json"
+py "... falls over: fell true, the fall time, the rows up to it" "b['fell'] is True and 0.5 < b['fall_time'] < 5 and b['t'][-1] == b['fall_time'] and b['stable'] is False and 'fell over' in b['end_message'] and len(b['rear_x']) == b['rows']"
+wrap "$D/benchmark.json" '{"speed": 4.6, "model": "nonlinear", "hold_speed": true}' > "$TMP/x.json"
+req "nonlinear sim with the speed held" 200 POST /api/sim "$TMP/x.json"
+"$BIKE" sim "$D/benchmark.json" --speed 4.6 --model nonlinear --hold-speed --json > "$TMP/cli_nl.json" 2> /dev/null
+py "... every key equals sim --model nonlinear --hold-speed --json's" "all(b[k] == v for k, v in j(T + '/cli_nl.json').items() if k != 'file') and b['hold_speed'] is True"
+wrap "$D/benchmark.json" '{"speed": 2, "model": "whipple"}' > "$TMP/x.json"
+req "an unknown model" 400 POST /api/sim "$TMP/x.json"
+has "... the CLI's rule" '\"model\": needs \"linear\" or \"nonlinear\"'
+wrap "$D/benchmark.json" '{"speed": 2, "hold_speed": true}' > "$TMP/x.json"
+req "hold_speed with the linear model" 400 POST /api/sim "$TMP/x.json"
+has "... the CLI's rule" 'the linear model runs at a constant speed'
+wrap "$D/benchmark.json" '{"speed": 2, "model": "nonlinear", "x0": [1.6, 0, 0, 0]}' > "$TMP/x.json"
+req "nonlinear from a roll of 91.7 deg" 400 POST /api/sim "$TMP/x.json"
+has "... the model's message (as sim --x0)" '\"x0\": the nonlinear model cannot start there: roll 91.67'
 wrap "$D/benchmark.json" '{"speed": 2, "duration": 1000}' > "$TMP/x.json"
 req "duration 1000 s" 400 POST /api/sim "$TMP/x.json"
 wrap "$D/benchmark.json" '{"speed": 2, "step": 0.001, "duration": 60}' > "$TMP/x.json"
@@ -427,6 +451,28 @@ alive "after every bad request"
 kill "$PID"
 wait "$PID"; rc=$?
 if [ "$rc" -eq 0 ]; then ok "SIGTERM stops it (exit 0)"; else not_ok "stop" "exit $rc"; fi
+
+# ---- serve --json: the address as one JSON object, a start failure as the
+# error object of every command ---------------------------------------------
+"$BIKE" serve --port 0 --designs "$D" --json > "$TMP/serve.out" 2> "$TMP/serve.err" &
+PID=$!
+i=0
+while [ $i -lt 1200 ] && [ ! -s "$TMP/serve.out" ]; do sleep 0.05; i=$((i + 1)); done
+sleep 0.1
+head -n 1 "$TMP/serve.out" > "$TMP/body"
+cp "$TMP/body" "$TMP/serve_json.json"
+py "serve --json: the first line is one object {url, host, port, designs, loopback}" "sorted(b) == ['designs', 'host', 'loopback', 'port', 'url'] and b['url'] == 'http://127.0.0.1:%d/' % b['port'] and b['port'] > 0 and b['host'] == '127.0.0.1' and b['designs'] == T + '/designs' and b['loopback'] is True and open(T + '/serve.out').read().count(chr(10)) == 1"
+URL=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["url"].rstrip("/"))' "$TMP/serve_json.json")
+HOSTPORT=${URL#http://}
+req "serve --json: the url answers" 200 GET /api/params
+"$BIKE" serve --port "${HOSTPORT##*:}" --designs "$D" --json > "$TMP/body" 2> /dev/null; rc=$?
+if [ "$rc" -eq 1 ]; then ok "serve --json on a busy port: exit 1"; else not_ok "busy port" "exit $rc"; fi
+py "... prints the error object" "b['command'] == 'serve' and 'cannot listen' in b['error'] and b['exit_code'] == 1"
+"$BIKE" serve --designs "$TMP/nosuch" --json > "$TMP/body" 2> /dev/null; rc=$?
+py "serve --json with no designs folder: the error object names it (exit 2)" "b['file'] == T + '/nosuch' and b['exit_code'] == 2 and $rc == 2"
+kill "$PID"
+wait "$PID"; rc=$?
+if [ "$rc" -eq 0 ]; then ok "serve --json stops on SIGTERM (exit 0)"; else not_ok "stop --json" "exit $rc"; fi
 
 echo "summary: API checks $(($(date +%s) - T0)) s"
 T0=$(date +%s)
