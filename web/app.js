@@ -519,27 +519,34 @@
     simTimer = setTimeout(runSim, 120);
   }
 
-  function simBody(control, gain) {
+  /* The request of one run: model 'linear' or 'nonlinear' (the forward
+   * speed free, or held with "hold speed"). */
+  function simBody(control, gain, model) {
     const x0 = ($('#sim-x0').value || '').split(',').map((s) => Number(s.trim()));
     const dur = Math.min(Math.max(Number($('#sim-duration').value) || 5, 0.1), 60);
-    return {
+    const body = {
       design: S.design,
       speed: Math.min(Math.max(Number($('#sim-speed').value) || 0, 0), 100),
-      model: $('#sim-model').value,
+      model,
       control,
       gain,
       duration: dur,
       step: Math.max(0.001, dur / 1000),
-      x0: [(x0[0] || 0) * DEG, (x0[1] || 0) * DEG, 0, 0],
+      x0: [0, 1, 2, 3].map((j) => (isFinite(x0[j]) ? x0[j] : 0) * DEG),
     };
+    if (model === 'nonlinear') { body.hold_speed = $('#sim-hold').checked; }
+    return body;
   }
 
   async function runSim() {
     if (!S.design) { return; }
     const seq = ++simSeq;
     const fb = $('#sim-fb').value;
+    const nonlinear = $('#sim-model').value === 'nonlinear';
     const v = Math.min(Math.max(Number($('#sim-speed').value) || 0, 0), 100);
     $('#sim-gain-unit').textContent = fb === 'roll-rate' ? 'N m s/rad' : 'N m/rad';
+    $('#sim-hold-label').classList.toggle('hidden', !nonlinear);
+    $('#sim-nl').classList.toggle('hidden', !nonlinear);
     const gains = await post('/api/gains', { design: S.design, speed: v, feedback: fb });
     if (seq !== simSeq) { return; }
     let k = Number($('#sim-gain').value);
@@ -548,49 +555,161 @@
       $('#sim-gain').value = fmt(k, 5);
     }
     if (!isFinite(k)) { k = 0; }
-    const [a, b] = await Promise.all([post('/api/sim', simBody('none', 0)), post('/api/sim', simBody(fb, k))]);
+    /* With the nonlinear model, the linear runs too (drawn beside it). */
+    const bodies = [simBody('none', 0, 'linear'), simBody(fb, k, 'linear')];
+    if (nonlinear) { bodies.push(simBody('none', 0, 'nonlinear'), simBody(fb, k, 'nonlinear')); }
+    const rs = await Promise.all(bodies.map((q) => post('/api/sim', q)));
     if (seq !== simSeq) { return; }
-    if (!a.ok || !b.ok) {
-      showError((a.ok ? b : a).data.error);
+    const bad = rs.find((r) => !r.ok);
+    if (bad) {
+      showError(bad.data.error);
       return;
     }
-    drawSim(a.data, b.data, gains.ok ? gains.data : null);
+    const d = rs.map((r) => r.data);
+    if (nonlinear) {
+      drawSim(d[2], d[3], gains.ok ? gains.data : null, d[0], d[1]);
+    } else {
+      drawSim(d[0], d[1], gains.ok ? gains.data : null, null, null);
+    }
   }
 
   function simText(r) {
     const mr = r.max_real_part;
-    return 'max Re \u03bb = ' + fmt(mr, 4) + ' 1/s (' + (r.stable ? 'stable' : 'unstable') + '), response ' +
-      (r.decays ? 'decays' : 'does not decay') + (r.failed ? ', integration stopped at ' + fmt(r.fail_time, 3) + ' s' :
-        (r.ended ? ', diverged: the run stopped at ' + fmt(r.end_time, 3) + ' s' : ''));
+    let end = '';
+    if (r.failed) {
+      end = ', integration stopped at ' + fmt(r.fail_time, 3) + ' s';
+    } else if (r.fell) {
+      end = ', fell over at ' + fmt(r.fall_time, 3) + ' s';
+    } else if (r.ended) {
+      end = ', diverged: the run stopped at ' + fmt(r.end_time, 3) + ' s';
+    }
+    let s = 'max Re \u03bb = ' + fmt(mr, 4) + ' 1/s (' + (r.linear_stable ? 'stable' : 'unstable') + '), response ' +
+      (r.decays ? 'decays' : 'does not decay') + end;
+    if (r.model === 'nonlinear') {
+      s += ', speed ' + fmt(r.speed_range[0], 4) + ' to ' + fmt(r.speed_range[1], 4) + ' m/s, energy drift ' + fmt(r.energy_drift, 2);
+    }
+    return s;
   }
 
-  function drawSim(a, b, g) {
+  /* The runs a (no feedback) and b (feedback) of the chosen model; la, lb
+   * the linear runs beside the nonlinear ones (null for the linear
+   * model). */
+  function drawSim(a, b, g, la, lb) {
     const fbName = b.control === 'roll-rate' ? 'roll-rate' : 'roll-angle';
-    $('#sim-summary').textContent = 'v = ' + fmt(a.speed, 4) + ' m/s.  No feedback: ' + simText(a) + '.  With ' + fbName +
+    const nl = a.model === 'nonlinear';
+    $('#sim-summary').textContent = 'v = ' + fmt(a.speed, 4) + ' m/s, ' +
+      (nl ? 'nonlinear Whipple model (speed ' + (a.hold_speed ? 'held' : 'free') + ')' : 'linear model') +
+      '.  No feedback: ' + simText(a) + '.  With ' + fbName +
       ' feedback k = ' + fmt(b.gain, 5) + ': ' + simText(b) + ', peak steer torque ' + fmt(b.peak_steer_torque, 3) + ' N m.' +
       (g && g.gain === null ? '  Root locus: no stabilizing gain within ' + fmt(g.max_freq, 3) + ' rad/s (' + g.outcome + ').' : '');
     const series = [['sim-roll', 'phi', 'roll angle \u03c6 [deg]'], ['sim-steer', 'delta', 'steer angle \u03b4 [deg]']];
+    const thin = { width: 1.2, dash: [2, 3] };
     for (const [id, key, ylabel] of series) {
       const p = plot(id, { xlabel: 'time [s]', ylabel, margin: [12, 12, 40, 54] });
-      const ya = a[key].map((y) => y / DEG), yb = b[key].map((y) => y / DEG);
-      const x0 = Math.max(Math.abs(a.x0[0]), Math.abs(a.x0[1])) / DEG || 1;
+      const deg = (r) => r[key].map((y) => y / DEG);
+      const ya = deg(a), yb = deg(b);
+      /* The feedback run and the start set the scale; a run that grows
+       * (or falls) is shown up to six times that, never past 90 deg (a
+       * bicycle on the ground). */
+      let ref = Math.max(...a.x0.map((x) => Math.abs(x) / DEG), 0.5);
+      for (const y of yb) { ref = Math.max(ref, Math.abs(y)); }
+      const cap = Math.min(90, 6 * ref);
       let m = 0;
-      for (const y of yb) { m = Math.max(m, Math.abs(y)); }
-      for (const y of ya) { m = Math.max(m, Math.min(Math.abs(y), 6 * x0)); }
+      for (const ys of la ? [ya, yb, deg(la), deg(lb)] : [ya, yb]) {
+        for (const y of ys) { if (isFinite(y)) { m = Math.max(m, Math.min(Math.abs(y), cap)); } }
+      }
       m = Math.max(m * 1.1, 0.5);
-      const t1 = a.t.length ? a.t[a.t.length - 1] : 1;
-      if (!p.begin(0, t1, -m, m)) { continue; }
+      const t1 = a.duration;
+      const items = [{ label: 'no feedback', color: PlotColors.a }, { label: fbName + ' k = ' + fmt(b.gain, 4), color: PlotColors.b, dash: [7, 4] }];
+      if (la) { items.push({ label: 'linear model', color: '#5b6675', width: 1.2, dash: [2, 3] }); }
+      if (!beginBelowLegend(p, 0, t1, -m, m, items)) { continue; }
       p.grid({ nx: 6, ny: 6 });
       p.clip();
       p.hline(0, { color: '#8795a8' });
+      if (la) {
+        p.line(la.t, deg(la), Object.assign({ color: PlotColors.a }, thin));
+        p.line(lb.t, deg(lb), Object.assign({ color: PlotColors.b }, thin));
+      }
       p.line(a.t, ya, { color: PlotColors.a, width: 2 });
       p.line(b.t, yb, { color: PlotColors.b, width: 2, dash: [7, 4] });
       p.unclip();
       p.axes();
-      p.legend([{ label: 'no feedback', color: PlotColors.a }, { label: fbName + ' k = ' + fmt(b.gain, 4), color: PlotColors.b, dash: [7, 4] }], 'right');
+      p.legend(items, 'right');
     }
     drawLocus(g);
+    if (nl) {
+      drawForward(a, b);
+      drawPaths(a, b);
+    }
     stats.sims++;
+  }
+
+  /* Starts a frame of p over [x0, x1] x [lo, hi'] with hi' >= hi such that
+   * data up to hi stays below the legend of items in the top right. */
+  function beginBelowLegend(p, x0, x1, lo, hi, items) {
+    if (!p.begin(x0, x1, lo, hi)) { return false; }
+    const [, by, , h] = p.legendBox(items, 'right');
+    const r = Math.min((by - p.py1 + h + 4) / (p.py0 - p.py1), 0.6);
+    return p.begin(x0, x1, lo, lo + (hi - lo) / (1 - r));
+  }
+
+  /* The nonlinear model's forward speed; the linear model's is constant. */
+  function drawForward(a, b) {
+    const p = plot('sim-fwd', { xlabel: 'time [s]', ylabel: 'forward speed v [m/s]', margin: [12, 12, 40, 58] });
+    let lo = a.speed, hi = a.speed;
+    for (const r of [a, b]) {
+      lo = Math.min(lo, r.speed_range[0]);
+      hi = Math.max(hi, r.speed_range[1]);
+    }
+    const pad = Math.max(0.15 * (hi - lo), 0.02 * Math.max(Math.abs(a.speed), 1));
+    const items = [{ label: 'no feedback', color: PlotColors.a }, { label: 'feedback', color: PlotColors.b, dash: [7, 4] },
+      { label: 'linear model (v constant)', color: '#5b6675', width: 1.2, dash: [2, 3] }];
+    if (!beginBelowLegend(p, 0, a.duration, lo - pad, hi + pad, items)) { return; }
+    p.grid({ nx: 6, ny: 5 });
+    p.clip();
+    p.hline(a.speed, { color: '#5b6675', width: 1.2, dash: [2, 3] });
+    p.line(a.t, a.forward_speed, { color: PlotColors.a, width: 2 });
+    p.line(b.t, b.forward_speed, { color: PlotColors.b, width: 2, dash: [7, 4] });
+    p.unclip();
+    p.axes();
+    p.legend(items, 'right');
+  }
+
+  /* The wheels' contact points from above: x forward, y to the right (down
+   * on the screen), the same scale both ways. */
+  function drawPaths(a, b) {
+    const p = plot('sim-path', { equal: true, flipY: true, xlabel: 'x forward [m]', ylabel: 'y right [m]', margin: [12, 14, 40, 54] });
+    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    for (const r of [a, b]) {
+      for (const xs of [r.rear_x, r.front_x]) { for (const x of xs) { if (isFinite(x)) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); } } }
+      for (const ys of [r.rear_y, r.front_y]) { for (const y of ys) { if (isFinite(y)) { y0 = Math.min(y0, y); y1 = Math.max(y1, y); } } }
+    }
+    if (!isFinite(x0)) { p.message('no rows'); return; }
+    const span = Math.max(x1 - x0, y1 - y0, 0.5);
+    if (!p.begin(x0 - 0.06 * span, x1 + 0.06 * span, y0 - 0.06 * span, y1 + 0.06 * span)) { return; }
+    p.grid({ nx: 8, ny: 5 });
+    p.clip();
+    p.hline(0, { color: '#c3ccd6' });
+    p.line(a.rear_x, a.rear_y, { color: PlotColors.a, width: 2 });
+    p.line(a.front_x, a.front_y, { color: PlotColors.a, width: 1.2, dash: [4, 3] });
+    p.line(b.rear_x, b.rear_y, { color: PlotColors.b, width: 2 });
+    p.line(b.front_x, b.front_y, { color: PlotColors.b, width: 1.2, dash: [4, 3] });
+    for (const r of [a, b]) {
+      const n = r.rear_x.length - 1;
+      if (n >= 0 && r.fell) {
+        /* Where it fell: a cross at the rear contact. */
+        const x = p.X(r.rear_x[n]), y = p.Y(r.rear_y[n]), c = p.ctx;
+        c.strokeStyle = r === a ? PlotColors.a : PlotColors.b; c.lineWidth = 2;
+        c.beginPath(); c.moveTo(x - 5, y - 5); c.lineTo(x + 5, y + 5); c.moveTo(x - 5, y + 5); c.lineTo(x + 5, y - 5); c.stroke();
+      }
+    }
+    p.points([0], [0], { color: '#1b2430', r: 3 });
+    p.unclip();
+    p.axes();
+    const items = [{ label: 'rear wheel, no feedback', color: PlotColors.a }, { label: 'front wheel', color: PlotColors.a, width: 1.2, dash: [4, 3] },
+      { label: 'rear wheel, feedback', color: PlotColors.b }, { label: 'front wheel', color: PlotColors.b, width: 1.2, dash: [4, 3] }];
+    if (a.fell || b.fell) { items.push({ label: '\u00d7 fell over', color: '#ffffff', width: 0 }); }
+    p.legend(items, p.bestCorner(items, [[a.rear_x, a.rear_y], [a.front_x, a.front_y], [b.rear_x, b.rear_y], [b.front_x, b.front_y]]));
   }
 
   function drawLocus(g) {
@@ -919,7 +1038,7 @@
     const speedIn = $('#sim-speed'), speedRange = $('#sim-speed-range');
     speedIn.addEventListener('input', () => { speedRange.value = speedIn.value; drawEig(); scheduleSim(); });
     speedRange.addEventListener('input', () => { speedIn.value = speedRange.value; drawEig(); scheduleSim(); });
-    for (const id of ['#sim-fb', '#sim-duration', '#sim-x0', '#sim-model', '#sim-auto']) {
+    for (const id of ['#sim-fb', '#sim-duration', '#sim-x0', '#sim-model', '#sim-hold', '#sim-auto']) {
       $(id).addEventListener('change', scheduleSim);
     }
     $('#sim-gain').addEventListener('change', () => { $('#sim-auto').checked = false; scheduleSim(); });

@@ -44,6 +44,7 @@ class Plot {
     this.c = canvas;
     this.o = Object.assign({
       title: '', xlabel: '', ylabel: '', margin: [34, 16, 44, 58], equal: false,
+      flipY: false,
     }, opts || {});
     this.ctx = canvas.getContext('2d');
   }
@@ -81,6 +82,11 @@ class Plot {
         const cx = 0.5 * (x0 + x1), half = 0.5 * (this.px1 - this.px0) / sy;
         x0 = cx - half;
         x1 = cx + half;
+      } else if (this.o.flipY) {
+        /* A view from above: centred both ways. */
+        const cy = 0.5 * (y0 + y1), half = 0.5 * (this.py0 - this.py1) / sx;
+        y0 = cy - half;
+        y1 = cy + half;
       } else {
         /* Keep the bottom (the ground) where it is: extra room on top. */
         y1 = y0 + (this.py0 - this.py1) / sx;
@@ -96,7 +102,12 @@ class Plot {
   }
 
   X(x) { return this.px0 + (x - this.x0) / (this.x1 - this.x0) * (this.px1 - this.px0); }
-  Y(y) { return this.py0 - (y - this.y0) / (this.y1 - this.y0) * (this.py0 - this.py1); }
+  /* flipY: y grows downwards (y to the right in a view from above with x
+   * forward). */
+  Y(y) {
+    const f = (y - this.y0) / (this.y1 - this.y0) * (this.py0 - this.py1);
+    return this.o.flipY ? this.py1 + f : this.py0 - f;
+  }
 
   clip() {
     const g = this.ctx;
@@ -248,8 +259,9 @@ class Plot {
     g.font = '12px system-ui, "DejaVu Sans", sans-serif';
   }
 
-  /* Legend in a corner: items [{label, color, dash, kind}]. */
-  legend(items, where) {
+  /* The box [x, y, w, h] (pixels) of a legend of items in corner where:
+   * 'right' (top right), 'left', 'bottom' (bottom right), 'bottom-left'. */
+  legendBox(items, where) {
     const g = this.ctx;
     g.font = '12px system-ui, "DejaVu Sans", sans-serif';
     const rowH = 17, pad = 7;
@@ -261,6 +273,32 @@ class Plot {
     const bx = right ? this.px1 - w - 8 : this.px0 + 8;
     const bottom = (where === 'bottom' || where === 'bottom-left');
     const by = bottom ? this.py0 - h - 8 : this.py1 + 8;
+    return [bx, by, w, h];
+  }
+
+  /* The corner for a legend of items that covers the fewest points of
+   * lines ([xs, ys] pairs in data units); top right when they tie. */
+  bestCorner(items, lines) {
+    let best = 'right', fewest = Infinity;
+    for (const where of ['right', 'left', 'bottom', 'bottom-left']) {
+      const [bx, by, w, h] = this.legendBox(items, where);
+      let n = 0;
+      for (const [xs, ys] of lines) {
+        for (let i = 0; i < xs.length; i++) {
+          const x = this.X(xs[i]), y = this.Y(ys[i]);
+          if (x >= bx - 4 && x <= bx + w + 4 && y >= by - 4 && y <= by + h + 4) { n++; }
+        }
+      }
+      if (n < fewest) { fewest = n; best = where; }
+    }
+    return best;
+  }
+
+  /* Legend in a corner: items [{label, color, dash, kind}]. */
+  legend(items, where) {
+    const g = this.ctx;
+    const rowH = 17, pad = 7;
+    const [bx, by, w, h] = this.legendBox(items, where);
     g.fillStyle = 'rgba(255,255,255,0.93)';
     g.strokeStyle = '#cfd6df';
     g.lineWidth = 1;

@@ -10,7 +10,9 @@ its weave and capsize speeds (Meijaard et al. 2007, Table 2: 4.292382 and
 figure and the drawing change to what `bikedesign eig` computes for that
 design; a slider moves the tilt; a bad value shows the loader's message
 and a good one clears it; the time responses and the root locus are
-drawn; a tiny search runs to its end and its winner is shown beside its
+drawn, with the linear and (at 4.6 m/s, then 2 m/s where it falls) the
+nonlinear model, its forward speed and contact paths from above; a tiny
+search runs to its end and its winner is shown beside its
 base design; two designs are compared; a design is saved (and saving over a
 file the server did not write asks first).  No console error, exception or
 failed request other than the two provoked ones (the bad value: 400; the
@@ -205,6 +207,53 @@ def scenario(b, srv, bike, designs, shots):
           s)
     check("the root-locus gain stabilizes it", "(stable), response decays"
           in s.split("With")[1], s)
+    check("the linear model draws no forward-speed or top-view panel",
+          b.eval("document.querySelector('#sim-nl').classList"
+                 ".contains('hidden')"))
+    # The nonlinear Whipple model at 4.6 m/s from a roll rate of 28.65
+    # deg/s (0.5 rad/s; MPRS07 section 6: inside the stable range, the
+    # lean dies out).
+    blank = b.eval("(() => { const c = document.createElement('canvas'); "
+                   "c.width = 300; c.height = 150; return c.toDataURL(); "
+                   "})()")
+    set_input(b, "#sim-x0", "0, 0, 28.6479", "change")
+    set_input(b, "#sim-speed", "4.6")
+    b.eval("(() => { const e = document.querySelector('#sim-model'); "
+           "e.value = 'nonlinear'; e.dispatchEvent(new Event('change', "
+           "{bubbles: true})); })()")
+    b.wait_for("document.querySelector('#sim-summary').textContent"
+               ".startsWith('v = 4.6 m/s, nonlinear')", timeout=20)
+    s = text(b, "#sim-summary")
+    check("the nonlinear model runs: speed range and energy drift shown",
+          "energy drift" in s and "No feedback:" in s and
+          "fell over" not in s, s)
+    vis = b.eval("(() => { const r = (id) => document.getElementById(id)"
+                 ".getBoundingClientRect(); return [r('sim-fwd').width, "
+                 "r('sim-fwd').height, r('sim-path').width, "
+                 "r('sim-path').height]; })()")
+    check("the forward-speed and top-view panels are shown",
+          min(vis) > 100, str(vis))
+    drawn = [b.eval("document.getElementById('%s').toDataURL()" % c)
+             for c in ("sim-fwd", "sim-path")]
+    check("the forward-speed and top-view plots are drawn",
+          all(d != blank and len(d) > 5000 for d in drawn),
+          str([len(d) for d in drawn]))
+    h_path = canvas_hash(b, "sim-path")
+    b.screenshot(os.path.join(shots, "02b_nonlinear.png"))
+    # Below the weave speed the free bicycle falls over.
+    set_input(b, "#sim-speed", "2")
+    b.wait_for("document.querySelector('#sim-summary').textContent"
+               ".startsWith('v = 2 m/s, nonlinear')", timeout=20)
+    s = text(b, "#sim-summary")
+    check("at 2 m/s the bicycle without feedback falls over",
+          "fell over at" in s.split("With")[0], s)
+    check("the top view is redrawn", canvas_hash(b, "sim-path") != h_path)
+    b.screenshot(os.path.join(shots, "02c_nonlinear_falls.png"))
+    b.eval("(() => { const e = document.querySelector('#sim-model'); "
+           "e.value = 'linear'; e.dispatchEvent(new Event('change', "
+           "{bubbles: true})); })()")
+    set_input(b, "#sim-x0", "5, -2", "change")
+    settle(b)
 
     # Search: a tiny one on the lowspeed config, to its end.
     b.eval("document.querySelector('[data-tab=search]').click()")
