@@ -60,6 +60,14 @@ $(FB)/%.o: src/%.c $(wildcard include/*/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FCFLAGS) -fsanitize=fuzzer-no-link -c -o $@ $<
 
+# src/cli/version.c includes the version text the Makefile generates;
+# the harnesses get a fixed one.
+$(FB)/gen/version.h:
+	@mkdir -p $(@D)
+	@printf '#define BIKE_VERSION_TEXT "bikedesign (fuzz build)"\n' > $@
+$(FB)/cli/version.o: $(FB)/gen/version.h
+$(FB)/cli/version.o: FCFLAGS += -I$(FB)/gen
+
 $(FB)/tools/embed: tools/embed.c
 	@mkdir -p $(@D)
 	$(CLANG) -std=c11 -O1 -o $@ $<
