@@ -695,8 +695,8 @@ static void nonlinear_sentence(bike_doc_inline *p, const bike_verify *v)
     if (isfinite(least)) {
         bike_doc_printf(p, ", and it recovers from roll-rate kicks up to "
                            "%.3g rad/s at %.3g m/s (the smallest of the "
-                           "largest recovered kicks; Nonlinear evidence "
-                           "below)",
+                           "largest recovered kicks; see The nonlinear bicycle, "
+                           "under Verification)",
                         least, v->kick[at].speed);
     }
     bike_doc_printf(p, ".");
