@@ -56,6 +56,11 @@ typedef struct bike_sim_opts {
     double torque_limit; /* |T_delta| saturation [N m]; <= 0 or inf: none */
     bike_sim_law_fn law; /* custom law (overrides control) or NULL */
     void *law_params;
+    size_t max_rhs;      /* the run's work bound: right-hand-side
+                            evaluations (0: none but BIKE_SIM_MAX_STEPS
+                            steps per output interval); beyond it the run
+                            fails with a message saying so (the page's
+                            API bounds every request's work this way) */
 } bike_sim_opts;
 
 /* Defaults: v = 0, 5 s every 0.01 s, x0 = [5 deg, -2 deg, 0, 0], no

@@ -39,6 +39,11 @@ struct bike_json;
 #define BIKE_API_MAX_DURATION 60.0       /* [s] of a simulation */
 #define BIKE_API_MIN_STEP 1e-3           /* [s] output interval */
 #define BIKE_API_MAX_ROWS 20001          /* rows of a simulation */
+/* Right-hand sides of one simulation (about 0.2 s of the nonlinear
+ * bicycle's; a 60 s run of the benchmark needs about 70,000): a design
+ * whose motion is too fast for the tolerances fails there instead of
+ * holding the server (found by fuzz_serve). */
+#define BIKE_API_MAX_RHS 300000
 #define BIKE_API_MAX_FREQ 1000.0         /* [rad/s] bandwidth of gains */
 #define BIKE_API_MAX_APPLY 16            /* design quantities in "apply" */
 #define BIKE_API_MAX_LOCUS 2000          /* root-locus samples returned */

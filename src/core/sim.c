@@ -47,6 +47,8 @@ typedef struct sim_ctx {
     int law_status;        /* last failing status of the law, else 0 */
     int rhs_failed;        /* the system's right-hand side failed */
     int rhs_refused;       /* it refused a state (BIKE_SIM_REFUSED) */
+    size_t nrhs;           /* right-hand sides evaluated */
+    int over_budget;       /* more than o->max_rhs of them */
     double t_acc;          /* last accepted step time, while narrowing */
     double law_time;       /* when it failed [s] */
     char msg[256];         /* last ARKODE error message */
@@ -168,6 +170,10 @@ static int rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
     double u[2], v[4];
     int st;
 
+    if ((c->o->max_rhs > 0) && (++c->nrhs > c->o->max_rhs)) {
+        c->over_budget = 1;
+        return -1; /* unrecoverable: the run's work bound */
+    }
     if (inputs(c, t, view_of(c->sys, x, v), u) != BIKE_OK) {
         return -1; /* unrecoverable: the integration stops */
     }
@@ -577,7 +583,15 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
         if (flag < 0) {
             realtype tcur = tret;
             (void)ERKStepGetCurrentTime(mem, &tcur);
-            if (c.law_status != 0) {
+            if (c.over_budget) {
+                (void)snprintf(what, sizeof(what),
+                               "the integration needed more than %zu "
+                               "right-hand-side evaluations (the work bound "
+                               "of this run) by t = %.6g s: the motion is "
+                               "too fast for the tolerances",
+                               o->max_rhs, tcur);
+                fail(res, tcur, what);
+            } else if (c.law_status != 0) {
                 (void)snprintf(what, sizeof(what),
                                "the input law failed (%s) at t = %.6g s",
                                bike_strerror(c.law_status), c.law_time);

@@ -332,6 +332,7 @@ int bike_api_parse_sim(const char *text, size_t len, bike_api_sim_req *r,
 
     memset(r, 0, sizeof(*r));
     bike_sim_defaults(&r->o);
+    r->o.max_rhs = BIKE_API_MAX_RHS; /* every request's work bounded */
     st = parse_root(text, len, KEYS, &root, err);
     if (st != BIKE_OK) {
         return st;

@@ -322,6 +322,14 @@ wrap "$D/benchmark.json" '{"speed": 4.6, "model": "nonlinear", "hold_speed": tru
 req "nonlinear sim with the speed held" 200 POST /api/sim "$TMP/x.json"
 "$BIKE" sim "$D/benchmark.json" --speed 4.6 --model nonlinear --hold-speed --json > "$TMP/cli_nl.json" 2> /dev/null
 py "... every key equals sim --model nonlinear --hold-speed --json's" "all(b[k] == v for k, v in j(T + '/cli_nl.json').items() if k != 'file') and b['hold_speed'] is True"
+# Bounded work (found by fuzz_serve): a front frame 5.9 m ahead of the
+# rear wheel with roll-rate feedback moves too fast for the tolerances;
+# 1 s of it took over 1.6 s of one core (10 s under the sanitizers).  The
+# run ends at the request's work bound (BIKE_API_MAX_RHS) with a message.
+sed 's/^[^{]*//' "$root/fuzz/serve/sim_too_fast.req" | tr -d '\r' | sed -n '/^{/,$p' > "$TMP/x.json"
+t0=$(date +%s)
+req "a design too fast for the tolerances: answered" 200 POST /api/sim "$TMP/x.json"
+py "... the run ends at the work bound, within a few seconds" "b['failed'] is True and 'work bound' in b['fail_message'] and $(($(date +%s) - t0)) < 5"
 wrap "$D/benchmark.json" '{"speed": 2, "model": "whipple"}' > "$TMP/x.json"
 req "an unknown model" 400 POST /api/sim "$TMP/x.json"
 has "... the CLI's rule" '\"model\": needs \"linear\" or \"nonlinear\"'
