@@ -161,7 +161,6 @@ unsigned bike_plot_formats(const bike_out *out)
  * stream (PLplot is one global state, figures are drawn from one
  * thread).  Outside bike_plot_save a nominal page is assumed. */
 static double page_w = BIKE_PLOT_WIDTH, page_h = BIKE_PLOT_HEIGHT;
-static double page_w_mm = 0.0, page_h_mm = 0.0; /* 0: not known */
 
 /* Distance from (px, py) to the segment (ax, ay)-(bx, by). */
 static double seg_dist(double px, double py, double ax, double ay,
@@ -464,18 +463,28 @@ size_t bike_plot_line(const double *x, const double *y, size_t n)
     return bike_plot_line_strided(x, 1, y, 1, n);
 }
 
+static double subpage_w_mm(void)
+{
+    PLFLT x0, x1, y0, y1;
+
+    plgspa(&x0, &x1, &y0, &y1);
+    return x1 - x0;
+}
+
+static double subpage_h_mm(void)
+{
+    PLFLT x0, x1, y0, y1;
+
+    plgspa(&x0, &x1, &y0, &y1);
+    return y1 - y0;
+}
+
 void bike_plot_marker(double x, double y, int cross, double size_mm)
 {
     PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1, sx, sy, px[33], py[33];
-    double wmm = page_w_mm, hmm = page_h_mm;
+    double wmm = subpage_w_mm(), hmm = subpage_h_mm();
     int i;
 
-    if ((wmm <= 0.0) || (hmm <= 0.0)) {
-        PLFLT a, b, c, d;
-        plgspa(&a, &b, &c, &d);
-        wmm = b - a;
-        hmm = d - c;
-    }
     plgvpd(&vx0, &vx1, &vy0, &vy1);
     plgvpw(&wx0, &wx1, &wy0, &wy1);
     sx = size_mm * (wx1 - wx0) / (wmm * (vx1 - vx0));
@@ -602,21 +611,6 @@ double bike_plot_text_mm(const char *s)
     return text_units(s) * ht;
 }
 
-static double subpage_w_mm(void)
-{
-    PLFLT x0, x1, y0, y1;
-
-    plgspa(&x0, &x1, &y0, &y1);
-    return x1 - x0;
-}
-
-static double subpage_h_mm(void)
-{
-    PLFLT x0, x1, y0, y1;
-
-    plgspa(&x0, &x1, &y0, &y1);
-    return y1 - y0;
-}
 
 double bike_plot_text_width(const char *s)
 {
@@ -1000,16 +994,12 @@ int bike_plot_save(bike_out *out, const char *name, int width, int height,
             plschr(def * (5.0 / 3.0) * (double)width /
                        (((double)width + (double)height) / rows),
                    BIKE_PLOT_CHR);
-            page_w_mm = 0.0;
-            page_h_mm = 0.0;
         }
         plcol0(BIKE_COL_FG);
         st = draw(ctx);
         plend1();
         page_w = BIKE_PLOT_WIDTH;
         page_h = BIKE_PLOT_HEIGHT;
-        page_w_mm = 0.0;
-        page_h_mm = 0.0;
         plot_out = NULL;
         plot_file = NULL;
         if (st != BIKE_OK) {
