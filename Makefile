@@ -231,6 +231,7 @@ bench-build: $(BENCH_BIN)
 bench: build $(BENCH_BIN)
 	@mkdir -p results/bench
 	@{ for b in $(BENCH_BIN); do $$b || exit 1; done && \
+	   python3 bench/bench_files.py ./$(BIN) && \
 	   python3 bench/bench_serve.py ./$(BIN); } | \
 	  tee results/bench/bench.txt.tmp
 	@mv results/bench/bench.txt.tmp results/bench/bench.txt

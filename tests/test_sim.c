@@ -636,6 +636,7 @@ typedef struct osc {
     int fail_after; /* rhs calls before the rhs fails; < 0: never */
     int refuse_negative; /* the rhs refuses q < 0 (BIKE_SIM_REFUSED) */
     int refusals;   /* how many times it did */
+    long calls;     /* right-hand sides evaluated */
 } osc;
 
 static const char *const OSC_OUT[] = {"energy"};
@@ -647,6 +648,7 @@ static int osc_rhs(double t, const double *x, const double u[2], double *dx,
     osc *p = params;
 
     (void)t;
+    p->calls++;
     if (p->fail_after == 0) {
         return BIKE_EFAIL;
     }
@@ -740,7 +742,7 @@ static void osc_exact(double w, double zeta, double q0, double v0, double t,
  * it as extra damping. */
 static void test_system_oscillator(void **state)
 {
-    osc p = {2.3, 0.15, -10.0, -1, 0, 0};
+    osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r;
@@ -797,7 +799,7 @@ static void test_system_oscillator(void **state)
  * without what they need, are errors with a message. */
 static void test_system_events_and_errors(void **state)
 {
-    osc p = {2.3, 0.15, 0.0, -1, 0, 0};
+    osc p = {2.3, 0.15, 0.0, -1, 0, 0, 0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r;
@@ -844,17 +846,73 @@ static void osc_refusal(char *msg, size_t cap, void *params)
     (void)snprintf(msg, cap, "q left the domain q >= 0");
 }
 
+/* Below BIKE_SIM_DENSE_STEP the rows are interpolated between the
+ * integrator's steps: a grid 100 times finer than the default costs the
+ * interpolant's two right-hand sides a row at most (a stop time at every
+ * row, as on the default grid, would cost a whole step of six), its rows
+ * are as close to the closed form as the integrator's tolerances ask (the
+ * default grid's rows, steps of at most 10 ms, are closer still), and
+ * they agree with the default grid's at the common times. */
+static void test_interpolated_rows(void **state)
+{
+    osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0};
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r[2];
+    bike_err err;
+    const double step[2] = {0.01, 1e-4};
+    double maxerr[2] = {0.0, 0.0};
+    long calls[2];
+    size_t i, k;
+
+    (void)state;
+    for (k = 0; k < 2; k++) {
+        osc_system(&p, &sys, 0);
+        bike_sim_defaults(&o);
+        o.duration = 6.0;
+        o.step = step[k];
+        o.x0[0] = 0.3;
+        o.x0[2] = -0.7;
+        p.calls = 0;
+        assert_int_equal(bike_sim_integrate(&sys, &o, &r[k], &err), BIKE_OK);
+        calls[k] = p.calls;
+        for (i = 0; i < r[k].n; i++) {
+            double q, v;
+            osc_exact(p.w, p.zeta, 0.3, -0.7, r[k].t[i], &q, &v);
+            maxerr[k] = fmax(maxerr[k], fabs(r[k].x[4 * i] - q));
+            maxerr[k] = fmax(maxerr[k], fabs(r[k].x[4 * i + 2] - v));
+        }
+    }
+    print_message("rows %zu and %zu: %ld and %ld right-hand sides; largest "
+                  "error against the closed form %.3g and %.3g\n",
+                  r[0].n, r[1].n, calls[0], calls[1], maxerr[0], maxerr[1]);
+    assert_int_equal(r[0].n, 601);
+    assert_int_equal(r[1].n, 60001);
+    assert_true(calls[1] - calls[0] <= 2 * (long)(r[1].n - r[0].n) + 100);
+    assert_true(maxerr[0] < 1e-8);
+    assert_true(maxerr[1] < 1e-8);
+    assert_true(step[0] >= BIKE_SIM_DENSE_STEP);
+    assert_true(step[1] < BIKE_SIM_DENSE_STEP);
+    for (i = 0; i < r[0].n; i++) {
+        assert_close(r[1].t[100 * i], r[0].t[i], 0.0, 1e-12);
+        assert_close(r[1].x[4 * 100 * i], r[0].x[4 * i], 0.0, 1e-8);
+        assert_close(r[1].x[4 * 100 * i + 2], r[0].x[4 * i + 2], 0.0, 1e-8);
+    }
+    bike_sim_result_free(&r[0]);
+    bike_sim_result_free(&r[1]);
+}
+
 /* A right-hand side that refuses states (BIKE_SIM_REFUSED) outside its
  * domain q >= 0: the integrator's trial stages cross q = 0 before the
  * solution does, and the run ends as an outcome where the solution
  * reaches it, which is where the event of test_system_events_and_errors
  * fires (the closed form's first zero t0), within the driver's
  * BIKE_SIM_REFUSE_TOL output steps; the rows before it are those of the
- * unrefused run, bit for bit.  Without a refusal text the system's name
- * is used. */
+ * unrefused run, bit for bit up to the refused step.  Without a refusal
+ * text the system's name is used. */
 static void test_system_refusal(void **state)
 {
-    osc p = {2.3, 0.15, -10.0, -1, 1, 0};
+    osc p = {2.3, 0.15, -10.0, -1, 1, 0, 0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r, free_run;
@@ -891,7 +949,13 @@ static void test_system_refusal(void **state)
     assert_int_equal(free_run.ended, 0);
     assert_true(free_run.n > r.n);
     for (i = 0; i < r.n; i++) {
-        assert_close(r.x[4 * i], free_run.x[4 * i], 0.0, 0.0);
+        /* Rows before the step that was refused are interpolated from the
+         * same steps; the rows while the boundary is closed in on (within
+         * a step, far below 0.1 s here, of the end) from shorter steps, so
+         * they agree within the tolerances only. */
+        double tol = (r.t[i] < r.end_time - 0.1) ? 0.0 : 1e-9;
+        assert_close(r.x[4 * i], free_run.x[4 * i], 0.0, tol);
+        assert_close(r.x[4 * i + 2], free_run.x[4 * i + 2], 0.0, tol);
     }
     bike_sim_result_free(&free_run);
     bike_sim_result_free(&r);
@@ -952,6 +1016,7 @@ int main(void)
         cmocka_unit_test(test_grid_and_determinism),
         cmocka_unit_test(test_system_oscillator),
         cmocka_unit_test(test_system_events_and_errors),
+        cmocka_unit_test(test_interpolated_rows),
         cmocka_unit_test(test_system_refusal),
         cmocka_unit_test(test_linear_is_a_system),
     };

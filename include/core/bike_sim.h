@@ -44,6 +44,9 @@ typedef enum bike_control {
 #define BIKE_SIM_BLOWUP 1e6 /* |x_i| beyond this [rad, rad/s] ends a run */
 #define BIKE_SIM_MAX_ROWS 10000000 /* duration / step above this: EINVAL */
 #define BIKE_SIM_MAX_STEPS 1000000 /* integrator steps per output interval */
+/* Output steps below this [s] are interpolated between the integrator's
+ * steps; from it up, every output time is a stop time (sim.c). */
+#define BIKE_SIM_DENSE_STEP 1e-3
 
 typedef struct bike_sim_opts {
     double speed;        /* forward speed v [m/s] */

@@ -167,6 +167,41 @@ int bike_out_fclose(bike_out *out, FILE *f, const char *name, bike_err *err);
  * (PLplot closes the stream it was given). */
 int bike_out_file_status(bike_out *out, const char *name, bike_err *err);
 
+/* One row of a table for bike_out_rows: row i printed into f (its text
+ * and its newline); 0, or nonzero when a print failed.  Called from
+ * worker threads at once, for different rows. */
+typedef int (*bike_out_row_fn)(FILE *f, size_t i, void *ctx);
+
+/* Writes the table name: header (NULL: none) and rows 0 .. n-1, each
+ * printed by row(f, i, ctx), the rows formatted in blocks on up to threads
+ * worker threads (0: the CPUs online, at most 8) and written in order, so
+ * that the file is the same bytes for any number of threads (io_rows.c).
+ * BIKE_ENOMEM or BIKE_EIO (naming the file) on a failure. */
+int bike_out_rows(bike_out *out, const char *name, const char *header,
+                  size_t n, bike_out_row_fn row, void *ctx, size_t threads,
+                  bike_err *err);
+
+/* bike_out_rows in two halves, so that the caller can draw figures while
+ * the rows are formatted and written: start opens the file and returns at
+ * once (the threads work on; ctx must stay valid and unchanged, and name
+ * must not be written otherwise, until finish); finish waits for them,
+ * closes the file and frees *table, with bike_out_rows' status.  Every
+ * started table must be finished (also when the caller fails meanwhile),
+ * before bike_out_commit or bike_out_abort. */
+typedef struct bike_out_table bike_out_table;
+int bike_out_rows_start(bike_out *out, const char *name, const char *header,
+                        size_t n, bike_out_row_fn row, void *ctx,
+                        size_t threads, bike_out_table **table,
+                        bike_err *err);
+int bike_out_rows_finish(bike_out_table *table, bike_err *err);
+
+/* bike_out_rows_finish(table) after the caller's own work meanwhile,
+ * which returned st with its message in *serr: the table's failure first
+ * (it was started first, as if written first), else st with *serr copied
+ * to err. */
+int bike_out_rows_join(bike_out_table *table, int st, const bike_err *serr,
+                       bike_err *err);
+
 /* Opens a staged file again for reading and writing ("r+b"). */
 FILE *bike_out_reopen(bike_out *out, const char *name, bike_err *err);
 

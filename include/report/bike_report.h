@@ -220,6 +220,12 @@ typedef struct bike_eig_table {
 int bike_report_eig_csv(bike_out *out, const char *name,
                         const bike_eig_table *t, bike_err *err);
 
+/* The same in the background (bike_out_rows_start): *t and its arrays
+ * must stay as they are until bike_out_rows_finish(*table). */
+int bike_report_eig_csv_start(bike_out *out, const char *name,
+                              const bike_eig_table *t,
+                              bike_out_table **table, bike_err *err);
+
 /* Real parts over imaginary parts against speed, a line per mode branch
  * (decimated: the figure's size does not grow with t->n), stable range(s)
  * shaded, weave and capsize speeds marked (NAN: none) with a circle where

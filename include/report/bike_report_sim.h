@@ -43,6 +43,12 @@ typedef struct bike_sim_plot_info {
 int bike_report_sim_csv(bike_out *out, const char *name,
                         const bike_sim_result *r, bike_err *err);
 
+/* The same in the background (bike_out_rows_start): r must stay as it is
+ * until bike_out_rows_finish(*table). */
+int bike_report_sim_csv_start(bike_out *out, const char *name,
+                              const bike_sim_result *r,
+                              bike_out_table **table, bike_err *err);
+
 /* Writes NAME in the formats of out (bike_plot_formats); the curves are
  * decimated lines, so the figure does not grow with r->n.  Needs
  * r->n >= 1. */

@@ -273,6 +273,8 @@ static int write_files(bike_out *out, const bike_design *d,
                        bike_err *err)
 {
     bike_eig_table t;
+    bike_out_table *csv;
+    bike_err perr; /* the figure's */
     int st;
 
     t.n = g->n;
@@ -280,11 +282,13 @@ static int write_files(bike_out *out, const bike_design *d,
     t.re = g->re;
     t.im = g->im;
     t.mode = g->mode;
-    st = bike_report_eig_csv(out, "eigenvalues.csv", &t, err);
+    /* The table is written while the figure is drawn. */
+    st = bike_report_eig_csv_start(out, "eigenvalues.csv", &t, &csv, err);
     if (st == BIKE_OK) {
         st = bike_report_eig_plot_uncert(out, "eigenvalues", d->name, &t,
                                          &sp->set, sp->weave, sp->capsize, u,
-                                         err);
+                                         &perr);
+        st = bike_out_rows_join(csv, st, &perr, err);
     }
     if ((st == BIKE_OK) && bike_report_uncert_any(u)) {
         st = bike_report_uncert_csv(out, "stable_probability.csv", u, err);

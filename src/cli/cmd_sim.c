@@ -74,8 +74,8 @@ typedef struct sim_args {
 
 /* A bound against a mistyped --duration or --step: more rows need
  * --force.  A row takes about 56 bytes of memory and 114 bytes of
- * simulation.csv; 10^6 rows take about 4 s (benchmark bicycle, linear
- * model, measured). */
+ * simulation.csv; 10^6 rows take about 2 s (benchmark bicycle, linear
+ * model, 99 s at --step 1e-4: 1.9 s on this project's 2 cores). */
 #define SIM_ROWS_BOUND 1000000.0
 
 /* linear | nonlinear into *(int *)target. */

@@ -331,7 +331,8 @@ static int quad_side(double u, void *ctx, int *side)
 /* Positive real roots of c0 + c1 u + c2 u^2, polished by bisection on
  * the sign of the polynomial to adjacent doubles.  Returns the count
  * (0..2). */
-static size_t quad_pos_roots(const double c3[RH_DEG + 1], double roots[2])
+static size_t quad_pos_roots(const double c3[RH_DEG + 1], int polish,
+                             double roots[2])
 {
     static const bike_num_tol LAST_BIT = {0.0, 0.0, 0};
     double a = c3[2], b = c3[1], c = c3[0];
@@ -363,6 +364,10 @@ static size_t quad_pos_roots(const double c3[RH_DEG + 1], double roots[2])
         double u = cand[i], lo, hi;
         int slo;
         if (!(u > 0.0) || !isfinite(u)) {
+            continue;
+        }
+        if (!polish) {
+            roots[n++] = u;
             continue;
         }
         /* Bracket the sign change around u and bisect to the last bit. */
@@ -445,8 +450,16 @@ static int set_push(bike_stable_set *set, double lo, bike_bound lk,
     return BIKE_OK;
 }
 
-int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
-                          bike_stable_set *set, bike_err *err)
+/* The margin set's search needs a superset of the stable set only
+ * (Re < -sigma < 0 implies stability): the breakpoints from the closed
+ * form unpolished, each interval widened by COVER_WIDEN relative, and a
+ * piece narrower than that kept whatever its midpoint says. */
+static const double COVER_WIDEN = 1e-6;
+
+/* The exact stable set in [vmin, vmax] (bike_eig_stable_exact), or with
+ * cover its superset above. */
+static int stable_pieces(const bike_model *m, double vmin, double vmax,
+                         int cover, bike_stable_set *set, bike_err *err)
 {
     bike_num_hurwitz_t q;
     breakpoint bp[2 * BIKE_NUM_HW_N + 2];
@@ -465,7 +478,7 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
     bp[nb++].cond = -1;
     for (i = 0; i < BIKE_NUM_HW_N; i++) {
         double r[2];
-        size_t nr = quad_pos_roots(q.c[i], r);
+        size_t nr = quad_pos_roots(q.c[i], !cover, r);
         for (k = 0; k < nr; k++) {
             double v = sqrt(r[k]);
             if ((v > vmin) && (v < vmax)) {
@@ -486,7 +499,8 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
             continue;
         }
         mid = isinf(b) ? ((a > 0.0) ? 2.0 * a + 1.0 : 1.0) : 0.5 * (a + b);
-        if (!bike_num_hurwitz_poly_positive(&q, mid * mid)) {
+        if (!bike_num_hurwitz_poly_positive(&q, mid * mid) &&
+            !(cover && isfinite(b) && (b - a <= COVER_WIDEN * b))) {
             continue;
         }
         lk = (bp[i].cond < 0) ? BIKE_BOUND_RANGE : cond_kind(bp[i].cond);
@@ -495,12 +509,32 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
         } else {
             hk = isinf(b) ? BIKE_BOUND_INF : BIKE_BOUND_RANGE;
         }
+        if (cover) {
+            /* widened, and merged with the one before when they meet */
+            if (bp[i].cond >= 0) {
+                a = fmax(vmin, a * (1.0 - COVER_WIDEN));
+            }
+            if (bp[i + 1].cond >= 0) {
+                b = fmin(vmax, b * (1.0 + COVER_WIDEN));
+            }
+            if ((set->n > 0) && (set->iv[set->n - 1].hi >= a)) {
+                set->iv[set->n - 1].hi = b;
+                set->iv[set->n - 1].hi_kind = hk;
+                continue;
+            }
+        }
         st = set_push(set, a, lk, b, hk, err);
         if (st != BIKE_OK) {
             return st;
         }
     }
     return BIKE_OK;
+}
+
+int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
+                          bike_stable_set *set, bike_err *err)
+{
+    return stable_pieces(m, vmin, vmax, 0, set, err);
 }
 
 /* ---- exact margin set --------------------------------------------------
@@ -521,22 +555,31 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
 static void margin_conditions(const bike_model *m, double sigma,
                               bike_num_hurwitz_t *h)
 {
-    double P[BIKE_CHARPOLY_NCOEF];
+    double P[BIKE_CHARPOLY_NCOEF], s2 = sigma * sigma, s3 = s2 * sigma;
     bike_num_quartic_t q;
 
     bike_model_charpoly_v(m, P);
+    /* p(z - sigma) written out: b_k = sum_j a_j C(j, k) (-sigma)^(j - k)
+     * with a4 = P0, a3 = P1 v, a2 = P2 + P3 v^2, a1 = P4 v + P5 v^3, a0 =
+     * P6 + P7 v^2 + P8 v^4 (the generic bike_num_quartic_shift does the
+     * same over every power of v, most of them zero). */
     memset(&q, 0, sizeof(q));
     q.deg = 4;
     q.a[4][0] = P[0];
+    q.a[3][0] = -4.0 * sigma * P[0];
     q.a[3][1] = P[1];
-    q.a[2][0] = P[2];
+    q.a[2][0] = 6.0 * s2 * P[0] + P[2];
+    q.a[2][1] = -3.0 * sigma * P[1];
     q.a[2][2] = P[3];
-    q.a[1][1] = P[4];
+    q.a[1][0] = -4.0 * s3 * P[0] - 2.0 * sigma * P[2];
+    q.a[1][1] = 3.0 * s2 * P[1] + P[4];
+    q.a[1][2] = -2.0 * sigma * P[3];
     q.a[1][3] = P[5];
-    q.a[0][0] = P[6];
-    q.a[0][2] = P[7];
+    q.a[0][0] = s2 * s2 * P[0] + s2 * P[2] + P[6];
+    q.a[0][1] = -s3 * P[1] - sigma * P[4];
+    q.a[0][2] = s2 * P[3] + P[7];
+    q.a[0][3] = -sigma * P[5];
     q.a[0][4] = P[8];
-    bike_num_quartic_shift(&q, -sigma);
     bike_num_hurwitz4_poly(&q, h);
 }
 
@@ -614,7 +657,7 @@ int bike_eig_stable_exact_margin(const bike_model *m, double sigma,
     if (sigma == 0.0) {
         return bike_eig_stable_exact(m, vmin, vmax, set, err);
     }
-    st = bike_eig_stable_exact(m, vmin, vmax, &plain, err);
+    st = stable_pieces(m, vmin, vmax, 1, &plain, err);
     if ((st != BIKE_OK) || (plain.n == 0)) {
         return st;
     }

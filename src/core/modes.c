@@ -188,8 +188,11 @@ static int refine_onset(tracker *t, double lo, double hi, const double rl[4],
     return BIKE_OK;
 }
 
-/* Moves the tracker up to speed target (>= t->v). */
-static int tracker_to(tracker *t, double target)
+/* Moves the tracker up to speed target (>= t->v).  The roots at target,
+ * when the caller has them (tre, tim; else NULL), are taken as they are
+ * instead of being computed again. */
+static int tracker_to(tracker *t, double target, const double *tre,
+                      const double *tim)
 {
     double h = t->h;
     int st;
@@ -200,9 +203,14 @@ static int tracker_to(tracker *t, double target)
         size_t p[4], i;
         h = fmin(h, BIKE_MODES_HMAX * fmax(1.0, t->v));
         v1 = (t->v + h >= target) ? target : t->v + h;
-        st = roots(t, v1, re, im);
-        if (st != BIKE_OK) {
-            return st;
+        if ((v1 == target) && (tre != NULL)) {
+            memcpy(re, tre, sizeof(re));
+            memcpy(im, tim, sizeof(im));
+        } else {
+            st = roots(t, v1, re, im);
+            if (st != BIKE_OK) {
+                return st;
+            }
         }
         match(t->re, t->im, re, im, p, &move);
         for (i = 0; i < 4; i++) {
@@ -327,7 +335,7 @@ int bike_modes_name(bike_eig_ws *ws, const bike_model *m, const double *v,
     for (i = 0; (i < n) && (st == BIKE_OK); i++) {
         double r[4], s[4];
         size_t order[4];
-        st = tracker_to(&t, v[i]);
+        st = tracker_to(&t, v[i], re + 4 * i, im + 4 * i);
         if (st != BIKE_OK) {
             break;
         }
@@ -355,7 +363,7 @@ int bike_modes_at(bike_eig_ws *ws, const bike_model *m, double v,
     }
     st = tracker_init(&t, ws, m);
     if (st == BIKE_OK) {
-        st = tracker_to(&t, v);
+        st = tracker_to(&t, v, re, im);
     }
     if (st == BIKE_OK) {
         name_roots(&t, re, im, order, mode);
@@ -373,7 +381,7 @@ double bike_modes_weave_onset(bike_eig_ws *ws, const bike_model *m,
         return nan("");
     }
     if ((tracker_init(&t, ws, m) != BIKE_OK) ||
-        (tracker_to(&t, vmax) != BIKE_OK)) {
+        (tracker_to(&t, vmax, NULL, NULL) != BIKE_OK)) {
         return nan("");
     }
     if (isnan(t.onset) || (t.onset < vmin) || (t.onset > vmax)) {

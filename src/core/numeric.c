@@ -564,13 +564,76 @@ static int poly_no_root(const double *c, size_t deg, double a, double b)
     return isfinite(sum) && (fabs(t[0]) > 2.0 * sum);
 }
 
+/* Halvings of the interval before a piece is done by the derivative's
+ * roots (poly_roots_deriv): only near a multiple or clustered root. */
+#define ROOT_SPLIT_DEPTH 24
+
+static size_t poly_roots_deriv(const double *c, size_t deg, double a,
+                               double b, double *roots);
+
+/* The roots of p (degree deg >= 2, derivative d) in [a, b), fa = p(a), fb
+ * = p(b), appended to roots[n ..]: an exact zero at a, and one root per
+ * sign change.  A piece where p has no root for certain is left; where p'
+ * has none, p is monotone and holds at most one; else the piece is
+ * halved, down to ROOT_SPLIT_DEPTH, then done by the derivative's roots.
+ * Returns the new count. */
+static size_t poly_roots_split(const double *c, size_t deg, double a,
+                               double b, double fa, double fb, int depth,
+                               double *roots, size_t n)
+{
+    double t[BIKE_NUM_POLY_MAXDEG + 1], m = bike_num_mid(a, b);
+    double r = 0.5 * b - 0.5 * a, s0 = 0.0, s1 = 0.0, rk = 1.0;
+    size_t i, j;
+
+    /* The Taylor coefficients t_k at the midpoint m, radius r: p has no
+     * root on the piece for certain when |t_0| > 2 sum_{k >= 1} |t_k| r^k
+     * (as poly_no_root), p' none when |t_1| > 2 sum_{k >= 2} k |t_k|
+     * r^(k-1); and t_0 = p(m) for the halves. */
+    for (i = 0; i <= deg; i++) {
+        t[i] = c[i];
+    }
+    for (i = 0; i < deg; i++) {
+        for (j = deg; j-- > i;) {
+            t[j] += m * t[j + 1];
+        }
+    }
+    for (i = 1; i <= deg; i++) {
+        s0 += fabs(t[i]) * rk * r;
+        if (i >= 2) {
+            s1 += (double)i * fabs(t[i]) * rk;
+        }
+        rk *= r;
+    }
+    if ((fa != 0.0) && isfinite(s0) && (fabs(t[0]) > 2.0 * s0)) {
+        return n;
+    }
+    if (isfinite(s1) && (fabs(t[1]) > 2.0 * s1)) {
+        if (fa == 0.0) {
+            roots[n++] = a;
+        } else if ((fb != 0.0) && ((fa < 0.0) != (fb < 0.0))) {
+            roots[n++] = poly_root(c, deg, a, b, fa);
+        }
+        return n;
+    }
+    if ((depth == 0) || !(m > a) || !(m < b)) {
+        double rr[BIKE_NUM_POLY_MAXDEG];
+        size_t k, nr = poly_roots_deriv(c, deg, a, b, rr);
+        for (k = 0; k < nr; k++) {
+            if (rr[k] < b) { /* b belongs to the next piece */
+                roots[n++] = rr[k];
+            }
+        }
+        return n;
+    }
+    n = poly_roots_split(c, deg, a, m, fa, t[0], depth - 1, roots, n);
+    return poly_roots_split(c, deg, m, b, t[0], fb, depth - 1, roots, n);
+}
+
 size_t bike_num_poly_roots(const double *c, size_t deg, double a, double b,
                            double *roots)
 {
-    double d[BIKE_NUM_POLY_MAXDEG], crit[BIKE_NUM_POLY_MAXDEG];
-    double pts[BIKE_NUM_POLY_MAXDEG + 2], fp[BIKE_NUM_POLY_MAXDEG + 2];
-    double bound = 0.0, a0 = a, b0 = b;
-    size_t nc, np = 0, n = 0, i, j;
+    double bound = 0.0, fa, fb;
+    size_t n, i;
 
     deg = (deg > BIKE_NUM_POLY_MAXDEG) ? 0 : true_deg(c, deg);
     if ((deg == 0) || !(a < b)) {
@@ -592,6 +655,27 @@ size_t bike_num_poly_roots(const double *c, size_t deg, double a, double b,
             return 0;
         }
     }
+    if (deg <= 2) {
+        return poly_roots_deriv(c, deg, a, b, roots);
+    }
+    fa = bike_num_poly_eval(c, deg, a);
+    fb = bike_num_poly_eval(c, deg, b);
+    n = poly_roots_split(c, deg, a, b, fa, fb, ROOT_SPLIT_DEPTH, roots, 0);
+    if ((fb == 0.0) && ((n == 0) || (roots[n - 1] != b))) {
+        roots[n++] = b;
+    }
+    return n;
+}
+
+/* The roots in [a, b] (finite) by the derivative's: between its real
+ * roots (found by bike_num_poly_roots) p is monotone. */
+static size_t poly_roots_deriv(const double *c, size_t deg, double a,
+                               double b, double *roots)
+{
+    double d[BIKE_NUM_POLY_MAXDEG], crit[BIKE_NUM_POLY_MAXDEG];
+    double pts[BIKE_NUM_POLY_MAXDEG + 2], fp[BIKE_NUM_POLY_MAXDEG + 2];
+    size_t nc, np = 0, n = 0, i, j;
+
     if (poly_no_root(c, deg, a, b)) {
         return 0;
     }
@@ -607,7 +691,7 @@ size_t bike_num_poly_roots(const double *c, size_t deg, double a, double b,
     for (i = 1; i <= deg; i++) {
         d[i - 1] = (double)i * c[i];
     }
-    nc = bike_num_poly_roots(d, deg - 1, a0, b0, crit); /* its own bound */
+    nc = bike_num_poly_roots(d, deg - 1, a, b, crit);
     pts[np++] = a;
     for (j = 0; j < nc; j++) {
         if ((crit[j] > a) && (crit[j] < b)) {

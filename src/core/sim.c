@@ -5,20 +5,29 @@
  * linearized bicycle x' = A(v) x + B u as one system.
  *
  * Method.  The output grid is t_i = i * step, its last point moved onto
- * the duration.  Each output time is also the integrator's stop time, so
- * rows are integrator steps, not interpolants.  The system's events are
- * ARKODE root functions, which give the time they cross zero; the run
- * stops there and the rows before it are kept.  The input law reads the
- * system's bicycle view of the state, so the same law drives every
- * system.  ARKODE's messages go to a buffer, never to stderr.
+ * the duration.  With a step of at least BIKE_SIM_DENSE_STEP (1 ms; the
+ * default is 10 ms) each output time is also the integrator's stop time,
+ * so rows are integrator steps, not interpolants: a row's accuracy is the
+ * step's, and the rows do not move with the step-size controller's
+ * choices (last-bit changes of the inputs or of the CPU change them in
+ * the last bits only).  A finer grid would cost a whole step (six
+ * right-hand sides) a row; there the integrator takes the steps its
+ * tolerances ask for, the duration its stop time, and the rows are
+ * ARKODE's Hermite interpolant of degree 5 between them (two more
+ * right-hand sides a row), as accurate as the steps (tests/test_sim.c,
+ * test_interpolated_rows).  The system's events are ARKODE root
+ * functions, which give the time they cross zero; the run stops there and
+ * the rows before it are kept.  The input law reads the system's bicycle
+ * view of the state, so the same law drives every system.  ARKODE's
+ * messages go to a buffer, never to stderr.
  *
  * Refused states.  ERKStep (SUNDIALS 6.4) stops at any failure of the
  * right-hand side, recoverable or not, and a Runge-Kutta step evaluates
  * trial stages beyond the solution it accepts.  A system whose domain
  * ends (the nonlinear bicycle has no front contact past 90 deg of roll)
  * therefore refuses trial states before its trajectory reaches the
- * boundary.  evolve() restarts from the last row (ERKStepReset), then from
- * each last accepted state, with the step limit halved each time: an
+ * boundary.  evolve() restarts from the last accepted step (ERKStepReset),
+ * again and again, with the step limit halved each time: an
  * attempt that reaches the output time shows that only a trial stage was
  * outside; otherwise the accepted solution closes in on the boundary,
  * geometrically, and the run ends as an outcome within BIKE_SIM_REFUSE_TOL
@@ -49,7 +58,8 @@ typedef struct sim_ctx {
     int rhs_refused;       /* it refused a state (BIKE_SIM_REFUSED) */
     size_t nrhs;           /* right-hand sides evaluated */
     int over_budget;       /* more than o->max_rhs of them */
-    double t_acc;          /* last accepted step time, while narrowing */
+    double t_acc;          /* the last accepted step's time */
+    int dense;             /* rows interpolated (BIKE_SIM_DENSE_STEP) */
     double law_time;       /* when it failed [s] */
     char msg[256];         /* last ARKODE error message */
 } sim_ctx;
@@ -373,9 +383,8 @@ static int which_event(void *mem, size_t nevent)
     return 0;
 }
 
-/* After each accepted step while a refusal is narrowed down (evolve()):
- * its time.  ERKStep reports the time of the failing stage, not of the
- * accepted solution it leaves in y. */
+/* After each accepted step: its time (ERKStep reports the time of a
+ * failing stage, not of the accepted solution it leaves in y). */
 static int accepted(realtype t, N_Vector y, void *data)
 {
     (void)y;
@@ -390,24 +399,27 @@ static int only_refused(const sim_ctx *c, int flag)
            !c->rhs_failed;
 }
 
-/* One output interval: ERKStepEvolve from the row (tprev, xprev) to tout.
- * When the right-hand side refuses a trial state, restarts from the row
- * with the step limited to half the failed one, and then from each last
- * accepted state with the limit halved again, until an attempt reaches
- * tout (the refusal came from a trial stage only), an event fires or the
- * limit is below BIKE_SIM_REFUSE_TOL * step: then *refused = 1, *tret is
- * the last accepted time and y its state.  Returns ERKStepEvolve's flag
- * (ARK_SUCCESS when refused). */
-static int evolve(void *mem, sim_ctx *c, N_Vector y, size_t n, double tprev,
-                  const double *xprev, double tout, realtype *tret,
-                  int *refused)
+/* One output row: ERKStepEvolve to tout, a stop time unless c->dense
+ * (then it steps on as far as needed and interpolates).  When the
+ * right-hand side refuses a trial state, y holds the last accepted
+ * solution (at c->t_acc, at or after the last row): restarts from there
+ * with the step limited to half the failed one and tout a stop time,
+ * then from each last accepted state with the limit halved again, until
+ * an attempt reaches tout (the refusal came from a trial stage only), an
+ * event fires or the limit is below BIKE_SIM_REFUSE_TOL * step: then
+ * *refused = 1, *tret is the last accepted time and y its state.
+ * Returns ERKStepEvolve's flag (ARK_SUCCESS when refused). */
+static int evolve(void *mem, sim_ctx *c, N_Vector y, double tout,
+                  realtype *tret, int *refused)
 {
     double h = c->o->step, hmin = BIKE_SIM_REFUSE_TOL * c->o->step;
-    realtype t0 = tprev, hcur = 0.0;
+    realtype t0, hcur = 0.0;
     int flag, k;
 
     *refused = 0;
-    (void)ERKStepSetStopTime(mem, tout);
+    if (!c->dense) {
+        (void)ERKStepSetStopTime(mem, tout);
+    }
     flag = ERKStepEvolve(mem, tout, y, tret, ARK_NORMAL);
     if (!only_refused(c, flag)) {
         return flag;
@@ -416,8 +428,7 @@ static int evolve(void *mem, sim_ctx *c, N_Vector y, size_t n, double tprev,
     if ((hcur > 0.0) && (hcur < h)) {
         h = hcur;
     }
-    memcpy(N_VGetArrayPointer(y), xprev, n * sizeof(double));
-    (void)ERKStepSetPostprocessStepFn(mem, accepted);
+    t0 = c->t_acc;
     for (k = 0;; k++) {
         h *= 0.5;
         if ((h < hmin) || (k >= BIKE_SIM_REFUSE_HALVINGS)) {
@@ -428,7 +439,6 @@ static int evolve(void *mem, sim_ctx *c, N_Vector y, size_t n, double tprev,
         }
         c->rhs_refused = 0;
         c->msg[0] = '\0';
-        c->t_acc = t0;
         if ((ERKStepReset(mem, t0, y) != ARK_SUCCESS) ||
             (ERKStepSetInitStep(mem, h) != ARK_SUCCESS) ||
             (ERKStepSetMaxStep(mem, h) != ARK_SUCCESS) ||
@@ -442,8 +452,10 @@ static int evolve(void *mem, sim_ctx *c, N_Vector y, size_t n, double tprev,
         }
         t0 = c->t_acc; /* y holds the state accepted there */
     }
-    (void)ERKStepSetPostprocessStepFn(mem, NULL);
     (void)ERKStepSetMaxStep(mem, 0.0); /* no limit again */
+    if (c->dense) {
+        (void)ERKStepSetStopTime(mem, c->o->duration);
+    }
     return flag;
 }
 
@@ -488,6 +500,7 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
     c.sys = sys;
     c.o = o;
     c.limit = (o->torque_limit > 0.0) ? o->torque_limit : HUGE_VAL;
+    c.dense = (o->step < BIKE_SIM_DENSE_STEP);
     res->nstate = sys->n;
     res->nout = sys->nout;
     res->out_names = sys->out_names;
@@ -537,6 +550,8 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
          ARK_SUCCESS) ||
         (ERKStepSStolerances(mem, o->rtol, o->atol) != ARK_SUCCESS) ||
         (ERKStepSetMaxNumSteps(mem, BIKE_SIM_MAX_STEPS) != ARK_SUCCESS) ||
+        (ERKStepSetStopTime(mem, o->duration) != ARK_SUCCESS) ||
+        (ERKStepSetPostprocessStepFn(mem, accepted) != ARK_SUCCESS) ||
         ((sys->nevent > 0) &&
          ((ERKStepRootInit(mem, (int)sys->nevent, events) != ARK_SUCCESS) ||
           (ERKStepSetNoInactiveRootWarn(mem) != ARK_SUCCESS)))) {
@@ -550,9 +565,7 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
         realtype tret = 0.0;
         int flag, refused = 0;
 
-        flag = evolve(mem, &c, y, sys->n, res->t[res->n - 1],
-                      &res->state[sys->n * (res->n - 1)], tout, &tret,
-                      &refused);
+        flag = evolve(mem, &c, y, tout, &tret, &refused);
         if (flag == ARK_ROOT_RETURN) {
             int k = which_event(mem, sys->nevent);
             res->event = k;

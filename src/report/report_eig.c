@@ -13,31 +13,50 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Row i of eigenvalues.csv. */
+static int eig_row(FILE *f, size_t i, void *ctx)
+{
+    const bike_eig_table *t = ctx;
+    size_t j;
+
+    if (fprintf(f, "%.17g", bike_text_nz(t->v[i])) < 0) {
+        return -1;
+    }
+    for (j = 0; j < 4; j++) {
+        if (fprintf(f, ",%.17g,%.17g,%s", bike_text_nz(t->re[4 * i + j]),
+                    bike_text_nz(t->im[4 * i + j]),
+                    bike_mode_name(t->mode[4 * i + j])) < 0) {
+            return -1;
+        }
+    }
+    return (fputc('\n', f) == EOF) ? -1 : 0;
+}
+
+int bike_report_eig_csv_start(bike_out *out, const char *name,
+                              const bike_eig_table *t,
+                              bike_out_table **table, bike_err *err)
+{
+    char header[256];
+    size_t j, len;
+
+    len = (size_t)snprintf(header, sizeof(header), "v_m_per_s");
+    for (j = 0; j < 4; j++) {
+        len += (size_t)snprintf(header + len, sizeof(header) - len,
+                                ",re%zu_per_s,im%zu_rad_per_s,mode%zu",
+                                j + 1, j + 1, j + 1);
+    }
+    (void)snprintf(header + len, sizeof(header) - len, "\n");
+    return bike_out_rows_start(out, name, header, t->n, eig_row, (void *)t,
+                               0, table, err);
+}
+
 int bike_report_eig_csv(bike_out *out, const char *name,
                         const bike_eig_table *t, bike_err *err)
 {
-    FILE *f = bike_out_fopen(out, name, err);
-    size_t i, j;
+    bike_out_table *table;
+    int st = bike_report_eig_csv_start(out, name, t, &table, err);
 
-    if (f == NULL) {
-        return BIKE_EIO;
-    }
-    fprintf(f, "v_m_per_s");
-    for (j = 0; j < 4; j++) {
-        fprintf(f, ",re%zu_per_s,im%zu_rad_per_s,mode%zu", j + 1, j + 1,
-                j + 1);
-    }
-    fprintf(f, "\n");
-    for (i = 0; i < t->n; i++) {
-        fprintf(f, "%.17g", bike_text_nz(t->v[i]));
-        for (j = 0; j < 4; j++) {
-            fprintf(f, ",%.17g,%.17g,%s", bike_text_nz(t->re[4 * i + j]),
-                    bike_text_nz(t->im[4 * i + j]),
-                    bike_mode_name(t->mode[4 * i + j]));
-        }
-        fprintf(f, "\n");
-    }
-    return bike_out_fclose(out, f, name, err);
+    return (st == BIKE_OK) ? bike_out_rows_finish(table, err) : st;
 }
 
 /* Where the panels go (normalized page coordinates). */

@@ -77,16 +77,20 @@ int bike_report_response_files(bike_out *out, const char *base,
                                bike_err *err)
 {
     bike_sim_plot_info info;
+    bike_out_table *csv;
+    bike_err perr; /* the figures' */
     char name[272], lawbuf[160];
-    int st, n;
+    int st, cst, n;
 
     n = snprintf(name, sizeof(name), "%s.csv", base);
     if ((n < 0) || ((size_t)n >= sizeof(name))) {
         return bike_err_set(err, BIKE_EINVAL, "file prefix too long");
     }
-    st = bike_report_sim_csv(out, name, &s->run, err);
+    /* The table is written while the figures are drawn. */
+    st = bike_report_sim_csv_start(out, name, &s->run, &csv, err);
     if ((st != BIKE_OK) || (s->run.n < 1)) {
-        return st;
+        cst = bike_out_rows_finish(csv, err);
+        return (st != BIKE_OK) ? st : cst;
     }
     info.design = design;
     info.speed = s->speed;
@@ -99,22 +103,22 @@ int bike_report_response_files(bike_out *out, const char *base,
     info.end_note = s->fell ? "fell over"
                             : (s->diverged ? "diverged (the run stopped)"
                                            : NULL);
-    st = bike_report_sim_plot(out, base, &info, &s->run, err);
+    st = bike_report_sim_plot(out, base, &info, &s->run, &perr);
     if ((st == BIKE_OK) && s->nonlinear) {
         char title[256], sub[256];
         n = snprintf(name, sizeof(name), "%s_path", base);
-        if ((n < 0) || ((size_t)n >= sizeof(name))) {
-            return bike_err_set(err, BIKE_EINVAL, "file prefix too long");
-        }
         (void)snprintf(title, sizeof(title),
                        "Contact paths seen from above: %s, v0 = %.4g m/s",
                        design, s->speed);
         (void)snprintf(sub, sizeof(sub), "nonlinear model, %s%s",
                        info.control,
                        s->hold_speed ? ", speed held" : ", speed free");
-        st = bike_report_path_plot(out, name, title, sub, &s->run, err);
+        st = ((n < 0) || ((size_t)n >= sizeof(name)))
+                 ? bike_err_set(&perr, BIKE_EINVAL, "file prefix too long")
+                 : bike_report_path_plot(out, name, title, sub, &s->run,
+                                         &perr);
     }
-    return st;
+    return bike_out_rows_join(csv, st, &perr, err);
 }
 
 /* prefix + suffix ("P_gains") into buf; suffix alone (without its

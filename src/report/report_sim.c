@@ -18,34 +18,65 @@
 
 static const double RAD2DEG = 180.0 / BIKE_PI;
 
+/* Row i of simulation.csv. */
+static int sim_row(FILE *f, size_t i, void *ctx)
+{
+    const bike_sim_result *r = ctx;
+    const double *x = &r->x[4 * i], *u = &r->u[2 * i];
+    size_t k;
+
+    if (fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
+                bike_text_nz(r->t[i]), bike_text_nz(x[0]),
+                bike_text_nz(x[1]), bike_text_nz(x[2]), bike_text_nz(x[3]),
+                bike_text_nz(u[1]), bike_text_nz(u[0])) < 0) {
+        return -1;
+    }
+    for (k = 0; k < r->nout; k++) {
+        if (fprintf(f, ",%.17g", bike_text_nz(r->y[r->nout * i + k])) < 0) {
+            return -1;
+        }
+    }
+    return (fputc('\n', f) == EOF) ? -1 : 0;
+}
+
+int bike_report_sim_csv_start(bike_out *out, const char *name,
+                              const bike_sim_result *r,
+                              bike_out_table **table, bike_err *err)
+{
+    /* One header row (DESIGN.md); SI units: s, rad, rad/s, N m; then the
+     * system's extra outputs by name (none for the linear model). */
+    static const char base[] = "t,phi,delta,phi_dot,delta_dot,T_delta,T_phi";
+    size_t k, len = sizeof(base) + 1;
+    char *header;
+    int st;
+
+    *table = NULL;
+    for (k = 0; k < r->nout; k++) {
+        len += strlen(r->out_names[k]) + 1;
+    }
+    header = malloc(len);
+    if (header == NULL) {
+        return bike_err_set(err, BIKE_ENOMEM, "%s: out of memory", name);
+    }
+    memcpy(header, base, sizeof(base));
+    for (k = 0; k < r->nout; k++) {
+        strcat(header, ",");
+        strcat(header, r->out_names[k]);
+    }
+    strcat(header, "\n");
+    st = bike_out_rows_start(out, name, header, r->n, sim_row, (void *)r, 0,
+                             table, err);
+    free(header);
+    return st;
+}
+
 int bike_report_sim_csv(bike_out *out, const char *name,
                         const bike_sim_result *r, bike_err *err)
 {
-    FILE *f = bike_out_fopen(out, name, err);
-    size_t i, k;
+    bike_out_table *t;
+    int st = bike_report_sim_csv_start(out, name, r, &t, err);
 
-    if (f == NULL) {
-        return BIKE_EIO;
-    }
-    /* One header row (DESIGN.md); SI units: s, rad, rad/s, N m; then the
-     * system's extra outputs by name (none for the linear model). */
-    fprintf(f, "t,phi,delta,phi_dot,delta_dot,T_delta,T_phi");
-    for (k = 0; k < r->nout; k++) {
-        fprintf(f, ",%s", r->out_names[k]);
-    }
-    fprintf(f, "\n");
-    for (i = 0; i < r->n; i++) {
-        const double *x = &r->x[4 * i], *u = &r->u[2 * i];
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
-                bike_text_nz(r->t[i]), bike_text_nz(x[0]), bike_text_nz(x[1]),
-                bike_text_nz(x[2]), bike_text_nz(x[3]), bike_text_nz(u[1]),
-                bike_text_nz(u[0]));
-        for (k = 0; k < r->nout; k++) {
-            fprintf(f, ",%.17g", bike_text_nz(r->y[r->nout * i + k]));
-        }
-        fprintf(f, "\n");
-    }
-    return bike_out_fclose(out, f, name, err);
+    return (st == BIKE_OK) ? bike_out_rows_finish(t, err) : st;
 }
 
 /* Panels top to bottom: name and symbol (right of the panel, in the
