@@ -193,7 +193,7 @@ check-layers:
 unit: $(TEST_BIN) $(BIN)
 	@set -e; for t in $(TEST_BIN); do echo "== $$t"; $$t; done
 
-cli-test: $(BIN)
+cli-test: build
 	@sh tests/cli/run.sh ./$(BIN)
 
 # The golden files of tests/cli/test_golden.sh, regenerated on purpose:
