@@ -21,17 +21,18 @@ typedef struct rows_ctx {
     size_t fail_at;
 } rows_ctx;
 
-static int row(FILE *f, size_t i, void *ctx)
+static int row(bike_out_line *l, size_t i, void *ctx)
 {
     const rows_ctx *c = ctx;
 
     if (i == c->fail_at) {
         return -1;
     }
-    return (fprintf(f, "%zu,%.17g,%s\n", i, sin(0.37 * (double)i) * 1e3,
-                    (i % 7 == 0) ? "weave" : "x") < 0)
-               ? -1
-               : 0;
+    bike_out_line_num(l, (double)i);
+    bike_out_line_str(l, ",");
+    bike_out_line_num(l, sin(0.37 * (double)i) * 1e3);
+    bike_out_line_str(l, (i % 7 == 0) ? ",weave\n" : ",x\n");
+    return 0;
 }
 
 /* The table as one thread writes it, by hand. */

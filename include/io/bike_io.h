@@ -167,10 +167,22 @@ int bike_out_fclose(bike_out *out, FILE *f, const char *name, bike_err *err);
  * (PLplot closes the stream it was given). */
 int bike_out_file_status(bike_out *out, const char *name, bike_err *err);
 
-/* One row of a table for bike_out_rows: row i printed into f (its text
- * and its newline); 0, or nonzero when a print failed.  Called from
- * worker threads at once, for different rows. */
-typedef int (*bike_out_row_fn)(FILE *f, size_t i, void *ctx);
+/* The text of rows being formatted (bike_out_rows): appended to with
+ * bike_out_line_num ("%.17g", glibc's strfromd) and bike_out_line_str;
+ * failed is set when the memory ran out. */
+typedef struct bike_out_line {
+    char *p;
+    size_t len, cap;
+    int failed;
+} bike_out_line;
+
+void bike_out_line_num(bike_out_line *l, double x);
+void bike_out_line_str(bike_out_line *l, const char *s);
+
+/* One row of a table for bike_out_rows: row i appended to l (its text
+ * and its newline); 0, or nonzero to fail the table.  Called from worker
+ * threads at once, for different rows. */
+typedef int (*bike_out_row_fn)(bike_out_line *l, size_t i, void *ctx);
 
 /* Writes the table name: header (NULL: none) and rows 0 .. n-1, each
  * printed by row(f, i, ctx), the rows formatted in blocks on up to threads

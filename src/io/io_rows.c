@@ -3,15 +3,17 @@
  *
  * Why: a simulation at a fine output step or an eigenvalue sweep at many
  * speeds is a CSV of up to millions of numbers, each printed with
- * "%.17g" (exact round trip); glibc's printf takes about 0.3 us a number,
- * so the table costs more than the figures and the computation together.
- * The rows are independent, so blocks of them are formatted in memory
- * (open_memstream) on worker threads and written in order by the calling
- * thread: the file is the same bytes for any number of threads.  At most
+ * "%.17g" (exact round trip), so the table can cost more than the
+ * figures and the computation together.  A number goes through glibc's
+ * strfromd (0.2 us; fprintf to a memory stream takes twice that) into a
+ * plain buffer; the rows are independent, so blocks of them are formatted
+ * on worker threads and written in order by a writer thread: the file is
+ * the same bytes for any number of threads.  At most
  * WINDOW blocks per worker wait in memory ahead of the writer, so memory
  * stays bounded however long the table is.
  */
 #define _POSIX_C_SOURCE 200809L
+#define __STDC_WANT_IEC_60559_BFP_EXT__ 1 /* strfromd (ISO/IEC TS 18661-1) */
 #include "bike_io.h"
 
 #include <pthread.h>
@@ -39,18 +41,64 @@ typedef struct rows_job {
     void *ctx;
 } rows_job;
 
-/* Formats rows [a, b) into f; 0 or the row function's failure. */
-static int format_rows(FILE *f, size_t a, size_t b, bike_out_row_fn row,
-                       void *ctx)
+/* Room for n more bytes in l (doubling): 0, or -1 (out of memory,
+ * recorded in l->failed). */
+static int line_room(bike_out_line *l, size_t n)
+{
+    size_t cap;
+    char *p;
+
+    if (l->failed) {
+        return -1;
+    }
+    if (l->cap - l->len >= n) {
+        return 0;
+    }
+    cap = (l->cap > 0) ? l->cap : 4096;
+    while (cap - l->len < n) {
+        cap *= 2;
+    }
+    p = realloc(l->p, cap);
+    if (p == NULL) {
+        l->failed = 1;
+        return -1;
+    }
+    l->p = p;
+    l->cap = cap;
+    return 0;
+}
+
+void bike_out_line_num(bike_out_line *l, double x)
+{
+    /* "%.17g" is at most 24 characters ("-1.2345678901234567e-308") */
+    if (line_room(l, 32) == 0) {
+        l->len += (size_t)strfromd(l->p + l->len, 32, "%.17g", x);
+    }
+}
+
+void bike_out_line_str(bike_out_line *l, const char *s)
+{
+    size_t n = strlen(s);
+
+    if (line_room(l, n + 1) == 0) {
+        memcpy(l->p + l->len, s, n + 1);
+        l->len += n;
+    }
+}
+
+/* Formats rows [a, b) into l (appended); 0, or -1 (the row function or
+ * the memory failed). */
+static int format_rows(bike_out_line *l, size_t a, size_t b,
+                       bike_out_row_fn row, void *ctx)
 {
     size_t i;
 
     for (i = a; i < b; i++) {
-        if (row(f, i, ctx) != 0) {
+        if (row(l, i, ctx) != 0) {
             return -1;
         }
     }
-    return ferror(f) ? -1 : 0;
+    return l->failed ? -1 : 0;
 }
 
 /* Formats block k into memory: 0, or -1 (out of memory, or the row
@@ -58,20 +106,35 @@ static int format_rows(FILE *f, size_t a, size_t b, bike_out_row_fn row,
 static int format_block(rows_job *j, size_t k)
 {
     size_t a = k * BLOCK_ROWS, b = a + BLOCK_ROWS;
-    FILE *m;
+    bike_out_line l = {NULL, 0, 0, 0};
     int st;
 
     if (b > j->n) {
         b = j->n;
     }
-    m = open_memstream(&j->buf[k], &j->len[k]);
-    if (m == NULL) {
-        return -1;
+    st = format_rows(&l, a, b, j->row, j->ctx);
+    j->buf[k] = l.p;
+    j->len[k] = l.len;
+    return st;
+}
+
+/* The rows straight into f, a block at a time through one buffer: 0, -1
+ * (a row or the memory failed) or -2 (a write failed). */
+static int serial_rows(FILE *f, size_t n, bike_out_row_fn row, void *ctx)
+{
+    bike_out_line l = {NULL, 0, 0, 0};
+    size_t a;
+    int st = 0;
+
+    for (a = 0; (a < n) && (st == 0); a += BLOCK_ROWS) {
+        size_t b = (a + BLOCK_ROWS < n) ? a + BLOCK_ROWS : n;
+        l.len = 0;
+        st = format_rows(&l, a, b, row, ctx);
+        if ((st == 0) && (l.len > 0) && (fwrite(l.p, 1, l.len, f) != l.len)) {
+            st = -2;
+        }
     }
-    st = format_rows(m, a, b, j->row, j->ctx);
-    if (fclose(m) != 0) {
-        st = -1;
-    }
+    free(l.p);
     return st;
 }
 
@@ -294,9 +357,8 @@ int bike_out_rows_start(bike_out *out, const char *name, const char *header,
     if ((nworker <= 1) || (start_threads(t, n, row, ctx, nworker) != 0)) {
         /* Straight into the file, and closed at once, before anything the
          * caller writes meanwhile (a short table is written first, as it
-         * would be without the threads); a failing row is a failing
-         * write. */
-        t->st = (format_rows(t->f, 0, n, row, ctx) == 0) ? 0 : -2;
+         * would be without the threads). */
+        t->st = serial_rows(t->f, n, row, ctx);
         t->cst = close_table(t, &t->cerr);
         t->closed = 1;
     }

@@ -14,22 +14,22 @@
 #include <string.h>
 
 /* Row i of eigenvalues.csv. */
-static int eig_row(FILE *f, size_t i, void *ctx)
+static int eig_row(bike_out_line *l, size_t i, void *ctx)
 {
     const bike_eig_table *t = ctx;
     size_t j;
 
-    if (fprintf(f, "%.17g", bike_text_nz(t->v[i])) < 0) {
-        return -1;
-    }
+    bike_out_line_num(l, bike_text_nz(t->v[i]));
     for (j = 0; j < 4; j++) {
-        if (fprintf(f, ",%.17g,%.17g,%s", bike_text_nz(t->re[4 * i + j]),
-                    bike_text_nz(t->im[4 * i + j]),
-                    bike_mode_name(t->mode[4 * i + j])) < 0) {
-            return -1;
-        }
+        bike_out_line_str(l, ",");
+        bike_out_line_num(l, bike_text_nz(t->re[4 * i + j]));
+        bike_out_line_str(l, ",");
+        bike_out_line_num(l, bike_text_nz(t->im[4 * i + j]));
+        bike_out_line_str(l, ",");
+        bike_out_line_str(l, bike_mode_name(t->mode[4 * i + j]));
     }
-    return (fputc('\n', f) == EOF) ? -1 : 0;
+    bike_out_line_str(l, "\n");
+    return 0;
 }
 
 int bike_report_eig_csv_start(bike_out *out, const char *name,

@@ -19,24 +19,25 @@
 static const double RAD2DEG = 180.0 / BIKE_PI;
 
 /* Row i of simulation.csv. */
-static int sim_row(FILE *f, size_t i, void *ctx)
+static int sim_row(bike_out_line *l, size_t i, void *ctx)
 {
     const bike_sim_result *r = ctx;
     const double *x = &r->x[4 * i], *u = &r->u[2 * i];
+    const double v[7] = {r->t[i], x[0], x[1], x[2], x[3], u[1], u[0]};
     size_t k;
 
-    if (fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
-                bike_text_nz(r->t[i]), bike_text_nz(x[0]),
-                bike_text_nz(x[1]), bike_text_nz(x[2]), bike_text_nz(x[3]),
-                bike_text_nz(u[1]), bike_text_nz(u[0])) < 0) {
-        return -1;
+    for (k = 0; k < 7; k++) {
+        if (k > 0) {
+            bike_out_line_str(l, ",");
+        }
+        bike_out_line_num(l, bike_text_nz(v[k]));
     }
     for (k = 0; k < r->nout; k++) {
-        if (fprintf(f, ",%.17g", bike_text_nz(r->y[r->nout * i + k])) < 0) {
-            return -1;
-        }
+        bike_out_line_str(l, ",");
+        bike_out_line_num(l, bike_text_nz(r->y[r->nout * i + k]));
     }
-    return (fputc('\n', f) == EOF) ? -1 : 0;
+    bike_out_line_str(l, "\n");
+    return 0;
 }
 
 int bike_report_sim_csv_start(bike_out *out, const char *name,
