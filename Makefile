@@ -89,7 +89,7 @@ TEST_SRC = $(wildcard tests/test_*.c)
 TEST_BIN = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 BENCH_BIN = $(patsubst bench/%.c,$(BUILD)/bench/%,$(wildcard bench/*.c))
 
-.PHONY: all deps build test check-layers unit cli-test sanitize fuzz bench-build \
+.PHONY: all deps build test check-layers unit cli-test sanitize tsan fuzz bench-build \
         fuzz-short bench run install clean golden screenshots
 
 all: build
@@ -200,6 +200,16 @@ cli-test: build
 # prints what changes (tests/golden/README.md); review, then commit.
 golden: $(BIN)
 	@sh tests/golden/update.sh ./$(BIN)
+
+# The threaded table writer (io_rows) and its test under ThreadSanitizer
+# (clang; not part of make test: the libraries it draws through, glib and
+# fontconfig, are not instrumented, so a whole command reports their
+# threads' races, none of bikedesign's).
+tsan:
+	@$(MAKE) --no-print-directory CC=clang BUILD=build/tsan \
+	  BIN=build/tsan/bikedesign OPT="-O1 -g" SAN="-fsanitize=thread" \
+	  build/tsan/tests/test_io_rows build/tsan/tests/test_sim
+	@build/tsan/tests/test_io_rows && build/tsan/tests/test_sim
 
 # The unit tests again under AddressSanitizer + UBSan, gcc and clang.
 sanitize:

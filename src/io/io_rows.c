@@ -196,15 +196,19 @@ static int write_blocks(rows_job *j, FILE *f)
             pthread_cond_wait(&j->cv, &j->mu);
         }
         if (j->state[k] != 1) {
+            /* failed, or still being formatted when another block failed:
+             * its buffer stays its worker's (freed after the join) */
             st = -1;
         }
         pthread_mutex_unlock(&j->mu);
-        if ((st == 0) && (j->len[k] > 0) &&
-            (fwrite(j->buf[k], 1, j->len[k], f) != j->len[k])) {
-            st = -2;
+        if (st == 0) {
+            if ((j->len[k] > 0) &&
+                (fwrite(j->buf[k], 1, j->len[k], f) != j->len[k])) {
+                st = -2;
+            }
+            free(j->buf[k]);
+            j->buf[k] = NULL;
         }
-        free(j->buf[k]);
-        j->buf[k] = NULL;
         pthread_mutex_lock(&j->mu);
         j->written = k + 1;
         if (st != 0) {
