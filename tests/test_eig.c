@@ -922,6 +922,77 @@ static int set_contains(const bike_stable_set *s, double lo, double hi)
     return 0;
 }
 
+/* The margin conditions with the shift written out
+ * (bike_eig_margin_conditions) against the generic tool: the benchmark's
+ * quartic as polynomials in v, shifted by bike_num_quartic_shift, its
+ * conditions by bike_num_hurwitz4_poly; evaluated at speeds 0..20 m/s for
+ * random designs and three margins, they agree to rounding. */
+static void test_margin_conditions_shift(void **state)
+{
+    static const double SIG[3] = {0.05, 0.3, 1.0};
+    uint64_t seed = 777u; /* fixed */
+    size_t d, k, c, i, compared = 0;
+    double worst[BIKE_NUM_HW_N] = {0.0};
+
+    (void)state;
+    for (d = 0; d < 100; d++) {
+        bike_params p;
+        bike_model m;
+        bike_err err;
+        double P[BIKE_CHARPOLY_NCOEF];
+        rand_design(&seed, &p);
+        if ((bike_params_check(&p, &err) != BIKE_OK) ||
+            (bike_model_from_params(&p, &m, &err) != BIKE_OK)) {
+            continue;
+        }
+        bike_model_charpoly_v(&m, P);
+        for (k = 0; k < 3; k++) {
+            bike_num_quartic_t q;
+            bike_num_hurwitz_t a, b;
+            memset(&q, 0, sizeof(q));
+            q.deg = 4;
+            q.a[4][0] = P[0];
+            q.a[3][1] = P[1];
+            q.a[2][0] = P[2];
+            q.a[2][2] = P[3];
+            q.a[1][1] = P[4];
+            q.a[1][3] = P[5];
+            q.a[0][0] = P[6];
+            q.a[0][2] = P[7];
+            q.a[0][4] = P[8];
+            bike_num_quartic_shift(&q, -SIG[k]);
+            bike_num_hurwitz4_poly(&q, &b);
+            bike_eig_margin_conditions(&m, SIG[k], &a);
+            for (c = 0; c < BIKE_NUM_HW_N; c++) {
+                for (i = 0; i <= 20; i++) {
+                    double v = (double)i;
+                    double x = bike_num_poly_eval(a.c[c], a.deg, v);
+                    double y = bike_num_poly_eval(b.c[c], b.deg, v);
+                    double scale = 0.0;
+                    size_t j;
+                    for (j = 0; j <= b.deg; j++) {
+                        scale += fabs(b.c[c][j]) * pow(v, (double)j);
+                    }
+                    if (scale > 0.0) {
+                        worst[c] = fmax(worst[c], fabs(x - y) / scale);
+                    }
+                    compared++;
+                }
+            }
+        }
+    }
+    print_message("margin conditions: %zu values, largest difference of "
+                  "the coefficients' terms: b0..b3 %.2g %.2g %.2g %.2g, D3 "
+                  "%.2g\n",
+                  compared, worst[0], worst[1], worst[2], worst[3], worst[4]);
+    assert_true(compared > 10000);
+    for (c = 0; c < BIKE_NUM_HW_N; c++) {
+        /* D3 = b1 b2 b3 - b4 b1^2 - b0 b3^2 cancels: its terms are larger
+         * than its coefficients */
+        assert_true(worst[c] < ((c == BIKE_NUM_HW_D3) ? 1e-10 : 1e-13));
+    }
+}
+
 static void test_margin_exact_random(void **state)
 {
     enum { NDESIGN = 240, POINTS = 1001 };
@@ -1043,6 +1114,7 @@ int main(void)
         cmocka_unit_test(test_sign_floor),
         cmocka_unit_test(test_margin_set),
         cmocka_unit_test(test_margin_exact_benchmark),
+        cmocka_unit_test(test_margin_conditions_shift),
         cmocka_unit_test(test_margin_exact_random),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -19,6 +19,7 @@
 
 #include "bike_err.h"
 #include "bike_model.h"
+#include "bike_numeric.h"
 
 /* dgeev workspace; reuse one per thread (no malloc in the hot loop). */
 typedef struct bike_eig_ws bike_eig_ws;
@@ -239,6 +240,13 @@ int bike_eig_stable_margin_each(bike_eig_ws *ws, const bike_model *m,
 int bike_eig_stable_exact_margin(const bike_model *m, double sigma,
                                  double vmin, double vmax,
                                  bike_stable_set *set, bike_err *err);
+
+/* The conditions bike_eig_stable_exact_margin reads: the Routh-Hurwitz
+ * (Lienard-Chipart) conditions of p(z - sigma) as polynomials in v
+ * (bike_numeric.h's bike_num_hurwitz_t), the shift written out for the
+ * benchmark's coefficients. */
+void bike_eig_margin_conditions(const bike_model *m, double sigma,
+                                bike_num_hurwitz_t *h);
 
 /* Convenience readings of a set. */
 double bike_eig_lowest_stable(const bike_stable_set *set); /* NAN if none */

@@ -552,8 +552,8 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
  * Vol. 2, Ch. XV, Sec. 13), so b1 > 0 wherever they hold
  * and a root of b1 never ends a piece where they do. */
 
-static void margin_conditions(const bike_model *m, double sigma,
-                              bike_num_hurwitz_t *h)
+void bike_eig_margin_conditions(const bike_model *m, double sigma,
+                                bike_num_hurwitz_t *h)
 {
     double P[BIKE_CHARPOLY_NCOEF], s2 = sigma * sigma, s3 = s2 * sigma;
     bike_num_quartic_t q;
@@ -562,7 +562,7 @@ static void margin_conditions(const bike_model *m, double sigma,
     /* p(z - sigma) written out: b_k = sum_j a_j C(j, k) (-sigma)^(j - k)
      * with a4 = P0, a3 = P1 v, a2 = P2 + P3 v^2, a1 = P4 v + P5 v^3, a0 =
      * P6 + P7 v^2 + P8 v^4 (the generic bike_num_quartic_shift does the
-     * same over every power of v, most of them zero). */
+     * same over every power of v, most of them zero: test_eig compares). */
     memset(&q, 0, sizeof(q));
     q.deg = 4;
     q.a[4][0] = P[0];
@@ -661,7 +661,7 @@ int bike_eig_stable_exact_margin(const bike_model *m, double sigma,
     if ((st != BIKE_OK) || (plain.n == 0)) {
         return st;
     }
-    margin_conditions(m, sigma, &h);
+    bike_eig_margin_conditions(m, sigma, &h);
     for (i = 0; (st == BIKE_OK) && (i < plain.n); i++) {
         st = margin_interval(&h, &plain.iv[i], set, err);
     }
