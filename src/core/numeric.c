@@ -539,14 +539,10 @@ static double poly_root(const double *c, size_t deg, double lo, double hi,
     return (fabs(flo) <= fabs(fhi)) ? lo : hi;
 }
 
-/* 1 when p has no root in [a, b] for certain: with the Taylor
- * coefficients t_k of p at the midpoint m and r = (b - a) / 2,
- * |t_0| > 2 sum_{k >= 1} |t_k| r^k (the factor 2 covers the rounding of
- * the shift).  A cheap exclusion before the search for roots. */
-static int poly_no_root(const double *c, size_t deg, double a, double b)
+/* The Taylor coefficients t[0..deg] of p at m (repeated synthetic
+ * division). */
+static void poly_taylor(const double *c, size_t deg, double m, double *t)
 {
-    double t[BIKE_NUM_POLY_MAXDEG + 1], m = bike_num_mid(a, b);
-    double r = 0.5 * b - 0.5 * a, sum = 0.0, rk = 1.0;
     size_t i, j;
 
     for (i = 0; i <= deg; i++) {
@@ -557,6 +553,19 @@ static int poly_no_root(const double *c, size_t deg, double a, double b)
             t[j] += m * t[j + 1];
         }
     }
+}
+
+/* 1 when p has no root in [a, b] for certain: with the Taylor
+ * coefficients t_k of p at the midpoint m and r = (b - a) / 2,
+ * |t_0| > 2 sum_{k >= 1} |t_k| r^k (the factor 2 covers the rounding of
+ * the shift).  A cheap exclusion before the search for roots. */
+static int poly_no_root(const double *c, size_t deg, double a, double b)
+{
+    double t[BIKE_NUM_POLY_MAXDEG + 1];
+    double r = 0.5 * b - 0.5 * a, sum = 0.0, rk = 1.0;
+    size_t i;
+
+    poly_taylor(c, deg, bike_num_mid(a, b), t);
     for (i = 1; i <= deg; i++) {
         rk *= r;
         sum += fabs(t[i]) * rk;
@@ -583,20 +592,13 @@ static size_t poly_roots_split(const double *c, size_t deg, double a,
 {
     double t[BIKE_NUM_POLY_MAXDEG + 1], m = bike_num_mid(a, b);
     double r = 0.5 * b - 0.5 * a, s0 = 0.0, s1 = 0.0, rk = 1.0;
-    size_t i, j;
+    size_t i;
 
     /* The Taylor coefficients t_k at the midpoint m, radius r: p has no
      * root on the piece for certain when |t_0| > 2 sum_{k >= 1} |t_k| r^k
      * (as poly_no_root), p' none when |t_1| > 2 sum_{k >= 2} k |t_k|
      * r^(k-1); and t_0 = p(m) for the halves. */
-    for (i = 0; i <= deg; i++) {
-        t[i] = c[i];
-    }
-    for (i = 0; i < deg; i++) {
-        for (j = deg; j-- > i;) {
-            t[j] += m * t[j + 1];
-        }
-    }
+    poly_taylor(c, deg, m, t);
     for (i = 1; i <= deg; i++) {
         s0 += fabs(t[i]) * rk * r;
         if (i >= 2) {
