@@ -274,7 +274,7 @@ static int write_files(bike_out *out, const bike_design *d,
 {
     bike_eig_table t;
     bike_out_table *csv;
-    bike_err perr; /* the figure's */
+    bike_err perr = {""}; /* the figure's */
     int st;
 
     t.n = g->n;
