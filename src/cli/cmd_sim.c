@@ -152,7 +152,11 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
          .unit = "s"},
         {.name = "--step", .kind = BIKE_OPT_DOUBLE, .arg = "H",
          .def = BIKE_STR(BIKE_SIM_STEP),
-         .help = "output interval [s], > 0, <= T", .target = &o->step,
+         .help = "output interval [s], > 0, <= T; from 0.001 up every row "
+                 "is an integrator step, below it the rows are interpolated "
+                 "between the steps (as accurate; a fine grid costs rows, "
+                 "not steps)",
+         .target = &o->step,
          .range = BIKE_RANGE_GT0, .what = "time", .unit = "s"},
         {.name = "--x0", .kind = BIKE_OPT_LIST, .arg = "A,B,C,D",
          .show = "5,-2,0,0", .target = a->x0deg, .given = &a->have_x0,
