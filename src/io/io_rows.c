@@ -167,8 +167,8 @@ static void *worker(void *arg)
     return NULL;
 }
 
-/* The workers for a table of nblock blocks: threads (0: the CPUs this
- * process may use) at most, never more than the blocks. */
+/* The workers for a table of nblock blocks: threads (0: the CPUs
+ * online) at most, never more than MAX_WORKERS or the blocks. */
 static size_t workers_for(size_t threads, size_t nblock)
 {
     size_t t = threads;
