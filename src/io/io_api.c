@@ -174,6 +174,22 @@ static int get_num(const cJSON *root, const char *key, double lo, double hi,
     return BIKE_OK;
 }
 
+/* An optional true or false into *out (left as it is when absent). */
+static int get_bool(const cJSON *root, const char *key, int *out,
+                    bike_err *err)
+{
+    const cJSON *it = cJSON_GetObjectItemCaseSensitive(root, key);
+
+    if (it == NULL) {
+        return BIKE_OK;
+    }
+    if (!cJSON_IsBool(it)) {
+        return fail(err, key, "must be true or false");
+    }
+    *out = cJSON_IsTrue(it);
+    return BIKE_OK;
+}
+
 /* An optional whole number in [lo, hi]; *have says whether it was there. */
 static int get_size(const cJSON *root, const char *key, double lo, double hi,
                     size_t *out, int *have, bike_err *err)
@@ -356,13 +372,8 @@ int bike_api_parse_sim(const char *text, size_t len, bike_api_sim_req *r,
         /* The rule of `sim --model`. */
         st = fail(err, "model", "needs \"linear\" or \"nonlinear\"");
     }
-    it = cJSON_GetObjectItemCaseSensitive(root, "hold_speed");
-    if ((st == BIKE_OK) && (it != NULL)) {
-        if (!cJSON_IsBool(it)) {
-            st = fail(err, "hold_speed", "must be true or false");
-        } else {
-            r->hold_speed = cJSON_IsTrue(it);
-        }
+    if (st == BIKE_OK) {
+        st = get_bool(root, "hold_speed", &r->hold_speed, err);
     }
     if ((st == BIKE_OK) && r->hold_speed && !r->nonlinear) {
         /* The rule of `sim --hold-speed`. */
@@ -482,7 +493,6 @@ int bike_api_parse_save(const char *text, size_t len, bike_api_save_req *r,
 {
     static const char *const KEYS[] = {"file", "design", "overwrite", NULL};
     cJSON *root;
-    const cJSON *it;
     int st;
 
     memset(r, 0, sizeof(*r));
@@ -503,13 +513,8 @@ int bike_api_parse_save(const char *text, size_t len, bike_api_save_req *r,
     if (st == BIKE_OK) {
         st = get_design(root, "design", r->file, &r->d, err);
     }
-    it = cJSON_GetObjectItemCaseSensitive(root, "overwrite");
-    if ((st == BIKE_OK) && (it != NULL)) {
-        if (!cJSON_IsBool(it)) {
-            st = fail(err, "overwrite", "must be true or false");
-        } else {
-            r->overwrite = cJSON_IsTrue(it);
-        }
+    if (st == BIKE_OK) {
+        st = get_bool(root, "overwrite", &r->overwrite, err);
     }
     cJSON_Delete(root);
     return st;
