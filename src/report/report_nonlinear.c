@@ -232,7 +232,6 @@ static void ov_values(const ov_ctx *c, int which, int p, double *b)
     }
 }
 
-
 static void ov_panel(ov_ctx *c, int p)
 {
     double h = (OV_TOP - OV_BOTTOM - (OV_NPANEL - 1) * OV_GAP) / OV_NPANEL;

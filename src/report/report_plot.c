@@ -611,7 +611,6 @@ double bike_plot_text_mm(const char *s)
     return text_units(s) * ht;
 }
 
-
 double bike_plot_text_width(const char *s)
 {
     return bike_plot_text_mm(s) / subpage_w_mm();

@@ -187,7 +187,6 @@ static int outside(const double *y, size_t n, double lo, double hi)
     return 0;
 }
 
-
 static void hline(double x0, double x1, double y, int col, int style)
 {
     PLFLT xs[2], ys[2];
