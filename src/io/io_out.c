@@ -337,6 +337,7 @@ typedef struct folder_info {
     char foreign[NAME_MAX + 1];      /* FOREIGN: an entry not ours */
     mode_t mode;                     /* NOTDIR: what it is */
     int err;                         /* errno when it cannot be read */
+    int moved;                       /* no longer at its name when read */
 } folder_info;
 
 /* Whether the subfolder name of dfd holds only regular files that m lists
@@ -350,6 +351,9 @@ static int subdir_ours(int dfd, const char *name, const marker *m)
     DIR *d = (sfd >= 0) ? fdopendir(sfd) : NULL;
     int ours = (d != NULL);
 
+    if ((sfd < 0) && (errno == ENOENT)) {
+        return 1; /* removed meanwhile: nothing foreign left there */
+    }
     if ((d == NULL) && (sfd >= 0)) {
         close(sfd);
     }
@@ -358,6 +362,13 @@ static int subdir_ours(int dfd, const char *name, const marker *m)
         if ((strcmp(e->d_name, ".") == 0) || (strcmp(e->d_name, "..") == 0)) {
             continue;
         }
+        if (fstatat(dirfd(d), e->d_name, &es, AT_SYMLINK_NOFOLLOW) != 0) {
+            if (errno == ENOENT) {
+                continue; /* removed since the listing */
+            }
+            ours = 0;
+            break;
+        }
         if (strlen(name) + strlen(e->d_name) + 1 >= sizeof(full)) {
             ours = 0; /* too long to be a name the marker lists */
             break;
@@ -365,8 +376,7 @@ static int subdir_ours(int dfd, const char *name, const marker *m)
         memcpy(full, name, strlen(name));
         full[strlen(name)] = '/';
         memcpy(full + strlen(name) + 1, e->d_name, strlen(e->d_name) + 1);
-        ours = (fstatat(dirfd(d), e->d_name, &es, AT_SYMLINK_NOFOLLOW) == 0) &&
-               S_ISREG(es.st_mode) && marker_lists(m, full);
+        ours = S_ISREG(es.st_mode) && marker_lists(m, full);
     }
     if (d != NULL) {
         closedir(d);
@@ -407,6 +417,11 @@ static int folder_examine(int pfd, const char *name, folder_info *fi)
         fi->err = errno;
         return -1;
     }
+    if (fstat(dfd, &sb) != 0) {
+        fi->err = errno;
+        close(dfd);
+        return -1;
+    }
     marker_read(dfd, MARKER, MARKER_HEAD, &fi->m);
     d = fdopendir(dfd);
     if (d == NULL) {
@@ -421,12 +436,17 @@ static int folder_examine(int pfd, const char *name, folder_info *fi)
         if ((strcmp(s, ".") == 0) || (strcmp(s, "..") == 0)) {
             continue;
         }
+        if (fstatat(dirfd(d), s, &es, AT_SYMLINK_NOFOLLOW) != 0) {
+            if (errno == ENOENT) {
+                continue; /* removed since the listing */
+            }
+            es.st_mode = 0; /* cannot be seen: not ours */
+        }
         count++;
         if ((strcmp(s, MARKER) == 0) && fi->m.present) {
             continue;
         }
         if (fi->m.present &&
-            (fstatat(dirfd(d), s, &es, AT_SYMLINK_NOFOLLOW) == 0) &&
             ((S_ISREG(es.st_mode) &&
               (fi->m.legacy || marker_lists(&fi->m, s))) ||
              (S_ISDIR(es.st_mode) && !fi->m.legacy &&
@@ -442,6 +462,14 @@ static int folder_examine(int pfd, const char *name, folder_info *fi)
     closedir(d);
     if (count == 0) {
         fi->kind = FOLDER_EMPTY;
+    }
+    {
+        /* What was read is what the name holds only if the folder is
+         * still there: another run may have swapped it out meanwhile (and
+         * be removing it). */
+        struct stat now;
+        fi->moved = (fstatat(pfd, name, &now, AT_SYMLINK_NOFOLLOW) != 0) ||
+                    (now.st_dev != sb.st_dev) || (now.st_ino != sb.st_ino);
     }
     return 0;
 }
@@ -642,17 +670,30 @@ static int dest_check(const bike_out *out, const folder_info *fi,
     return BIKE_OK;
 }
 
-/* Examines the destination and checks it (dest_check). */
+/* Examines the destination and checks it (dest_check).  A folder that
+ * another run swapped out while it was read (and may be removing, so that
+ * its files vanish and its marker with them) is read again as what now
+ * has the name. */
 static int dest_examine(const bike_out *out, folder_info *fi, bike_err *err)
 {
     char sb[2 * SHOW];
+    int tries;
 
-    if (folder_examine(out->parent_fd, out->base, fi) != 0) {
-        return bike_err_set(err, BIKE_EIO, "%s: cannot read the folder: %s",
-                            show(out->dir, sb, sizeof(sb)),
-                            strerror(fi->err));
+    for (tries = 0; tries < PUBLISH_TRIES; tries++) {
+        if (folder_examine(out->parent_fd, out->base, fi) != 0) {
+            return bike_err_set(err, BIKE_EIO,
+                                "%s: cannot read the folder: %s",
+                                show(out->dir, sb, sizeof(sb)),
+                                strerror(fi->err));
+        }
+        if (!fi->moved) {
+            return dest_check(out, fi, err);
+        }
     }
-    return dest_check(out, fi, err);
+    return bike_err_set(err, BIKE_EIO,
+                        "%s: another process kept writing this folder at "
+                        "the same time (%d tries); nothing was published",
+                        show(out->dir, sb, sizeof(sb)), PUBLISH_TRIES);
 }
 
 /* 1 when folder name in pfd is a staging folder (or a folder swapped out
