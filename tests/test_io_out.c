@@ -114,7 +114,7 @@ static void test_folder_in_passing(void **state)
     (void)snprintf(stage, sizeof(stage), "%s/other", parent);
     assert_int_equal(bike_out_open(tmpl, "eig", 0, &out, &err), BIKE_OK);
     for (k = 0; k < NFILES; k++) {
-        char name[16];
+        char name[32];
         (void)snprintf(name, sizeof(name), "f%02d.csv", k);
         assert_int_equal(bike_out_write(out, name, "x,y\n1,2\n", &err),
                          BIKE_OK);

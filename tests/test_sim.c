@@ -637,6 +637,7 @@ typedef struct osc {
     int refuse_negative; /* the rhs refuses q < 0 (BIKE_SIM_REFUSED) */
     int refusals;   /* how many times it did */
     long calls;     /* right-hand sides evaluated */
+    double out_fail_at; /* the outputs fail from this time on; 0: never */
 } osc;
 
 static const char *const OSC_OUT[] = {"energy"};
@@ -688,8 +689,10 @@ static int osc_energy(double t, const double *x, const double u[2],
 {
     const osc *p = params;
 
-    (void)t;
     (void)u;
+    if ((p->out_fail_at > 0.0) && (t >= p->out_fail_at)) {
+        return BIKE_EFAIL;
+    }
     y[0] = 0.5 * x[1] * x[1] + 0.5 * p->w * p->w * x[0] * x[0];
     return BIKE_OK;
 }
@@ -742,7 +745,7 @@ static void osc_exact(double w, double zeta, double q0, double v0, double t,
  * it as extra damping. */
 static void test_system_oscillator(void **state)
 {
-    osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0};
+    osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0, 0.0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r;
@@ -799,7 +802,7 @@ static void test_system_oscillator(void **state)
  * without what they need, are errors with a message. */
 static void test_system_events_and_errors(void **state)
 {
-    osc p = {2.3, 0.15, 0.0, -1, 0, 0, 0};
+    osc p = {2.3, 0.15, 0.0, -1, 0, 0, 0, 0.0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r;
@@ -840,6 +843,70 @@ static void test_system_events_and_errors(void **state)
     assert_int_equal(r.n, 0);
 }
 
+/* A run of many rows computes its outputs on a thread beside the
+ * integration (sim.c, OUT_THREAD_ROWS = 4096): every row's outputs are
+ * those of its own stored state, bit for bit; and a row whose outputs fail
+ * ends the run there, even when an event came later in the integration,
+ * as with the outputs computed in line (501 rows). */
+static void test_outputs_beside(void **state)
+{
+    const double step[2] = {0.01, 1e-3}; /* 501 rows in line, 5001 beside */
+    osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0, 0.0};
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
+    size_t i, k;
+
+    (void)state;
+    for (k = 0; k < 2; k++) {
+        osc_system(&p, &sys, 0);
+        bike_sim_defaults(&o);
+        o.step = step[k];
+        o.x0[0] = 0.3;
+        o.x0[2] = -0.7;
+        p.out_fail_at = 0.0;
+        assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+        assert_int_equal(r.n, (k == 0) ? 501 : 5001);
+        for (i = 0; i < r.n; i++) {
+            const double *x = &r.state[2 * i];
+            double e = 0.5 * x[1] * x[1] + 0.5 * p.w * p.w * x[0] * x[0];
+            if (r.y[i] != e) {
+                fail_msg("row %zu of %zu: energy %.17g, its state's %.17g",
+                         i, r.n, r.y[i], e);
+            }
+        }
+        bike_sim_result_free(&r);
+
+        /* Failing from t = 0.2 s; q first reaches 0 at 0.375 s, as in
+         * test_system_events_and_errors. */
+        p.q_stop = 0.0;
+        p.out_fail_at = 0.2 - 1e-9;
+        osc_system(&p, &sys, 1);
+        assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err),
+                         BIKE_EFAIL);
+        assert_int_equal(r.failed, 1);
+        assert_int_equal(r.n, (size_t)llround(0.2 / o.step) + 1);
+        assert_close(r.fail_time, 0.2, 1e-12, 0.0);
+        assert_string_equal(r.fail_msg, "the outputs failed at t = 0.2 s");
+        assert_string_equal(err.msg, r.fail_msg);
+        assert_int_equal(r.event, -1);
+        assert_int_equal(r.ended, 0);
+        assert_true(isnan(r.event_time));
+        bike_sim_result_free(&r);
+
+        /* Failing from 1 s: the event at 0.375 s ends the run first. */
+        p.out_fail_at = 1.0;
+        osc_system(&p, &sys, 1);
+        assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
+        assert_int_equal(r.failed, 0);
+        assert_int_equal(r.event, 0);
+        assert_true(r.t[r.n - 1] < 0.4);
+        bike_sim_result_free(&r);
+        p.q_stop = -10.0;
+    }
+}
+
 static void osc_refusal(char *msg, size_t cap, void *params)
 {
     (void)params;
@@ -855,7 +922,7 @@ static void osc_refusal(char *msg, size_t cap, void *params)
  * they agree with the default grid's at the common times. */
 static void test_interpolated_rows(void **state)
 {
-    osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0};
+    osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0, 0.0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r[2];
@@ -912,7 +979,7 @@ static void test_interpolated_rows(void **state)
  * text the system's name is used. */
 static void test_system_refusal(void **state)
 {
-    osc p = {2.3, 0.15, -10.0, -1, 1, 0, 0};
+    osc p = {2.3, 0.15, -10.0, -1, 1, 0, 0, 0.0};
     bike_sim_system sys;
     bike_sim_opts o;
     bike_sim_result r, free_run;
@@ -1017,6 +1084,7 @@ int main(void)
         cmocka_unit_test(test_system_oscillator),
         cmocka_unit_test(test_system_events_and_errors),
         cmocka_unit_test(test_interpolated_rows),
+        cmocka_unit_test(test_outputs_beside),
         cmocka_unit_test(test_system_refusal),
         cmocka_unit_test(test_linear_is_a_system),
     };

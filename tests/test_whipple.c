@@ -686,6 +686,80 @@ static void test_upright(void **state)
  * steer) equals that for (-roll, -steer) and the accelerations of the
  * mirrored state are mirrored; the equations do not depend on where the
  * bicycle is or which way it heads (x, y, yaw). */
+/* bike_whipple_observe (the state's pose, velocities and energies without
+ * the equations of motion; the nonlinear simulation's outputs) gives the
+ * numbers of bike_whipple_evaluate bit for bit, on 100 random designs at
+ * random states (roll and steer up to 0.6 rad, rates up to 3 rad/s),
+ * whichever the inputs; and refuses what evaluate refuses for the
+ * state. */
+static void test_observe(void **state)
+{
+    uint64_t seed = 20261216u; /* fixed */
+    size_t used = 0, tried = 0;
+
+    (void)state;
+    while (used < 100) {
+        bike_params p;
+        bike_whipple w;
+        bike_whipple_eval ev;
+        bike_whipple_obs ob;
+        bike_err err;
+        double x[BIKE_WHIPPLE_NX], u[BIKE_WHIPPLE_NU];
+        int se, so, i;
+        tried++;
+        assert_true(tried < 2000);
+        random_design(&seed, &p);
+        if ((bike_params_check(&p, &err) != BIKE_OK) ||
+            (bike_whipple_init(&w, &p, &err) != BIKE_OK)) {
+            continue;
+        }
+        w.hold_speed = (int)(tried % 2);
+        memset(x, 0, sizeof(x));
+        x[BIKE_WHIPPLE_X] = rng_in(&seed, -5.0, 5.0);
+        x[BIKE_WHIPPLE_Y] = rng_in(&seed, -5.0, 5.0);
+        x[BIKE_WHIPPLE_YAW] = rng_in(&seed, -3.0, 3.0);
+        x[BIKE_WHIPPLE_ROLL] = rng_in(&seed, -0.6, 0.6);
+        x[BIKE_WHIPPLE_STEER] = rng_in(&seed, -0.6, 0.6);
+        x[BIKE_WHIPPLE_ROLL_RATE] = rng_in(&seed, -3.0, 3.0);
+        x[BIKE_WHIPPLE_STEER_RATE] = rng_in(&seed, -3.0, 3.0);
+        x[BIKE_WHIPPLE_SPEED] = rng_in(&seed, 0.0, 10.0);
+        for (i = 0; i < BIKE_WHIPPLE_NU; i++) {
+            u[i] = rng_in(&seed, -5.0, 5.0);
+        }
+        se = bike_whipple_evaluate(&w, x, u, &ev, &err);
+        so = bike_whipple_observe(&w, x, &ob, &err);
+        if (se != BIKE_OK) {
+            /* evaluate may also refuse a singular mass matrix */
+            assert_true((so == se) || (so == BIKE_OK));
+            continue;
+        }
+        assert_int_equal(so, BIKE_OK);
+        assert_true(ob.pitch == ev.pitch);
+        assert_true(ob.kinetic == ev.kinetic);
+        assert_true(ob.potential == ev.potential);
+        for (i = 0; i < 3; i++) {
+            assert_true(ob.rear_centre[i] == ev.rear_centre[i]);
+            assert_true(ob.front_contact[i] == ev.front_contact[i]);
+        }
+        used++;
+    }
+    {
+        /* past 90 deg of roll there is no front contact */
+        bike_whipple w;
+        bike_whipple_obs ob;
+        bike_err err;
+        double x[BIKE_WHIPPLE_NX] = {0};
+        benchmark_whipple(&w);
+        x[BIKE_WHIPPLE_ROLL] = 1.7;
+        assert_int_equal(bike_whipple_observe(&w, x, &ob, &err),
+                         BIKE_EINVAL);
+        x[BIKE_WHIPPLE_ROLL] = nan("");
+        assert_int_equal(bike_whipple_observe(&w, x, &ob, &err),
+                         BIKE_EINVAL);
+        assert_non_null(strstr(err.msg, "finite"));
+    }
+}
+
 static void test_symmetry_invariance(void **state)
 {
     bike_whipple w;
@@ -1112,6 +1186,7 @@ int main(void)
         cmocka_unit_test(test_iftomm_capsize),
         cmocka_unit_test(test_second_order),
         cmocka_unit_test(test_upright),
+        cmocka_unit_test(test_observe),
         cmocka_unit_test(test_symmetry_invariance),
         cmocka_unit_test(test_input_work),
         cmocka_unit_test(test_hold_speed),

@@ -112,7 +112,9 @@ typedef void (*bike_sim_view_fn)(const double *x, double view[4],
 typedef int (*bike_sim_init_fn)(const bike_sim_opts *o, double *x0,
                                 void *params, bike_err *err);
 
-/* The named extra outputs y[0 .. nout - 1] at a row. */
+/* The named extra outputs y[0 .. nout - 1] at a row (its time, state and
+ * inputs).  On a long run it is called on a thread of its own while the
+ * right-hand side runs (bike_sim_integrate): it must only read params. */
 typedef int (*bike_sim_output_fn)(double t, const double *x,
                                   const double u[BIKE_SIM_NINPUT], double *y,
                                   void *params);

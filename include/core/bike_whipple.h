@@ -180,6 +180,24 @@ int bike_whipple_rhs(const bike_whipple *m, double t,
 int bike_whipple_system_rhs(double t, const double *x, const double *u,
                             double *dxdt, void *params);
 
+/* What the state alone gives, without the equations of motion (cheaper
+ * than bike_whipple_evaluate, and the same numbers for these fields). */
+typedef struct bike_whipple_obs {
+    double pitch;            /* the pitch solved from roll and steer [rad] */
+    double kinetic;          /* kinetic energy [J] */
+    double potential;        /* gravitational potential energy [J] */
+    double rear_centre[3];   /* rear wheel centre, ground frame [m] */
+    double front_contact[3]; /* front contact point [m] (z = 0) */
+} bike_whipple_obs;
+
+/* Observes the state x.  Returns BIKE_OK, BIKE_EINVAL for a state without
+ * front contact or a non-finite state, BIKE_EFAIL for singular rolling
+ * constraints; err says which.  A singular mass matrix, which
+ * bike_whipple_evaluate refuses, is not looked at. */
+int bike_whipple_observe(const bike_whipple *m,
+                         const double x[BIKE_WHIPPLE_NX],
+                         bike_whipple_obs *out, bike_err *err);
+
 /* Kinetic and potential energy [J] of x (its pitch solved first). */
 int bike_whipple_energy(const bike_whipple *m,
                         const double x[BIKE_WHIPPLE_NX], double *kinetic,

@@ -41,9 +41,12 @@
 #include <arkode/arkode_erkstep.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
+#include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* Degrees to radians. */
 static const double DEG = BIKE_PI / 180.0;
@@ -287,10 +290,103 @@ static int check_opts(const bike_sim_opts *o, size_t *rows, bike_err *err)
     return BIKE_OK;
 }
 
+/* ---- outputs beside the integration ------------------------------------ */
+
+/* A run of at least OUT_THREAD_ROWS rows with outputs, on a machine with
+ * a second CPU, computes them on a thread of its own while the
+ * integration goes on: a row's outputs depend on its stored time, state
+ * and inputs only, so they are the same numbers as computed in line
+ * (tests/test_sim.c, test_outputs_beside).  The integrator hands rows over
+ * OUT_BLOCK at a time.  The first row whose outputs fail ends the run
+ * there, as in line (outputs_finish). */
+enum { OUT_THREAD_ROWS = 4096, OUT_BLOCK = 256 };
+
+typedef struct out_worker {
+    const bike_sim_system *sys;
+    bike_sim_result *res;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    size_t ready;      /* rows stored and handed over (mu) */
+    int last;          /* no more rows will come (mu) */
+    size_t failed_row; /* the first row whose outputs failed, else
+                          SIZE_MAX (the worker's until the join) */
+    pthread_t tid;
+    int on;            /* the thread runs */
+} out_worker;
+
+static void *outputs_work(void *arg)
+{
+    out_worker *w = arg;
+    const bike_sim_system *sys = w->sys;
+    bike_sim_result *res = w->res;
+    size_t i = 1, end; /* row 0 is done in line */
+    int last;
+
+    for (;;) {
+        pthread_mutex_lock(&w->mu);
+        while ((w->ready == i) && !w->last) {
+            pthread_cond_wait(&w->cv, &w->mu);
+        }
+        end = w->ready;
+        last = w->last;
+        pthread_mutex_unlock(&w->mu);
+        for (; (i < end) && (w->failed_row == SIZE_MAX); i++) {
+            if (sys->outputs(res->t[i], &res->state[sys->n * i],
+                             &res->u[2 * i], &res->y[sys->nout * i],
+                             sys->params) != BIKE_OK) {
+                w->failed_row = i;
+            }
+        }
+        if ((w->failed_row != SIZE_MAX) || (last && (i == end))) {
+            return NULL;
+        }
+    }
+}
+
+/* Starts the thread when the run is worth it; w->on says whether it did
+ * (without it the outputs are computed in line). */
+static void outputs_start(out_worker *w, const bike_sim_system *sys,
+                          bike_sim_result *res, size_t rows)
+{
+    memset(w, 0, sizeof(*w));
+    w->failed_row = SIZE_MAX;
+    if ((sys->nout == 0) || (rows < OUT_THREAD_ROWS) ||
+        (sysconf(_SC_NPROCESSORS_ONLN) < 2)) {
+        return;
+    }
+    w->sys = sys;
+    w->res = res;
+    w->ready = res->n;
+    if (pthread_mutex_init(&w->mu, NULL) != 0) {
+        return;
+    }
+    if (pthread_cond_init(&w->cv, NULL) != 0) {
+        pthread_mutex_destroy(&w->mu);
+        return;
+    }
+    if (pthread_create(&w->tid, NULL, outputs_work, w) != 0) {
+        pthread_cond_destroy(&w->cv);
+        pthread_mutex_destroy(&w->mu);
+        return;
+    }
+    w->on = 1;
+}
+
+/* Hands the rows stored so far to the thread (all of them when last). */
+static void outputs_hand(out_worker *w, size_t n, int last)
+{
+    pthread_mutex_lock(&w->mu);
+    w->ready = n;
+    w->last = last;
+    pthread_cond_signal(&w->cv);
+    pthread_mutex_unlock(&w->mu);
+}
+
 /* Row res->n: time, bicycle view, inputs, state (when kept apart from the
- * view) and outputs.  Returns the outputs' status. */
+ * view) and outputs (unless the outputs' thread w computes them).
+ * Returns the outputs' status. */
 static int store(const bike_sim_system *sys, bike_sim_result *res,
-                 double t, const double *x, const double u[2])
+                 out_worker *w, double t, const double *x, const double u[2])
 {
     size_t i = res->n;
     double v[4];
@@ -302,6 +398,12 @@ static int store(const bike_sim_system *sys, bike_sim_result *res,
         memcpy(&res->state[sys->n * i], x, sys->n * sizeof(double));
     }
     res->n = i + 1;
+    if ((w != NULL) && w->on) {
+        if (res->n % OUT_BLOCK == 0) {
+            outputs_hand(w, res->n, 0);
+        }
+        return BIKE_OK;
+    }
     if (sys->nout > 0) {
         return sys->outputs(t, x, u, &res->y[sys->nout * i], sys->params);
     }
@@ -313,6 +415,38 @@ static void fail(bike_sim_result *res, double t, const char *what)
     res->failed = 1;
     res->fail_time = t;
     (void)snprintf(res->fail_msg, sizeof(res->fail_msg), "%s", what);
+}
+
+/* Joins the thread; a row whose outputs failed ends the run at that row,
+ * whatever came after it (an event, a refusal or a failure of the
+ * integration), as the outputs computed in line would have. */
+static void outputs_finish(out_worker *w, bike_sim_result *res)
+{
+    char what[256];
+    size_t k;
+
+    if (!w->on) {
+        return;
+    }
+    outputs_hand(w, res->n, 1);
+    pthread_join(w->tid, NULL);
+    pthread_cond_destroy(&w->cv);
+    pthread_mutex_destroy(&w->mu);
+    w->on = 0;
+    k = w->failed_row;
+    if ((k == SIZE_MAX) || (k >= res->n)) {
+        return;
+    }
+    res->n = k + 1;
+    res->event = -1;
+    res->event_time = nan("");
+    res->ended = 0;
+    res->refused = 0;
+    res->end_time = nan("");
+    res->end_msg[0] = '\0';
+    (void)snprintf(what, sizeof(what), "the outputs failed at t = %.6g s",
+                   res->t[k]);
+    fail(res, res->t[k], what);
 }
 
 static int check_system(const bike_sim_system *sys, bike_err *err)
@@ -479,6 +613,7 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
     N_Vector y = NULL;
     void *mem = NULL;
     sim_ctx c;
+    out_worker ow;
     size_t rows = 0, i;
     double u[2], v[4], *x;
     char what[256];
@@ -534,7 +669,7 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
         fail(res, 0.0, "the input law failed at t = 0 s");
         goto done;
     }
-    if (store(sys, res, 0.0, x, u) != BIKE_OK) {
+    if (store(sys, res, NULL, 0.0, x, u) != BIKE_OK) {
         fail(res, 0.0, "the outputs failed at t = 0 s");
         goto done;
     }
@@ -560,6 +695,7 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
         goto cleanup;
     }
 
+    outputs_start(&ow, sys, res, rows);
     for (i = 1; i < rows; i++) {
         double tout = (i + 1 == rows) ? o->duration : (double)i * o->step;
         realtype tret = 0.0;
@@ -637,13 +773,14 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
             fail(res, tout, what);
             break;
         }
-        if (store(sys, res, tout, x, u) != BIKE_OK) {
+        if (store(sys, res, &ow, tout, x, u) != BIKE_OK) {
             (void)snprintf(what, sizeof(what),
                            "the outputs failed at t = %.6g s", tout);
             fail(res, tout, what);
             break;
         }
     }
+    outputs_finish(&ow, res);
 
 done:
     st = BIKE_OK;

@@ -96,28 +96,36 @@ static int rhs(double t, const double *x, const double u[BIKE_SIM_NINPUT],
 static int outputs(double t, const double *x, const double u[BIKE_SIM_NINPUT],
                    double *y, void *params)
 {
-    bike_sim_whipple *ws = params;
+    const bike_sim_whipple *ws = params;
     const double u3[BIKE_WHIPPLE_NU] = {u[0], u[1], 0.0};
-    bike_whipple_eval ev;
+    bike_whipple_obs ob;
+    double drive = 0.0; /* no drive unless the speed is held */
     int st;
 
+    /* Called from the simulation driver's outputs thread beside the
+     * right-hand side: reads the model only. */
     (void)t;
-    st = bike_whipple_evaluate(&ws->w, x, u3, &ev, NULL);
+    st = bike_whipple_observe(&ws->w, x, &ob, NULL);
+    if ((st == BIKE_OK) && ws->w.hold_speed) {
+        bike_whipple_eval ev;
+        st = bike_whipple_evaluate(&ws->w, x, u3, &ev, NULL);
+        drive = ev.drive;
+    }
     if (st != BIKE_OK) {
         return st;
     }
     y[BIKE_SIM_WHIPPLE_OUT_SPEED] = x[BIKE_WHIPPLE_SPEED];
     y[BIKE_SIM_WHIPPLE_OUT_YAW] = x[BIKE_WHIPPLE_YAW];
-    y[BIKE_SIM_WHIPPLE_OUT_PITCH] = ev.pitch;
+    y[BIKE_SIM_WHIPPLE_OUT_PITCH] = ob.pitch;
     y[BIKE_SIM_WHIPPLE_OUT_REAR_X] = x[BIKE_WHIPPLE_X];
     y[BIKE_SIM_WHIPPLE_OUT_REAR_Y] = x[BIKE_WHIPPLE_Y];
-    y[BIKE_SIM_WHIPPLE_OUT_FRONT_X] = ev.front_contact[0];
-    y[BIKE_SIM_WHIPPLE_OUT_FRONT_Y] = ev.front_contact[1];
-    y[BIKE_SIM_WHIPPLE_OUT_KINETIC] = ev.kinetic;
-    y[BIKE_SIM_WHIPPLE_OUT_POTENTIAL] = ev.potential;
-    y[BIKE_SIM_WHIPPLE_OUT_TOTAL] = ev.kinetic + ev.potential;
+    y[BIKE_SIM_WHIPPLE_OUT_FRONT_X] = ob.front_contact[0];
+    y[BIKE_SIM_WHIPPLE_OUT_FRONT_Y] = ob.front_contact[1];
+    y[BIKE_SIM_WHIPPLE_OUT_KINETIC] = ob.kinetic;
+    y[BIKE_SIM_WHIPPLE_OUT_POTENTIAL] = ob.potential;
+    y[BIKE_SIM_WHIPPLE_OUT_TOTAL] = ob.kinetic + ob.potential;
     y[BIKE_SIM_WHIPPLE_OUT_WORK] = x[BIKE_SIM_WHIPPLE_WORK];
-    y[BIKE_SIM_WHIPPLE_OUT_DRIVE] = ev.drive;
+    y[BIKE_SIM_WHIPPLE_OUT_DRIVE] = drive;
     y[BIKE_SIM_WHIPPLE_OUT_RESIDUAL] =
         bike_whipple_contact_residual(&ws->w, x);
     return BIKE_OK;

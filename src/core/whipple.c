@@ -431,20 +431,46 @@ int bike_whipple_evaluate(const bike_whipple *m,
     return BIKE_OK;
 }
 
+int bike_whipple_observe(const bike_whipple *m,
+                         const double x[BIKE_WHIPPLE_NX],
+                         bike_whipple_obs *out, bike_err *err)
+{
+    eom_d e;
+    int st, why;
+
+    memset(out, 0, sizeof(*out));
+    st = check_state(x, err);
+    if (st != BIKE_OK) {
+        return st;
+    }
+    st = kinematics_d(m, x, &e, &why);
+    if (st != BIKE_OK) {
+        return explain(st, why, x[BIKE_WHIPPLE_ROLL], x[BIKE_WHIPPLE_STEER],
+                       err);
+    }
+    out->pitch = e.pitch;
+    energies(m, &e, &out->kinetic, &out->potential);
+    out->rear_centre[0] = x[BIKE_WHIPPLE_X] + e.k.cR.x;
+    out->rear_centre[1] = x[BIKE_WHIPPLE_Y] + e.k.cR.y;
+    out->rear_centre[2] = e.k.cR.z;
+    out->front_contact[0] = x[BIKE_WHIPPLE_X] + e.k.fc.x;
+    out->front_contact[1] = x[BIKE_WHIPPLE_Y] + e.k.fc.y;
+    out->front_contact[2] = e.k.fc.z;
+    return BIKE_OK;
+}
+
 int bike_whipple_energy(const bike_whipple *m,
                         const double x[BIKE_WHIPPLE_NX], double *kinetic,
                         double *potential, bike_err *err)
 {
-    bike_whipple mc = *m;
-    eom_d e;
-    int st;
+    bike_whipple_obs o;
+    int st = bike_whipple_observe(m, x, &o, err);
 
-    mc.hold_speed = 0; /* the energy does not depend on the inputs */
-    st = dynamics(&mc, x, NULL, &e, err);
     if (st != BIKE_OK) {
         return st;
     }
-    energies(m, &e, kinetic, potential);
+    *kinetic = o.kinetic;
+    *potential = o.potential;
     return BIKE_OK;
 }
 

@@ -31,6 +31,7 @@
 #define VELS W_FN(vels)
 #define INERTIA W_FN(inertia)
 #define SOLVE3 W_FN(solve3)
+#define KINEMATICS W_FN(kinematics)
 #define DYNAMICS W_FN(dynamics)
 
 typedef struct VEC {
@@ -373,22 +374,18 @@ static int SOLVE3(const W_REAL M[9], const W_REAL b[3], W_REAL x[3])
     return 0;
 }
 
-/* The equations of motion at state x with inputs u[3] (hold: replace the
- * drive by the one that holds the speed).  Returns BIKE_OK or a status
- * with *why set: 1-3 as PITCH, 4 constraints singular, 5 mass matrix
- * singular, 6 a result not finite (values too large for double, or a
- * drive without effect on the speed when holding it). */
-static int DYNAMICS(const bike_whipple *m, const W_REAL x[BIKE_WHIPPLE_NX],
-                    const W_REAL uin[3], int hold, EOM *e, int *why)
+/* The pose and the velocities at state x: the pitch solved from roll and
+ * steer, the orientation, the rates, the wheels' spins and the bodies'
+ * angular and mass-centre velocities (e->om, e->vel); no accelerations.
+ * Returns BIKE_OK or a status with *why set: 1-3 as PITCH, 4 constraints
+ * singular. */
+static int KINEMATICS(const bike_whipple *m,
+                      const W_REAL x[BIKE_WHIPPLE_NX], EOM *e, int *why)
 {
     const bike_params *p = &m->p;
     KIN *k = &e->k;
-    VEC z = V_MAKE(0.0, 0.0, 1.0);
-    VEC wL, wA, aP, aR, aS, alL, alB, alH, dh2, dd, dt, gam, torq[4];
-    VEC omb[4], velb[4], Iw[4];
-    W_REAL u[3], rb[6], db[3], F0[3], y1[3], y2[3], rhod;
-    double mass[4];
-    int st, b, i, j;
+    W_REAL u[3];
+    int st;
 
     *why = 0;
     u[0] = x[BIKE_WHIPPLE_ROLL_RATE];
@@ -408,8 +405,33 @@ static int DYNAMICS(const bike_whipple *m, const W_REAL x[BIKE_WHIPPLE_NX],
     }
     e->spinR = (p->rR > 0.0) ? (-e->r[4] / p->rR) : 0.0;
     e->spinF = (p->rF > 0.0) ? (e->r[5] / p->rF) : 0.0;
+    VELS(m, k, e->r, e->om, e->vel);
+    return BIKE_OK;
+}
 
-    /* Partial velocities (per unit speed j) and the velocities. */
+/* The equations of motion at state x with inputs u[3] (hold: replace the
+ * drive by the one that holds the speed).  Returns BIKE_OK or a status
+ * with *why set: 1-3 as PITCH, 4 constraints singular, 5 mass matrix
+ * singular, 6 a result not finite (values too large for double, or a
+ * drive without effect on the speed when holding it). */
+static int DYNAMICS(const bike_whipple *m, const W_REAL x[BIKE_WHIPPLE_NX],
+                    const W_REAL uin[3], int hold, EOM *e, int *why)
+{
+    const bike_params *p = &m->p;
+    KIN *k = &e->k;
+    VEC z = V_MAKE(0.0, 0.0, 1.0);
+    VEC wL, wA, aP, aR, aS, alL, alB, alH, dh2, dd, dt, gam, torq[4];
+    VEC omb[4], velb[4], Iw[4];
+    W_REAL rb[6], db[3], F0[3], y1[3], y2[3], rhod;
+    double mass[4];
+    int st, b, i, j;
+
+    st = KINEMATICS(m, x, e, why);
+    if (st != BIKE_OK) {
+        return st;
+    }
+
+    /* Partial velocities (per unit speed j). */
     for (j = 0; j < 3; j++) {
         W_REAL rj[6];
         VEC omj[4], velj[4];
@@ -422,7 +444,6 @@ static int DYNAMICS(const bike_whipple *m, const W_REAL x[BIKE_WHIPPLE_NX],
             e->v[b][j] = velj[b];
         }
     }
-    VELS(m, k, e->r, e->om, e->vel);
 
     /* Accelerations with every rate held at its value (rate derivatives
      * zero), analytically: a body turning at w relative to its parent
@@ -602,4 +623,5 @@ static int DYNAMICS(const bike_whipple *m, const W_REAL x[BIKE_WHIPPLE_NX],
 #undef VELS
 #undef INERTIA
 #undef SOLVE3
+#undef KINEMATICS
 #undef DYNAMICS
