@@ -847,10 +847,17 @@ static void test_system_events_and_errors(void **state)
  * integration (sim.c, OUT_THREAD_ROWS = 4096): every row's outputs are
  * those of its own stored state, bit for bit; and a row whose outputs fail
  * ends the run there, even when an event came later in the integration,
- * as with the outputs computed in line (501 rows). */
+ * as with the outputs computed in line (501 rows).  The same with rows
+ * interpolated between steps (50,001 rows), where an event also ends the
+ * rows at the closed form's time. */
 static void test_outputs_beside(void **state)
 {
-    const double step[2] = {0.01, 1e-3}; /* 501 rows in line, 5001 beside */
+    const double step[3] = {0.01, 1e-3, 1e-4}; /* 501 rows in line, 5001
+                                                  and 50001 beside */
+    const size_t nrows[3] = {501, 5001, 50001};
+    const double wd = 2.3 * sqrt(1.0 - 0.15 * 0.15);
+    const double b = (-0.7 + 0.15 * 2.3 * 0.3) / wd;
+    const double t0 = (0.5 * BIKE_PI + atan2(b, 0.3)) / wd;
     osc p = {2.3, 0.15, -10.0, -1, 0, 0, 0, 0.0};
     bike_sim_system sys;
     bike_sim_opts o;
@@ -859,7 +866,7 @@ static void test_outputs_beside(void **state)
     size_t i, k;
 
     (void)state;
-    for (k = 0; k < 2; k++) {
+    for (k = 0; k < 3; k++) {
         osc_system(&p, &sys, 0);
         bike_sim_defaults(&o);
         o.step = step[k];
@@ -867,7 +874,7 @@ static void test_outputs_beside(void **state)
         o.x0[2] = -0.7;
         p.out_fail_at = 0.0;
         assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
-        assert_int_equal(r.n, (k == 0) ? 501 : 5001);
+        assert_int_equal(r.n, nrows[k]);
         for (i = 0; i < r.n; i++) {
             const double *x = &r.state[2 * i];
             double e = 0.5 * x[1] * x[1] + 0.5 * p.w * p.w * x[0] * x[0];
@@ -901,7 +908,9 @@ static void test_outputs_beside(void **state)
         assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
         assert_int_equal(r.failed, 0);
         assert_int_equal(r.event, 0);
-        assert_true(r.t[r.n - 1] < 0.4);
+        assert_close(r.event_time, t0, 0.0, 1e-8);
+        assert_true(r.t[r.n - 1] <= r.event_time);
+        assert_true(r.t[r.n - 1] > r.event_time - o.step - 1e-12);
         bike_sim_result_free(&r);
         p.q_stop = -10.0;
     }
@@ -914,9 +923,10 @@ static void osc_refusal(char *msg, size_t cap, void *params)
 }
 
 /* Below BIKE_SIM_DENSE_STEP the rows are interpolated between the
- * integrator's steps: a grid 100 times finer than the default costs the
- * interpolant's two right-hand sides a row at most (a stop time at every
- * row, as on the default grid, would cost a whole step of six), its rows
+ * integrator's steps, from each step's interpolant built once: a grid 100
+ * times finer than the default costs fewer right-hand sides than the
+ * default grid (whose rows are stop times, a step of six each; ARKODE's
+ * own interpolation at each output time would cost two more a row), its rows
  * are as close to the closed form as the integrator's tolerances ask (the
  * default grid's rows, steps of at most 10 ms, are closer still), and
  * they agree with the default grid's at the common times. */
@@ -955,7 +965,7 @@ static void test_interpolated_rows(void **state)
                   r[0].n, r[1].n, calls[0], calls[1], maxerr[0], maxerr[1]);
     assert_int_equal(r[0].n, 601);
     assert_int_equal(r[1].n, 60001);
-    assert_true(calls[1] - calls[0] <= 2 * (long)(r[1].n - r[0].n) + 100);
+    assert_true(calls[1] < calls[0]);
     assert_true(maxerr[0] < 1e-8);
     assert_true(maxerr[1] < 1e-8);
     assert_true(step[0] >= BIKE_SIM_DENSE_STEP);
@@ -977,7 +987,7 @@ static void test_interpolated_rows(void **state)
  * BIKE_SIM_REFUSE_TOL output steps; the rows before it are those of the
  * unrefused run, bit for bit up to the refused step.  Without a refusal
  * text the system's name is used. */
-static void test_system_refusal(void **state)
+static void system_refusal(double step)
 {
     osc p = {2.3, 0.15, -10.0, -1, 1, 0, 0, 0.0};
     bike_sim_system sys;
@@ -989,16 +999,16 @@ static void test_system_refusal(void **state)
     double t0 = (0.5 * BIKE_PI + atan2(b, a)) / wd;
     size_t i;
 
-    (void)state;
     bike_sim_defaults(&o);
+    o.step = step;
     o.x0[0] = 0.3;
     o.x0[2] = -0.7;
     osc_system(&p, &sys, 0);
     sys.refusal = osc_refusal;
     assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
-    print_message("refusal: ended at %.12g s, closed-form zero %.12g s, "
-                  "%d refused evaluations\n",
-                  r.end_time, t0, p.refusals);
+    print_message("refusal (rows every %g s): ended at %.12g s, "
+                  "closed-form zero %.12g s, %d refused evaluations\n",
+                  step, r.end_time, t0, p.refusals);
     assert_int_equal(r.ended, 1);
     assert_int_equal(r.refused, 1);
     assert_int_equal(r.failed, 0);
@@ -1032,6 +1042,15 @@ static void test_system_refusal(void **state)
     assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
     assert_non_null(strstr(r.end_msg, "damped oscillator refused the state"));
     bike_sim_result_free(&r);
+}
+
+/* The same with the default grid (a stop time at every row) and with
+ * interpolated rows (below BIKE_SIM_DENSE_STEP). */
+static void test_system_refusal(void **state)
+{
+    (void)state;
+    system_refusal(BIKE_SIM_STEP);
+    system_refusal(1e-4);
 }
 
 /* The linear benchmark is a system whose state is its bicycle view: one

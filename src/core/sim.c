@@ -12,8 +12,10 @@
  * choices (last-bit changes of the inputs or of the CPU change them in
  * the last bits only).  A finer grid would cost a whole step (six
  * right-hand sides) a row; there the integrator takes the steps its
- * tolerances ask for, the duration its stop time, and the rows are
- * ARKODE's Hermite interpolant of degree 5 between them (two more
+ * tolerances ask for, one at a time, the duration its stop time, and the
+ * rows are ARKODE's Hermite interpolant of degree 5 of each step, built
+ * once a step from its derivatives at the step's end (ERKStepGetDky;
+ * ARKODE's own evaluation at each output time rebuilds it, two more
  * right-hand sides a row), as accurate as the steps (tests/test_sim.c,
  * test_interpolated_rows).  The system's events are ARKODE root
  * functions, which give the time they cross zero; the run stops there and
@@ -48,6 +50,11 @@
 #include <string.h>
 #include <unistd.h>
 
+/* The degree of ARKODE's Hermite interpolant between steps (its
+ * default for the Dormand-Prince pair; ERKStepGetDky gives the
+ * derivatives up to it). */
+enum { DENSE_DEGREE = 5 };
+
 /* Degrees to radians. */
 static const double DEG = BIKE_PI / 180.0;
 
@@ -65,6 +72,12 @@ typedef struct sim_ctx {
     int dense;             /* rows interpolated (BIKE_SIM_DENSE_STEP) */
     double law_time;       /* when it failed [s] */
     char msg[256];         /* last ARKODE error message */
+    /* Dense rows (dense_evolve): the last step taken, its interpolant as
+     * the derivatives at its end, and a root found in it. */
+    double tn;             /* where the last step ended (0: none yet) */
+    double root;           /* the root in it (NAN: none) */
+    N_Vector dky[DENSE_DEGREE + 1]; /* the interpolant's derivatives */
+    N_Vector row;          /* the state of a dense row */
 } sim_ctx;
 
 void bike_sim_defaults(bike_sim_opts *o)
@@ -533,31 +546,22 @@ static int only_refused(const sim_ctx *c, int flag)
            !c->rhs_failed;
 }
 
-/* One output row: ERKStepEvolve to tout, a stop time unless c->dense
- * (then it steps on as far as needed and interpolates).  When the
- * right-hand side refuses a trial state, y holds the last accepted
- * solution (at c->t_acc, at or after the last row): restarts from there
- * with the step limited to half the failed one and tout a stop time,
- * then from each last accepted state with the limit halved again, until
- * an attempt reaches tout (the refusal came from a trial stage only), an
- * event fires or the limit is below BIKE_SIM_REFUSE_TOL * step: then
- * *refused = 1, *tret is the last accepted time and y its state.
- * Returns ERKStepEvolve's flag (ARK_SUCCESS when refused). */
-static int evolve(void *mem, sim_ctx *c, N_Vector y, double tout,
-                  realtype *tret, int *refused)
+/* After the right-hand side refused a trial state: y holds the last
+ * accepted solution (at c->t_acc, at or after the last row; ERKStep's own
+ * current time is the failed stage's).  Restarts from there with the step
+ * limited to half the failed one and tout a stop time, then from each
+ * last accepted state with the limit halved again, until an attempt
+ * reaches tout (the refusal came from a trial stage only), an event fires
+ * or the limit is below BIKE_SIM_REFUSE_TOL * step: then *refused = 1,
+ * *tret is the last accepted time and y its state.  Returns
+ * ERKStepEvolve's flag (ARK_SUCCESS when refused). */
+static int restart_refused(void *mem, sim_ctx *c, N_Vector y, double tout,
+                           realtype *tret, int *refused)
 {
     double h = c->o->step, hmin = BIKE_SIM_REFUSE_TOL * c->o->step;
     realtype t0, hcur = 0.0;
     int flag, k;
 
-    *refused = 0;
-    if (!c->dense) {
-        (void)ERKStepSetStopTime(mem, tout);
-    }
-    flag = ERKStepEvolve(mem, tout, y, tret, ARK_NORMAL);
-    if (!only_refused(c, flag)) {
-        return flag;
-    }
     (void)ERKStepGetCurrentStep(mem, &hcur);
     if ((hcur > 0.0) && (hcur < h)) {
         h = hcur;
@@ -593,6 +597,90 @@ static int evolve(void *mem, sim_ctx *c, N_Vector y, double tout,
     return flag;
 }
 
+/* One row of the default grid: ERKStepEvolve to tout, a stop time (see
+ * restart_refused for a refused state).  Returns ERKStepEvolve's flag. */
+static int evolve(void *mem, sim_ctx *c, N_Vector y, double tout,
+                  realtype *tret, int *refused)
+{
+    int flag;
+
+    *refused = 0;
+    (void)ERKStepSetStopTime(mem, tout);
+    flag = ERKStepEvolve(mem, tout, y, tret, ARK_NORMAL);
+    if (!only_refused(c, flag)) {
+        return flag;
+    }
+    return restart_refused(mem, c, y, tout, tret, refused);
+}
+
+/* The derivatives of the last step's interpolant at its end c->tn (the
+ * integrator's current time): 2 (DENSE_DEGREE + 1) right-hand sides, once
+ * a step, where ARKODE's own evaluation at an output time costs 2 at
+ * every row (it rebuilds the quintic each time). */
+static int dense_taylor(void *mem, sim_ctx *c)
+{
+    realtype tcur = 0.0;
+    int k;
+
+    if (ERKStepGetCurrentTime(mem, &tcur) != ARK_SUCCESS) {
+        return ARK_MEM_FAIL;
+    }
+    c->tn = tcur;
+    for (k = 0; k <= DENSE_DEGREE; k++) {
+        int flag = ERKStepGetDky(mem, tcur, k, c->dky[k]);
+        if (flag != ARK_SUCCESS) {
+            return flag;
+        }
+    }
+    return ARK_SUCCESS;
+}
+
+/* A dense row at tout (below BIKE_SIM_DENSE_STEP): one integrator step at
+ * a time (ARKODE's one-step mode, the duration its stop time) until a step
+ * ends at or after tout, then the step's interpolant at tout into c->row,
+ * from its derivatives at the step's end (Horner's rule on the Taylor
+ * polynomial: ARKODE's quintic, to rounding).  A root in a step ends the
+ * rows at it (ARK_ROOT_RETURN, *tret the root) once tout passes it; a
+ * refused state is handled by restart_refused() towards tout.
+ * Returns an ERKStepEvolve flag as evolve(). */
+static int dense_evolve(void *mem, sim_ctx *c, N_Vector y, double tout,
+                        realtype *tret, int *refused)
+{
+    double s;
+    int flag, k;
+
+    *refused = 0;
+    while ((tout > c->tn) && isnan(c->root)) {
+        flag = ERKStepEvolve(mem, c->o->duration, y, tret, ARK_ONE_STEP);
+        if (only_refused(c, flag)) {
+            flag = restart_refused(mem, c, y, tout, tret, refused);
+            if ((flag != ARK_SUCCESS) || *refused) {
+                return flag;
+            }
+            /* at tout, where the last step ended */
+        } else if (flag == ARK_ROOT_RETURN) {
+            c->root = *tret;
+        } else if (flag < 0) {
+            return flag;
+        }
+        flag = dense_taylor(mem, c);
+        if (flag != ARK_SUCCESS) {
+            return flag;
+        }
+    }
+    if (!isnan(c->root) && (tout > c->root)) {
+        *tret = c->root;
+        return ARK_ROOT_RETURN;
+    }
+    s = tout - c->tn;
+    N_VScale(1.0, c->dky[DENSE_DEGREE], c->row);
+    for (k = DENSE_DEGREE - 1; k >= 0; k--) {
+        N_VLinearSum(1.0, c->dky[k], s / (double)(k + 1), c->row, c->row);
+    }
+    *tret = tout;
+    return ARK_SUCCESS;
+}
+
 /* The end of a run by an event (failing or not) or a refused state. */
 static void end_run(bike_sim_result *res, double t, const char *what,
                     int fails)
@@ -615,7 +703,7 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
     sim_ctx c;
     out_worker ow;
     size_t rows = 0, i;
-    double u[2], v[4], *x;
+    double u[2], v[4], *x, *xr;
     char what[256];
     int st;
 
@@ -656,6 +744,24 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
         goto cleanup;
     }
     x = N_VGetArrayPointer(y);
+    xr = x;
+    c.root = nan("");
+    if (c.dense) {
+        for (i = 0; i <= DENSE_DEGREE; i++) {
+            c.dky[i] = N_VClone(y);
+        }
+        c.row = N_VClone(y);
+        for (i = 0; i <= DENSE_DEGREE; i++) {
+            if (c.dky[i] == NULL) {
+                break;
+            }
+        }
+        if ((i <= DENSE_DEGREE) || (c.row == NULL)) {
+            st = bike_err_set(err, BIKE_ENOMEM, "sim: N_VClone failed");
+            goto cleanup;
+        }
+        xr = N_VGetArrayPointer(c.row);
+    }
     if (sys->init != NULL) {
         st = sys->init(o, x, sys->params, err);
         if (st != BIKE_OK) {
@@ -701,7 +807,8 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
         realtype tret = 0.0;
         int flag, refused = 0;
 
-        flag = evolve(mem, &c, y, tout, &tret, &refused);
+        flag = c.dense ? dense_evolve(mem, &c, y, tout, &tret, &refused)
+                       : evolve(mem, &c, y, tout, &tret, &refused);
         if (flag == ARK_ROOT_RETURN) {
             int k = which_event(mem, sys->nevent);
             res->event = k;
@@ -766,14 +873,14 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
             }
             break;
         }
-        if (inputs(&c, tout, view_of(sys, x, v), u) != BIKE_OK) {
+        if (inputs(&c, tout, view_of(sys, xr, v), u) != BIKE_OK) {
             (void)snprintf(what, sizeof(what),
                            "the input law failed (%s) at t = %.6g s",
                            bike_strerror(c.law_status), tout);
             fail(res, tout, what);
             break;
         }
-        if (store(sys, res, &ow, tout, x, u) != BIKE_OK) {
+        if (store(sys, res, &ow, tout, xr, u) != BIKE_OK) {
             (void)snprintf(what, sizeof(what),
                            "the outputs failed at t = %.6g s", tout);
             fail(res, tout, what);
@@ -789,6 +896,14 @@ done:
     }
 cleanup:
     ERKStepFree(&mem);
+    for (i = 0; i <= DENSE_DEGREE; i++) {
+        if (c.dky[i] != NULL) {
+            N_VDestroy(c.dky[i]);
+        }
+    }
+    if (c.row != NULL) {
+        N_VDestroy(c.row);
+    }
     if (y != NULL) {
         N_VDestroy(y);
     }
