@@ -796,6 +796,19 @@ static void test_system_oscillator(void **state)
     print_message("oscillator: max |q - closed form| = %.2g\n", maxerr);
 }
 
+/* The oscillator's event (q reaching q_stop) ended the run at t0 (within
+ * tol), not as a failure, and the last row is the last grid time before
+ * it. */
+static void check_event_end(const bike_sim_result *r, double t0,
+                            double step, double tol)
+{
+    assert_int_equal(r->event, 0);
+    assert_int_equal(r->failed, 0);
+    assert_close(r->event_time, t0, 0.0, tol);
+    assert_true(r->t[r->n - 1] <= r->event_time);
+    assert_true(r->t[r->n - 1] > r->event_time - step - 1e-12);
+}
+
 /* Events end the run where the closed form says: q first reaches 0 at
  * wd t = pi/2 + atan2(b, a) (a, b as in osc_exact); a non-failing event
  * is an outcome (BIKE_OK).  A right-hand side that fails, and systems
@@ -817,11 +830,7 @@ static void test_system_events_and_errors(void **state)
     o.x0[0] = 0.3;
     o.x0[2] = -0.7;
     assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
-    assert_int_equal(r.event, 0);
-    assert_int_equal(r.failed, 0);
-    assert_close(r.event_time, t0, 0.0, 1e-6);
-    assert_true(r.t[r.n - 1] <= r.event_time);
-    assert_true(r.t[r.n - 1] > r.event_time - o.step - 1e-12);
+    check_event_end(&r, t0, o.step, 1e-6);
     bike_sim_result_free(&r);
 
     p.fail_after = 50;
@@ -906,11 +915,7 @@ static void test_outputs_beside(void **state)
         p.out_fail_at = 1.0;
         osc_system(&p, &sys, 1);
         assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err), BIKE_OK);
-        assert_int_equal(r.failed, 0);
-        assert_int_equal(r.event, 0);
-        assert_close(r.event_time, t0, 0.0, 1e-8);
-        assert_true(r.t[r.n - 1] <= r.event_time);
-        assert_true(r.t[r.n - 1] > r.event_time - o.step - 1e-12);
+        check_event_end(&r, t0, o.step, 1e-8);
         bike_sim_result_free(&r);
         p.q_stop = -10.0;
     }
