@@ -153,29 +153,35 @@ static void test_rules(void **state)
         const char *w[3];
         const char *msg;
     } CASES[] = {
-        {{"--from", "-1", NULL}, "t: --from: needs a decimal speed >= 0 "
-                                 "[m/s]"},
-        {{"--to=0", NULL, NULL}, "--to: needs a decimal speed > 0 and <= 1e9 "
-                                 "[m/s]"},
-        {{"--to=nan", NULL, NULL}, "--to: needs a decimal speed > 0"},
+        {{"--from", "-1", NULL}, "t: --from '-1': needs a decimal speed "
+                                 ">= 0 [m/s]"},
+        {{"--to=0", NULL, NULL}, "--to '0': needs a decimal speed > 0 and "
+                                 "<= 1e9 [m/s]"},
+        {{"--to=nan", NULL, NULL}, "--to 'nan': needs a decimal speed > 0"},
         /* Issue 16, case 23: only decimal numbers, within the range. */
-        {{"--to", "0x10", NULL}, "--to: needs a decimal speed > 0 and <= "
-                                 "1e9 [m/s]"},
-        {{"--to", "1.5e9", NULL}, "--to: needs a decimal speed > 0 and <= "
-                                  "1e9"},
-        {{"--to", " 5", NULL}, "--to: needs a decimal speed"},
-        {{"--to", "5e", NULL}, "--to: needs a decimal speed"},
-        {{"--to", "infinity", NULL}, "--to: needs a decimal speed"},
-        {{"--tol", "1e-300", NULL}, "--tol: needs a decimal tolerance from "
-                                    "1e-14 to 0.1"},
-        {{"--tol", "0.5", NULL}, "--tol: needs a decimal tolerance from "
-                                 "1e-14 to 0.1"},
-        {{"--points=1", NULL, NULL}, "--points: needs an integer from 2 to "
-                                     "100"},
-        {{"--points", "+5", NULL}, "--points: needs an integer"},
-        {{"--from", NULL, NULL}, "--from: needs a decimal speed"},
-        {{"--out=", NULL, NULL}, "-o: needs a folder"},
-        {{"--pair", "1", NULL}, "--pair: needs two numbers"},
+        {{"--to", "0x10", NULL}, "--to '0x10': needs a decimal speed > 0 "
+                                 "and <= 1e9 [m/s]"},
+        {{"--to", "1.5e9", NULL}, "--to '1.5e9': needs a decimal speed > 0 "
+                                  "and <= 1e9"},
+        {{"--to", " 5", NULL}, "--to ' 5': needs a decimal speed"},
+        {{"--to", "5e", NULL}, "--to '5e': needs a decimal speed"},
+        {{"--to", "infinity", NULL}, "--to 'infinity': needs a decimal "
+                                     "speed"},
+        {{"--tol", "1e-300", NULL}, "--tol '1e-300': needs a decimal "
+                                    "tolerance from 1e-14 to 0.1"},
+        {{"--tol", "0.5", NULL}, "--tol '0.5': needs a decimal tolerance "
+                                 "from 1e-14 to 0.1"},
+        {{"--points=1", NULL, NULL}, "--points '1': needs an integer from 2 "
+                                     "to 100"},
+        {{"--points", "+5", NULL}, "--points '+5': needs an integer"},
+        {{"--from", NULL, NULL}, "--from: a value is missing (needs a "
+                                 "decimal speed"},
+        {{"--out=", NULL, NULL}, "-o '': needs a folder"},
+        {{"--pair", "1", NULL}, "--pair '1': needs two numbers"},
+        /* What the user typed, shown safely: printable ASCII, 40 bytes. */
+        {{"--points", "\x1b[2J", NULL}, "--points '?[2J': needs an integer"},
+        {{"--points", "0123456789012345678901234567890123456789xyz", NULL},
+         "--points '0123456789012345678901234567890123456789...': needs"},
         {{"--bogus", NULL, NULL}, "unknown option '--bogus'"},
         {{"--json=1", NULL, NULL}, "unknown option '--json=1'"},
         {{"a.json", "b.json", NULL}, "one design file only ('b.json')"},

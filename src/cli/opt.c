@@ -32,6 +32,25 @@ static const char *compact(char *buf, size_t cap, double x)
     return buf;
 }
 
+/* val for a message: at most 40 bytes of it (and "..."), a byte that is
+ * not printable ASCII shown as '?', so that what the user typed is seen
+ * without letting a terminal act on it. */
+static const char *shown_value(const char *val, char *buf, size_t cap)
+{
+    size_t i, n = 0;
+
+    for (i = 0; (val[i] != '\0') && (i < 40) && (n + 1 < cap); i++) {
+        unsigned char c = (unsigned char)val[i];
+        buf[n++] = ((c >= 0x20) && (c < 0x7f)) ? (char)c : '?';
+    }
+    if ((val[i] != '\0') && (n + 4 < cap)) {
+        memcpy(buf + n, "...", 3);
+        n += 3;
+    }
+    buf[n] = '\0';
+    return buf;
+}
+
 /* The rule of o after "--opt: ", generated for numbers. */
 static const char *rule_text(const bike_opt *o, char *buf, size_t cap)
 {
@@ -253,10 +272,18 @@ int bike_cli_parse(const bike_cli_spec *s, int argc, char **argv)
             if (r < 0) {
                 why = rule_text(&s->opts[k], buf, sizeof(buf));
             }
-            if ((r < 0) ||
-                (set_or_why(&s->opts[k], val, buf, sizeof(buf)) != 0)) {
-                return bike_cli_usage_error(s->cmd, s->usage, "%s: %s",
+            if (r < 0) {
+                return bike_cli_usage_error(s->cmd, s->usage,
+                                            "%s: a value is missing (%s)",
                                             s->opts[k].name, why);
+            }
+            if (set_or_why(&s->opts[k], val, buf, sizeof(buf)) != 0) {
+                char shown[64];
+                return bike_cli_usage_error(
+                    s->cmd, s->usage, "%s '%s': %s", s->opts[k].name,
+                    shown_value((val != NULL) ? val : "", shown,
+                                sizeof(shown)),
+                    why);
             }
         }
         if (s->opts[k].given != NULL) {

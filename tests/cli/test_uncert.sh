@@ -170,7 +170,7 @@ sys.exit(len(bad))
 END
 [ -f "$TMP/cmp/stable_ranges.png" ] && ok compare_figure || not_ok compare_figure "no stable_ranges.png"
 expect_exit compare_bad_rank 2 "$BIKE" compare "$D/benchmark.json" --rank fastest
-expect_err compare_bad_rank_msg '--rank: one of none, lowest, weave, capsize, width'
+expect_err compare_bad_rank_msg "--rank 'fastest': one of none, lowest, weave, capsize, width"
 
 # Bad options: exit 2, the option named, nothing written.
 for args in "--samples -5" "--samples abc" "--samples 10000001" "--samples=" \
@@ -179,7 +179,7 @@ for args in "--samples -5" "--samples abc" "--samples 10000001" "--samples=" \
     name=$(echo "$args" | tr ' =,' '___')
     # shellcheck disable=SC2086
     expect_exit "bad$name" 2 "$BIKE" eig "$TMP/par.json" $args --out "$TMP/bad/x"
-    expect_err "bad${name}_named" "eig: ${args%%[ =]*}: "
+    expect_err "bad${name}_named" "eig: ${args%%[ =]*} '"
     [ ! -e "$TMP/bad" ] && ok "bad${name}_nothing" || not_ok "bad${name}_nothing" "written"
 done
 expect_exit analyze_bad_samples 2 "$BIKE" analyze "$TMP/par.json" --out "$TMP/bad/y" --samples -1
