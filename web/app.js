@@ -614,21 +614,32 @@
       let ref = Math.max(...a.x0.map((x) => Math.abs(x) / DEG), 0.5);
       for (const y of yb) { ref = Math.max(ref, Math.abs(y)); }
       const cap = Math.min(90, 6 * ref);
+      /* The linear model's rows end where |roll| or |steer| passes 90
+       * deg (the first row past it drawn, leaving the frame): beyond, the
+       * small-angle model describes no bicycle (as in sim's figure). */
+      const lin = la ? [la, lb].map((r) => {
+        let n = r.t.length;
+        for (let i = 0; i < n; i++) {
+          if (Math.abs(r.phi[i]) > 0.5 * Math.PI || Math.abs(r.delta[i]) > 0.5 * Math.PI) { n = i + 1; }
+        }
+        return [r.t.slice(0, n), deg(r).slice(0, n)];
+      }) : [];
+      const lines = [[a.t, ya], [b.t, yb]].concat(lin);
       let m = 0;
-      for (const ys of la ? [ya, yb, deg(la), deg(lb)] : [ya, yb]) {
+      for (const [, ys] of lines) {
         for (const y of ys) { if (isFinite(y)) { m = Math.max(m, Math.min(Math.abs(y), cap)); } }
       }
       m = Math.max(m * 1.1, 0.5);
       const t1 = a.duration;
       const items = [{ label: 'no feedback', color: PlotColors.a }, { label: fbName + ' k = ' + fmt(b.gain, 4), color: PlotColors.b, dash: [7, 4] }];
       if (la) { items.push({ label: 'linear model', color: '#5b6675', width: 1.2, dash: [2, 3] }); }
-      if (!beginBelowLegend(p, 0, t1, -m, m, items)) { continue; }
+      if (!beginBelowLegend(p, 0, t1, -m, m, items, lines)) { continue; }
       p.grid({ nx: 6, ny: 6 });
       p.clip();
       p.hline(0, { color: '#8795a8' });
       if (la) {
-        p.line(la.t, deg(la), Object.assign({ color: PlotColors.a }, thin));
-        p.line(lb.t, deg(lb), Object.assign({ color: PlotColors.b }, thin));
+        p.line(lin[0][0], lin[0][1], Object.assign({ color: PlotColors.a }, thin));
+        p.line(lin[1][0], lin[1][1], Object.assign({ color: PlotColors.b }, thin));
       }
       p.line(a.t, ya, { color: PlotColors.a, width: 2 });
       p.line(b.t, yb, { color: PlotColors.b, width: 2, dash: [7, 4] });
@@ -645,12 +656,22 @@
   }
 
   /* Starts a frame of p over [x0, x1] x [lo, hi'] with hi' >= hi such that
-   * data up to hi stays below the legend of items in the top right. */
-  function beginBelowLegend(p, x0, x1, lo, hi, items) {
+   * the lines ([xs, ys] pairs) stay below the legend of items in the top
+   * right: only the points in the frame and under the legend's width
+   * count, so a run that falls over early does not stretch the axis for a
+   * legend that sits past its end. */
+  function beginBelowLegend(p, x0, x1, lo, hi, items, lines) {
     if (!p.begin(x0, x1, lo, hi)) { return false; }
-    const [, by, , h] = p.legendBox(items, 'right');
+    const [bx, by, , h] = p.legendBox(items, 'right');
     const r = Math.min((by - p.py1 + h + 4) / (p.py0 - p.py1), 0.6);
-    return p.begin(x0, x1, lo, lo + (hi - lo) / (1 - r));
+    const xl = x0 + (bx - 4 - p.px0) / (p.px1 - p.px0) * (x1 - x0);
+    let top = lo;
+    for (const [xs, ys] of lines) {
+      for (let i = 0; i < xs.length; i++) {
+        if (xs[i] >= xl && ys[i] >= lo && ys[i] <= hi) { top = Math.max(top, ys[i]); }
+      }
+    }
+    return p.begin(x0, x1, lo, Math.max(hi, lo + (top - lo) / (1 - r)));
   }
 
   /* The nonlinear model's forward speed; the linear model's is constant. */
@@ -664,7 +685,8 @@
     const pad = Math.max(0.15 * (hi - lo), 0.02 * Math.max(Math.abs(a.speed), 1));
     const items = [{ label: 'no feedback', color: PlotColors.a }, { label: 'feedback', color: PlotColors.b, dash: [7, 4] },
       { label: 'linear model (v constant)', color: '#5b6675', width: 1.2, dash: [2, 3] }];
-    if (!beginBelowLegend(p, 0, a.duration, lo - pad, hi + pad, items)) { return; }
+    const lines = [[a.t, a.forward_speed], [b.t, b.forward_speed], [[0, a.duration], [a.speed, a.speed]]];
+    if (!beginBelowLegend(p, 0, a.duration, lo - pad, hi + pad, items, lines)) { return; }
     p.grid({ nx: 6, ny: 5 });
     p.clip();
     p.hline(a.speed, { color: '#5b6675', width: 1.2, dash: [2, 3] });
