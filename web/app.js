@@ -450,11 +450,71 @@
     g.setLineDash([]);
   }
 
+  /* How many of obs the pixel box [x, y, w, h] (grown by 2 px) meets:
+   * segments [x0, y0, x1, y1], circles {cx, cy, r} (their outline) and
+   * boxes {box}; self is not counted. */
+  function boxHits(b, obs, self) {
+    const [x, y, w, h] = [b[0] - 2, b[1] - 2, b[2] + 4, b[3] + 4];
+    const inside = (px, py) => px >= x && px <= x + w && py >= y && py <= y + h;
+    let n = 0;
+    for (const o of obs) {
+      if (o === self) { continue; }
+      if (Array.isArray(o)) {
+        for (let k = 0; k <= 24; k++) {
+          if (inside(o[0] + (o[2] - o[0]) * k / 24, o[1] + (o[3] - o[1]) * k / 24)) { n++; break; }
+        }
+      } else if (o.box) {
+        const q = o.box;
+        if (q[0] < x + w && x < q[0] + q[2] && q[1] < y + h && y < q[1] + q[3]) { n++; }
+      } else {
+        const dx = Math.max(x - o.cx, 0, o.cx - x - w), dy = Math.max(y - o.cy, 0, o.cy - y - h);
+        const near = Math.hypot(dx, dy);
+        const far = Math.hypot(Math.max(Math.abs(o.cx - x), Math.abs(o.cx - x - w)),
+          Math.max(Math.abs(o.cy - y), Math.abs(o.cy - y - h)));
+        if (near <= o.r && far >= o.r) { n++; }
+      }
+    }
+    return n;
+  }
+
+  /* Writes text beside the pixel point (cx, cy) (a marker of radius r
+   * there) where it meets the fewest of obs and stays in the frame: to
+   * the right, left, above or below, or on a diagonal, next to the marker
+   * or a little further out; the first of those on a tie (self: the
+   * marker's own entry of obs).  Its box joins obs. */
+  function placeLabel(p, cx, cy, r, text, color, obs, self) {
+    const g = p.ctx;
+    g.font = '11.5px system-ui, sans-serif';
+    const w = g.measureText(text).width, h = 13;
+    const cands = [];
+    for (const a of [r + 3, r + 14]) {
+      cands.push([cx + a, cy - h / 2], [cx - a - w, cy - h / 2], [cx + a - 2, cy - a - h + 2],
+        [cx + a - 2, cy + a - 2], [cx - a - w + 2, cy - a - h + 2], [cx - a - w + 2, cy + a - 2],
+        [cx - w / 2, cy - a - h], [cx - w / 2, cy + a]);
+    }
+    let best = null, bestScore = Infinity;
+    for (const [x, y] of cands) {
+      const box = [x, y, w, h];
+      const out = (x < p.px0 + 1 || x + w > p.px1 - 1 || y < p.py1 + 1 || y + h > p.py0 - 1) ? 100 : 0;
+      const score = out + 10 * boxHits(box, obs, self);
+      if (score < bestScore) { best = box; bestScore = score; }
+    }
+    g.fillStyle = color;
+    g.textAlign = 'left';
+    g.textBaseline = 'top';
+    g.fillText(text, best[0], best[1] + 1);
+    g.font = '12px system-ui, "DejaVu Sans", sans-serif';
+    obs.push({ box: best });
+  }
+
   /* Draws design d: style.mono (a colour) draws everything in one colour
-   * (the second design of an overlay). */
+   * (the second design of an overlay).  The lines and circles drawn are
+   * collected in style.obs (when given, e.g. shared by the two designs of
+   * an overlay) so that the mass labels are written clear of them. */
   function drawBike(p, d, style) {
     style = style || {};
     const mono = style.mono, dash = style.dash || null;
+    const obs = style.obs || [];
     const col = (c) => mono || c;
     const sl = Math.sin(d.lambda), cl = Math.cos(d.lambda);
     const gx = d.w + d.c;
@@ -462,9 +522,17 @@
     const hlow = Math.max(d.rF, 0.05) + 0.12;
     const sLow = hlow / cl, sTop = htop / cl;
     const h1 = [gx - sLow * sl, hlow], h2 = [gx - sTop * sl, htop];
-    const seg = (a, b, c, w, ds) => p.line([a[0], b[0]], [a[1], b[1]], { color: c, width: w, dash: ds || dash });
-    if (d.rR > 0) { circle(p, 0, d.rR, d.rR, col('#1b2430'), 2.2, dash); } else { seg([-0.06, 0], [0.06, 0], col('#1b2430'), 4); }
-    if (d.rF > 0) { circle(p, d.w, d.rF, d.rF, col('#1b2430'), 2.2, dash); } else { seg([d.w - 0.06, 0], [d.w + 0.06, 0], col('#1b2430'), 4); }
+    const seg = (a, b, c, w, ds) => {
+      p.line([a[0], b[0]], [a[1], b[1]], { color: c, width: w, dash: ds || dash });
+      obs.push([p.X(a[0]), p.Y(a[1]), p.X(b[0]), p.Y(b[1])]);
+    };
+    const sc = (p.px1 - p.px0) / (p.x1 - p.x0);
+    const wheel = (x, r) => {
+      circle(p, x, r, r, col('#1b2430'), 2.2, dash);
+      obs.push({ cx: p.X(x), cy: p.Y(r), r: r * sc });
+    };
+    if (d.rR > 0) { wheel(0, d.rR); } else { seg([-0.06, 0], [0.06, 0], col('#1b2430'), 4); }
+    if (d.rF > 0) { wheel(d.w, d.rF); } else { seg([d.w - 0.06, 0], [d.w + 0.06, 0], col('#1b2430'), 4); }
     /* Steer axis. */
     seg([gx, 0], [gx - (sTop + 0.15) * sl, (sTop + 0.15) * cl], col('#8795a8'), 1.2, [6, 5]);
     /* Rear frame. */
@@ -479,22 +547,28 @@
     /* Trail. */
     if (!mono) {
       seg([d.w, -0.035], [gx, -0.035], '#009E73', 3.5, []);
-      p.text(0.5 * (d.w + gx), -0.085, 'trail ' + fmt(d.c * 1000, 3) + ' mm', { color: '#0b7a55', align: 'center' });
+      const tt = 'trail ' + fmt(d.c * 1000, 3) + ' mm';
+      p.text(0.5 * (d.w + gx), -0.085, tt, { color: '#0b7a55', align: 'center' });
+      const tw = p.ctx.measureText(tt).width;
+      obs.push({ box: [p.X(0.5 * (d.w + gx)) - tw / 2, p.Y(-0.085) - 7, tw, 14] });
     }
-    const s = (p.px1 - p.px0) / (p.x1 - p.x0);
+    /* The mass centres first (each label keeps clear of all of them),
+     * then the labels. */
     const bodies = [['R', 0, d.rR, d.mR], ['B', d.xB, -d.zB, d.mB], ['H', d.xH, -d.zH, d.mH], ['F', d.w, d.rF, d.mF]];
+    const marks = [];
     for (const [n, x, y, m] of bodies) {
       if (!(m > 0)) { continue; }
-      const r = Math.max(4, Math.min(11, 0.02 * s * (0.6 + 0.4 * Math.cbrt(m / 85))));
+      const r = Math.max(4, Math.min(11, 0.02 * sc * (0.6 + 0.4 * Math.cbrt(m / 85))));
       massCentre(p, x, y, r, mono);
-      if (!mono) {
-        p.text(x, y, '    ' + n + ' ' + fmt(m, 3) + ' kg', { color: '#1b2430', base: 'bottom', font: '11.5px system-ui, sans-serif' });
-      }
+      marks.push([p.X(x), p.Y(y), r, n + ' ' + fmt(m, 3) + ' kg', '#1b2430']);
     }
     const [xT, zT, mT] = totalCom(d);
     massCentre(p, xT, -zT, 8, mono || '#b42318');
+    marks.push([p.X(xT), p.Y(-zT), 8, 'total ' + fmt(mT, 4) + ' kg', '#b42318']);
+    const own = marks.map(([cx, cy, r]) => ({ box: [cx - r, cy - r, 2 * r, 2 * r] }));
+    obs.push(...own);
     if (!mono) {
-      p.text(xT, -zT, 'total ' + fmt(mT, 4) + ' kg    ', { color: '#b42318', base: 'top', align: 'right' });
+      marks.forEach(([cx, cy, r, text, color], i) => placeLabel(p, cx, cy, r, text, color, obs, own[i]));
     }
   }
 
@@ -876,10 +950,12 @@
     if (!p.begin(x0, x1, y0, y1)) { return; }
     p.grid({ nx: 8, ny: 5 });
     p.hline(0, { color: '#5b6675', width: 1.2 });
-    drawBike(p, b, { mono: PlotColors.b, dash: [6, 4] });
-    drawBike(p, a);
+    const items = [{ label: la, color: '#1b2430' }, { label: lb, color: PlotColors.b, dash: [6, 4] }];
+    const obs = [{ box: p.legendBox(items, 'right') }];
+    drawBike(p, b, { mono: PlotColors.b, dash: [6, 4], obs });
+    drawBike(p, a, { obs });
     p.axes();
-    p.legend([{ label: la, color: '#1b2430' }, { label: lb, color: PlotColors.b, dash: [6, 4] }], 'right');
+    p.legend(items, 'right');
   }
 
   /* ---- the search ------------------------------------------------------- */
