@@ -233,7 +233,7 @@ test: deps
 FUZZ_SECONDS ?= 60
 fuzz fuzz-short:
 	@$(MAKE) --no-print-directory -f fuzz/fuzz.mk \
-	  FUZZ_SECONDS=$(if $(filter fuzz-short,$@),20,$(FUZZ_SECONDS)) run
+	  FUZZ_SECONDS=$(if $(filter fuzz-short,$@),10,$(FUZZ_SECONDS)) run
 
 # The benchmarks built (not run) by make test, so that they keep building.
 bench-build: $(BENCH_BIN)

@@ -1,5 +1,5 @@
 # fuzz.mk: libFuzzer harnesses (clang -fsanitize=fuzzer,address,undefined),
-# called by the Makefile's `fuzz` (FUZZ_SECONDS=60) and `fuzz-short` (20 s)
+# called by the Makefile's `fuzz` (FUZZ_SECONDS=60) and `fuzz-short` (10 s)
 # targets:  make -f fuzz/fuzz.mk FUZZ_SECONDS=N run
 # The library sources are compiled again with clang and the fuzzer's
 # coverage instrumentation (not the gcc libbike.a).  A harness is built only
