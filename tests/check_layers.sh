@@ -13,52 +13,59 @@ cd "$root" || exit 2
 layers="core io app report cli"
 # The headers the Makefile writes into $(BUILD)/gen/.
 generated="version.h"
-rank() {
-    i=0
-    for l in $layers; do
-        [ "$l" = "$1" ] && { echo "$i"; return; }
-        i=$((i + 1))
-    done
-    echo -1
-}
 bad=0
-# Which layer holds each project header.
-hdr_layer() {
-    for l in $layers; do
-        [ -f "include/$l/$1" ] && { echo "$l"; return; }
-    done
-    echo ""
-}
-for l in $layers; do
-    r=$(rank "$l")
-    for f in $(find "src/$l" "include/$l" -name '*.[ch]' 2>/dev/null | sort); do
-        grep -n '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' "$f" |
-        while IFS= read -r line; do
-            n=${line%%:*}
-            h=$(printf '%s\n' "$line" | sed 's/.*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/')
-            hl=$(hdr_layer "$(basename "$h")")
-            if [ -z "$hl" ]; then
-                # A private header beside the source file is fine.
-                [ -f "$(dirname "$f")/$h" ] && continue
-                # Headers the Makefile generates (build/gen/) belong to the
-                # one file that includes them.
-                case " $generated " in *" $h "*) continue ;; esac
-                echo "$f:$n: \"$h\" is in no layer (include/<layer>/)"
-                echo x
-                continue
-            fi
-            if [ "$(rank "$hl")" -gt "$r" ]; then
-                echo "$f:$n: $l includes \"$h\" of the higher layer $hl"
-                echo x
-            fi
+# One pass: the headers of each layer (the first layer holding a name wins,
+# as include paths are searched lowest first), the files that exist (for
+# private headers beside a source file), then every project include line
+# as FILE:LINE:TEXT, the files layer by layer.
+files=$(for l in $layers; do
+    find "src/$l" "include/$l" -name '*.[ch]' 2>/dev/null | sort
+done)
+msgs=$(
+    {
+        for l in $layers; do
+            find "include/$l" -maxdepth 1 -name '*.h' 2>/dev/null |
+                sed "s|^|H $l |"
         done
-    done
-done > "${TMPDIR:-/tmp}/check_layers.$$" 2>&1
-if grep -q '^x$' "${TMPDIR:-/tmp}/check_layers.$$"; then
-    grep -v '^x$' "${TMPDIR:-/tmp}/check_layers.$$" >&2
+        find src include -type f | sed 's|^|F |'
+        # shellcheck disable=SC2086
+        grep -Hn '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' $files |
+            sed 's|^|I |'
+    } | awk -v layers="$layers" -v generated="$generated" '
+    BEGIN {
+        n = split(layers, L, " ")
+        for (i = 1; i <= n; i++) { R[L[i]] = i - 1 }
+        m = split(generated, G, " ")
+        for (i = 1; i <= m; i++) { GEN[G[i]] = 1 }
+    }
+    $1 == "H" { b = $3; sub(/.*\//, "", b); if (!(b in HL)) { HL[b] = $2 }; next }
+    $1 == "F" { EX[substr($0, 3)] = 1; next }
+    $1 == "I" {
+        rest = substr($0, 3)
+        p = index(rest, ":"); f = substr(rest, 1, p - 1); rest = substr(rest, p + 1)
+        p = index(rest, ":"); ln = substr(rest, 1, p - 1); h = substr(rest, p + 1)
+        sub(/^[^"]*"/, "", h); sub(/".*/, "", h)
+        split(f, part, "/"); l = part[2]
+        b = h; sub(/.*\//, "", b)
+        if (!(b in HL)) {
+            d = f; sub(/\/[^\/]*$/, "", d)
+            # A private header beside the source file is fine; headers the
+            # Makefile generates (build/gen/) belong to the one file that
+            # includes them.
+            if (((d "/" h) in EX) || (h in GEN)) { next }
+            if (system("test -f \"" d "/" h "\"") == 0) { next }
+            print f ":" ln ": \"" h "\" is in no layer (include/<layer>/)"
+            next
+        }
+        if (R[HL[b]] > R[l]) {
+            print f ":" ln ": " l " includes \"" h "\" of the higher layer " HL[b]
+        }
+    }'
+)
+if [ -n "$msgs" ]; then
+    printf '%s\n' "$msgs" >&2
     bad=1
 fi
-rm -f "${TMPDIR:-/tmp}/check_layers.$$"
 if grep -rlE 'cJSON|plplot' src/core include/core >/dev/null 2>&1; then
     echo "src/core uses cJSON or PLplot:" \
         "$(grep -rlE 'cJSON|plplot' src/core include/core | tr '\n' ' ')" >&2

@@ -694,7 +694,7 @@
       const lin = la ? [la, lb].map((r) => {
         let n = r.t.length;
         for (let i = 0; i < n; i++) {
-          if (Math.abs(r.phi[i]) > 0.5 * Math.PI || Math.abs(r.delta[i]) > 0.5 * Math.PI) { n = i + 1; }
+          if (Math.abs(r.phi[i]) > 0.5 * Math.PI || Math.abs(r.delta[i]) > 0.5 * Math.PI) { n = i + 1; break; }
         }
         return [r.t.slice(0, n), deg(r).slice(0, n)];
       }) : [];
