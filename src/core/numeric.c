@@ -555,22 +555,37 @@ static void poly_taylor(const double *c, size_t deg, double m, double *t)
     }
 }
 
-/* 1 when p has no root in [a, b] for certain: with the Taylor
- * coefficients t_k of p at the midpoint m and r = (b - a) / 2,
- * |t_0| > 2 sum_{k >= 1} |t_k| r^k (the factor 2 covers the rounding of
- * the shift).  A cheap exclusion before the search for roots. */
-static int poly_no_root(const double *c, size_t deg, double a, double b)
+/* The Taylor coefficients t[0..deg] of p at the midpoint of [a, b] and,
+ * with r = (b - a) / 2, the bounds s0 = sum_{k >= 1} |t_k| r^k of
+ * |p - t_0| and s1 = sum_{k >= 2} k |t_k| r^(k-1) of |p' - t_1| on it:
+ * p has no root there for certain when |t_0| > 2 s0, p' none when
+ * |t_1| > 2 s1 (the factor 2 covers the rounding of the shift). */
+static void taylor_bounds(const double *c, size_t deg, double a, double b,
+                          double *t, double *s0, double *s1)
 {
-    double t[BIKE_NUM_POLY_MAXDEG + 1];
-    double r = 0.5 * b - 0.5 * a, sum = 0.0, rk = 1.0;
+    double r = 0.5 * b - 0.5 * a, rk = 1.0;
     size_t i;
 
     poly_taylor(c, deg, bike_num_mid(a, b), t);
+    *s0 = 0.0;
+    *s1 = 0.0;
     for (i = 1; i <= deg; i++) {
+        if (i >= 2) {
+            *s1 += (double)i * fabs(t[i]) * rk;
+        }
         rk *= r;
-        sum += fabs(t[i]) * rk;
+        *s0 += fabs(t[i]) * rk;
     }
-    return isfinite(sum) && (fabs(t[0]) > 2.0 * sum);
+}
+
+/* 1 when p has no root in [a, b] for certain (taylor_bounds).  A cheap
+ * exclusion before the search for roots. */
+static int poly_no_root(const double *c, size_t deg, double a, double b)
+{
+    double t[BIKE_NUM_POLY_MAXDEG + 1], s0, s1;
+
+    taylor_bounds(c, deg, a, b, t, &s0, &s1);
+    return isfinite(s0) && (fabs(t[0]) > 2.0 * s0);
 }
 
 /* Halvings of the interval before a piece is done by the derivative's
@@ -590,22 +605,11 @@ static size_t poly_roots_split(const double *c, size_t deg, double a,
                                double b, double fa, double fb, int depth,
                                double *roots, size_t n)
 {
-    double t[BIKE_NUM_POLY_MAXDEG + 1], m = bike_num_mid(a, b);
-    double r = 0.5 * b - 0.5 * a, s0 = 0.0, s1 = 0.0, rk = 1.0;
-    size_t i;
+    double t[BIKE_NUM_POLY_MAXDEG + 1], m = bike_num_mid(a, b), s0, s1;
 
-    /* The Taylor coefficients t_k at the midpoint m, radius r: p has no
-     * root on the piece for certain when |t_0| > 2 sum_{k >= 1} |t_k| r^k
-     * (as poly_no_root), p' none when |t_1| > 2 sum_{k >= 2} k |t_k|
-     * r^(k-1); and t_0 = p(m) for the halves. */
-    poly_taylor(c, deg, m, t);
-    for (i = 1; i <= deg; i++) {
-        s0 += fabs(t[i]) * rk * r;
-        if (i >= 2) {
-            s1 += (double)i * fabs(t[i]) * rk;
-        }
-        rk *= r;
-    }
+    /* No root of p on the piece, or none of p' (taylor_bounds); t_0 =
+     * p(m) for the halves. */
+    taylor_bounds(c, deg, a, b, t, &s0, &s1);
     if ((fa != 0.0) && isfinite(s0) && (fabs(t[0]) > 2.0 * s0)) {
         return n;
     }
