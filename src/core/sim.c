@@ -76,7 +76,8 @@ typedef struct sim_ctx {
      * the derivatives at its end, and a root found in it. */
     double tn;             /* where the last step ended (0: none yet) */
     double root;           /* the root in it (NAN: none) */
-    N_Vector dky[DENSE_DEGREE + 1]; /* the interpolant's derivatives */
+    N_Vector *dky;         /* [DENSE_DEGREE + 1] the interpolant's
+                              derivatives */
     N_Vector row;          /* the state of a dense row */
 } sim_ctx;
 
@@ -747,16 +748,9 @@ int bike_sim_integrate(const bike_sim_system *sys, const bike_sim_opts *o,
     xr = x;
     c.root = nan("");
     if (c.dense) {
-        for (i = 0; i <= DENSE_DEGREE; i++) {
-            c.dky[i] = N_VClone(y);
-        }
+        c.dky = N_VCloneVectorArray(DENSE_DEGREE + 1, y);
         c.row = N_VClone(y);
-        for (i = 0; i <= DENSE_DEGREE; i++) {
-            if (c.dky[i] == NULL) {
-                break;
-            }
-        }
-        if ((i <= DENSE_DEGREE) || (c.row == NULL)) {
+        if ((c.dky == NULL) || (c.row == NULL)) {
             st = bike_err_set(err, BIKE_ENOMEM, "sim: N_VClone failed");
             goto cleanup;
         }
@@ -896,10 +890,8 @@ done:
     }
 cleanup:
     ERKStepFree(&mem);
-    for (i = 0; i <= DENSE_DEGREE; i++) {
-        if (c.dky[i] != NULL) {
-            N_VDestroy(c.dky[i]);
-        }
+    if (c.dky != NULL) {
+        N_VDestroyVectorArray(c.dky, DENSE_DEGREE + 1);
     }
     if (c.row != NULL) {
         N_VDestroy(c.row);
