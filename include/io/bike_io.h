@@ -210,7 +210,8 @@ int bike_out_rows_finish(bike_out_table *table, bike_err *err);
 /* bike_out_rows_finish(table) after the caller's own work meanwhile,
  * which returned st with its message in *serr: the table's failure first
  * (it was started first, as if written first), else st with *serr copied
- * to err. */
+ * to err (serr NULL: err as it is, e.g. a failed start's message; table
+ * may be NULL then). */
 int bike_out_rows_join(bike_out_table *table, int st, const bike_err *serr,
                        bike_err *err);
 

@@ -80,7 +80,7 @@ int bike_report_response_files(bike_out *out, const char *base,
     bike_out_table *csv;
     bike_err perr = {""}; /* the figures' */
     char name[272], lawbuf[160];
-    int st, cst, n;
+    int st, n;
 
     n = snprintf(name, sizeof(name), "%s.csv", base);
     if ((n < 0) || ((size_t)n >= sizeof(name))) {
@@ -89,8 +89,7 @@ int bike_report_response_files(bike_out *out, const char *base,
     /* The table is written while the figures are drawn. */
     st = bike_report_sim_csv_start(out, name, &s->run, &csv, err);
     if ((st != BIKE_OK) || (s->run.n < 1)) {
-        cst = bike_out_rows_finish(csv, err);
-        return (st != BIKE_OK) ? st : cst;
+        return bike_out_rows_join(csv, st, NULL, err); /* err: start's */
     }
     info.design = design;
     info.speed = s->speed;
