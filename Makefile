@@ -201,8 +201,8 @@ cli-test: build
 golden: $(BIN)
 	@sh tests/golden/update.sh ./$(BIN)
 
-# The threaded table writer (io_rows) and its test under ThreadSanitizer
-# (clang; not part of make test: the libraries it draws through, glib and
+# The threaded table writer (io_rows) and the simulator's outputs thread
+# (sim.c), their tests under ThreadSanitizer (clang; not part of make test: the libraries it draws through, glib and
 # fontconfig, are not instrumented, so a whole command reports their
 # threads' races, none of bikedesign's).
 tsan:
