@@ -93,6 +93,12 @@ static void test_round_trip(void **state)
     assert_non_null(t1);
     assert_non_null(strstr(t1, "\"rider\": {\n    \"included\": true"));
     assert_non_null(strstr(t1, "\"fit\": {\"hbb\": 0.295"));
+    /* Jason's height, ankles to the crown: Lj5L + Ls5L + Ls8L of
+     * JasonYeadonMeas.txt, the legs' averaged (Lj5L 88.1 and Lk5L 87.5 cm: 87.8)
+     * + 54.5 + 30.8 cm. */
+    assert_int_equal(p->ridden.rider.has_height, 1);
+    assert_close(p->ridden.rider.height, 0.878 + 0.545 + 0.308, 1e-15, 0.0);
+    assert_non_null(strstr(t1, "\"height\": 1.73"));
     if (bike_io_parse_design(t1, strlen(t1), "r.json", b, &err) !=
         BIKE_OK) {
         print_error("%s\n", err.msg);
@@ -244,6 +250,13 @@ static void test_strict(void **state)
          "[0.3, 0, -1.0], \"inertia\": {\"xx\": 7.0, \"yy\": 8.0, \"zz\": "
          "2.0, \"xz\": 1.5}}",
          "\"mass\"", "not lighter than the rear frame"},
+        {"\"rider\": {\"included\": true, \"height\": 0, " RIDER72 "}",
+         "\"height\"", "> 0"},
+        {"\"rider\": {\"included\": true, \"height\": \"tall\", " RIDER72
+         "}",
+         "\"height\"", "number"},
+        {"\"rider\": {\"included\": \"lumped\", \"height\": 1.8}",
+         "\"height\"", "lumped"},
         {"\"fit\": {\"hbb\": 0.3}", "\"lcs\"", "missing key"},
         {"\"fit\": {\"hbb\": 0, \"lcs\": 0.46, \"lsp\": 0.24, \"lst\": "
          "0.53, \"lamst\": 1.2, \"whb\": 0.58, \"LhbR\": 0.92, \"LhbF\": "

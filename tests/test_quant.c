@@ -77,7 +77,7 @@ static void test_table(void **state)
             assert_null(strstr(err.msg, t[q].name));
         }
     }
-    assert_int_equal(nvar, 13);
+    assert_int_equal(nvar, 15);
     assert_int_equal(bike_quant_find("wheelbase"), -1);
     assert_int_equal(bike_quant_var_resolve("lambda", &v, &err), BIKE_OK);
     assert_int_equal(v.param, P("lambda"));
@@ -89,7 +89,8 @@ static void test_table(void **state)
                                  "or one of kF, kR, xB_frac, uH, hH, "
                                  "head_angle, fork_offset, load_mass, "
                                  "load_x, load_z, front_load_mass, "
-                                 "front_load_x, front_load_z)");
+                                 "front_load_x, front_load_z, rider_mass, "
+                                 "rider_height)");
 }
 
 /* Meijaard et al. 2007, Table 1: w 1.02, c 0.08, lambda pi/10, rR 0.3,
@@ -202,7 +203,7 @@ static void rand_map(uint64_t *s, size_t n, bike_quant_map *m)
     const bike_quant_info *t = bike_quant_table();
     size_t k = 0;
 
-    m->n = 0;
+    memset(m, 0, sizeof(*m));
     while (m->n < n) {
         bike_quant_var v;
         size_t j;
@@ -231,7 +232,17 @@ static size_t jac_check(const bike_params *b, const bike_quant_map *m,
     bike_params p;
     bike_quant_jac jac;
     size_t i, j, checked = 0;
+    double ra = 0.0;
 
+    /* The rider variables take the rider out of B and put it back: a
+     * derivative that is 0 keeps the rounding of those two joins, terms
+     * of the size of the masses times the lengths (~ mB + rider [kg m]). */
+    for (j = 0; j < m->n; j++) {
+        if (m->rider.has && ((m->v[j].quant == BIKE_QUANT_RIDER_MASS) ||
+                             (m->v[j].quant == BIKE_QUANT_RIDER_HEIGHT))) {
+            ra = 10.0 * (b->mB + m->rider.m);
+        }
+    }
     bike_quant_apply(b, m, x, &p);
     bike_quant_jacobian(b, m, x, &jac);
     assert_int_equal(jac.nvars, m->n);
@@ -257,9 +268,9 @@ static size_t jac_check(const bike_params *b, const bike_quant_map *m,
             /* The complex step's value part is apply's (csin, ccos and
              * ctan round their real parts their own way). */
             assert_close(creal(pc[i]), bike_params_get(&p, i), 1e-15,
-                         1e-40);
+                         1e-40 + 1e-17 * ra);
             assert_close(jac.J[i][j], cimag(pc[i]) / CSTEP, CS_RTOL,
-                         1e-15 * scale / xs);
+                         1e-15 * (scale + ra) / xs);
             assert_close(jac.J[i][j], fd, FD_RTOL, 1e-13 * scale / h);
             checked++;
         }
@@ -282,6 +293,23 @@ static void test_jacobian(void **state)
         double x[BIKE_QUANT_MAX_VARS];
         rand_design(&seed, &b);
         rand_map(&seed, 1 + (size_t)(rng_next(&seed) % 20), &m);
+        if (trial % 3 != 2) {
+            /* A rider in B: part of its mass and inertia, near its
+             * centre (the rider variables read it). */
+            double f = rng_unif(&seed, 0.3, 0.9);
+            m.rider.has = 1;
+            m.rider.m = f * b.mB;
+            m.rider.x = b.xB + rng_unif(&seed, -0.05, 0.05);
+            m.rider.z = b.zB + rng_unif(&seed, -0.05, 0.05);
+            m.rider.Ixx = f * b.IBxx;
+            m.rider.Iyy = f * b.IByy;
+            m.rider.Izz = f * b.IBzz;
+            m.rider.Ixz = f * b.IBxz;
+            m.rider.has_height = (trial % 3 == 0);
+            m.rider.height = rng_unif(&seed, 1.0, 1.9);
+            m.rider.ox = 0.4 * b.w;
+            m.rider.oz = -0.3;
+        }
         /* Half of the points are the base design's values, half near
          * them. */
         bike_quant_read(&b, &m, x);
@@ -775,6 +803,160 @@ static bike_body body_H(const bike_params *p)
  * the turned frame in the benchmark axes; both loads at once; read: 0 and
  * H's centre; below 0 refused; the Jacobian against the complex step and
  * central differences. */
+/* The rider of BicycleParameters' Jason placed on its Browser by
+ * `bikedesign import --rider` (designs/measured/browser.json: the
+ * "rider" and, for the bottom bracket, "fit" and rR), and the Browser's
+ * own rear frame there (BicycleParameters' Browser, measured by Moore
+ * 2012). */
+static const bike_body JASON = {83.50000000000001, 0.3136680242181181,
+                                -1.103642213389421, 10.77724951284038,
+                                11.037811295947881, 2.2298594191336525,
+                                -1.8167733634548908};
+static const bike_body BROWSER_B = {9.86,         0.275951285677,
+                                    -0.537842424305, 0.52962890621,
+                                    1.3163960125, 0.756786895402,
+                                    -0.116285607878};
+static const double JASON_HEIGHT = 1.731; /* Lj5L + Ls5L + Ls8L [m] */
+
+static void jason_rider(double rR, bike_quant_rider *r)
+{
+    const double hbb = 0.295, lcs = 0.46;
+
+    memset(r, 0, sizeof(*r));
+    r->has = 1;
+    r->m = JASON.m;
+    r->x = JASON.x;
+    r->z = JASON.z;
+    r->Ixx = JASON.Ixx;
+    r->Iyy = JASON.Iyy;
+    r->Izz = JASON.Izz;
+    r->Ixz = JASON.Ixz;
+    r->has_height = 1;
+    r->height = JASON_HEIGHT;
+    r->ox = sqrt(lcs * lcs - (rR - hbb) * (rR - hbb));
+    r->oz = -hbb;
+}
+
+static void set_B(bike_params *p, const bike_body *b)
+{
+    p->mB = b->m;
+    p->xB = b->x;
+    p->zB = b->z;
+    p->IBxx = b->Ixx;
+    p->IByy = b->Iyy;
+    p->IBzz = b->Izz;
+    p->IBxz = b->Ixz;
+}
+
+/* rider_mass and rider_height: the design's B is the Browser's frame
+ * joined with Jason (bike_body_combine); with the rider scaled by hand
+ * here (mass 70 kg, every length x 1.85 / 1.731 about the bottom
+ * bracket, inertia x (70 / 83.5) (1.85 / 1.731)^2) and joined to the
+ * frame by bike_body_combine, B must come out the same (the mapping takes
+ * the rider out of B and puts the scaled one in); nothing but B moves;
+ * the base's values give the base back; without a rider in the map the
+ * variables change nothing; the Jacobian against the complex step and
+ * differences; bike_quant_rider_at says the same rider. */
+static void test_rider(void **state)
+{
+    bike_params b, p, q;
+    bike_quant_map m;
+    bike_quant_rider rr;
+    bike_body ab, sr, eb;
+    double x[2], r[2], sm, sh, fm, fh;
+    size_t i;
+
+    (void)state;
+    bike_params_benchmark(&b);
+    bike_body_combine(&BROWSER_B, &JASON, &ab);
+    set_B(&b, &ab);
+    memset(&m, 0, sizeof(m));
+    m.n = 2;
+    m.v[0] = var_of("rider_mass");
+    m.v[1] = var_of("rider_height");
+    /* No rider: nothing to read, nothing moves. */
+    bike_quant_read(&b, &m, r);
+    assert_true(isnan(r[0]) && isnan(r[1]));
+    x[0] = 70.0;
+    x[1] = 1.85;
+    bike_quant_apply(&b, &m, x, &p);
+    assert_memory_equal(&p, &b, sizeof(p));
+
+    jason_rider(b.rR, &m.rider);
+    bike_quant_read(&b, &m, r);
+    assert_true(r[0] == JASON.m);
+    assert_true(r[1] == JASON_HEIGHT);
+    /* The base's own values: the base, to rounding. */
+    bike_quant_apply(&b, &m, r, &p);
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        assert_close(bike_params_get(&p, i), bike_params_get(&b, i), 1e-13,
+                     1e-14);
+    }
+    bike_quant_apply(&b, &m, x, &p);
+    fm = 70.0 / JASON.m;
+    fh = 1.85 / JASON_HEIGHT;
+    sr.m = 70.0;
+    sr.x = m.rider.ox + fh * (JASON.x - m.rider.ox);
+    sr.z = m.rider.oz + fh * (JASON.z - m.rider.oz);
+    sr.Ixx = fm * fh * fh * JASON.Ixx;
+    sr.Iyy = fm * fh * fh * JASON.Iyy;
+    sr.Izz = fm * fh * fh * JASON.Izz;
+    sr.Ixz = fm * fh * fh * JASON.Ixz;
+    bike_body_combine(&BROWSER_B, &sr, &eb);
+    print_message("rider 70 kg, 1.85 m: mB %.6g xB %.6g zB %.6g IBxx %.6g "
+                  "(Jason: %.6g %.6g %.6g %.6g)\n",
+                  p.mB, p.xB, p.zB, p.IBxx, b.mB, b.xB, b.zB, b.IBxx);
+    assert_close(p.mB, eb.m, 1e-14, 0.0);
+    assert_close(p.xB, eb.x, 1e-13, 0.0);
+    assert_close(p.zB, eb.z, 1e-13, 0.0);
+    assert_close(p.IBxx, eb.Ixx, 1e-12, 0.0);
+    assert_close(p.IByy, eb.Iyy, 1e-12, 0.0);
+    assert_close(p.IBzz, eb.Izz, 1e-12, 0.0);
+    assert_close(p.IBxz, eb.Ixz, 1e-12, 0.0);
+    /* The rider grew: B's centre rose (z more negative). */
+    assert_true(p.zB < b.zB);
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        const char *n = bike_params_table()[i].name;
+        if ((n[0] != 'I' || n[1] != 'B') && strcmp(n, "mB") &&
+            strcmp(n, "xB") && strcmp(n, "zB")) {
+            assert_true(bike_params_get(&p, i) == bike_params_get(&b, i));
+        }
+    }
+    bike_quant_rider_at(&m, x, &rr, &sm, &sh);
+    assert_true(sm == fm && sh == fh);
+    assert_close(rr.m, sr.m, 1e-15, 0.0);
+    assert_close(rr.x, sr.x, 1e-15, 0.0);
+    assert_close(rr.z, sr.z, 1e-15, 0.0);
+    assert_close(rr.Ixx, sr.Ixx, 1e-15, 0.0);
+    assert_close(rr.Ixz, sr.Ixz, 1e-15, 0.0);
+    assert_close(rr.height, 1.85, 1e-15, 0.0);
+    (void)jac_check(&b, &m, x);
+    /* The mass alone: the centre stays, B = frame + rider of 95 kg. */
+    m.n = 1;
+    x[0] = 95.0;
+    bike_quant_apply(&b, &m, x, &q);
+    sr = JASON;
+    sr.m = 95.0;
+    sr.Ixx *= 95.0 / JASON.m;
+    sr.Iyy *= 95.0 / JASON.m;
+    sr.Izz *= 95.0 / JASON.m;
+    sr.Ixz *= 95.0 / JASON.m;
+    bike_body_combine(&BROWSER_B, &sr, &eb);
+    assert_close(q.mB, eb.m, 1e-14, 0.0);
+    assert_close(q.xB, eb.x, 1e-13, 0.0);
+    assert_close(q.zB, eb.z, 1e-13, 0.0);
+    assert_close(q.IBxx, eb.Ixx, 1e-12, 0.0);
+    assert_close(q.IBxz, eb.Ixz, 1e-12, 0.0);
+    (void)jac_check(&b, &m, x);
+    /* A rider's mass and height are more than 0. */
+    assert_int_equal(bike_quant_var_check(&m.v[0], 0.0, NULL), BIKE_EINVAL);
+    {
+        bike_quant_var h = var_of("rider_height");
+        assert_int_equal(bike_quant_var_check(&h, -1.0, NULL), BIKE_EINVAL);
+        assert_int_equal(bike_quant_var_check(&h, 1.7, NULL), BIKE_OK);
+    }
+}
+
 static void test_front_load(void **state)
 {
     bike_params b, p, t;
@@ -884,6 +1066,7 @@ int main(void)
         cmocka_unit_test(test_builders),
         cmocka_unit_test(test_load),
         cmocka_unit_test(test_front_load),
+        cmocka_unit_test(test_rider),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

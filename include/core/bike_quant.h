@@ -46,6 +46,8 @@ typedef enum bike_quant_id {
     BIKE_QUANT_FLOAD_MASS,  /* a load added to H: its mass (0 read) */
     BIKE_QUANT_FLOAD_X,     /* its mass centre, x (xH read) */
     BIKE_QUANT_FLOAD_Z,     /* its mass centre, z (zH read) */
+    BIKE_QUANT_RIDER_MASS,  /* the rider's mass (the map's rider) */
+    BIKE_QUANT_RIDER_HEIGHT,/* the rider's height, ankle to crown */
     BIKE_QUANT_TOTAL_MASS,  /* mR + mB + mH + mF */
     BIKE_QUANT_XT,          /* total mass centre, x */
     BIKE_QUANT_ZT,          /* total mass centre, z */
@@ -108,9 +110,10 @@ const char *bike_quant_var_list(char *buf, size_t cap);
 const char *bike_quant_var_follows(const bike_quant_var *v);
 
 /* Whether x is a value of v: BIKE_EINVAL for load_mass or
- * front_load_mass < 0 (an added load; err's message "an added load's mass is at least 0 kg"), BIKE_OK
- * for any other value and variable (their limits are the design's,
- * bike_params_check). */
+ * front_load_mass < 0 (an added load; err's message "an added load's
+ * mass is at least 0 kg") and for rider_mass or rider_height not > 0
+ * ("a rider's mass is more than 0 kg"), BIKE_OK for any other value and
+ * variable (their limits are the design's, bike_params_check). */
 int bike_quant_var_check(const bike_quant_var *v, double x, bike_err *err);
 
 /* Name and unit of a variable ("" for neither). */
@@ -119,14 +122,41 @@ const char *bike_quant_var_unit(const bike_quant_var *v);
 
 #define BIKE_QUANT_MAX_VARS 32
 
-/* The variables a design is set by, in order. */
+/* The rider a design's rear frame holds, for the variables rider_mass
+ * and rider_height (the 26 parameters do not tell it apart from the
+ * frame: whoever builds the map from a design with its "rider" puts it
+ * here).  Benchmark frame, about the rider's mass centre. */
+typedef struct bike_quant_rider {
+    int has;        /* 1: B holds this rider; 0: none described (the
+                       rider variables then change nothing) */
+    double m;       /* mass [kg] */
+    double x, z;    /* mass centre [m] */
+    double Ixx, Iyy, Izz, Ixz; /* inertia about it [kg m^2] */
+    int has_height; /* 1: height and the origin are known */
+    double height;  /* ankle to crown [m] (bike_rider_height) */
+    double ox, oz;  /* the point the rider grows about: the bottom
+                       bracket [m] (the feet stay on the pedals) */
+} bike_quant_rider;
+
+/* The variables a design is set by, in order, and the rider of the
+ * design they are applied to (rider.has 0 for none: set it, e.g. by
+ * memset, whenever a map is built). */
 typedef struct bike_quant_map {
     size_t n;
     bike_quant_var v[BIKE_QUANT_MAX_VARS];
+    bike_quant_rider rider;
 } bike_quant_map;
 
+/* The rider of the design at x: the map's rider with rider_mass and
+ * rider_height of x applied (bike_quant_apply's step 5); *sm and *sh the
+ * factors of its mass and of its lengths (1 for a variable not in m).
+ * out->has 0 when the map has no rider. */
+void bike_quant_rider_at(const bike_quant_map *m, const double x[],
+                         bike_quant_rider *out, double *sm, double *sh);
+
 /* The values of m's variables at the design p: x[j] (NAN where a
- * quantity is not defined).  bike_quant_apply(p, m, x) gives p back, to
+ * quantity is not defined; rider_mass and rider_height are the map's
+ * rider's, NAN without one).  bike_quant_apply(p, m, x) gives p back, to
  * rounding (bit for bit with parameters alone), except that kF (kR) makes
  * the wheel planar: IFxx = IFyy / 2. */
 void bike_quant_read(const bike_params *p, const bike_quant_map *m,
@@ -155,7 +185,18 @@ void bike_quant_read(const bike_params *p, const bike_quant_map *m,
  *     height above the ground: zH = -hH, xH = w + c - hH tan(lambda) + uH
  *     / cos(lambda), the one that is not a variable as the steps before
  *     left it (the base's unless head_angle or fork_offset moved H).
- *  5. load_mass, load_x, load_z: a load ADDED to the rear frame as the
+ *  5. rider_mass, rider_height: the map's rider (m->rider, the one the
+ *     base's B holds) taken out of B as the steps before left it and the
+ *     rider scaled put in: its mass rider_mass (its inertia in
+ *     proportion: radii of gyration held), every length of it by
+ *     rider_height / height about the bottom bracket (m->rider.ox, oz:
+ *     the feet stay on the pedals; the saddle and the grips are taken
+ *     to move with the rider, as a seat post and a stem are set), its
+ *     inertia by the square of that, the posture's angles held.  Both
+ *     joins are bike_body_combine's operations.  Without m->rider.has
+ *     (m->rider.has_height for rider_height) the step changes nothing;
+ *     a search refuses such a map (bike_search_config_check);
+ *  6. load_mass, load_x, load_z: a load ADDED to the rear frame as the
  *     steps before left it (a base's B, which may hold a load of its
  *     own, cannot be taken apart: load_mass is what is added on top):
  *     a box of BIKE_QUANT_LOAD_LX x LY x LZ with its centre at (load_x,
@@ -170,11 +211,8 @@ void bike_quant_read(const bike_params *p, const bike_quant_map *m,
  *     head_angle and the rest moved H: it does not turn with the fork),
  *     at H's mass centre for the place not given.
  * A later step overwrites what an earlier one set (kF sets IFyy also
- * when IFyy is a variable, which then has no effect).  Parameters of the
- * rider (mass, height) will be variables of this table once the mapping
- * is given the rider's own body (bike_rider.h; a search's base is the 26
- * parameters alone): a row whose step rebuilds B from the bicycle's rear
- * frame and the scaled rider.  p must not be base. */
+ * when IFyy is a variable, which then has no effect).  p must not be
+ * base. */
 void bike_quant_apply(const bike_params *base, const bike_quant_map *m,
                       const double x[], bike_params *p);
 

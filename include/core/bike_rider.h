@@ -148,6 +148,20 @@ int bike_rider_shift(const bike_params *p, const bike_body *b, int sign,
                      const double *cov, bike_params *out, double *cov_out,
                      bike_err *err);
 
+/* The rider's height from the ankle joints to the top of the head [m]:
+ * hip joint centre to ankle joint centre (Lj5L) plus hip joint centre to
+ * the top of the head (Ls5L + Ls8L) of Yeadon's measurements as h uses
+ * them.  The standing height less the ankles' height above the floor,
+ * which the 95 measurements do not give (1.734 m for BicycleParameters'
+ * Jason). */
+double bike_rider_height(const bike_yeadon_human *h);
+
+/* The bottom bracket of the bicycle of fit geometry fit and rear wheel
+ * radius rR, benchmark frame [m]: x = sqrt(lcs^2 - (rR - hbb)^2), y = 0,
+ * z = -hbb.  BIKE_EINVAL (and bb untouched) unless lcs > |rR - hbb|. */
+int bike_rider_bottom_bracket(const bike_rider_fit *fit, double rR,
+                              double bb[3]);
+
 /* BIKE_EINVAL unless b is a rigid body (named what in the message, e.g.
  * "rider"): finite mass > 0 and mass centre, and the inertia rules of
  * bike_params_check_inertia. */

@@ -141,6 +141,10 @@ int bike_search_scorer_from_string(const char *name, bike_scorer *s);
 
 typedef struct bike_search_config {
     bike_params base;
+    /* The rider the base's B holds (rider_mass and rider_height need it;
+     * has 0: none described).  The config reader fills it from the base
+     * design's "rider". */
+    bike_quant_rider rider;
     size_t nvars;
     bike_search_var var[BIKE_SEARCH_MAX_VARS];
 
@@ -220,6 +224,11 @@ int bike_search_check_config(const bike_search_config *cfg, bike_err *err);
  * (mF rF^2), ...); a quantity the base does not define (kF of a skate's
  * wheel) is given the middle of its bounds. */
 void bike_search_base_values(const bike_search_config *cfg, double x[]);
+
+/* The rider the candidate x's B holds: cfg->rider with rider_mass and
+ * rider_height of x (bike_quant_rider_at). */
+void bike_search_rider_at(const bike_search_config *cfg, const double x[],
+                          bike_quant_rider *q, double *sm, double *sh);
 
 /* The candidate with variable values x: bike_quant_apply of the base
  * design and the config's variables. */

@@ -16,6 +16,7 @@
 
 #include "bike_err.h"
 #include "bike_params.h"
+#include "bike_quant.h"
 #include "bike_rider.h"
 
 /* Files larger than this are refused (a design is a few hundred bytes). */
@@ -66,6 +67,9 @@ typedef struct bike_design_rider {
      * was written as 3 x 3 (else as xx, yy, zz, xz). */
     double mass, c[3], inertia[9];
     int I_full;
+    int has_height;           /* "height": ankle to crown [m], > 0
+                                 (bike_rider_height) */
+    double height;
     int has_posture;          /* "posture": the joint angles [rad] */
     double posture[BIKE_YEADON_NCFG];
     /* "upper_body": the part that leans (bike_lean.h) and its "hinge". */
@@ -131,6 +135,18 @@ bike_rider_status bike_io_rider_status(const bike_design *d);
 
 /* The rider of d (kind IN or APART) as a body of the benchmark's plane. */
 void bike_io_design_rider_body(const bike_design *d, bike_body *b);
+
+/* The rider d's rear frame holds, for the variables rider_mass and
+ * rider_height (bike_quant.h): has 1 for kind IN, has_height 1 when the
+ * rider has its "height" and d its "fit" (the bottom bracket the rider
+ * grows about); all 0 otherwise. */
+void bike_io_design_quant_rider(const bike_design *d, bike_quant_rider *q);
+
+/* The rider r scaled: its mass (and the upper body's) by sm, every
+ * length (mass centres, the hinge, the height) by sh about the point o
+ * (x, z: benchmark frame [m]), inertias by sm sh^2; the posture held. */
+void bike_io_rider_scale(bike_design_rider *r, double sm, double sh,
+                         double ox, double oz);
 
 /* d's "rider" from a rider placed on its bicycle (bike_rider.h): kind
  * APART (d's parameters stay the bicycle's; bike_io_design_swap_rider

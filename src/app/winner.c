@@ -94,6 +94,38 @@ static int base_eval(const bike_search_file *sf, const double x[],
     return BIKE_OK;
 }
 
+/* The winner's "rider": the base's (its fit is the base bicycle's and
+ * is not carried; a measured base's rule with it), scaled as rider_mass and rider_height of the winner
+ * scaled it in B (bike_quant_rider_at). */
+static void best_rider(const bike_search_file *sf,
+                       const bike_search_result *r, bike_design *best)
+{
+    const bike_search_config *cfg = &sf->cfg;
+    bike_quant_rider q;
+    double sm, sh;
+
+    best->rider = sf->base.rider;
+    /* The rider described: the bicycle without it is the base's frame,
+     * which a measured base's rule accepts (within its measurement
+     * tolerance) and the strict one may not. */
+    if (best->rider.kind != BIKE_DESIGN_NO_RIDER_KEY) {
+        best->measured = sf->base.measured;
+        best->allow_unphysical = sf->base.allow_unphysical;
+    }
+    if (!cfg->rider.has) {
+        return;
+    }
+    bike_search_rider_at(cfg, r->top[0].x, &q, &sm, &sh);
+    if ((sm != 1.0) || (sh != 1.0)) {
+        bike_io_rider_scale(&best->rider, sm, sh, cfg->rider.ox,
+                            cfg->rider.oz);
+        (void)snprintf(best->rider.source, sizeof(best->rider.source),
+                       "%.380s; scaled by the search to %.4g kg (x %.6g) "
+                       "and lengths x %.6g about the bottom bracket",
+                       sf->base.rider.source, best->rider.mass, sm, sh);
+    }
+}
+
 /* The winner as a design file: its name, description and source. */
 static void best_design(const bike_search_file *sf, const char *cfg_path,
                         const bike_search_result *r, bike_design *best)
@@ -102,6 +134,7 @@ static void best_design(const bike_search_file *sf, const char *cfg_path,
 
     memset(best, 0, sizeof(*best));
     best->p = r->top[0].p;
+    best_rider(sf, r, best);
     (void)snprintf(best->name, sizeof(best->name), "%.100s_best", sf->name);
     (void)snprintf(best->description, sizeof(best->description),
                    "Winner of the design search %.100s (objective %s)",

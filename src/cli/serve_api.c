@@ -598,6 +598,8 @@ static int apply_quantities(bike_api_eig_req *rq, bike_err *err)
     if (rq->napply == 0) {
         return BIKE_OK;
     }
+    memset(&m, 0, sizeof(m));
+    bike_io_design_quant_rider(&rq->d, &m.rider);
     m.n = rq->napply;
     for (i = 0; i < rq->napply; i++) {
         st = bike_quant_var_resolve(rq->apply_name[i], &m.v[i], err);
@@ -619,6 +621,7 @@ static void quantities(const bike_params *p, double q[BIKE_API_NQUANT])
     bike_quant_map m;
     size_t i;
 
+    memset(&m, 0, sizeof(m));
     m.n = BIKE_API_NQUANT;
     for (i = 0; i < BIKE_API_NQUANT; i++) {
         (void)bike_quant_var_resolve(BIKE_API_QUANTITIES[i], &m.v[i], NULL);

@@ -83,6 +83,23 @@ static const bike_quant_info TABLE[BIKE_NQUANT] = {
      "the load of front_load_mass centred at z = front_load_z (without "
      "front_load_mass a variable it has no mass), H's mass centre and "
      "inertias follow"},
+    {"rider_mass", "kg",
+     "the mass of the rider the rear frame holds (a design with its "
+     "\"rider\" included)",
+     1,
+     "the rider taken out of the rear frame and put back with this mass, "
+     "its radii of gyration and place held: mB, xB, zB and B's inertias "
+     "follow"},
+    {"rider_height", "m",
+     "the rider's height from the ankle joints to the top of the head "
+     "(Yeadon's Lj5L + Ls5L + Ls8L: the standing height less the ankles' "
+     "height above the floor)",
+     1,
+     "every length of the rider scaled by rider_height / its height about "
+     "the bottom bracket (feet on the pedals; saddle and grips set for "
+     "the rider), its mass held unless rider_mass is a variable, its "
+     "inertia by the square of the scale: mB, xB, zB and B's inertias "
+     "follow"},
     {"total_mass", "kg", "total mass mR + mB + mH + mF", 0, ""},
     {"xT", "m", "total mass centre x", 0, ""},
     {"zT", "m", "total mass centre z (down)", 0, ""},
@@ -275,6 +292,16 @@ int bike_quant_var_check(const bike_quant_var *v, double x, bike_err *err)
                             "%.17g)",
                             x);
     }
+    if (((v->quant == BIKE_QUANT_RIDER_MASS) ||
+         (v->quant == BIKE_QUANT_RIDER_HEIGHT)) &&
+        !(isfinite(x) && (x > 0.0))) {
+        return bike_err_set(err, BIKE_EINVAL,
+                            "a rider's %s is more than 0 %s (got %.17g)",
+                            (v->quant == BIKE_QUANT_RIDER_MASS) ? "mass"
+                                                                : "height",
+                            (v->quant == BIKE_QUANT_RIDER_MASS) ? "kg" : "m",
+                            x);
+    }
     return BIKE_OK;
 }
 
@@ -296,9 +323,48 @@ void bike_quant_read(const bike_params *p, const bike_quant_map *m,
 
     for (j = 0; j < m->n; j++) {
         const bike_quant_var *v = &m->v[j];
-        x[j] = (v->param >= 0) ? bike_params_get(p, (size_t)v->param)
-                               : bike_quant_value(p, v->quant);
+        const bike_quant_rider *r = &m->rider;
+        if (v->quant == BIKE_QUANT_RIDER_MASS) {
+            x[j] = r->has ? r->m : (double)NAN;
+        } else if (v->quant == BIKE_QUANT_RIDER_HEIGHT) {
+            x[j] = (r->has && r->has_height) ? r->height : (double)NAN;
+        } else {
+            x[j] = (v->param >= 0) ? bike_params_get(p, (size_t)v->param)
+                                   : bike_quant_value(p, v->quant);
+        }
     }
+}
+
+void bike_quant_rider_at(const bike_quant_map *m, const double x[],
+                         bike_quant_rider *out, double *sm, double *sh)
+{
+    double fm = 1.0, fh = 1.0;
+    size_t j;
+
+    *out = m->rider;
+    for (j = 0; m->rider.has && (j < m->n); j++) {
+        if (m->v[j].quant == BIKE_QUANT_RIDER_MASS) {
+            fm = x[j] / m->rider.m;
+        } else if ((m->v[j].quant == BIKE_QUANT_RIDER_HEIGHT) &&
+                   m->rider.has_height) {
+            fh = x[j] / m->rider.height;
+        }
+    }
+    if (m->rider.has) {
+        double fi = fm * (fh * fh);
+        out->m = fm * m->rider.m;
+        if (fh != 1.0) {
+            out->x = m->rider.ox + fh * (m->rider.x - m->rider.ox);
+            out->z = m->rider.oz + fh * (m->rider.z - m->rider.oz);
+        }
+        out->Ixx = fi * m->rider.Ixx;
+        out->Iyy = fi * m->rider.Iyy;
+        out->Izz = fi * m->rider.Izz;
+        out->Ixz = fi * m->rider.Ixz;
+        out->height = fh * m->rider.height;
+    }
+    *sm = fm;
+    *sh = fh;
 }
 
 void bike_quant_apply(const bike_params *base, const bike_quant_map *m,

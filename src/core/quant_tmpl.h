@@ -150,17 +150,15 @@ static void TFN(turn_front)(TP *p, TS lambda)
     p->c = TFN(trail_for)(p, f);
 }
 
-/* The load of mass m centred at (x, z) joined to the body whose mass,
- * mass centre x and z and inertias xx, yy, zz, xz are *f[0] .. *f[6]
- * (the rear frame's or the front frame's): the operations of
- * bike_body_combine (measure.c, combine_c: the mass centre, then each
- * part's inertia about it by the parallel-axis theorem, the body's terms
- * first), so that the double instance gives its doubles; the load a box
- * of BIKE_QUANT_LOAD_LX x LY x LZ. */
-static void TFN(add_load)(TS *const f[7], TS m, TS x, TS z)
+/* The body of mass m centred at (x, z) with inertia J (xx, yy, zz, xz
+ * about its centre) joined to the body whose mass, mass centre x and z
+ * and inertias xx, yy, zz, xz are *f[0] .. *f[6] (the rear frame's or the
+ * front frame's): the operations of bike_body_combine (measure.c,
+ * combine_c: the mass centre, then each part's inertia about it by the
+ * parallel-axis theorem, the body's terms first), so that the double
+ * instance gives its doubles.  A negative m with -J takes a part out. */
+static void TFN(join)(TS *const f[7], TS m, TS x, TS z, const TS J[4])
 {
-    static const double LX = BIKE_QUANT_LOAD_LX, LY = BIKE_QUANT_LOAD_LY,
-                        LZ = BIKE_QUANT_LOAD_LZ;
     TS mb = *f[0], M = T_ADD(mb, m);
     TS xc, zc, bx, bz, lx, lz;
 
@@ -174,20 +172,74 @@ static void TFN(add_load)(TS *const f[7], TS m, TS x, TS z)
     lx = T_SUB(x, xc);
     lz = T_SUB(z, zc);
     *f[3] = T_ADD(T_ADD(*f[3], T_MUL(T_MUL(mb, bz), bz)),
-                  T_ADD(T_DIV(T_MUL(m, T_K(LY * LY + LZ * LZ)), T_K(12.0)),
-                        T_MUL(T_MUL(m, lz), lz)));
+                  T_ADD(J[0], T_MUL(T_MUL(m, lz), lz)));
     *f[4] = T_ADD(
         T_ADD(*f[4], T_MUL(mb, T_ADD(T_MUL(bx, bx), T_MUL(bz, bz)))),
-        T_ADD(T_DIV(T_MUL(m, T_K(LX * LX + LZ * LZ)), T_K(12.0)),
-              T_MUL(m, T_ADD(T_MUL(lx, lx), T_MUL(lz, lz)))));
+        T_ADD(J[1], T_MUL(m, T_ADD(T_MUL(lx, lx), T_MUL(lz, lz)))));
     *f[5] = T_ADD(T_ADD(*f[5], T_MUL(T_MUL(mb, bx), bx)),
-                  T_ADD(T_DIV(T_MUL(m, T_K(LX * LX + LY * LY)), T_K(12.0)),
-                        T_MUL(T_MUL(m, lx), lx)));
+                  T_ADD(J[2], T_MUL(T_MUL(m, lx), lx)));
     *f[6] = T_ADD(T_SUB(*f[6], T_MUL(T_MUL(mb, bx), bz)),
-                  T_SUB(T_K(0.0), T_MUL(T_MUL(m, lx), lz)));
+                  T_SUB(J[3], T_MUL(T_MUL(m, lx), lz)));
     *f[0] = M;
     *f[1] = xc;
     *f[2] = zc;
+}
+
+/* The load of mass m centred at (x, z) joined to the body *f (join): a
+ * box of BIKE_QUANT_LOAD_LX x LY x LZ. */
+static void TFN(add_load)(TS *const f[7], TS m, TS x, TS z)
+{
+    static const double LX = BIKE_QUANT_LOAD_LX, LY = BIKE_QUANT_LOAD_LY,
+                        LZ = BIKE_QUANT_LOAD_LZ;
+    TS J[4];
+
+    J[0] = T_DIV(T_MUL(m, T_K(LY * LY + LZ * LZ)), T_K(12.0));
+    J[1] = T_DIV(T_MUL(m, T_K(LX * LX + LZ * LZ)), T_K(12.0));
+    J[2] = T_DIV(T_MUL(m, T_K(LX * LX + LY * LY)), T_K(12.0));
+    J[3] = T_K(0.0);
+    TFN(join)(f, m, x, z, J);
+}
+
+/* rider_mass and rider_height of m at x: the map's rider taken out of
+ * B and the rider scaled (mass by fm, lengths by fh about the bottom
+ * bracket, inertia by fm fh^2) put in. */
+static void TFN(swap_rider)(TP *p, const bike_quant_map *m, const TS x[])
+{
+    const bike_quant_rider *r = &m->rider;
+    TS *const body[7] = {&p->mB,   &p->xB,   &p->zB,  &p->IBxx,
+                         &p->IByy, &p->IBzz, &p->IBxz};
+    TS fm = T_K(1.0), fh = T_K(1.0), fi, J[4], xr, zr;
+    int any = 0;
+    size_t i;
+
+    for (i = 0; i < m->n; i++) {
+        any |= (m->v[i].quant == BIKE_QUANT_RIDER_MASS) ||
+               (m->v[i].quant == BIKE_QUANT_RIDER_HEIGHT);
+    }
+    if (!any || !r->has) {
+        return; /* (the rider is read only for a rider variable) */
+    }
+    for (i = 0; i < m->n; i++) {
+        if (m->v[i].quant == BIKE_QUANT_RIDER_MASS) {
+            fm = T_DIV(x[i], T_K(r->m));
+        } else if ((m->v[i].quant == BIKE_QUANT_RIDER_HEIGHT) &&
+                   r->has_height) {
+            fh = T_DIV(x[i], T_K(r->height));
+        }
+    }
+    J[0] = T_K(-r->Ixx);
+    J[1] = T_K(-r->Iyy);
+    J[2] = T_K(-r->Izz);
+    J[3] = T_K(-r->Ixz);
+    TFN(join)(body, T_K(-r->m), T_K(r->x), T_K(r->z), J);
+    fi = T_MUL(fm, T_MUL(fh, fh));
+    J[0] = T_MUL(fi, T_K(r->Ixx));
+    J[1] = T_MUL(fi, T_K(r->Iyy));
+    J[2] = T_MUL(fi, T_K(r->Izz));
+    J[3] = T_MUL(fi, T_K(r->Ixz));
+    xr = T_ADD(T_K(r->ox), T_MUL(fh, T_K(r->x - r->ox)));
+    zr = T_ADD(T_K(r->oz), T_MUL(fh, T_K(r->z - r->oz)));
+    TFN(join)(body, T_MUL(fm, T_K(r->m)), xr, zr, J);
 }
 
 /* The loads of m at x added to B (load_mass, load_x, load_z) and to H
@@ -224,11 +276,11 @@ static void TFN(add_loads)(TP *p, const bike_quant_map *m, const TS x[])
 }
 
 /* The design p with the variables of m at x, from the design b
- * (bike_quant_apply documents the rules), in five steps: the parameter
+ * (bike_quant_apply documents the rules), in six steps: the parameter
  * variables; each body's inertias following its mass and a wheel's its
  * radius; the builders' geometry (head_angle, then fork_offset); the
  * other quantities in the order of m, the front frame placed last; the
- * added loads joined to B and H. */
+ * rider B holds scaled; the added loads joined to B and H. */
 static void TFN(apply)(const TP *b, const bike_quant_map *m, const TS x[],
                        TP *p)
 {
@@ -318,7 +370,9 @@ static void TFN(apply)(const TP *b, const bike_quant_map *m, const TS x[],
         p->xH = T_ADD(T_SUB(T_ADD(p->w, p->c), T_MUL(hH, T_TAN(p->lambda))),
                       T_DIV(uH, T_COS(p->lambda)));
     }
-    /* Loads added to B and H as the steps before left them. */
+    /* The rider B holds scaled, then loads added to B and H as the steps
+     * before left them. */
+    TFN(swap_rider)(p, m, x);
     TFN(add_loads)(p, m, x);
 }
 

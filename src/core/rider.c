@@ -151,6 +151,26 @@ static double meas_of(const bike_yeadon_human *h, const char *name)
     return h->meas[bike_yeadon_meas_find(name)];
 }
 
+double bike_rider_height(const bike_yeadon_human *h)
+{
+    return meas_of(h, "Lj5L") + (meas_of(h, "Ls5L") + meas_of(h, "Ls8L"));
+}
+
+int bike_rider_bottom_bracket(const bike_rider_fit *fit, double rR,
+                              double bb[3])
+{
+    const double *x = fit->x;
+    double dz = rR - x[BIKE_RIDER_HBB];
+
+    if (!(x[BIKE_RIDER_LCS] > fabs(dz))) {
+        return BIKE_EINVAL;
+    }
+    bb[0] = sqrt(x[BIKE_RIDER_LCS] * x[BIKE_RIDER_LCS] - dz * dz);
+    bb[1] = 0.0;
+    bb[2] = -x[BIKE_RIDER_HBB];
+    return BIKE_OK;
+}
+
 static int failed(bike_rider *r, bike_rider_failure kind, int fit_key,
                   int meas_key, int cfg_key, double short_by)
 {
@@ -186,7 +206,8 @@ static int targets(const bike_rider_fit *fit, const bike_params *bike,
         }
     }
     dz = bike->rR - x[BIKE_RIDER_HBB];
-    if (!(x[BIKE_RIDER_LCS] > fabs(dz))) {
+    if (bike_rider_bottom_bracket(fit, bike->rR, r->bottom_bracket) !=
+        BIKE_OK) {
         (void)failed(r, BIKE_RIDER_BAD_INPUT, BIKE_RIDER_LCS, -1, -1, 0.0);
         return bike_err_set(err, BIKE_EINVAL,
                             "\"lcs\" = %.6g m: the chain stay must be longer "
@@ -194,10 +215,6 @@ static int targets(const bike_rider_fit *fit, const bike_params *bike,
                             "bottom bracket, |rR - hbb| = %.6g m",
                             x[BIKE_RIDER_LCS], fabs(dz));
     }
-    memset(r->bottom_bracket, 0, sizeof(r->bottom_bracket));
-    r->bottom_bracket[0] = sqrt(x[BIKE_RIDER_LCS] * x[BIKE_RIDER_LCS] -
-                                dz * dz);
-    r->bottom_bracket[2] = -x[BIKE_RIDER_HBB];
     lseat = x[BIKE_RIDER_LSP] + x[BIKE_RIDER_LST];
     r->seat[0] = r->bottom_bracket[0] - lseat * cos(x[BIKE_RIDER_LAMST]);
     r->seat[1] = 0.0;

@@ -128,6 +128,7 @@ static void map_of_idx(const bike_search_config *cfg, bike_quant_map *m,
     size_t j;
 
     m->n = 0;
+    m->rider = cfg->rider;
     for (j = 0; j < cfg->nvars; j++) {
         if (cfg->var[j].knot > 0) {
             continue;
@@ -286,6 +287,18 @@ void bike_search_base_values(const bike_search_config *cfg, double x[])
     }
 }
 
+void bike_search_rider_at(const bike_search_config *cfg, const double x[],
+                          bike_quant_rider *q, double *sm, double *sh)
+{
+    bike_quant_map m;
+    double xq[BIKE_SEARCH_MAX_VARS];
+    size_t idx[BIKE_SEARCH_MAX_VARS];
+
+    map_of(cfg, &m);
+    design_part(cfg, x, xq, idx);
+    bike_quant_rider_at(&m, xq, q, sm, sh);
+}
+
 void bike_search_apply(const bike_search_config *cfg, const double x[],
                        bike_params *p)
 {
@@ -422,6 +435,59 @@ static int check_goals(const bike_search_config *cfg, bike_err *err)
     return BIKE_OK;
 }
 
+/* rider_mass and rider_height: the base's B holds the rider described
+ * (and its height and bottom bracket are known for rider_height); the
+ * rear frame's own parameters are not variables beside them (B would be
+ * both the bicycle's and the rider's). */
+static int check_rider_vars(const bike_search_config *cfg, bike_err *err)
+{
+    static const char *const RB[] = {"mB",   "xB",   "zB",  "IBxx",
+                                     "IByy", "IBzz", "IBxz"};
+    size_t i, k;
+
+    for (i = 0; i < cfg->nvars; i++) {
+        const bike_search_var *v = &cfg->var[i];
+        if ((v->quant != BIKE_QUANT_RIDER_MASS) &&
+            (v->quant != BIKE_QUANT_RIDER_HEIGHT)) {
+            continue;
+        }
+        if (!cfg->rider.has) {
+            return bike_err_key_in(
+                err, BIKE_EINVAL, "variables", v->name,
+                "needs a base design whose \"rider\" has \"included\": "
+                "true and its body (bikedesign import BIKE --rider MEAS "
+                "--rider-config CFG writes one): this base's rear frame "
+                "holds no rider described apart");
+        }
+        if ((v->quant == BIKE_QUANT_RIDER_HEIGHT) && !cfg->rider.has_height) {
+            return bike_err_key_in(
+                err, BIKE_EINVAL, "variables", v->name,
+                "needs the rider's \"height\" and the bicycle's \"fit\" "
+                "(its bottom bracket) in the base design");
+        }
+        if (!(cfg->base.mB > cfg->rider.m)) {
+            return bike_err_key_in(
+                err, BIKE_EINVAL, "variables", v->name,
+                "the base's rear frame (mB = %.6g kg) is not heavier than "
+                "the rider it holds (%.6g kg)",
+                cfg->base.mB, cfg->rider.m);
+        }
+        for (k = 0; k < cfg->nvars; k++) {
+            size_t r;
+            for (r = 0; r < sizeof(RB) / sizeof(RB[0]); r++) {
+                if (strcmp(cfg->var[k].name, RB[r]) == 0) {
+                    return bike_err_key_in(
+                        err, BIKE_EINVAL, "variables", v->name,
+                        "and \"%s\" both move the rear frame, which holds "
+                        "the rider: vary the rider or the frame",
+                        RB[r]);
+                }
+            }
+        }
+    }
+    return BIKE_OK;
+}
+
 int bike_search_check_config(const bike_search_config *cfg, bike_err *err)
 {
     double x[BIKE_SEARCH_MAX_VARS];
@@ -490,6 +556,10 @@ int bike_search_check_config(const bike_search_config *cfg, bike_err *err)
                                    "to gain_%zu)",
                                    cfg->law.gain.n, cfg->law.gain.n);
         }
+    }
+    st = check_rider_vars(cfg, err);
+    if (st != BIKE_OK) {
+        return st;
     }
     if (has_quant(cfg, BIKE_QUANT_KF) &&
         !(cfg->base.mF * cfg->base.rF > 0.0)) {

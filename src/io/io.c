@@ -2,6 +2,7 @@
  * and atomic writes: io_out.c). */
 #define _GNU_SOURCE
 #include "bike_io.h"
+#include "bike_io_dtoa.h"
 #include "bike_io_json.h"
 #include "bike_model.h"
 #include "io_rider.h"
@@ -489,20 +490,14 @@ char *bike_io_json_literal(const char *text, size_t max)
     return q;
 }
 
-/* Shortest %g form of v that reads back exactly ("0" for zero). */
+/* The shortest text of v that reads back exactly, laid out as "%.17g"
+ * (bike_io_dtoa: 60, not the 6e+01 of "%.1g"); "0" for either zero. */
 void bike_io_json_number(char *num, size_t cap, double v)
 {
-    int prec;
+    char buf[BIKE_IO_DTOA_MAX];
 
-    for (prec = 1; prec <= 17; prec++) {
-        (void)snprintf(num, cap, "%.*g", prec, v);
-        if (strtod(num, NULL) == v) {
-            break;
-        }
-    }
-    if (v == 0.0) {
-        (void)snprintf(num, cap, "0");
-    }
+    (void)bike_io_dtoa(v, buf);
+    (void)snprintf(num, cap, "%s", (v == 0.0) ? "0" : buf);
 }
 
 char *bike_io_design_json(const bike_design *d)

@@ -286,7 +286,7 @@ int bike_io_rider_from_json(const bike_io_strict *s, const cJSON *obj,
     static const char *const KEYS[] = {
         "included", "name",    "source",  "measurements", "configuration",
         "rule",     "density", "mass",    "mass_centre",  "inertia",
-        "posture",  "upper_body", NULL};
+        "height",   "posture",  "upper_body", NULL};
     bike_design_rider *r = &d->rider;
     const cJSON *inc, *it;
     int st = bike_io_strict_keys(s, obj, KEYS,
@@ -294,7 +294,8 @@ int bike_io_rider_from_json(const bike_io_strict *s, const cJSON *obj,
                                  "\"name\", \"source\", \"measurements\", "
                                  "\"configuration\", \"rule\", \"density\", "
                                  "\"mass\", \"mass_centre\", \"inertia\", "
-                                 "\"posture\", \"upper_body\"");
+                                 "\"height\", \"posture\", "
+                                 "\"upper_body\"");
 
     if (st != BIKE_OK) {
         return st;
@@ -358,7 +359,8 @@ int bike_io_rider_from_json(const bike_io_strict *s, const cJSON *obj,
     if (r->kind == BIKE_DESIGN_RIDER_LUMPED) {
         static const char *const BODY[] = {
             "measurements", "configuration", "rule", "density", "mass",
-            "mass_centre", "inertia", "posture", "upper_body", NULL};
+            "mass_centre", "inertia", "height", "posture", "upper_body",
+            NULL};
         size_t i;
         for (i = 0; BODY[i] != NULL; i++) {
             it = cJSON_GetObjectItemCaseSensitive(obj, BODY[i]);
@@ -373,6 +375,17 @@ int bike_io_rider_from_json(const bike_io_strict *s, const cJSON *obj,
         return BIKE_OK;
     }
     st = read_body(s, obj, "rider", &r->mass, r->c, r->inertia, &r->I_full);
+    if ((st == BIKE_OK) &&
+        ((it = cJSON_GetObjectItemCaseSensitive(obj, "height")) != NULL)) {
+        st = bike_io_strict_number(s, it, 0.0, HUGE_VAL, "m", &r->height);
+        if ((st == BIKE_OK) && !(r->height > 0.0)) {
+            st = bike_io_strict_fail(s, it,
+                                     "must be > 0 [m] (the rider's height "
+                                     "from the ankles to the top of the "
+                                     "head)");
+        }
+        r->has_height = (st == BIKE_OK);
+    }
     if ((st == BIKE_OK) &&
         ((it = cJSON_GetObjectItemCaseSensitive(obj, "posture")) != NULL)) {
         st = read_posture(s, it, r->posture);
@@ -420,6 +433,69 @@ int bike_io_fit_from_json(const bike_io_strict *s, const cJSON *obj,
 }
 
 /* ---- consistency with the 26 parameters ---------------------------------- */
+
+void bike_io_design_quant_rider(const bike_design *d, bike_quant_rider *q)
+{
+    bike_body b;
+    double bb[3];
+
+    memset(q, 0, sizeof(*q));
+    if (d->rider.kind != BIKE_DESIGN_RIDER_IN) {
+        return;
+    }
+    bike_io_design_rider_body(d, &b);
+    q->has = 1;
+    q->m = b.m;
+    q->x = b.x;
+    q->z = b.z;
+    q->Ixx = b.Ixx;
+    q->Iyy = b.Iyy;
+    q->Izz = b.Izz;
+    q->Ixz = b.Ixz;
+    if (d->rider.has_height && d->has_fit &&
+        (bike_rider_bottom_bracket(&d->fit, d->p.rR, bb) == BIKE_OK)) {
+        q->has_height = 1;
+        q->height = d->rider.height;
+        q->ox = bb[0];
+        q->oz = bb[2];
+    }
+}
+
+/* A body's mass, centre and inertia scaled (bike_io_rider_scale). */
+static void scale_body(double *m, double c[3], double I[9], double sm,
+                       double sh, double ox, double oz)
+{
+    double fi = sm * (sh * sh);
+    size_t i;
+
+    *m = sm * *m;
+    if (sh != 1.0) {
+        c[0] = ox + sh * (c[0] - ox);
+        c[1] = sh * c[1];
+        c[2] = oz + sh * (c[2] - oz);
+    }
+    for (i = 0; i < 9; i++) {
+        I[i] = fi * I[i];
+    }
+}
+
+void bike_io_rider_scale(bike_design_rider *r, double sm, double sh,
+                         double ox, double oz)
+{
+    scale_body(&r->mass, r->c, r->inertia, sm, sh, ox, oz);
+    if (r->has_upper) {
+        scale_body(&r->upper_mass, r->upper_c, r->upper_inertia, sm, sh, ox,
+                   oz);
+        if (sh != 1.0) {
+            r->hinge[0] = ox + sh * (r->hinge[0] - ox);
+            r->hinge[1] = sh * r->hinge[1];
+            r->hinge[2] = oz + sh * (r->hinge[2] - oz);
+        }
+    }
+    if (r->has_height) {
+        r->height = sh * r->height;
+    }
+}
 
 void bike_io_design_rider_body(const bike_design *d, bike_body *b)
 {
@@ -619,6 +695,10 @@ char *bike_io_rider_json(const bike_design *d)
         if (r->kind != BIKE_DESIGN_RIDER_LUMPED) {
             w_body(&w, "    ", r->mass, r->c, r->inertia, r->I_full);
         }
+        if (r->has_height) {
+            w_add(&w, ",\n    \"height\": ");
+            w_num(&w, r->height);
+        }
         if (r->has_posture) {
             const bike_yeadon_cfg_info *tab = bike_yeadon_cfg_table();
             w_add(&w, ",\n    \"posture\": {");
@@ -802,6 +882,8 @@ void bike_io_design_rider_from(bike_design *d, const bike_rider *r,
     memcpy(o->c, r->body.c, sizeof(o->c));
     memcpy(o->inertia, r->body.Ic, sizeof(o->inertia));
     o->I_full = 1;
+    o->has_height = 1;
+    o->height = bike_rider_height(&r->human);
     o->has_posture = 1;
     memcpy(o->posture, r->human.cfg, sizeof(o->posture));
     o->has_upper = 1;

@@ -486,6 +486,7 @@ static int parse_search(const char *text, size_t len, const char *path,
         TRY(bike_io_strict_fail(&s, it, "%s", e2.msg));
     }
     c->base = f->base.p;
+    bike_io_design_quant_rider(&f->base, &c->rider);
 
     /* Constraints first: variables are checked against the base. */
     if ((sec = ITEM(root, "constraints")) != NULL) {

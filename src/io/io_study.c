@@ -79,6 +79,7 @@ void bike_io_study_grid_config(const bike_study_file *sf,
 
     bike_search_defaults(cfg);
     cfg->base = sf->base.p;
+    bike_io_design_quant_rider(&sf->base, &cfg->rider);
     cfg->nvars = n;
     for (i = 0; i < n; i++) {
         cfg->var[i] = g[i].var;

@@ -128,6 +128,64 @@ assert "rider" not in a and a["fit"] == b["fit"], (a.get("rider"), a.get("fit"))
 assert a["mB"] == 9.86 and abs(b["mB"] - 93.36) < 1e-9, (a["mB"], b["mB"])
 END
 
+# The rider as design variables (rider_mass, rider_height) on the ridden
+# Browser: the winner's "rider" is the scaled rider (its mass and height
+# the winner's variables, its source says so), its B is the Browser's own
+# frame joined with that rider (the frame without the rider is the base's
+# to 1e-12: only the rider changed), eig names the scaled rider; the
+# benchmark (rider lumped) and mB beside rider_mass refused, exit 2.
+cat > "$TMP/riders.json" <<'END'
+{"name": "riders", "base": "Browser_Jason_exact.json",
+ "variables": {"rider_mass": [60, 100], "rider_height": [1.55, 1.9]},
+ "objective": {"type": "lowest"},
+ "verify": {"nonlinear": false},
+ "optimizer": {"threads": 2, "seed": 1}}
+END
+expect_exit rider_search 0 "$BIKE" search "$TMP/riders.json" --out "$TMP/riders" --quiet
+python3 - "$TMP/Browser_Jason_exact.json" "$TMP/riders/best.json" "$TMP/riders/summary.json" <<'END' && ok rider_winner || not_ok rider_winner "see above"
+import json, sys
+base, best, summ = (json.load(open(f)) for f in sys.argv[1:4])
+r0, r1 = base["rider"], best["rider"]
+x = {k: v["value"] for k, v in summ["variables"].items()}
+assert r1["included"] is True and r1["name"] == "Jason", r1
+assert abs(r1["mass"] - x["rider_mass"]) < 1e-12 * r1["mass"], (r1["mass"], x)
+assert abs(r1["height"] - x["rider_height"]) < 1e-12, (r1["height"], x)
+assert "scaled by the search" in r1["source"], r1["source"]
+def body(d):
+    return d["mB"], d["xB"], d["zB"], d["IBxx"], d["IByy"], d["IBzz"], d["IBxz"]
+def rb(r):
+    I = r["inertia"]
+    return r["mass"], r["mass_centre"][0], r["mass_centre"][2], I[0][0], I[1][1], I[2][2], I[0][2]
+def minus(b, r):
+    m, x, z, ixx, iyy, izz, ixz = b
+    mr, xr, zr, rxx, ryy, rzz, rxz = r
+    M = m - mr
+    xc, zc = (m * x - mr * xr) / M, (m * z - mr * zr) / M
+    # parallel axes about the frame's own centre
+    def par(I, ma, a, b2): return I + ma * (a * a + b2 * b2)
+    jxx = ixx + m * (z - zc) ** 2 - (rxx + mr * (zr - zc) ** 2)
+    jyy = iyy + m * ((x - xc) ** 2 + (z - zc) ** 2) - (ryy + mr * ((xr - xc) ** 2 + (zr - zc) ** 2))
+    jzz = izz + m * (x - xc) ** 2 - (rzz + mr * (xr - xc) ** 2)
+    jxz = ixz - m * (x - xc) * (z - zc) - (rxz - mr * (xr - xc) * (zr - zc))
+    return M, xc, zc, jxx, jyy, jzz, jxz
+f0, f1 = minus(body(base), rb(r0)), minus(body(best), rb(r1))
+for a, b in zip(f0, f1):
+    assert abs(a - b) <= 1e-10 * (abs(a) + 1e-3), (f0, f1)
+assert abs(f0[0] - 9.86) < 1e-9, f0
+# the rider grew about the bottom bracket: its centre moved away from it
+assert (r1["height"] > r0["height"]) == (r1["mass_centre"][2] < r0["mass_centre"][2]), (r0, r1)
+END
+expect_exit rider_winner_eig 0 "$BIKE" eig "$TMP/riders/best.json"
+grep -qF "with rider Jason (" "$TMP/out" && ok rider_winner_says || not_ok rider_winner_says "$(head -5 "$TMP/out")"
+printf '{"name": "b", "base": "%s", "variables": {"rider_mass": [60, 100]}, "objective": {"type": "lowest"}}\n' \
+    "$(cd "$(dirname "$0")/../.." && pwd)/designs/benchmark.json" > "$TMP/lumped.json"
+expect_exit rider_var_lumped 2 "$BIKE" search "$TMP/lumped.json" --out "$TMP/lumped"
+expect_err rider_var_lumped_msg '"variables.rider_mass": needs a base design whose "rider" has "included": true'
+sed 's/"rider_height": \[1.55, 1.9\]/"mB": [90, 95]/' "$TMP/riders.json" > "$TMP/riders_mB.json"
+expect_exit rider_var_mB 2 "$BIKE" search "$TMP/riders_mB.json" --out "$TMP/riders_mB"
+expect_err rider_var_mB_msg 'and "mB" both move the rear frame'
+[ ! -e "$TMP/lumped" ] && [ ! -e "$TMP/riders_mB" ] && ok rider_var_nothing_written || not_ok rider_var_nothing_written "written"
+
 # Option rules (exit 2, nothing written).
 expect_exit no_config 2 "$BIKE" import "$BP/Browser/RawData/BrowserMeasured.txt" \
     --rider "$RD/Jason/RawData/JasonYeadonMeas.txt" -o "$TMP/x.json"
