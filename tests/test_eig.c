@@ -1003,6 +1003,178 @@ static void test_margin_conditions_shift(void **state)
     }
 }
 
+/* The margin conditions bike_eig_margin_conditions forms (its products
+ * unrolled at the benchmark's degrees) against bike_num_hurwitz4_poly of
+ * the same quartic of p(z - sigma), written out as in eig.c: the same
+ * bytes, coefficient by coefficient and the degree, for random designs,
+ * the benchmark (Meijaard et al. 2007) and six margins. */
+static void test_margin_conditions_bytes(void **state)
+{
+    static const double SIG[6] = {1e-12, 0.01, 0.1, 0.2385, 1.0, 7.5};
+    uint64_t seed = 4711u; /* fixed */
+    size_t d, k, compared = 0;
+
+    (void)state;
+    for (d = 0; d < 200; d++) {
+        bike_params p;
+        bike_model m;
+        bike_err err;
+        double P[BIKE_CHARPOLY_NCOEF];
+        if (d == 0) {
+            bike_params_benchmark(&p);
+        } else {
+            rand_design(&seed, &p);
+        }
+        if ((bike_params_check(&p, &err) != BIKE_OK) ||
+            (bike_model_from_params(&p, &m, &err) != BIKE_OK)) {
+            continue;
+        }
+        bike_model_charpoly_v(&m, P);
+        for (k = 0; k < 6; k++) {
+            double sg = SIG[k], s2 = sg * sg, s3 = s2 * sg;
+            bike_num_quartic_t q;
+            bike_num_hurwitz_t a, b;
+            size_t c;
+            memset(&q, 0, sizeof(q));
+            q.deg = 4;
+            q.a[4][0] = P[0];
+            q.a[3][0] = -4.0 * sg * P[0];
+            q.a[3][1] = P[1];
+            q.a[2][0] = 6.0 * s2 * P[0] + P[2];
+            q.a[2][1] = -3.0 * sg * P[1];
+            q.a[2][2] = P[3];
+            q.a[1][0] = -4.0 * s3 * P[0] - 2.0 * sg * P[2];
+            q.a[1][1] = 3.0 * s2 * P[1] + P[4];
+            q.a[1][2] = -2.0 * sg * P[3];
+            q.a[1][3] = P[5];
+            q.a[0][0] = s2 * s2 * P[0] + s2 * P[2] + P[6];
+            q.a[0][1] = -s3 * P[1] - sg * P[4];
+            q.a[0][2] = s2 * P[3] + P[7];
+            q.a[0][3] = -sg * P[5];
+            q.a[0][4] = P[8];
+            bike_num_hurwitz4_poly(&q, &b);
+            bike_eig_margin_conditions(&m, sg, &a);
+            assert_int_equal(a.deg, b.deg);
+            for (c = 0; c < BIKE_NUM_HW_N; c++) {
+                assert_memory_equal(a.c[c], b.c[c], sizeof(a.c[c]));
+            }
+            compared++;
+        }
+    }
+    assert_true(compared > 600);
+}
+
+/* The exact margin set over [0, inf) against one built without its
+ * shortcuts: every root of b0, b2, b3 and D3 (bike_num_poly_roots over
+ * all v > 0, not only inside the plain set), every piece between them
+ * kept when all the conditions hold at its midpoint.  The ends agree to
+ * 1e-12 relative and the kinds exactly (the same polynomials; the
+ * brackets of their roots differ), for random designs and five margins
+ * (a wrong count of a condition's roots in a plain interval drops or adds
+ * an end). */
+static void margin_reference(const bike_model *m, double sigma,
+                             bike_stable_set *set)
+{
+    static const int COND[4] = {BIKE_NUM_HW_A0, BIKE_NUM_HW_A2,
+                                BIKE_NUM_HW_A3, BIKE_NUM_HW_D3};
+    bike_num_hurwitz_t h;
+    double br[4 * BIKE_NUM_POLY_MAXDEG + 2];
+    int kind[4 * BIKE_NUM_POLY_MAXDEG + 2];
+    size_t nb = 0, i, j, k;
+
+    bike_eig_margin_conditions(m, sigma, &h);
+    br[nb] = 0.0;
+    kind[nb++] = BIKE_BOUND_RANGE;
+    for (k = 0; k < 4; k++) {
+        double r[BIKE_NUM_POLY_MAXDEG];
+        size_t nr = bike_num_poly_roots(h.c[COND[k]], h.deg, 0.0, HUGE_VAL,
+                                        r);
+        for (i = 0; i < nr; i++) {
+            if (r[i] > 0.0) {
+                br[nb] = r[i];
+                kind[nb++] = (COND[k] == BIKE_NUM_HW_D3) ? BIKE_BOUND_WEAVE
+                             : (COND[k] == BIKE_NUM_HW_A0)
+                                 ? BIKE_BOUND_CAPSIZE
+                                 : BIKE_BOUND_OTHER;
+            }
+        }
+    }
+    for (i = 2; i < nb; i++) { /* insertion sort of br[1 ..] */
+        for (j = i; (j > 1) && (br[j - 1] > br[j]); j--) {
+            double t = br[j];
+            int tk = kind[j];
+            br[j] = br[j - 1];
+            kind[j] = kind[j - 1];
+            br[j - 1] = t;
+            kind[j - 1] = tk;
+        }
+    }
+    br[nb] = HUGE_VAL;
+    kind[nb++] = BIKE_BOUND_INF;
+    set->n = 0;
+    for (i = 0; i + 1 < nb; i++) {
+        double a = br[i], b = br[i + 1];
+        double mid = isinf(b) ? 2.0 * a + 1.0 : 0.5 * (a + b);
+        if (!(b > a) || !bike_num_hurwitz_poly_positive(&h, mid)) {
+            continue;
+        }
+        if ((set->n > 0) && (set->iv[set->n - 1].hi == a)) {
+            set->iv[set->n - 1].hi = b;
+            set->iv[set->n - 1].hi_kind = (bike_bound)kind[i + 1];
+            continue;
+        }
+        assert_true(set->n < BIKE_MAX_INTERVALS);
+        set->iv[set->n].lo = a;
+        set->iv[set->n].lo_kind = (bike_bound)kind[i];
+        set->iv[set->n].hi = b;
+        set->iv[set->n].hi_kind = (bike_bound)kind[i + 1];
+        set->n++;
+    }
+}
+
+static void test_margin_exact_reference(void **state)
+{
+    static const double SIG[5] = {0.01, 0.05, 0.1, 0.3, 1.0};
+    uint64_t seed = 1234567u; /* fixed */
+    size_t d, k, i, intervals = 0;
+
+    (void)state;
+    for (d = 0; d < 3000; d++) {
+        bike_params p;
+        bike_model m;
+        bike_err err;
+        rand_design(&seed, &p);
+        if ((bike_params_check(&p, &err) != BIKE_OK) ||
+            (bike_model_from_params(&p, &m, &err) != BIKE_OK)) {
+            continue;
+        }
+        for (k = 0; k < 5; k++) {
+            bike_stable_set mg, ref;
+            assert_int_equal(bike_eig_stable_exact_margin(&m, SIG[k], 0.0,
+                                                          HUGE_VAL, &mg,
+                                                          &err),
+                             BIKE_OK);
+            margin_reference(&m, SIG[k], &ref);
+            if (mg.n != ref.n) {
+                print_error("design %zu sigma %g: %zu intervals, the "
+                            "reference %zu\n",
+                            d, SIG[k], mg.n, ref.n);
+            }
+            assert_int_equal(mg.n, ref.n);
+            for (i = 0; i < mg.n; i++) {
+                assert_close(mg.iv[i].lo, ref.iv[i].lo, 1e-12, 0.0);
+                assert_close(mg.iv[i].hi, ref.iv[i].hi, 1e-12, 0.0);
+                assert_int_equal(mg.iv[i].lo_kind, ref.iv[i].lo_kind);
+                assert_int_equal(mg.iv[i].hi_kind, ref.iv[i].hi_kind);
+            }
+            intervals += mg.n;
+        }
+    }
+    print_message("margin sets against the reference: %zu intervals\n",
+                  intervals);
+    assert_true(intervals > 5000);
+}
+
 static void test_margin_exact_random(void **state)
 {
     enum { NDESIGN = 240, POINTS = 1001 };
@@ -1126,6 +1298,8 @@ int main(void)
         cmocka_unit_test(test_margin_exact_benchmark),
         cmocka_unit_test(test_margin_conditions_shift),
         cmocka_unit_test(test_margin_exact_random),
+        cmocka_unit_test(test_margin_conditions_bytes),
+        cmocka_unit_test(test_margin_exact_reference),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

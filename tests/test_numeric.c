@@ -690,6 +690,24 @@ static void test_poly_sign_changes(void **state)
             more++;
         }
     }
+    /* A root 8 eps from an end: p there is within the rounding allowance
+     * (|p(a)| <= n 8 eps sum |c_i| |a|^i plus the rounding of its sum, and
+     * the allowance is 32 (n + 1) eps of that sum), so never a count. */
+    for (k = 0; k < 240; k++) {
+        double rt[BIKE_NUM_POLY_MAXDEG], a, b;
+        size_t deg = 1 + k % 12, i;
+        for (i = 1; i < deg; i++) {
+            rt[i] = -3.0 + 6.0 * rng_unif(&seed, 0.0, 1.0);
+        }
+        a = 0.5 + 2.0 * rng_unif(&seed, 0.0, 1.0);
+        b = a + 0.1 + rng_unif(&seed, 0.0, 1.0);
+        rt[0] = (k % 2 == 0) ? a * (1.0 + 8.0 * DBL_EPSILON)
+                             : b * (1.0 - 8.0 * DBL_EPSILON);
+        poly_from_roots(rt, deg, 0.5 + rng_unif(&seed, 0.0, 1.0), c);
+        if (bike_num_poly_eval(c, deg, (k % 2 == 0) ? a : b) != 0.0) {
+            assert_int_equal(bike_num_poly_sign_changes(c, deg, a, b), -1);
+        }
+    }
     print_message("Bernstein sign changes: %zu none, %zu one (%zu of their "
                   "roots the same bits as bike_num_poly_roots'), %zu more, "
                   "%zu not certain\n", none, one, same, more, unsure);

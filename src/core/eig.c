@@ -305,13 +305,13 @@ _Static_assert((RH_DEG >= DEG_U(0)) && (RH_DEG <= BIKE_NUM_HW_CDEG),
                "the conditions in u fit a bike_num_hurwitz_t of degree "
                "RH_DEG");
 
-static void rh_conditions(const bike_model *m, bike_num_hurwitz_t *h)
+/* From the coefficients P of bike_model_charpoly_v. */
+static void rh_conditions(const double P[BIKE_CHARPOLY_NCOEF],
+                          bike_num_hurwitz_t *h)
 {
-    double P[BIKE_CHARPOLY_NCOEF];
     double p0, p1, r0, r1, s0, s1;
     double(*q)[BIKE_NUM_HW_CDEG + 1] = h->c;
 
-    bike_model_charpoly_v(m, P);
     p0 = P[0];
     p1 = P[1];
     s0 = P[2];
@@ -463,9 +463,11 @@ static int set_push(bike_stable_set *set, double lo, bike_bound lk,
 static const double COVER_WIDEN = 1e-6;
 
 /* The exact stable set in [vmin, vmax] (bike_eig_stable_exact), or with
- * cover its superset above. */
-static int stable_pieces(const bike_model *m, double vmin, double vmax,
-                         int cover, bike_stable_set *set, bike_err *err)
+ * cover its superset above; P from bike_model_charpoly_v(m). */
+static int stable_pieces(const bike_model *m,
+                         const double P[BIKE_CHARPOLY_NCOEF], double vmin,
+                         double vmax, int cover, bike_stable_set *set,
+                         bike_err *err)
 {
     bike_num_hurwitz_t q;
     breakpoint bp[2 * BIKE_NUM_HW_N + 2];
@@ -476,7 +478,7 @@ static int stable_pieces(const bike_model *m, double vmin, double vmax,
         return bike_err_set(err, BIKE_EINVAL,
                             "speed range must satisfy 0 <= from < to");
     }
-    rh_conditions(m, &q);
+    rh_conditions(P, &q);
     if (!(m->M[0] * m->M[3] - m->M[1] * m->M[2] > 0.0)) {
         return bike_err_set(err, BIKE_EINVAL, "mass matrix not definite");
     }
@@ -540,7 +542,10 @@ static int stable_pieces(const bike_model *m, double vmin, double vmax,
 int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
                           bike_stable_set *set, bike_err *err)
 {
-    return stable_pieces(m, vmin, vmax, 0, set, err);
+    double P[BIKE_CHARPOLY_NCOEF];
+
+    bike_model_charpoly_v(m, P);
+    return stable_pieces(m, P, vmin, vmax, 0, set, err);
 }
 
 /* ---- exact margin set --------------------------------------------------
@@ -558,13 +563,86 @@ int bike_eig_stable_exact(const bike_model *m, double vmin, double vmax,
  * Vol. 2, Ch. XV, Sec. 13), so b1 > 0 wherever they hold
  * and a root of b1 never ends a piece where they do. */
 
-void bike_eig_margin_conditions(const bike_model *m, double sigma,
+#define DEG_V(i) BIKE_CHARPOLY_DEG_V(i)
+/* D3's degree in v (6). */
+#define MARGIN_D3_DEG                                                       \
+    BIKE_NUM_HW_D3_DEG(DEG_V(0), DEG_V(1), DEG_V(2), DEG_V(3), DEG_V(4))
+
+/* out = p q for the fixed degrees dp, dq (ascending coefficients, summed
+ * p-major from 0 as bike_num_hurwitz4_poly's products are: the same
+ * rounding).  Inline and unrolled: called with constant degrees. */
+static inline void mul_fixed(const double *p, size_t dp, const double *q,
+                             size_t dq, double *out)
+{
+    size_t i, j;
+
+#pragma GCC unroll 16
+    for (i = 0; i <= dp + dq; i++) {
+        out[i] = 0.0;
+    }
+#pragma GCC unroll 16
+    for (i = 0; i <= dp; i++) {
+#pragma GCC unroll 16
+        for (j = 0; j <= dq; j++) {
+            out[i + j] += p[i] * q[j];
+        }
+    }
+}
+
+/* b0's degree in v: the benchmark's K2 has a zero first column, so P8 =
+ * det K2 = 0 and a0 has degree 2; b0 = a0 - sigma a1 + ... has degree 3
+ * (its v^3 term -sigma P5). */
+#define MARGIN_B0_DEG (DEG_V(0) - 1)
+
+/* bike_num_hurwitz4_poly(q, h) for the quartic of p(z - sigma) when b1 ..
+ * b4 have their full degrees DEG_V(i) in v and b0 MARGIN_B0_DEG (no exact
+ * zero at their tops, which bike_num_hurwitz4_poly would leave out of its
+ * products): the same products in the same order at constant degrees, so
+ * the same bits (test_eig compares the bytes). */
+static void margin_hurwitz_full(const bike_num_quartic_t *q,
                                 bike_num_hurwitz_t *h)
 {
-    double P[BIKE_CHARPOLY_NCOEF], s2 = sigma * sigma, s3 = s2 * sigma;
+    enum { D0 = MARGIN_B0_DEG };
+    double t2[2 * DEG_V(1) + 1], w[BIKE_NUM_HW_CDEG + 1];
+    double *d3 = h->c[BIKE_NUM_HW_D3];
+    size_t i, j, n;
+
+    memset(h, 0, sizeof(*h));
+    for (j = 0; j <= D0; j++) {
+        h->c[0][j] = q->a[0][j];
+    }
+    for (i = 1; i < 4; i++) {
+        for (j = 0; j <= (size_t)DEG_V(i); j++) {
+            h->c[i][j] = q->a[i][j];
+        }
+    }
+    mul_fixed(q->a[1], DEG_V(1), q->a[2], DEG_V(2), t2);
+    mul_fixed(t2, DEG_V(1) + DEG_V(2), q->a[3], DEG_V(3), d3);
+    mul_fixed(q->a[1], DEG_V(1), q->a[1], DEG_V(1), t2);
+    mul_fixed(q->a[4], DEG_V(4), t2, 2 * DEG_V(1), w);
+    for (j = 0; j <= DEG_V(4) + 2 * DEG_V(1); j++) {
+        d3[j] -= w[j];
+    }
+    mul_fixed(q->a[3], DEG_V(3), q->a[3], DEG_V(3), t2);
+    mul_fixed(t2, 2 * DEG_V(3), q->a[0], D0, w);
+    for (j = 0; j <= 2 * DEG_V(3) + D0; j++) {
+        d3[j] -= w[j];
+    }
+    n = MARGIN_D3_DEG;
+    while ((n > 0) && (d3[n] == 0.0)) {
+        n--;
+    }
+    h->deg = (n > DEG_V(1)) ? n : DEG_V(1); /* b1's degree, the largest */
+}
+
+/* The margin conditions from the coefficients P of
+ * bike_model_charpoly_v. */
+static void margin_conditions(const double P[BIKE_CHARPOLY_NCOEF],
+                              double sigma, bike_num_hurwitz_t *h)
+{
+    double s2 = sigma * sigma, s3 = s2 * sigma;
     bike_num_quartic_t q;
 
-    bike_model_charpoly_v(m, P);
     /* p(z - sigma) written out: b_k = sum_j a_j C(j, k) (-sigma)^(j - k)
      * with a4 = P0, a3 = P1 v, a2 = P2 + P3 v^2, a1 = P4 v + P5 v^3, a0 =
      * P6 + P7 v^2 + P8 v^4 (the generic bike_num_quartic_shift does the
@@ -586,14 +664,27 @@ void bike_eig_margin_conditions(const bike_model *m, double sigma,
     q.a[0][2] = s2 * P[3] + P[7];
     q.a[0][3] = -sigma * P[5];
     q.a[0][4] = P[8];
-    bike_num_hurwitz4_poly(&q, h);
+    if ((P[0] != 0.0) && (P[1] != 0.0) && (P[3] != 0.0) && (P[5] != 0.0) &&
+        (q.a[0][MARGIN_B0_DEG] != 0.0) && (q.a[0][DEG_V(0)] == 0.0)) {
+        margin_hurwitz_full(&q, h);
+    } else {
+        bike_num_hurwitz4_poly(&q, h);
+    }
+}
+
+void bike_eig_margin_conditions(const bike_model *m, double sigma,
+                                bike_num_hurwitz_t *h)
+{
+    double P[BIKE_CHARPOLY_NCOEF];
+
+    bike_model_charpoly_v(m, P);
+    margin_conditions(P, sigma, h);
 }
 
 /* The bound: b0, b2, b3 and D3 have at most 4 + 2 + 1 + 6 = 13 roots in
  * all (b_i has the degree of a_i in v; b1's roots are never ends); a
  * plain interval with k of them holds at most (k + 2) / 2 margin
  * intervals, so at most (16 + 2 BIKE_EXACT_MAX_INTERVALS) / 2 in all. */
-#define DEG_V(i) BIKE_CHARPOLY_DEG_V(i)
 #define MARGIN_MAX_ROOTS                                                    \
     (BIKE_NUM_HW_ROOTS(DEG_V(0), DEG_V(1), DEG_V(2), DEG_V(3), DEG_V(4)) -  \
      DEG_V(1))
@@ -669,6 +760,7 @@ int bike_eig_stable_exact_margin(const bike_model *m, double sigma,
                                  double vmin, double vmax,
                                  bike_stable_set *set, bike_err *err)
 {
+    double P[BIKE_CHARPOLY_NCOEF];
     bike_stable_set plain;
     bike_num_hurwitz_t h;
     size_t i;
@@ -682,11 +774,12 @@ int bike_eig_stable_exact_margin(const bike_model *m, double sigma,
     if (sigma == 0.0) {
         return bike_eig_stable_exact(m, vmin, vmax, set, err);
     }
-    st = stable_pieces(m, vmin, vmax, 1, &plain, err);
+    bike_model_charpoly_v(m, P);
+    st = stable_pieces(m, P, vmin, vmax, 1, &plain, err);
     if ((st != BIKE_OK) || (plain.n == 0)) {
         return st;
     }
-    bike_eig_margin_conditions(m, sigma, &h);
+    margin_conditions(P, sigma, &h);
     for (i = 0; (st == BIKE_OK) && (i < plain.n); i++) {
         st = margin_interval(&h, &plain.iv[i], set, err);
     }

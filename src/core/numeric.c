@@ -847,14 +847,48 @@ double bike_num_assign(const double *cost, size_t n, size_t *p)
  * coefficient within it has no certain sign. */
 #define BERN_ROUND(n) (32.0 * (double)((n) + 1) * DBL_EPSILON)
 
+/* 1 / k for k = 1 .. BIKE_NUM_POLY_MAXDEG (the weights' divisions; each
+ * constant is the rounded quotient, as the division would give). */
+static const double BERN_INV[BIKE_NUM_POLY_MAXDEG + 1] = {
+    0.0,        1.0,        1.0 / 2.0,  1.0 / 3.0, 1.0 / 4.0,
+    1.0 / 5.0,  1.0 / 6.0,  1.0 / 7.0,  1.0 / 8.0, 1.0 / 9.0,
+    1.0 / 10.0, 1.0 / 11.0, 1.0 / 12.0};
+_Static_assert(BIKE_NUM_POLY_MAXDEG == 12, "BERN_INV lists 1 / k to 12");
+
+/* b_j = sum_{k <= j} C(j, k) / C(n, k) x[k] for j = 0 .. n into y. */
+static void bern_sums(const double *x, size_t n, double *y)
+{
+    size_t j, k;
+
+    for (j = 0; j <= n; j++) {
+        double s = 0.0, wk = 1.0; /* wk = C(j, k) / C(n, k) */
+        for (k = 0; k < j; k++) {
+            s += wk * x[k];
+            wk *= (double)(j - k) * BERN_INV[n - k];
+        }
+        y[j] = s + wk * x[j];
+    }
+}
+
+/* The sum over absolute values of each coefficient (bern_sums of the
+ * Taylor coefficients of |c| at |a| times h^k) scales its allowance
+ * (BERN_ROUND).  Its weights are at most 1 and its terms positive, so
+ * every one of these sums is at most sum_k |t|_k h^k = sum_i |c_i| (|a| +
+ * h)^i, one Horner evaluation: when every coefficient clears the
+ * allowance at that bound, made larger by BERN_BOUND_SLACK relative (far
+ * above the rounding of either, under 200 DBL_EPSILON), each clears its
+ * own, and the count is the one the sums would give; only when one does
+ * not are the sums formed.  An allowance below DBL_MIN (where relative
+ * rounding bounds fail) forms them too. */
+static const double BERN_BOUND_SLACK = 1e-12;
+
 int bike_num_poly_sign_changes(const double *c, size_t deg, double a,
                                double b)
 {
-    double t[BIKE_NUM_POLY_MAXDEG + 1], ta[BIKE_NUM_POLY_MAXDEG + 1];
-    double ca[BIKE_NUM_POLY_MAXDEG + 1], inv[BIKE_NUM_POLY_MAXDEG];
-    double h = b - a, hk = 1.0;
+    double t[BIKE_NUM_POLY_MAXDEG + 1], bj[BIKE_NUM_POLY_MAXDEG + 1];
+    double sa[BIKE_NUM_POLY_MAXDEG + 1], h = b - a, hk = 1.0, ua, bound;
     size_t n, j, k;
-    int v = 0, prev = 0;
+    int v = 0, prev = 0, sure = 1;
 
     n = (deg > BIKE_NUM_POLY_MAXDEG) ? 0 : true_deg(c, deg);
     if ((n == 0) || !(a < b) || !isfinite(a) || !isfinite(b) ||
@@ -863,31 +897,42 @@ int bike_num_poly_sign_changes(const double *c, size_t deg, double a,
     }
     poly_taylor(c, n, a, t);
     for (k = 0; k <= n; k++) {
-        ca[k] = fabs(c[k]);
-    }
-    poly_taylor(ca, n, fabs(a), ta); /* bounds |t_k| and its terms */
-    for (k = 0; k < n; k++) {
-        inv[k] = 1.0 / (double)(n - k);
-    }
-    for (k = 0; k <= n; k++) {
         t[k] *= hk;
-        ta[k] *= hk;
         hk *= h;
     }
+    bern_sums(t, n, bj);
+    ua = fabs(a) + h;
+    bound = fabs(c[n]);
+    for (k = n; k-- > 0;) {
+        bound = bound * ua + fabs(c[k]);
+    }
+    bound = BERN_ROUND(n) * (bound * (1.0 + BERN_BOUND_SLACK));
+    if (!(bound >= DBL_MIN) || !isfinite(bound)) {
+        sure = 0;
+    }
+    for (j = 0; sure && (j <= n); j++) {
+        sure = isfinite(bj[j]) && (fabs(bj[j]) > bound);
+    }
+    if (!sure) {
+        /* each coefficient against its own allowance */
+        double ca[BIKE_NUM_POLY_MAXDEG + 1];
+        for (k = 0; k <= n; k++) {
+            ca[k] = fabs(c[k]);
+        }
+        poly_taylor(ca, n, fabs(a), t);
+        for (k = 0, hk = 1.0; k <= n; k++) {
+            t[k] *= hk;
+            hk *= h;
+        }
+        bern_sums(t, n, sa);
+        for (j = 0; j <= n; j++) {
+            if (!isfinite(bj[j]) || !(fabs(bj[j]) > BERN_ROUND(n) * sa[j])) {
+                return -1;
+            }
+        }
+    }
     for (j = 0; j <= n; j++) {
-        double s = 0.0, sa = 0.0, wk = 1.0; /* wk = C(j, k) / C(n, k) */
-        int sg;
-        for (k = 0; k < j; k++) {
-            s += wk * t[k];
-            sa += wk * ta[k];
-            wk *= (double)(j - k) * inv[k];
-        }
-        s += wk * t[j];
-        sa += wk * ta[j];
-        if (!isfinite(s) || !(fabs(s) > BERN_ROUND(n) * sa)) {
-            return -1;
-        }
-        sg = (s > 0.0) ? 1 : -1;
+        int sg = (bj[j] > 0.0) ? 1 : -1;
         v += (prev != 0) && (sg != prev);
         prev = sg;
     }
