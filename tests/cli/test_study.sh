@@ -145,7 +145,12 @@ print("ok")
 EOF
 )
 same "a margin front's columns say which set" "$check" ok
-expect_absent "a plain front says nothing of a margin" "$TMP/t1/report.md" "margin"
+# (the report names its config and base design by path: the checkout's
+# and the scratch folder's names are taken out first)
+sed -e "s|$D||g" -e "s|$T||g" -e "s|$TMP||g" "$TMP/t1/report.md" \
+    > "$TMP/t1_report_nopaths.md"
+expect_absent "a plain front says nothing of a margin" \
+    "$TMP/t1_report_nopaths.md" "margin"
 
 expect_exit "tiny study, 3 threads" 0 "$BIKE" study "$TMP/tiny.json" \
     --out "$TMP/t3" --threads 3 --quiet
