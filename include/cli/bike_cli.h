@@ -134,7 +134,9 @@ int bike_cli_exit_code(int status);
 int bike_cli_parse_double(const char *s, double *out);
 int bike_cli_parse_size(const char *s, size_t *out);
 
-/* Parses a comma-separated list of exactly n numbers. */
+/* Parses a comma-separated list of exactly n numbers, each as
+ * bike_cli_parse_double takes it once the white space around it (spaces,
+ * tabs) is dropped: "5, -2" is "5,-2" (the page's x0 field's rule). */
 int bike_cli_parse_list(const char *s, double *out, size_t n);
 
 /* Parses a comma-separated list of lo to n numbers into out[0..n-1], the

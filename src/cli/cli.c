@@ -411,6 +411,21 @@ int bike_cli_parse_size(const char *s, size_t *out)
     return 0;
 }
 
+/* s without the white space (space, tab, line ends, vertical tab, form
+ * feed) at its two ends: the page's x0 field trims each value so. */
+static char *trim(char *s)
+{
+    static const char SPACE[] = " \t\n\v\f\r";
+    size_t n;
+
+    s += strspn(s, SPACE);
+    n = strlen(s);
+    while ((n > 0) && (strchr(SPACE, s[n - 1]) != NULL)) {
+        s[--n] = '\0';
+    }
+    return s;
+}
+
 int bike_cli_parse_list(const char *s, double *out, size_t n)
 {
     return bike_cli_parse_list_min(s, out, n, n);
@@ -439,7 +454,7 @@ int bike_cli_parse_list_min(const char *s, double *out, size_t lo,
         if (comma != NULL) {
             *comma = '\0';
         }
-        if ((i >= n) || (bike_cli_parse_double(tok, &v[i]) != 0)) {
+        if ((i >= n) || (bike_cli_parse_double(trim(tok), &v[i]) != 0)) {
             return -1;
         }
         i++;

@@ -275,8 +275,9 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
          .show = "5,-2,0,0", .target = a->x0deg, .given = &a->have_x0,
          .n = 4, .n_min = 1,
          .help = "initial roll [deg], steer [deg], roll rate [deg/s], "
-                 "steer rate [deg/s]; the values not given are 0 (5,-2 is "
-                 "5,-2,0,0, as the page's field)",
+                 "steer rate [deg/s], commas between them (spaces around "
+                 "them allowed); the values not given are 0 (5,-2 and "
+                 "'5, -2' are 5,-2,0,0, as the page's field)",
          .rule = "needs 1 to 4 finite numbers (deg, deg, deg/s, deg/s; "
                  "the values not given are 0)"},
         {.name = "--rtol", .kind = BIKE_OPT_DOUBLE, .arg = "R",

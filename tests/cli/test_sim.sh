@@ -42,10 +42,11 @@ expect_exit roll-angle 0 "$BIKE" sim "$D" --speed 8 --control roll-angle:-10 --j
 [ "$(json_get "['stable']")" = true ] && ok stable-ra || not_ok stable-ra "false"
 
 # --x0 shorthand: the values not given are 0, so 5,-2 is 5,-2,0,0 and 5 is
-# 5,0,0,0, bit for bit (the same --json bytes; the page's x0 field reads
-# "5, -2" the same way).
-for x in "5,-2 5,-2,0,0" "5 5,0,0,0" "0,0,28.6479 0,0,28.6479,0"; do
-    short=${x% *}; full=${x#* }
+# 5,0,0,0, bit for bit (the same --json bytes); white space around the
+# values is dropped, as the page's x0 field drops it ("5, -2" is 5,-2).
+for x in "5,-2|5,-2,0,0" "5|5,0,0,0" "0,0,28.6479|0,0,28.6479,0" \
+    "5, -2|5,-2,0,0" " 5 ,-2,	0 , 0 |5,-2,0,0"; do
+    short=${x%|*}; full=${x#*|}
     expect_exit "x0-$short" 0 "$BIKE" sim "$D" --speed 3 --x0 "$short" --json
     mv "$TMP/out" "$TMP/x0_short.json"
     expect_exit "x0-$full" 0 "$BIKE" sim "$D" --speed 3 --x0 "$full" --json
@@ -301,6 +302,10 @@ bad x0-five "--x0 '1,2,3,4,5': needs 1 to 4 finite numbers" "$D" --speed 5 --x0 
 bad x0-empty "--x0 '': needs 1 to 4 finite numbers" "$D" --speed 5 --x0 ''
 bad x0-trailing-comma "--x0 '5,-2,': needs 1 to 4" "$D" --speed 5 --x0 5,-2,
 bad x0-text "--x0" "$D" --speed 5 --x0 1,a,0,0
+# Spaces go around a value, not inside it or in place of a comma.
+bad x0-space-not-comma "--x0 '5 -2': needs 1 to 4 finite numbers" "$D" --speed 5 --x0 '5 -2'
+bad x0-space-in-number "--x0 '5, - 2': needs 1 to 4 finite numbers" "$D" --speed 5 --x0 '5, - 2'
+bad x0-blank-value "--x0 '5, ,-2': needs 1 to 4 finite numbers" "$D" --speed 5 --x0 '5, ,-2'
 bad control "--control" "$D" --speed 5 --control pid:3
 bad gain "--control" "$D" --speed 5 --control roll-rate:
 bad gain-inf "--control" "$D" --speed 5 --control roll-angle:inf
