@@ -138,8 +138,18 @@ static const struct {
      "request: \"step\": duration / step gives more than 20001 rows"},
     {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [1, 2, 3]}",
      "request: \"x0\": must be 4 numbers"},
-    {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [1, 2, 3, 11]}",
-     "request: \"x0\": must be 4 finite numbers within [-10, 10]"},
+    /* x0: the rule of sim --x0 and of every run (bike_sim_check_x0):
+     * finite, each of magnitude below 1e6 rad or rad/s. */
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [1, 2, 3, 1e6]}",
+     "request: \"x0\": its steer rate must be finite and of magnitude "
+     "below 1e+06 rad/s (57295780 deg/s)"},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [-1e6, 0, 0, 0]}",
+     "request: \"x0\": its roll must be finite and of magnitude below "
+     "1e+06 rad (57295780 deg)"},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [0, 1e400, 0, 0]}",
+     "request: \"x0\": its steer must be finite"},
+    {p_sim, "{\"design\": %s, \"speed\": 2, \"x0\": [0, \"1\", 0, 0]}",
+     "request: \"x0\": must be 4 numbers"},
     {p_gains, "{\"design\": %s, \"speed\": 2, \"feedback\": \"yaw\"}",
      "request: \"feedback\": must be \"roll-rate\" or \"roll-angle\""},
     {p_gains, "{\"design\": %s, \"speed\": 2, \"max_freq\": 0}",
@@ -195,6 +205,21 @@ static void test_bad_bodies(void **state)
             fail();
         }
     }
+}
+
+/* x0 beyond the old bound of [-10, 10] rad is taken, as sim --x0 takes
+ * it (1145.9 deg/s is 20 rad/s), up to just below the blow-up bound. */
+static void test_sim_x0(void **state)
+{
+    bike_api_sim_req r;
+    bike_err err;
+    char *b = with(", \"speed\": 2, \"x0\": [-11, 0.5, 20, -999999.9]");
+
+    (void)state;
+    assert_int_equal(bike_api_parse_sim(b, strlen(b), &r, &err), BIKE_OK);
+    assert_true(r.o.x0[0] == -11.0 && r.o.x0[1] == 0.5 &&
+                r.o.x0[2] == 20.0 && r.o.x0[3] == -999999.9);
+    free(b);
 }
 
 /* A request's error carries its kind and key path (a request is read by
@@ -302,6 +327,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_eig_defaults),
         cmocka_unit_test(test_bad_bodies),
+        cmocka_unit_test(test_sim_x0),
         cmocka_unit_test(test_error_fields),
         cmocka_unit_test(test_depth),
         cmocka_unit_test(test_config_base),

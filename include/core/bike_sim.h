@@ -98,6 +98,17 @@ typedef struct bike_sim_opts {
  * control, no torque limit, BIKE_SIM_RTOL/ATOL. */
 void bike_sim_defaults(bike_sim_opts *o);
 
+/* The one rule of a start x0 = [roll, steer, roll rate, steer rate]
+ * [rad, rad, rad/s, rad/s], whoever gives it (sim --x0 in degrees, the
+ * page's /api/sim "x0", a run's options): each value finite and of
+ * magnitude below BIKE_SIM_BLOWUP, the bound at which every run ends as
+ * blown up (a start there would end at once).  Every model takes such a
+ * start; the nonlinear bicycle refuses besides one it cannot reach (a
+ * wheel that cannot touch the ground: bike_sim_whipple_start), and its
+ * run may end at once (a part on the ground).  BIKE_OK, or BIKE_EINVAL at
+ * key "x0" with the rule (its bound also in degrees, as --x0 takes it). */
+int bike_sim_check_x0(const double x0[4], bike_err *err);
+
 /* BIKE_SIM_WORK_BOUND + BIKE_SIM_WORK_PER_ROW for each row of o's
  * duration and step (at most SIZE_MAX): the front ends' default bound. */
 size_t bike_sim_work_bound(const bike_sim_opts *o);

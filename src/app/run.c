@@ -230,6 +230,10 @@ int bike_run_sim_check(const bike_run_sim_req *rq, bike_err *err)
     double x[BIKE_SIM_WHIPPLE_NX];
     int st;
 
+    /* The rule of x0 every model takes, then the nonlinear bicycle's. */
+    if (bike_sim_check_x0(rq->o.x0, err) != BIKE_OK) {
+        return BIKE_EINVAL;
+    }
     if (!rq->nonlinear) {
         return BIKE_OK;
     }

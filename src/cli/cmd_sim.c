@@ -277,7 +277,10 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
          .help = "initial roll [deg], steer [deg], roll rate [deg/s], "
                  "steer rate [deg/s], commas between them (spaces around "
                  "them allowed); the values not given are 0 (5,-2 and "
-                 "'5, -2' are 5,-2,0,0, as the page's field)",
+                 "'5, -2' are 5,-2,0,0, as the page's field); each of "
+                 "magnitude below 57295780 (1e6 rad, rad/s: a run ends "
+                 "there), the rule of the page's x0 too; the nonlinear "
+                 "model refuses besides a start it cannot reach",
          .rule = "needs 1 to 4 finite numbers (deg, deg, deg/s, deg/s; "
                  "the values not given are 0)"},
         {.name = "--rtol", .kind = BIKE_OPT_DOUBLE, .arg = "R",

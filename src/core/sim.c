@@ -279,10 +279,29 @@ static void on_error(int code, const char *module, const char *function,
     (void)snprintf(c->msg, sizeof(c->msg), "%s: %s", function, msg);
 }
 
+int bike_sim_check_x0(const double x0[4], bike_err *err)
+{
+    static const char *const NAME[4] = {"roll", "steer", "roll rate",
+                                        "steer rate"};
+    int i;
+
+    for (i = 0; i < 4; i++) {
+        if (!isfinite(x0[i]) || !(fabs(x0[i]) < BIKE_SIM_BLOWUP)) {
+            const char *per = (i < 2) ? "" : "/s";
+            return bike_err_key(err, BIKE_EINVAL, "x0",
+                                "its %s must be finite and of magnitude "
+                                "below %g rad%s (%.8g deg%s), the bound at "
+                                "which a run ends as blown up",
+                                NAME[i], BIKE_SIM_BLOWUP, per,
+                                BIKE_SIM_BLOWUP * 180.0 / BIKE_PI, per);
+        }
+    }
+    return BIKE_OK;
+}
+
 static int check_opts(const bike_sim_opts *o, size_t *rows, bike_err *err)
 {
     double r;
-    int i;
 
     if (!isfinite(o->speed)) {
         return bike_err_set(err, BIKE_EINVAL, "speed: must be finite");
@@ -308,16 +327,8 @@ static int check_opts(const bike_sim_opts *o, size_t *rows, bike_err *err)
                             "step: duration / step must be <= %d",
                             BIKE_SIM_MAX_ROWS);
     }
-    for (i = 0; i < 4; i++) {
-        if (!isfinite(o->x0[i])) {
-            return bike_err_set(err, BIKE_EINVAL, "x0[%d]: must be finite",
-                                i);
-        }
-        if (fabs(o->x0[i]) >= BIKE_SIM_BLOWUP) {
-            return bike_err_set(err, BIKE_EINVAL,
-                                "x0[%d]: must be below the blow-up bound "
-                                "%g", i, BIKE_SIM_BLOWUP);
-        }
+    if (bike_sim_check_x0(o->x0, err) != BIKE_OK) {
+        return BIKE_EINVAL;
     }
     if (!isfinite(o->rtol) || !(o->rtol > 0.0)) {
         return bike_err_set(err, BIKE_EINVAL, "rtol: must be finite and > 0");

@@ -361,14 +361,20 @@ int bike_api_parse_sim(const char *text, size_t len, bike_api_sim_req *r,
         }
         for (e = (st == BIKE_OK) ? it->child : NULL; e != NULL;
              e = e->next) {
-            if (!bike_io_strict_is_number(e, -10.0, 10.0)) {
+            if (!cJSON_IsNumber(e)) {
                 st = bike_io_strict_fail(&s, it,
-                                         "must be 4 finite numbers "
-                                         "within [-10, 10] [rad, "
-                                         "rad/s]");
+                                         "must be 4 numbers [rad, rad, "
+                                         "rad/s, rad/s]");
                 break;
             }
             r->o.x0[i++] = e->valuedouble;
+        }
+    }
+    if ((st == BIKE_OK) && (it != NULL)) {
+        /* The rule of sim --x0 and of every run (bike_sim_check_x0). */
+        bike_err e2;
+        if (bike_sim_check_x0(r->o.x0, &e2) != BIKE_OK) {
+            st = bike_io_strict_fail(&s, it, "%s", bike_err_rule(&e2));
         }
     }
     cJSON_Delete(root);

@@ -524,6 +524,26 @@ wrap "$D/benchmark.json" '{}' > "$TMP/x.json"
 req "no speed" 400 POST /api/sim "$TMP/x.json"
 wrap "$D/benchmark.json" '{"speed": 2, "x0": [1, 2]}' > "$TMP/x.json"
 req "x0 of 2 numbers" 400 POST /api/sim "$TMP/x.json"
+# x0 has sim --x0's rule (bike_sim_check_x0: each value of magnitude below
+# 1e6 rad, rad/s, where a run ends as blown up): a roll rate of 1500 deg/s
+# (26.2 rad/s, refused by the old bound of 10) runs as sim runs it, and one
+# beyond the bound is refused in sim's words.
+X0=$(python3 -c "import math; print(repr(1500 * (math.pi / 180.0)))")
+wrap "$D/benchmark.json" "{\"speed\": 5, \"x0\": [0, 0, $X0, 0]}" > "$TMP/x.json"
+req "x0 with a roll rate of 1500 deg/s" 200 POST /api/sim "$TMP/x.json"
+"$BIKE" sim "$D/benchmark.json" --speed 5 --x0 0,0,1500 --json > "$TMP/cli_kick.json" 2> /dev/null || not_ok "cli sim --x0 0,0,1500" "exit $?"
+py "... every key equals sim --x0 0,0,1500 --json's" "same(b, j(T + '/cli_kick.json')) and b['x0'][2] > 26"
+wrap "$D/benchmark.json" '{"speed": 5, "x0": [0, 0, 1e6, 0]}' > "$TMP/x.json"
+req "x0 at the blow-up bound 1e6 rad/s" 400 POST /api/sim "$TMP/x.json"
+RULE='its roll rate must be finite and of magnitude below 1e+06 rad/s (57295780 deg/s), the bound at which a run ends as blown up'
+has "... refused with sim --x0's rule" "request: \\\"x0\\\": $RULE"
+if "$BIKE" sim "$D/benchmark.json" --speed 5 --x0 0,0,6e7 > /dev/null 2> "$TMP/err"; then
+    not_ok "sim --x0 0,0,6e7 refused" "exit 0"
+elif grep -qF -- "--x0 0,0,6e+07,0: $RULE" "$TMP/err"; then
+    ok "sim --x0 0,0,6e7: refused with the same rule, naming --x0"
+else
+    not_ok "sim --x0 0,0,6e7: the same rule" "$(cat "$TMP/err")"
+fi
 wrap "$D/benchmark.json" '{"speed": 0.5, "control": "none", "duration": 60, "step": 0.01}' > "$TMP/x.json"
 req "an exploding response is an outcome" 200 POST /api/sim "$TMP/x.json"
 py "... ended (not failed) with the rows before" "b['failed'] is False and b['ended'] is True and b['end_time'] > 0 and b['rows'] > 0 and b['decays'] is False"

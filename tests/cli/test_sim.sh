@@ -319,6 +319,13 @@ bad hold-linear "--hold-speed needs --model nonlinear" "$D" --speed 5 --hold-spe
 bad nl-roll "--x0 95,0,0,0: the nonlinear model cannot start there: roll 95 deg" "$D" --speed 5 --model nonlinear --x0 95,0,0,0
 bad nl-steer "$D: --x0 80,90,0,0: the nonlinear model cannot start there: roll 80 deg, steer 90 deg: no contact, the front wheel cannot touch the ground" "$D" --speed 5 --model nonlinear --x0 80,90,0,0
 bad nl-x0-nan "--x0" "$D" --speed 5 --model nonlinear --x0 nan,0,0,0
+# Each value of magnitude below 1e6 rad, rad/s (57295780 deg, deg/s), where
+# a run ends as blown up: the rule of every model and of the page's x0
+# (bike_sim_check_x0), found before the run and naming --x0.
+bad x0-blowup "--x0 6e+07,0,0,0: its roll must be finite and of magnitude below 1e+06 rad (57295780 deg), the bound at which a run ends as blown up" "$D" --speed 5 --x0 6e7
+bad x0-blowup-rate "--x0 0,0,0,-6e+07: its steer rate must be finite and of magnitude below 1e+06 rad/s (57295780 deg/s)" "$D" --speed 5 --x0 0,0,0,-6e7
+bad x0-blowup-lean "--x0 6e+07,0,0,0: its roll" "$D" --speed 5 --x0 6e7 --model nonlinear
+expect_exit x0-below-blowup 0 "$BIKE" sim "$D" --speed 5 --x0 0,0,5.7e7 --duration 0.1 --json
 bad missing-file "nope.json" "$TMP/nope.json" --speed 5
 printf '{"w": 1.02}' > "$TMP/broken.json"
 bad broken-design "broken.json" "$TMP/broken.json" --speed 5
