@@ -24,6 +24,8 @@
 #include <unistd.h>
 
 static const double DEG = BIKE_PI / 180.0;
+/* The bound of each value of --x0 [deg, deg/s] (bike_sim_check_x0). */
+static const double X0_MAX_DEG = BIKE_SIM_BLOWUP / (BIKE_PI / 180.0);
 
 static const char USAGE[] =
     "bikedesign sim DESIGN.json --speed V\n"
@@ -66,14 +68,16 @@ static const char EPILOGUE[] =
     "response that\ngrows is a result: a warning says from when "
     "the small-angle model is\nfar outside its range (|roll| or "
     "|steer| past 90 deg), and the run stops\nwhere a state passes "
-    "%g.  A nonlinear run ends, a result too, where\na part of the "
-    "bicycle reaches the ground (\"fell\": |roll| at the\nroll where a "
-    "grip of the handlebar touches it), a wheel leaves it (its\n"
-    "normal force reaches zero) or the model reaches a limit "
-    "(\"ended\",\n\"end_reason\", \"end_time\": the last row).  "
-    "The nonlinear summary also\ngives the energy drift (max |E - W - "
-    "E(0)| / E(0), W the work of the\ninputs; above 1e-6 a warning) "
-    "and the largest front contact residual.\nExit: 0 ok (also "
+    "%g [rad, rad/s]; a start (--x0, and the page's x0)\nis below it: "
+    "each value of magnitude below %.8g [deg, deg/s].\nA nonlinear "
+    "run ends, a result too, where a part of the bicycle reaches\n"
+    "the ground (\"fell\": |roll| at the roll where a grip of the "
+    "handlebar\ntouches it), a wheel leaves it (its normal force "
+    "reaches zero) or the\nmodel reaches a limit (\"ended\", "
+    "\"end_reason\", \"end_time\": the last row).\nThe nonlinear "
+    "summary also gives the energy drift (max |E - W -\nE(0)| / E(0), W "
+    "the work of the inputs; above 1e-6 a warning) and the\nlargest "
+    "front contact residual.\nExit: 0 ok (also "
     "for a fall, an end or a divergence), 1 the\nintegration failed, "
     "2 bad usage or input (a --model unknown, a start\nthe nonlinear "
     "model cannot make).";
@@ -275,12 +279,8 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
          .show = "5,-2,0,0", .target = a->x0deg, .given = &a->have_x0,
          .n = 4, .n_min = 1,
          .help = "initial roll [deg], steer [deg], roll rate [deg/s], "
-                 "steer rate [deg/s], commas between them (spaces around "
-                 "them allowed); the values not given are 0 (5,-2 and "
-                 "'5, -2' are 5,-2,0,0, as the page's field); each of "
-                 "magnitude below 57295780 (1e6 rad, rad/s: a run ends "
-                 "there), the rule of the page's x0 too; the nonlinear "
-                 "model refuses besides a start it cannot reach",
+                 "steer rate [deg/s]; the values not given are 0 (5,-2 and "
+                 "'5, -2' are 5,-2,0,0, as the page's field)",
          .rule = "needs 1 to 4 finite numbers (deg, deg, deg/s, deg/s; "
                  "the values not given are 0)"},
         {.name = "--rtol", .kind = BIKE_OPT_DOUBLE, .arg = "R",
@@ -317,7 +317,7 @@ static int parse(int argc, char **argv, sim_args *a, char *epi, size_t cap)
                                 1, &a->path, NULL};
     int code;
 
-    (void)snprintf(epi, cap, EPILOGUE, BIKE_SIM_BLOWUP);
+    (void)snprintf(epi, cap, EPILOGUE, BIKE_SIM_BLOWUP, X0_MAX_DEG);
     opts[0].given = &a->have_speed;
     if ((code = bike_cli_parse(&spec, argc, argv)) != BIKE_CLI_RUN) {
         return code;

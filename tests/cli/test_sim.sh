@@ -326,6 +326,7 @@ bad x0-blowup "--x0 6e+07,0,0,0: its roll must be finite and of magnitude below 
 bad x0-blowup-rate "--x0 0,0,0,-6e+07: its steer rate must be finite and of magnitude below 1e+06 rad/s (57295780 deg/s)" "$D" --speed 5 --x0 0,0,0,-6e7
 bad x0-blowup-lean "--x0 6e+07,0,0,0: its roll" "$D" --speed 5 --x0 6e7 --model nonlinear
 expect_exit x0-below-blowup 0 "$BIKE" sim "$D" --speed 5 --x0 0,0,5.7e7 --duration 0.1 --json
+"$BIKE" sim --help | tr -s " \n" "  " | grep -qF "a start (--x0, and the page's x0) is below it: each value of magnitude below 57295780 [deg, deg/s]" && ok x0-help-bound || not_ok x0-help-bound "--help does not say the bound"
 bad missing-file "nope.json" "$TMP/nope.json" --speed 5
 printf '{"w": 1.02}' > "$TMP/broken.json"
 bad broken-design "broken.json" "$TMP/broken.json" --speed 5
