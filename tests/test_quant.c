@@ -289,7 +289,7 @@ static void test_jacobian(void **state)
     (void)state;
     for (trial = 0; trial < 300; trial++) {
         bike_params b;
-        bike_quant_map m;
+        bike_quant_map m = {0};
         double x[BIKE_QUANT_MAX_VARS];
         rand_design(&seed, &b);
         rand_map(&seed, 1 + (size_t)(rng_next(&seed) % 20), &m);
@@ -344,7 +344,7 @@ static void test_roundtrip(void **state)
     (void)state;
     for (trial = 0; trial < 500; trial++) {
         bike_params b, p;
-        bike_quant_map m;
+        bike_quant_map m = {0};
         double x[BIKE_QUANT_MAX_VARS];
         size_t j;
         int defined = 1;
@@ -366,7 +366,7 @@ static void test_roundtrip(void **state)
         }
         /* With parameters alone the design is the same bit for bit. */
         {
-            bike_quant_map mp;
+            bike_quant_map mp = {0};
             mp.n = 0;
             for (j = 0; j < m.n; j++) {
                 if (m.v[j].param >= 0) {
@@ -391,7 +391,7 @@ static bike_quant_var var_of(const char *name)
 static void test_rules(void **state)
 {
     bike_params b, p;
-    bike_quant_map m;
+    bike_quant_map m = {0};
     bike_quant_jac jac;
     double x[4], l;
 
@@ -476,7 +476,7 @@ static void test_inertia_follows(void **state)
     static const char *const MOVES[] = {"w", "xB", "zB", "xH", "zH",
                                         "xB_frac", "uH", "hH"};
     bike_params b, p;
-    bike_quant_map m;
+    bike_quant_map m = {0};
     double x[4];
     size_t i, k;
 
@@ -569,7 +569,7 @@ static void test_inertia_follows(void **state)
 static void test_builders(void **state)
 {
     bike_params b, p;
-    bike_quant_map m;
+    bike_quant_map m = {0};
     double x[2], l, l0, d0, d1, s0, s1, f0;
     bike_err err;
 
@@ -679,7 +679,7 @@ static bike_body box_load(double m, double x, double z)
 static void test_load(void **state)
 {
     bike_params b, p;
-    bike_quant_map m;
+    bike_quant_map m = {0};
     bike_quant_jac jac;
     bike_body bb, lb, ab;
     double x[5], r[3], xT0, zT0, xT, zT;
@@ -860,7 +860,7 @@ static void set_B(bike_params *p, const bike_body *b)
 static void test_rider(void **state)
 {
     bike_params b, p, q;
-    bike_quant_map m;
+    bike_quant_map m = {0};
     bike_quant_rider rr;
     bike_body ab, sr, eb;
     double x[2], r[2], sm, sh, fm, fh;
@@ -960,7 +960,7 @@ static void test_rider(void **state)
 static void test_front_load(void **state)
 {
     bike_params b, p, t;
-    bike_quant_map m;
+    bike_quant_map m = {0};
     bike_body hb, lb, ab;
     bike_err err;
     double x[6], r[3];

@@ -1245,10 +1245,11 @@ static void test_physical_winners(void **state)
 }
 
 /* A search over an added load, load_mass in [0, 10] kg on the
- * benchmark, alone and with the total mass at least 100 kg: the winner's
- * rear frame is the base's B joined with the box load at B's mass centre
- * by bike_body_combine (measure.c), bit for bit, and its total mass the
- * base's 94 kg plus the load. */
+ * benchmark, alone, with the total mass at least 100 kg, and with a box
+ * of 0.6 x 0.4 x 0.5 m (the config's "loads.box") instead of the
+ * default: the winner's rear frame is the base's B joined with the box
+ * load at B's mass centre by bike_body_combine (measure.c), bit for bit,
+ * and its total mass the base's 94 kg plus the load. */
 static void test_load_winner(void **state)
 {
     bike_search_config c;
@@ -1260,18 +1261,31 @@ static void test_load_winner(void **state)
     int k;
 
     (void)state;
-    for (k = 0; k < 2; k++) {
+    for (k = 0; k < 3; k++) {
+        double box[3] = {BIKE_QUANT_LOAD_LX, BIKE_QUANT_LOAD_LY,
+                         BIKE_QUANT_LOAD_LZ};
         bike_search_defaults(&c);
         b = &c.base;
         add_var(&c, "load_mass", 0.0, 10.0);
         add_var(&c, "c", 0.03, 0.10);
         c.starts = 2;
         c.max_evals = 400;
-        if (k == 1) {
+        if (k >= 1) {
             /* at least 100 kg in all: a load of 6 kg or more */
             c.has_total_mass = 1;
             c.total_mass_lo = 100.0;
             c.total_mass_hi = 110.0;
+        }
+        if (k == 2) {
+            c.load_box[0][0] = box[0] = 0.6;
+            c.load_box[0][1] = box[1] = 0.4;
+            c.load_box[0][2] = box[2] = 0.5;
+        }
+        {
+            double got[3];
+            assert_true(bike_search_load_box(&c, 0, got));
+            assert_memory_equal(got, box, sizeof(box));
+            assert_false(bike_search_load_box(&c, 1, got));
         }
         assert_int_equal(bike_search_run(&c, &o, &r, NULL), BIKE_OK);
         p = &r->top[0].p;
@@ -1279,7 +1293,7 @@ static void test_load_winner(void **state)
         print_message("load winner: load_mass %.6g kg, c %.6g m, lowest "
                       "%.6g m/s\n",
                       m, r->top[0].x[1], r->top[0].ev.lowest);
-        assert_true((m >= ((k == 1) ? 6.0 - 1e-6 : 0.0)) && (m <= 10.0));
+        assert_true((m >= ((k >= 1) ? 6.0 - 1e-6 : 0.0)) && (m <= 10.0));
         bb.m = b->mB;
         bb.x = b->xB;
         bb.z = b->zB;
@@ -1290,12 +1304,9 @@ static void test_load_winner(void **state)
         lb.m = m;
         lb.x = b->xB;
         lb.z = b->zB;
-        lb.Ixx = m * (BIKE_QUANT_LOAD_LY * BIKE_QUANT_LOAD_LY +
-                      BIKE_QUANT_LOAD_LZ * BIKE_QUANT_LOAD_LZ) / 12.0;
-        lb.Iyy = m * (BIKE_QUANT_LOAD_LX * BIKE_QUANT_LOAD_LX +
-                      BIKE_QUANT_LOAD_LZ * BIKE_QUANT_LOAD_LZ) / 12.0;
-        lb.Izz = m * (BIKE_QUANT_LOAD_LX * BIKE_QUANT_LOAD_LX +
-                      BIKE_QUANT_LOAD_LY * BIKE_QUANT_LOAD_LY) / 12.0;
+        lb.Ixx = m * (box[1] * box[1] + box[2] * box[2]) / 12.0;
+        lb.Iyy = m * (box[0] * box[0] + box[2] * box[2]) / 12.0;
+        lb.Izz = m * (box[0] * box[0] + box[1] * box[1]) / 12.0;
         lb.Ixz = 0.0;
         bike_body_combine(&bb, &lb, &ab);
         assert_true(p->mB == ab.m);

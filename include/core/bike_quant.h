@@ -23,8 +23,8 @@
 #include "bike_params.h"
 
 /* The load of load_mass, load_x and load_z (and of front_load_*): a
- * uniform box of these
- * sides [m] along x, y and z (a crate on a rack, a child seat), its
+ * uniform box of these sides [m] along x, y and z unless the map gives
+ * others (bike_quant_map.load_box; a search's "loads"), its
  * inertia about its centre m (b^2 + h^2) / 12, m (a^2 + h^2) / 12 and
  * m (a^2 + b^2) / 12, no product of inertia. */
 #define BIKE_QUANT_LOAD_LX 0.3
@@ -138,13 +138,17 @@ typedef struct bike_quant_rider {
                        bracket [m] (the feet stay on the pedals) */
 } bike_quant_rider;
 
-/* The variables a design is set by, in order, and the rider of the
- * design they are applied to (rider.has 0 for none: set it, e.g. by
- * memset, whenever a map is built). */
+/* The variables a design is set by, in order, the rider of the design
+ * they are applied to (rider.has 0 for none) and the loads' boxes:
+ * clear the whole map (memset) whenever one is built. */
 typedef struct bike_quant_map {
     size_t n;
     bike_quant_var v[BIKE_QUANT_MAX_VARS];
     bike_quant_rider rider;
+    /* The sides [m] along x, y, z of the box of the load added to B
+     * ([0]) and to H ([1]); a side of 0: BIKE_QUANT_LOAD_LX, LY, LZ (set
+     * them to 0, e.g. by memset, for the default box). */
+    double load_box[2][3];
 } bike_quant_map;
 
 /* The rider of the design at x: the map's rider with rider_mass and
@@ -199,7 +203,8 @@ void bike_quant_read(const bike_params *p, const bike_quant_map *m,
  *  6. load_mass, load_x, load_z: a load ADDED to the rear frame as the
  *     steps before left it (a base's B, which may hold a load of its
  *     own, cannot be taken apart: load_mass is what is added on top):
- *     a box of BIKE_QUANT_LOAD_LX x LY x LZ with its centre at (load_x,
+ *     a box of BIKE_QUANT_LOAD_LX x LY x LZ (or m->load_box[0]) with its
+ *     centre at (load_x,
  *     load_z), or at B's mass centre for the one not a variable, joined
  *     to B by the parallel-axis theorem in the operations of
  *     bike_body_combine (the double instance gives its doubles).  A

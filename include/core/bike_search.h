@@ -145,6 +145,10 @@ typedef struct bike_search_config {
      * has 0: none described).  The config reader fills it from the base
      * design's "rider". */
     bike_quant_rider rider;
+    /* The sides [m] of the boxes of the loads added to B ([0]) and H
+     * ([1]) (a config's "loads": "box", "front_box"); 0: the default
+     * box of bike_quant.h. */
+    double load_box[2][3];
     size_t nvars;
     bike_search_var var[BIKE_SEARCH_MAX_VARS];
 
@@ -224,6 +228,12 @@ int bike_search_check_config(const bike_search_config *cfg, bike_err *err);
  * (mF rF^2), ...); a quantity the base does not define (kF of a skate's
  * wheel) is given the middle of its bounds. */
 void bike_search_base_values(const bike_search_config *cfg, double x[]);
+
+/* The sides [m] of the box of the load added to B (k = 0) or H (k = 1):
+ * cfg->load_box[k], or the default box of bike_quant.h; returns whether
+ * the config varies that load's mass (load_mass, front_load_mass). */
+int bike_search_load_box(const bike_search_config *cfg, int k,
+                         double box[3]);
 
 /* The rider the candidate x's B holds: cfg->rider with rider_mass and
  * rider_height of x (bike_quant_rider_at). */

@@ -50,6 +50,9 @@
 #define BIKE_IO_SEARCH_GAIN_SPEED_RR 2.0
 #define BIKE_IO_SEARCH_GAIN_SPEED_RA 8.0
 
+/* The largest side of a load's box a config may give [m]. */
+#define BIKE_IO_SEARCH_MAX_BOX 3.0
+
 typedef struct bike_search_gain_spec {
     char feedback[16]; /* "roll-rate" or "roll-angle" */
     double speed;      /* [m/s] */

@@ -55,8 +55,8 @@ static const bike_quant_info TABLE[BIKE_NQUANT] = {
      "a load added to the rear frame: its mass (a design reads 0: a load "
      "of its own is part of B)",
      1,
-     "a box 0.3 x 0.3 x 0.2 m (x, y, z) of that mass added on top of the "
-     "rear frame as it is (B with any load it has) at (load_x, load_z), "
+     "a box (0.3 x 0.3 x 0.2 m along x, y, z, or a search's loads.box) of "
+     "that mass added on top of the rear frame as it is (B with any load it has) at (load_x, load_z), "
      "or at B's mass centre: mB, xB, zB and B's inertias follow by the "
      "parallel-axis theorem"},
     {"load_x", "m", "the added load's mass centre x (read: xB)", 1,
@@ -69,8 +69,9 @@ static const bike_quant_info TABLE[BIKE_NQUANT] = {
      "a load added to the front frame (a basket): its mass (a design reads "
      "0: a load of its own is part of H)",
      1,
-     "a box 0.3 x 0.3 x 0.2 m (x, y, z) of that mass added on top of the "
-     "front frame as it is (H with any load it has) at (front_load_x, "
+     "a box (0.3 x 0.3 x 0.2 m along x, y, z, or a search's "
+     "loads.front_box) of that mass added on top of the front frame as it "
+     "is (H with any load it has) at (front_load_x, "
      "front_load_z), or at H's mass centre: mH, xH, zH and H's inertias "
      "follow by the parallel-axis theorem"},
     {"front_load_x", "m", "the added front load's mass centre x (read: xH)",

@@ -186,11 +186,11 @@ static void TFN(join)(TS *const f[7], TS m, TS x, TS z, const TS J[4])
 }
 
 /* The load of mass m centred at (x, z) joined to the body *f (join): a
- * box of BIKE_QUANT_LOAD_LX x LY x LZ. */
-static void TFN(add_load)(TS *const f[7], TS m, TS x, TS z)
+ * uniform box of sides box[0] x box[1] x box[2] [m] along x, y, z. */
+static void TFN(add_load)(TS *const f[7], TS m, TS x, TS z,
+                          const double box[3])
 {
-    static const double LX = BIKE_QUANT_LOAD_LX, LY = BIKE_QUANT_LOAD_LY,
-                        LZ = BIKE_QUANT_LOAD_LZ;
+    const double LX = box[0], LY = box[1], LZ = box[2];
     TS J[4];
 
     J[0] = T_DIV(T_MUL(m, T_K(LY * LY + LZ * LZ)), T_K(12.0));
@@ -270,7 +270,15 @@ static void TFN(add_loads)(TP *p, const bike_quant_map *m, const TS x[])
             }
         }
         if (any) {
-            TFN(add_load)(body[k], v[0], v[1], v[2]);
+            static const double BOX[3] = {BIKE_QUANT_LOAD_LX,
+                                          BIKE_QUANT_LOAD_LY,
+                                          BIKE_QUANT_LOAD_LZ};
+            const double *box = (m->load_box[k][0] > 0.0 &&
+                                 m->load_box[k][1] > 0.0 &&
+                                 m->load_box[k][2] > 0.0)
+                                    ? m->load_box[k]
+                                    : BOX;
+            TFN(add_load)(body[k], v[0], v[1], v[2], box);
         }
     }
 }

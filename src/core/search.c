@@ -127,8 +127,9 @@ static void map_of_idx(const bike_search_config *cfg, bike_quant_map *m,
 {
     size_t j;
 
-    m->n = 0;
+    memset(m, 0, sizeof(*m));
     m->rider = cfg->rider;
+    memcpy(m->load_box, cfg->load_box, sizeof(m->load_box));
     for (j = 0; j < cfg->nvars; j++) {
         if (cfg->var[j].knot > 0) {
             continue;
@@ -285,6 +286,24 @@ void bike_search_base_values(const bike_search_config *cfg, double x[])
             x[i] = 0.5 * (cfg->var[i].lo + cfg->var[i].hi);
         }
     }
+}
+
+int bike_search_load_box(const bike_search_config *cfg, int k,
+                         double box[3])
+{
+    const double *b = cfg->load_box[(k != 0) ? 1 : 0];
+
+    if ((b[0] > 0.0) && (b[1] > 0.0) && (b[2] > 0.0)) {
+        box[0] = b[0];
+        box[1] = b[1];
+        box[2] = b[2];
+    } else {
+        box[0] = BIKE_QUANT_LOAD_LX;
+        box[1] = BIKE_QUANT_LOAD_LY;
+        box[2] = BIKE_QUANT_LOAD_LZ;
+    }
+    return has_quant(cfg, (k != 0) ? BIKE_QUANT_FLOAD_MASS
+                                   : BIKE_QUANT_LOAD_MASS);
 }
 
 void bike_search_rider_at(const bike_search_config *cfg, const double x[],
@@ -560,6 +579,18 @@ int bike_search_check_config(const bike_search_config *cfg, bike_err *err)
     st = check_rider_vars(cfg, err);
     if (st != BIKE_OK) {
         return st;
+    }
+    if ((cfg->load_box[0][0] > 0.0) && !has_quant(cfg, BIKE_QUANT_LOAD_MASS)) {
+        return bike_err_key(err, BIKE_EINVAL, "loads.box",
+                            "a box for the rear load, but load_mass is not "
+                            "a variable (the box would change nothing)");
+    }
+    if ((cfg->load_box[1][0] > 0.0) &&
+        !has_quant(cfg, BIKE_QUANT_FLOAD_MASS)) {
+        return bike_err_key(err, BIKE_EINVAL, "loads.front_box",
+                            "a box for the front load, but front_load_mass "
+                            "is not a variable (the box would change "
+                            "nothing)");
     }
     if (has_quant(cfg, BIKE_QUANT_KF) &&
         !(cfg->base.mF * cfg->base.rF > 0.0)) {

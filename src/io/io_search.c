@@ -20,7 +20,8 @@
 
 static const char *const TOP_KEYS[] = {
     "name",       "description", "base",   "variables", "constraints",
-    "objective",  "scorer",      "optimizer", "verify", "control", NULL};
+    "objective",  "scorer",      "optimizer", "verify", "control", "loads",
+    NULL};
 /* The keys of "constraints" and "objective" come from the rows of the
  * core's tables (bike_search_constraints, bike_search_objectives). */
 #define MAX_ROW_KEYS 32
@@ -391,6 +392,48 @@ static int parse_optimizer(const bike_io_strict *s, const cJSON *sec,
     return st;
 }
 
+/* "loads": {"box": [a, b, h], "front_box": [a, b, h]}: the sides [m]
+ * along x, y, z of the boxes of the loads load_mass and front_load_mass
+ * add, each > 0 and at most BIKE_IO_SEARCH_MAX_BOX. */
+static int parse_loads(const bike_io_strict *s, const cJSON *sec,
+                       bike_search_config *c)
+{
+    static const char *const KEYS[] = {"box", "front_box", NULL};
+    size_t k;
+    int st = bike_io_strict_keys(s, sec, KEYS,
+                                 "\"loads\" has \"box\" and \"front_box\" "
+                                 "([a, b, h]: the sides of a load's box along "
+                                 "x, y, z, m)");
+
+    for (k = 0; (st == BIKE_OK) && (k < 2); k++) {
+        const cJSON *it = cJSON_GetObjectItemCaseSensitive(sec, KEYS[k]);
+        const cJSON *e;
+        size_t i = 0;
+        if (it == NULL) {
+            continue;
+        }
+        if (!cJSON_IsArray(it) || (cJSON_GetArraySize(it) != 3)) {
+            return bike_io_strict_fail(s, it,
+                                       "must be [a, b, h]: the box's three "
+                                       "sides along x, y, z [m]");
+        }
+        cJSON_ArrayForEach(e, it)
+        {
+            double v = 0.0;
+            st = bike_io_strict_number(s, e, 0.0, BIKE_IO_SEARCH_MAX_BOX, "m",
+                                       &v);
+            if ((st == BIKE_OK) && !(v > 0.0)) {
+                st = bike_io_strict_fail(s, e, "a side must be > 0 m");
+            }
+            if (st != BIKE_OK) {
+                return st;
+            }
+            c->load_box[k][i++] = v;
+        }
+    }
+    return st;
+}
+
 /* "variables": {"NAME": [lower, upper], ...}. */
 static int parse_variables(const bike_io_strict *s, const cJSON *sec,
                            bike_search_config *c)
@@ -516,6 +559,9 @@ static int parse_search(const char *text, size_t len, const char *path,
                                    "...)"));
     }
     TRY(parse_variables(&s, sec, c));
+    if ((sec = ITEM(root, "loads")) != NULL) {
+        TRY(parse_loads(&s, sec, c));
+    }
     if (f->name[0] == '\0') {
         bike_io_default_name(path, f->name, sizeof(f->name));
     }

@@ -438,6 +438,62 @@ static void result(bike_doc *d, const bike_winner *w)
     angle_cell(t, c->p.lambda);
 }
 
+/* What the load and rider variables place: each load's box, the rider
+ * scaled. */
+static void held_bodies(bike_doc *d, const bike_winner *w)
+{
+    static const char *const WHERE[2] = {"rear frame", "front frame"};
+    static const char *const KEY[2] = {"loads.box", "loads.front_box"};
+    const bike_search_config *c = &w->sf->cfg;
+    bike_quant_rider q;
+    double box[3], sm, sh;
+    int k;
+
+    for (k = 0; k < 2; k++) {
+        if (bike_search_load_box(c, k, box)) {
+            bike_doc_inline *p = bike_doc_para(d);
+            bike_doc_printf(p,
+                            "The load added to the %s is a uniform box of "
+                            "%.3g x %.3g x %.3g m (along x, y, z; ",
+                            WHERE[k], box[0], box[1], box[2]);
+            if (c->load_box[k][0] > 0.0) {
+                bike_doc_code(p, "%s", KEY[k]);
+            } else {
+                bike_doc_printf(p, "the default: ");
+                bike_doc_code(p, "%s", KEY[k]);
+                bike_doc_printf(p, " gives another");
+            }
+            bike_doc_printf(p, "), joined to it by the parallel-axis "
+                               "theorem.");
+        }
+    }
+    if (!c->rider.has) {
+        return;
+    }
+    bike_search_rider_at(c, w->r->top[0].x, &q, &sm, &sh);
+    if ((sm != 1.0) || (sh != 1.0) || (q.m != c->rider.m)) {
+        bike_doc_inline *p = bike_doc_para(d);
+        bike_doc_printf(p,
+                        "The rider the rear frame holds (%s, %.4g kg) is "
+                        "taken out of it and put back scaled: the winner's "
+                        "rider weighs %.4g kg",
+                        (w->sf->base.rider.name[0] != '\0')
+                            ? w->sf->base.rider.name
+                            : "unnamed",
+                        c->rider.m, q.m);
+        if (c->rider.has_height) {
+            bike_doc_printf(p, " and is %.4g m from the ankles to the top "
+                               "of the head (the base's %.4g m; every "
+                               "length scaled by %.4g about the bottom "
+                               "bracket)",
+                            q.height, c->rider.height, sh);
+        }
+        bike_doc_printf(p, ", its posture the base's; best.json's ");
+        bike_doc_code(p, "rider");
+        bike_doc_printf(p, " is that rider.");
+    }
+}
+
 static void variables(bike_doc *d, const bike_winner *w)
 {
     const bike_search_config *c = &w->sf->cfg;
@@ -466,6 +522,7 @@ static void variables(bike_doc *d, const bike_winner *w)
             bike_doc_cellf(t, "no");
         }
     }
+    held_bodies(d, w);
     p = NULL;
     for (i = 0; i < c->nvars; i++) {
         if ((w->base_x[i] < c->var[i].lo) || (w->base_x[i] > c->var[i].hi)) {

@@ -29,6 +29,30 @@ static bike_json *variables_json(const bike_winner *w)
     return o;
 }
 
+/* "loads": the box of each load the config varies ({"box": [a, b, h],
+ * "front_box": ...} [m]), when one is varied. */
+static void loads_json(bike_json *o, const bike_search_config *c)
+{
+    static const char *const KEY[2] = {"box", "front_box"};
+    bike_json *l = NULL;
+    double box[3];
+    int k;
+    size_t i;
+
+    for (k = 0; k < 2; k++) {
+        if (bike_search_load_box(c, k, box)) {
+            bike_json *a = bike_json_array();
+            for (i = 0; i < 3; i++) {
+                bike_json_push(a, bike_json_num(box[i]));
+            }
+            if (l == NULL) {
+                l = bike_json_put(o, "loads", bike_json_object());
+            }
+            bike_json_put(l, KEY[k], a);
+        }
+    }
+}
+
 /* A row's parameter as a config writes it: a number or [lower, upper]. */
 static bike_json *param_json(const bike_search_param *p, const double v[2])
 {
@@ -348,6 +372,7 @@ bike_json *bike_report_search_json(const bike_winner *w, const char *outdir)
     bike_json_put(o, "base_stable_intervals",
                   bike_json_intervals(&w->base_set, 0));
     bike_json_put(o, "variables", variables_json(w));
+    loads_json(o, &w->sf->cfg);
     bike_json_put(o, "top", top_json(w));
     bike_json_put(o, "start_results", starts_json(w->r));
     bike_json_put(o, "verification", verification_json(w));

@@ -62,6 +62,9 @@ static const key_words SEARCH_KEYS[] = {
                   "stages, the budget and the seed"},
     {"verify", "{\"sim_speeds\", \"gains\", \"nonlinear\"}: the checks "
                "of the winner (default: a plan that fits the design)"},
+    {"loads", "{\"box\": [a, b, h], \"front_box\": [a, b, h]}: the sides "
+              "[m] along x, y, z of the boxes load_mass and "
+              "front_load_mass add (default 0.3 x 0.3 x 0.2 m; optional)"},
     {"scorer.method", "\"exact\": the stable set by Routh-Hurwitz "
                       "(default), or \"sweep\": sampled speeds and "
                       "bisection"},

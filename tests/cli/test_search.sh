@@ -457,4 +457,33 @@ assert d['mH'] == 4 and d['xH'] == 0.9 and d['IHxx'] == 0.05892, d
 " && ok "an added load: the winner's B is the benchmark's with the box" ||
     not_ok "an added load: the winner's B is the benchmark's with the box" \
         "$(head -c 600 "$TMP/load/best.json")"
+# The load's box from the config ("loads": {"box": [a, b, h]}): the same
+# search with a 0.6 x 0.4 x 0.5 m crate; the winner's inertias follow that
+# box, the report and summary.json say it; a box that is not three sides
+# > 0, or one for a load that is not varied, is bad input.
+sed 's/"verify"/"loads": {"box": [0.6, 0.4, 0.5]}, "verify"/' "$TMP/s/load.json" > "$TMP/s/crate.json"
+expect_exit "a crate: search succeeds" 0 "$BIKE" search \
+    "$TMP/s/crate.json" --out "$TMP/crate" --quiet
+python3 -c "
+import json; d = json.load(open('$TMP/crate/best.json'))
+s = json.load(open('$TMP/crate/summary.json'))
+m = s['variables']['load_mass']['value']; x = s['variables']['load_x']['value']
+M = 85 + m; xc = (85 * 0.3 + m * x) / M
+want = {'IBxx': 9.2 + m * (0.16 + 0.25) / 12,
+        'IByy': 11 + 85 * (0.3 - xc) ** 2 + m * (0.36 + 0.25) / 12 + m * (x - xc) ** 2,
+        'IBzz': 2.8 + 85 * (0.3 - xc) ** 2 + m * (0.36 + 0.16) / 12 + m * (x - xc) ** 2}
+for k, v in want.items():
+    assert abs(d[k] - v) <= 1e-13 * abs(v), (k, d[k], v)
+assert s['loads'] == {'box': [0.6, 0.4, 0.5]}, s.get('loads')
+" && ok "a crate: the winner's B has the crate's inertia" ||
+    not_ok "a crate: the winner's B has the crate's inertia" "$(head -c 600 "$TMP/crate/best.json")"
+grep -qF "uniform box of 0.6 x 0.4 x 0.5 m" "$TMP/crate/report.md" && ok "a crate: the report says its box" ||
+    not_ok "a crate: the report says its box" "$(grep -n box "$TMP/crate/report.md")"
+grep -qF 'uniform box of 0.3 x 0.3 x 0.2 m (along x, y, z; the default' "$TMP/load/report.md" &&
+    ok "an added load: the report says the default box" ||
+    not_ok "an added load: the report says the default box" "$(grep -n box "$TMP/load/report.md")"
+bad box2 loads.box '{"base": "../benchmark.json", "variables": {"load_mass": [0, 10]}, "loads": {"box": [0.3, 0.3]}}'
+bad box0 'loads.box[2]' '{"base": "../benchmark.json", "variables": {"load_mass": [0, 10]}, "loads": {"box": [0.3, 0.3, 0]}}'
+bad boxunused loads.front_box '{"base": "../benchmark.json", "variables": {"load_mass": [0, 10]}, "loads": {"front_box": [0.3, 0.3, 0.3]}}'
+bad boxkey loads.size '{"base": "../benchmark.json", "variables": {"load_mass": [0, 10]}, "loads": {"size": [0.3, 0.3, 0.3]}}'
 finish
