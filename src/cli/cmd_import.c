@@ -16,7 +16,8 @@
 
 static const char USAGE[] =
     "bikedesign import FILE [-o OUT.json] [--name N] [--source S]\n"
-    "                        [--allow-unphysical] [--allow-spread] [--json]\n"
+    "                        [--description D] [--allow-unphysical]\n"
+    "                        [--allow-spread] [--json]\n"
     "       bikedesign import BIKE_MEASURED.txt --rider MEAS.txt "
     "--rider-config CFG.txt\n"
     "                        [--rider-rule exact|package] [--rider-name N] "
@@ -72,9 +73,10 @@ static const char EPILOGUE[] =
  * NUL). */
 #define NAME_MAX_LEN (sizeof(((bike_design *)0)->name) - 1)
 #define SOURCE_MAX_LEN (sizeof(((bike_design *)0)->source) - 1)
+#define DESCRIPTION_MAX_LEN (sizeof(((bike_design *)0)->description) - 1)
 
 typedef struct import_args {
-    const char *path, *outpath, *name, *source;
+    const char *path, *outpath, *name, *source, *description;
     const char *rider, *rider_config, *rider_name;
     int json, allow_unphysical, allow_spread, force;
     int rider_rule, rider_rule_given; /* bike_yeadon_rule */
@@ -103,6 +105,11 @@ static int parse_source(const char *s, void *target)
     return parse_text(s, SOURCE_MAX_LEN, target);
 }
 
+static int parse_description(const char *s, void *target)
+{
+    return parse_text(s, DESCRIPTION_MAX_LEN, target);
+}
+
 static int parse_rule(const char *s, void *target)
 {
     if (strcmp(s, "exact") == 0) {
@@ -123,7 +130,7 @@ static int parse_rider_name(const char *s, void *target)
 
 static int parse(int argc, char **argv, import_args *a)
 {
-    char rule[64], srule[64];
+    char rule[64], srule[64], drule[64];
     const bike_opt opts[] = {
         {.name = "-o", .alias = "--out", .kind = BIKE_OPT_STRING,
          .arg = "OUT.json", .show = "stdout", .target = &a->outpath,
@@ -138,6 +145,10 @@ static int parse(int argc, char **argv, import_args *a)
          .show = "the file's name",
          .help = "the design's \"source\"", .target = &a->source,
          .parse = parse_source, .rule = srule},
+        {.name = "--description", .kind = BIKE_OPT_CALL, .arg = "D",
+         .show = "none", .target = &a->description,
+         .help = "the design's \"description\": what the bicycle is",
+         .parse = parse_description, .rule = drule},
         {.name = "--allow-unphysical", .kind = BIKE_OPT_FLAG,
          .help = "accept a triangle-inequality violation beyond the "
                  "tolerance (the design records \"allow_unphysical\")",
@@ -181,6 +192,9 @@ static int parse(int argc, char **argv, import_args *a)
                    "needs a name of 1 to %zu bytes of UTF-8", NAME_MAX_LEN);
     (void)snprintf(srule, sizeof(srule),
                    "needs a text of 1 to %zu bytes of UTF-8", SOURCE_MAX_LEN);
+    (void)snprintf(drule, sizeof(drule),
+                   "needs a text of 1 to %zu bytes of UTF-8",
+                   DESCRIPTION_MAX_LEN);
     return bike_cli_parse(&spec, argc, argv);
 }
 
@@ -234,6 +248,10 @@ static void fill_design(const bike_io_bp_result *r, const import_args *a,
                        (r->kind == BIKE_IO_BP_RAW) ? "raw measurement"
                                                    : "benchmark parameter",
                        base);
+    }
+    if (a->description != NULL) {
+        (void)snprintf(d->description, sizeof(d->description), "%s",
+                       a->description);
     }
     d->measured = 1;
     d->has_uncertainty = (r->n_uncertain > 0);
@@ -405,7 +423,7 @@ static int write_out(const import_args *a, const bike_io_bp_result *r,
 
 int bike_cmd_import(int argc, char **argv)
 {
-    import_args a = {NULL, NULL, NULL, NULL, NULL, NULL, NULL,
+    import_args a = {NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL,
                      0,    0,    0,    0,    BIKE_YEADON_EXACT, 0};
     bike_io_rider *rr = NULL;
     bike_design *d = NULL;

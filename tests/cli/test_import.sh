@@ -120,6 +120,22 @@ cp "$DATA/benchmark_bp.txt" "$TMP/$bad.txt"
 expect_exit file_name_not_utf8 0 "$BIKE" import "$TMP/$bad.txt" -o "$TMP/u.json" --json
 python3 -c "import json; d = json.load(open('$TMP/u.json')); assert d['name'] == 'x\ufffdy', d['name']; s = json.load(open('$TMP/out')); assert s['name'] == 'x\ufffdy'" \
     && ok file_name_not_utf8_json || not_ok file_name_not_utf8_json "$(head -3 "$TMP/u.json")"
+# --description: the design's "description" (what the bicycle is), as
+# given, escaped as JSON; 1 to 511 bytes of UTF-8 (bike_design holds 512
+# with the NUL), else refused naming the option, nothing written.
+expect_exit description_ok 0 "$BIKE" import "$DATA/benchmark_bp.txt" --description 'The "benchmark", a bicycle \ of 2007' -o "$TMP/desc.json"
+python3 -c "import json; assert json.load(open('$TMP/desc.json'))['description'] == 'The \"benchmark\", a bicycle \\\\ of 2007'" \
+    && ok description_kept || not_ok description_kept "$(head -3 "$TMP/desc.json")"
+expect_exit description_reads 0 "$BIKE" eig "$TMP/desc.json" --json
+long=$(python3 -c "print('d' * 511)")
+expect_exit description_511 0 "$BIKE" import "$DATA/benchmark_bp.txt" --description "$long" -o "$TMP/d511.json"
+for bad in "d$long" "" "$(printf 'a\377b')"; do
+    rm -f "$TMP/dbad.json"
+    expect_exit "description_bad_${#bad}" 2 "$BIKE" import "$DATA/benchmark_bp.txt" --description "$bad" -o "$TMP/dbad.json"
+    expect_err "description_bad_${#bad}_msg" "--description"
+    expect_err "description_bad_${#bad}_rule" "needs a text of 1 to 511 bytes of UTF-8"
+    [ ! -e "$TMP/dbad.json" ] && ok "description_bad_${#bad}_nothing" || not_ok "description_bad_${#bad}_nothing" "written"
+done
 expect_exit name_utf8_ok 0 "$BIKE" import "$DATA/benchmark_bp.txt" --name 'Résumé 自転車' -o "$TMP/r.json"
 python3 -c "import json; assert json.load(open('$TMP/r.json'))['name'] == 'Résumé 自転車'" \
     && ok name_utf8_kept || not_ok name_utf8_kept "$(head -3 "$TMP/r.json")"

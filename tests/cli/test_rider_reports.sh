@@ -161,6 +161,24 @@ expect_exit lean_control 2 "$BIKE" eig "$D/measured/gyro.json" --model rider-lea
     --control roll-rate:1
 expect_exit lean_bad_model 2 "$BIKE" eig "$D/measured/gyro.json" --model lean
 
+# Each measured design's description says first what the bicycle is (the
+# table of riders.sh, from the package's files and the works that measured
+# them), then, for the 12 with correlations, how they were computed.
+python3 - "$D/measured" <<'END' && ok measured_descriptions || not_ok measured_descriptions "see above"
+import glob, json, os, sys
+designs = sorted(glob.glob(os.path.join(sys.argv[1], "*.json")))
+assert len(designs) == 13, designs
+for f in designs:
+    d = json.load(open(f))
+    text = d.get("description", "")
+    what, _, corr = text.partition(". The correlations of the parameters")
+    assert what and not text.startswith("The correlations"), (f, text)
+    assert ("correlation" in d) == bool(corr), (f, text)
+    assert not text.endswith("."), (f, text)
+assert json.load(open(os.path.join(sys.argv[1], "browser.json")))[
+    "description"].startswith("Batavus Browser, a Dutch city bicycle")
+END
+
 # designs/measured/riders.sh writes the designs as they are (run again
 # on them: it replaces the rider and fit they have).
 mkdir -p "$TMP/repo/designs/measured" "$TMP/repo/tests/data/bp"
