@@ -620,10 +620,39 @@ static int parse_bound(const bike_io_strict *s, const cJSON *obj,
     return st;
 }
 
+/* obj's "search": the path of a search config, resolved against the
+ * study config's folder into path and loaded into sf; a missing key's
+ * message ends "(path of a search " what. */
+static int load_search_key(const bike_io_strict *s, const cJSON *obj,
+                           const char *what, char *path, size_t cap,
+                           bike_search_file *sf)
+{
+    char rel[512] = "";
+    const cJSON *it = item(obj, "search");
+    bike_err e2;
+    int st;
+
+    if (it == NULL) {
+        return bike_io_strict_missing(s, obj, "search",
+                                      "missing key (path of a search %s",
+                                      what);
+    }
+    st = bike_io_strict_string(s, it, rel, sizeof(rel));
+    if (st != BIKE_OK) {
+        return st;
+    }
+    if (bike_io_resolve(s->path, rel, path, cap) != 0) {
+        return bike_io_strict_fail(s, it, "path too long");
+    }
+    if (bike_io_load_search(path, sf, &e2) != BIKE_OK) {
+        return bike_io_strict_fail(s, it, "%s", e2.msg);
+    }
+    return BIKE_OK;
+}
+
 static int parse_front(const bike_io_strict *s, const cJSON *obj,
                        const bike_study_file *f, bike_study_front *fr)
 {
-    char rel[512] = "";
     const cJSON *it, *range;
     bike_search_config *cfg = NULL;
     bike_err e2;
@@ -633,22 +662,10 @@ static int parse_front(const bike_io_strict *s, const cJSON *obj,
     if (st != BIKE_OK) {
         return st;
     }
-    it = item(obj, "search");
-    if (it == NULL) {
-        return bike_io_strict_missing(s, obj, "search",
-                                      "missing key (path of a search "
-                                      "config)");
-    }
-    st = bike_io_strict_string(s, it, rel, sizeof(rel));
+    st = load_search_key(s, obj, "config)", fr->search_path,
+                         sizeof(fr->search_path), &fr->search);
     if (st != BIKE_OK) {
         return st;
-    }
-    if (bike_io_resolve(s->path, rel, fr->search_path,
-                        sizeof(fr->search_path)) != 0) {
-        return bike_io_strict_fail(s, it, "path too long");
-    }
-    if (bike_io_load_search(fr->search_path, &fr->search, &e2) != BIKE_OK) {
-        return bike_io_strict_fail(s, it, "%s", e2.msg);
     }
     if (f->has_seed) {
         fr->search.cfg.seed = f->seed;
@@ -734,32 +751,20 @@ static int parse_front(const bike_io_strict *s, const cJSON *obj,
 static int parse_atlas(const bike_io_strict *s, const cJSON *obj,
                        bike_study_atlas *a)
 {
-    char rel[512] = "";
     const cJSON *it;
-    bike_err e2;
     int st = bike_io_strict_keys(s, obj, ATLAS_KEYS, NULL);
 
     if (st != BIKE_OK) {
         return st;
     }
-    it = item(obj, "search");
-    if (it == NULL) {
-        return bike_io_strict_missing(s, obj, "search",
-                                      "missing key (path of a search "
-                                      "config: its variables and bounds "
-                                      "are the atlas's box)");
-    }
-    st = bike_io_strict_string(s, it, rel, sizeof(rel));
+    st = load_search_key(s, obj,
+                         "config: its variables and bounds are the atlas's "
+                         "box)",
+                         a->search_path, sizeof(a->search_path), &a->search);
     if (st != BIKE_OK) {
         return st;
     }
-    if (bike_io_resolve(s->path, rel, a->search_path,
-                        sizeof(a->search_path)) != 0) {
-        return bike_io_strict_fail(s, it, "path too long");
-    }
-    if (bike_io_load_search(a->search_path, &a->search, &e2) != BIKE_OK) {
-        return bike_io_strict_fail(s, it, "%s", e2.msg);
-    }
+    it = item(obj, "search");
     if (a->search.cfg.nvars > BIKE_NUM_HALTON_MAX_DIM) {
         return bike_io_strict_fail(s, it,
                                    "%zu variables: an atlas's Halton "
@@ -792,7 +797,11 @@ static int parse_atlas(const bike_io_strict *s, const cJSON *obj,
                                   &a->var_bins);
     }
     if (st == BIKE_OK) {
-        (void)snprintf(a->name, sizeof(a->name), "%.48s", a->search.name);
+        /* (Through a copy: gcc 12's -Wrestrict takes the search's name,
+         * in the same struct, for the destination.) */
+        char base[sizeof(a->name)];
+        (void)snprintf(base, sizeof(base), "%.48s", a->search.name);
+        (void)snprintf(a->name, sizeof(a->name), "%s", base);
         st = bike_io_strict_name(s, item(obj, "name"), a->name,
                                  sizeof(a->name));
     }
