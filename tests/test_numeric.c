@@ -639,7 +639,9 @@ static void test_poly_sign_changes(void **state)
     assert_true(bike_num_poly_sign_changes(c, 6, 0.0, 4.5) >= 4);
     assert_int_equal(bike_num_poly_sign_changes(c, 6, 0.0, 4.5) % 2, 0);
     assert_int_equal(bike_num_poly_sign_changes(c, 6, 2.2, 2.6), 1);
-    assert_close(bike_num_poly_root_between(c, 6, 2.2, 2.6), 2.385, 1e-15,
+    /* the evaluated sextic changes sign 4 to 7 ulps above 2.385 (its
+     * rounded coefficients and the rounding of the sums): one of them */
+    assert_close(bike_num_poly_root_between(c, 6, 2.2, 2.6), 2.385, 2e-15,
                  0.0);
     assert_int_equal(bike_num_poly_sign_changes(c, 6, 5.5, 9.0), 0);
     assert_int_equal(bike_num_poly_sign_changes(c, 6, 4.0, 4.5), -1);
@@ -676,13 +678,18 @@ static void test_poly_sign_changes(void **state)
             double fx = bike_num_poly_eval(c, deg, x);
             double fl = bike_num_poly_eval(c, deg, nextafter(x, -HUGE_VAL));
             double fh = bike_num_poly_eval(c, deg, nextafter(x, HUGE_VAL));
-            /* p changes sign next to x (or is 0 there), near the root
-             * bike_num_poly_roots finds; where evaluation noise leaves
-             * several sign changes they may pick different ones */
+            /* p changes sign next to x (or is 0 there), x the end of
+             * smaller |p| of the two adjacent doubles (the lower on a
+             * tie), near the root bike_num_poly_roots finds; where
+             * evaluation noise leaves several sign changes they may pick
+             * different ones */
             assert_int_equal(n, 1);
             assert_true((x > a) && (x < b));
-            assert_true((fx == 0.0) || ((fx < 0.0) != (fl < 0.0)) ||
-                        ((fx < 0.0) != (fh < 0.0)));
+            assert_true((fx == 0.0) ||
+                        (((fx < 0.0) != (fh < 0.0)) &&
+                         (fabs(fx) <= fabs(fh))) ||
+                        (((fx < 0.0) != (fl < 0.0)) &&
+                         (fabs(fx) < fabs(fl))));
             assert_close(x, r[0], 1e-9, 1e-9);
             same += (memcmp(&x, &r[0], sizeof(x)) == 0);
             one++;

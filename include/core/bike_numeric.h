@@ -260,9 +260,11 @@ int bike_num_poly_sign_changes(const double *c, size_t deg, double a,
 /* The root of p in (lo, hi) when it holds exactly one and p(lo), p(hi)
  * are nonzero of opposite signs (bike_num_poly_sign_changes 1), found as
  * bike_num_poly_roots finds each (Newton in the bracket, then bisected to
- * adjacent doubles, the end of smaller |p|).  Where rounding leaves p
- * several sign changes within a few ulps of the root the two may report
- * different ones of them. */
+ * adjacent doubles, the end of smaller |p|), Newton started at the
+ * regula falsi point of the bracket rather than its midpoint (the margin
+ * set's roots lie near an end of their plain interval).  Where rounding
+ * leaves p several sign changes within a few ulps of the root the two may
+ * report different ones of them. */
 double bike_num_poly_root_between(const double *c, size_t deg, double lo,
                                   double hi);
 

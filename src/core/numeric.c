@@ -455,16 +455,38 @@ const char *bike_num_rate_method(void)
 /* ---- real roots of a polynomial ----------------------------------------- */
 
 /* Bisection side of a sign change of p: p(x) < 0; an exact zero is the
- * root. */
+ * root.  Each evaluation is kept as the last one on its side (x[1], f[1]:
+ * p < 0; x[0], f[0]: p > 0): a bracket's end is the last point evaluated
+ * on its side, so the final comparison of |p| at the two ends reads them
+ * there instead of evaluating p again. */
 typedef struct poly_ref {
     const double *c;
     size_t deg;
+    double x[2], f[2]; /* the last point on each side and p there */
 } poly_ref;
+
+/* p(x), kept as the last point on its side. */
+static double poly_at(poly_ref *p, double x)
+{
+    double f = bike_num_poly_eval(p->c, p->deg, x);
+    int s = (f < 0.0);
+
+    p->x[s] = x;
+    p->f[s] = f;
+    return f;
+}
+
+/* p at an end of the bracket, on side s: the kept value when the end is
+ * the last point evaluated there (the same Horner sum, so the same bits),
+ * else evaluated. */
+static double poly_end(const poly_ref *p, double x, int s)
+{
+    return (p->x[s] == x) ? p->f[s] : bike_num_poly_eval(p->c, p->deg, x);
+}
 
 static int poly_side(double x, void *ctx, int *side)
 {
-    const poly_ref *p = ctx;
-    double f = bike_num_poly_eval(p->c, p->deg, x);
+    double f = poly_at(ctx, x);
 
     *side = (f < 0.0);
     return (f == 0.0) ? BIKE_NUM_FOUND : BIKE_OK;
@@ -493,19 +515,22 @@ static void poly_eval2(const double *c, size_t deg, double x, double *f,
 }
 
 /* The root of p in the bracket [lo, hi] (flo = p(lo), p(hi) of the other
- * sign, p monotone on it).  Newton's method safeguarded by the bracket
- * (each iterate's sign moves one end, a step outside is a bisection;
- * Press et al., Numerical Recipes, 2nd ed., Sec. 9.4, rtsafe) brings the
- * bracket close; then the root is bracketed by the nearest doubles of the
- * Newton point that change sign, and bisected (bike_num_bisect) to
- * adjacent doubles; the end of smaller |p|. */
+ * sign, p monotone on it, or holding one root), from x in it.  Newton's
+ * method safeguarded by the bracket (each iterate's sign moves one end, a
+ * step outside is a bisection; Press et al., Numerical Recipes, 2nd ed.,
+ * Sec. 9.4, rtsafe) brings the bracket close, and ends after a step
+ * below ROOT_NEWTON_STEP or one that leaves the iterate where it is (once
+ * counted as a step outside, a bisection, and repeated to the last of
+ * ROOT_NEWTON_MAX iterations); then the root is bracketed by the nearest
+ * doubles of the Newton point that change sign, and bisected
+ * (bike_num_bisect) to adjacent doubles; the end of smaller |p|. */
 static double poly_root(const double *c, size_t deg, double lo, double hi,
-                        double flo)
+                        double flo, double x)
 {
     static const bike_num_tol LAST_BIT = {0.0, 0.0, 0};
-    poly_ref p = {c, deg};
+    poly_ref p = {c, deg, {(double)NAN, (double)NAN}, {0.0, 0.0}};
     int slo = (flo < 0.0);
-    double x = bike_num_mid(lo, hi), f, df, fhi, h;
+    double f, df, fhi, h;
     int it;
 
     for (it = 0; it < ROOT_NEWTON_MAX; it++) {
@@ -514,12 +539,15 @@ static double poly_root(const double *c, size_t deg, double lo, double hi,
         if (f == 0.0) {
             return x;
         }
+        xn = x - f / df;
+        if (xn == x) {
+            break; /* x stays inside the bracket */
+        }
         if ((f < 0.0) == slo) {
             lo = x;
         } else {
             hi = x;
         }
-        xn = x - f / df;
         if (!(xn > lo) || !(xn < hi)) {
             xn = bike_num_mid(lo, hi);
         } else if (!(fabs(xn - x) > ROOT_NEWTON_STEP * fabs(x))) {
@@ -533,7 +561,7 @@ static double poly_root(const double *c, size_t deg, double lo, double hi,
     }
     /* Doubling steps from x towards each end until the sign changes. */
     if ((x > lo) && (x < hi)) {
-        f = bike_num_poly_eval(c, deg, x);
+        f = poly_at(&p, x);
         if (f == 0.0) {
             return x;
         }
@@ -541,7 +569,7 @@ static double poly_root(const double *c, size_t deg, double lo, double hi,
         if ((f < 0.0) == slo) {
             lo = x;
             for (it = 0; (it < 8) && (x + h < hi); it++, h *= 4.0) {
-                double g = bike_num_poly_eval(c, deg, x + h);
+                double g = poly_at(&p, x + h);
                 if ((g < 0.0) != slo) {
                     hi = x + h;
                     break;
@@ -551,7 +579,7 @@ static double poly_root(const double *c, size_t deg, double lo, double hi,
         } else {
             hi = x;
             for (it = 0; (it < 8) && (x - h > lo); it++, h *= 4.0) {
-                double g = bike_num_poly_eval(c, deg, x - h);
+                double g = poly_at(&p, x - h);
                 if ((g < 0.0) == slo) {
                     lo = x - h;
                     break;
@@ -564,8 +592,8 @@ static double poly_root(const double *c, size_t deg, double lo, double hi,
         BIKE_NUM_FOUND) {
         return lo;
     }
-    flo = bike_num_poly_eval(c, deg, lo);
-    fhi = bike_num_poly_eval(c, deg, hi);
+    flo = poly_end(&p, lo, slo);
+    fhi = poly_end(&p, hi, !slo);
     return (fabs(flo) <= fabs(fhi)) ? lo : hi;
 }
 
@@ -647,7 +675,7 @@ static size_t poly_roots_split(const double *c, size_t deg, double a,
         if (fa == 0.0) {
             roots[n++] = a;
         } else if ((fb != 0.0) && ((fa < 0.0) != (fb < 0.0))) {
-            roots[n++] = poly_root(c, deg, a, b, fa);
+            roots[n++] = poly_root(c, deg, a, b, fa, bike_num_mid(a, b));
         }
         return n;
     }
@@ -744,7 +772,8 @@ static size_t poly_roots_deriv(const double *c, size_t deg, double a,
         }
         if ((j + 1 < np) && (fp[j] != 0.0) && (fp[j + 1] != 0.0) &&
             ((fp[j] < 0.0) != (fp[j + 1] < 0.0))) {
-            roots[n++] = poly_root(c, deg, pts[j], pts[j + 1], fp[j]);
+            roots[n++] = poly_root(c, deg, pts[j], pts[j + 1], fp[j],
+                                   bike_num_mid(pts[j], pts[j + 1]));
         }
     }
     return n;
@@ -943,8 +972,14 @@ double bike_num_poly_root_between(const double *c, size_t deg, double lo,
                                   double hi)
 {
     size_t n = (deg > BIKE_NUM_POLY_MAXDEG) ? 0 : true_deg(c, deg);
+    double flo = bike_num_poly_eval(c, n, lo);
+    double fhi = bike_num_poly_eval(c, n, hi);
+    double x = lo + (hi - lo) * (flo / (flo - fhi)); /* regula falsi */
 
-    return poly_root(c, n, lo, hi, bike_num_poly_eval(c, n, lo));
+    if (!(x > lo) || !(x < hi)) {
+        x = bike_num_mid(lo, hi);
+    }
+    return poly_root(c, n, lo, hi, flo, x);
 }
 
 /* ---- the Halton sequence ------------------------------------------------ */
