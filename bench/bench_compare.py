@@ -3,8 +3,9 @@
     python3 bench/bench_compare.py PREVIOUS.txt NEW.txt
 
 Pairs the lines of two bench.txt files by their words (a line with its
-numbers taken out is its label: "eigenvalues of one 4x4 A(v),
-LAPACKE_dgeev: # /s (# us each)"), and compares the first time of each
+numbers, its spacing and a target's verdict -- met, MISSED -- taken out is
+its label: "eigenvalues of one 4x4 A(v), LAPACKE_dgeev: # /s (# us
+each)"; lines alike but for their numbers by their order), and compares the first time of each
 pair (a number followed by ns, us, ms or s).  Prints one line for every
 figure more than SLOWER times the previous one, one for every figure the
 previous file lacks or the new one dropped, and a summary; the load
@@ -18,6 +19,8 @@ import sys
 SLOWER = 1.25
 UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 NUM = re.compile(r"[-+]?\d[\d,]*\.?\d*(?:e[-+]?\d+)?")
+# A target's verdict changes with the figure, not the label.
+VERDICT = re.compile(r"\b(?:not met|met|MISSED|missed)\b")
 TIME = re.compile(r"([-+]?\d[\d,]*\.?\d*(?:e[-+]?\d+)?) ?(ns|us|ms|s)\b")
 
 
@@ -34,9 +37,14 @@ def figures(path):
             m = TIME.search(line)
             if m is None:
                 continue
-            label = heading + " | " + NUM.sub("#", line).strip()
-            if label in out:
-                continue
+            label = heading + " | " + " ".join(
+                VERDICT.sub("", NUM.sub("#", line)).split())
+            # Lines that read alike but for their numbers ("order  4:",
+            # "order  5:", ...) are told apart by their place.
+            k, base = 1, label
+            while label in out:
+                k += 1
+                label = "%s (%d)" % (base, k)
             out[label] = (float(m.group(1).replace(",", "")) *
                           UNIT[m.group(2)], " ".join(line.split()))
     return out
