@@ -52,6 +52,12 @@ HARNESSES += serve
 SEEDS_serve := $(wildcard fuzz/serve/*.req)
 endif
 endif
+ifneq ($(wildcard src/cli/serve_head.c),)
+ifneq ($(wildcard fuzz/fuzz_head.c),)
+HARNESSES += head
+SEEDS_head := $(wildcard fuzz/head/*.http)
+endif
+endif
 BINS := $(patsubst %,$(FB)/fuzz_%,$(HARNESSES))
 
 .PHONY: run build FORCE $(patsubst %,run-%,$(HARNESSES))

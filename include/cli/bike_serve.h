@@ -171,6 +171,53 @@ void bike_serve_queue_stop(bike_serve_queue *q);
 /* Stops it (if not stopped) and frees it. */
 void bike_serve_queue_free(bike_serve_queue *q);
 
+/* The head of a connection's first request (request line and header
+ * fields), read by the server before libmicrohttpd reads it (serve.c
+ * peeks at it): libmicrohttpd 0.9.75 answers some requests itself, as
+ * HTML, and for a bad Content-Length or too many cookies with its header
+ * block sent twice; the server answers those with its JSON error instead
+ * (serve_head.c has the rules).  The limits are below those past which
+ * libmicrohttpd answers itself or closes the connection in its 64 kB of a
+ * connection's memory (about 64,900 bytes of head, 900 header fields or
+ * cookies, 1,000 query arguments), so that a head within them reaches
+ * the server's handler. */
+#define BIKE_SERVE_HEAD_MAX 32768u   /* bytes of the head, its blank line too */
+#define BIKE_SERVE_LINE_MAX 8192u    /* bytes of the request line */
+#define BIKE_SERVE_HEAD_FIELDS 100   /* header fields */
+#define BIKE_SERVE_HEAD_COOKIES 200  /* cookies of the Cookie headers */
+#define BIKE_SERVE_HEAD_ARGS 64      /* query arguments of the target */
+
+typedef enum bike_serve_head_verdict {
+    BIKE_SERVE_HEAD_MORE,   /* no blank line yet, nothing wrong so far */
+    BIKE_SERVE_HEAD_OK,     /* a whole head, for libmicrohttpd */
+    BIKE_SERVE_HEAD_REFUSE  /* answer status with msg, then close */
+} bike_serve_head_verdict;
+
+typedef struct bike_serve_head {
+    bike_serve_head_verdict verdict;
+    int status;      /* the answer's (400, 413, 414, 431, 505) or 0 */
+    size_t len;      /* OK: bytes of the head, its blank line too */
+    char msg[192];   /* REFUSE: why, "request: ..." */
+} bike_serve_head;
+
+/* The verdict on buf[0 .. n-1], the first bytes of a connection (any
+ * bytes; the head need not be complete): each complete line is checked as
+ * it comes, so a refusal of a prefix is also the verdict of anything that
+ * continues it, and MORE never comes after n reaches
+ * BIKE_SERVE_HEAD_MAX.  Refused (400): a Content-Length that is not
+ * decimal digits after optional spaces or tabs, or given twice; a header
+ * line without a colon, with a name that is not a token (a space before
+ * the colon), or folded (beginning with a space); more than
+ * BIKE_SERVE_HEAD_ARGS query arguments; a request line that is not
+ * METHOD TARGET HTTP/D.D.  413: a Content-Length over max_body.  414: a
+ * request line longer than BIKE_SERVE_LINE_MAX.  431: a head longer than
+ * BIKE_SERVE_HEAD_MAX, more than BIKE_SERVE_HEAD_FIELDS fields or
+ * BIKE_SERVE_HEAD_COOKIES cookies.  505: a version other than HTTP/1.x.
+ * Returns v->verdict. */
+bike_serve_head_verdict bike_serve_head_check(const char *buf, size_t n,
+                                              size_t max_body,
+                                              bike_serve_head *v);
+
 int bike_cmd_serve(int argc, char **argv);
 
 #endif

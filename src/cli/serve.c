@@ -1,9 +1,11 @@
 /* serve.c: `bikedesign serve`: options, the listening socket and the glue
  * between libmicrohttpd and bike_serve_handle (serve_api.c).
  *
- * libmicrohttpd (GNU, Debian's libmicrohttpd-dev) parses HTTP/1.1, runs a
- * small pool of threads and bounds each connection's memory (it answers
- * requests it cannot read itself: docs/page.md lists them); here a request
+ * libmicrohttpd (GNU, Debian's libmicrohttpd-dev) parses HTTP/1.1, runs
+ * its threads and bounds each connection's memory; the server accepts the
+ * connections itself and reads each one's first head before handing it
+ * over, answering with its JSON error what libmicrohttpd would answer
+ * itself as HTML (accept_loop; docs/page.md lists them); here a request
  * whose body has no one clear end is refused when its headers arrive,
  * each request's body is gathered (refused beyond BIKE_API_MAX_BODY: a 413
  * when Content-Length says so up front, the connection closed when a
@@ -12,7 +14,7 @@
  * keep the page to itself (Content-Security-Policy 'self', no framing,
  * nosniff).  The main thread waits for SIGINT or SIGTERM, then stops the
  * daemon and the search. */
-#define _POSIX_C_SOURCE 200809L
+#define _GNU_SOURCE /* accept4 */
 #include "bike_cli.h"
 #include "bike_cli_opt.h"
 #include "bike_io_api.h"
@@ -27,7 +29,9 @@
 #include <microhttpd.h>
 #include <netdb.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,8 +45,9 @@ static const char USAGE[] =
     "NAME[,...]]\n"
     "                        [--designs DIR] [--log] [--json]";
 
-/* Worker threads of the daemon, connections, idle timeout [s] and the
- * memory of one connection's headers [bytes]. */
+/* Daemons (of one thread each), connections in all (a daemon's share,
+ * and waiting for their heads), idle timeout [s] and the memory of one
+ * connection [bytes]. */
 #define SERVE_THREADS 4
 #define SERVE_MAX_CONNECTIONS 64
 #define SERVE_TIMEOUT 30
@@ -52,6 +57,17 @@ static const char CSP[] =
     "default-src 'self'; script-src 'self'; style-src 'self'; "
     "img-src 'self' data:; connect-src 'self'; frame-ancestors 'none'; "
     "base-uri 'none'; form-action 'none'";
+
+/* The headers of every answer besides its type and Cache-Control, those
+ * libmicrohttpd sends and those the server writes itself
+ * (write_refusal). */
+static const char *const HEADERS[][2] = {
+    {"X-Content-Type-Options", "nosniff"},
+    {"X-Frame-Options", "DENY"},
+    {"Referrer-Policy", "no-referrer"},
+    {"Content-Security-Policy", CSP},
+};
+#define NHEADERS (sizeof(HEADERS) / sizeof(HEADERS[0]))
 
 static const char ABOUT[] =
     "Serves the design page and its JSON API: edit a design in the "
@@ -307,6 +323,7 @@ static enum MHD_Result send_response(struct MHD_Connection *c,
 {
     struct MHD_Response *resp;
     enum MHD_Result ok;
+    size_t i;
 
     if (r->is_static) {
         resp = MHD_create_response_from_buffer(r->len, r->body,
@@ -324,10 +341,9 @@ static enum MHD_Result send_response(struct MHD_Connection *c,
     }
     (void)MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE,
                                   r->type);
-    (void)MHD_add_response_header(resp, "X-Content-Type-Options", "nosniff");
-    (void)MHD_add_response_header(resp, "X-Frame-Options", "DENY");
-    (void)MHD_add_response_header(resp, "Referrer-Policy", "no-referrer");
-    (void)MHD_add_response_header(resp, "Content-Security-Policy", CSP);
+    for (i = 0; i < NHEADERS; i++) {
+        (void)MHD_add_response_header(resp, HEADERS[i][0], HEADERS[i][1]);
+    }
     (void)MHD_add_response_header(resp, MHD_HTTP_HEADER_CACHE_CONTROL,
                                   api ? "no-store" : "no-cache");
     if (r->allow != NULL) {
@@ -732,7 +748,8 @@ static int listen_on(const char *host, unsigned port,
                               (rc != 0) ? gai_strerror(rc) : "none");
         return -1;
     }
-    fd = socket(ai->ai_family, ai->ai_socktype | SOCK_CLOEXEC,
+    fd = socket(ai->ai_family,
+                ai->ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK,
                 ai->ai_protocol);
     if (fd < 0) {
         bike_err_set(err, BIKE_EIO, "socket: %s", strerror(errno));
@@ -818,24 +835,331 @@ static int parse(int argc, char **argv, serve_args *a)
     return code;
 }
 
-/* The daemon on the listening socket fd (taken over).  poll(), not the
- * epoll libmicrohttpd picks by itself on Linux: its epoll is
- * edge-triggered, and libmicrohttpd 0.9.75 does not read a socket again
- * after a short read, so a client that sends headers and part of a body
- * and closes in one go leaves its end of file unseen (the connection in
- * CLOSE-WAIT until the idle timeout, 64 of them filled the connection
- * limit); poll() reports it. */
-static struct MHD_Daemon *start_daemon(int fd, int v6, serve_ctx *ctx)
+/* ---- the first head of a connection, read before libmicrohttpd's ----
+ * The server accepts each connection itself and peeks at the head of its
+ * first request (recv MSG_PEEK: the bytes stay for libmicrohttpd), so
+ * that what libmicrohttpd 0.9.75 would answer by itself as HTML (a bad
+ * Content-Length and too many cookies with its header block twice; too
+ * long a URI or head) is answered with the server's JSON error
+ * (bike_serve_head_check) and the connection closed; any other head goes
+ * to libmicrohttpd (MHD_add_connection) with its bytes unread.  One poll()
+ * loop on the main thread waits for every such connection at once, so a
+ * slow client holds up no other: after a peek of n bytes of an unfinished
+ * head the socket's SO_RCVLOWAT is n + 1 (poll wakes when more came, or at
+ * the end of the stream: a peek that finds nothing new), and one that has
+ * not sent its head within SERVE_TIMEOUT is closed, as libmicrohttpd
+ * closes an idle one.  A refused one is answered, its sending side shut,
+ * and what the client still sends is read and dropped for at most
+ * SERVE_LINGER_MS (closing with unread bytes would reset the connection,
+ * and the client could lose the answer). */
+#define SERVE_LINGER_MS 2000
+#define SERVE_RETRY_MS 10 /* a ready connection's next try for a daemon */
+#define SERVE_DRAIN_MAX (1024u * 1024u) /* bytes read and dropped */
+
+typedef struct pending_conn {
+    int fd;
+    int ready;                   /* its head passed: for a daemon */
+    int draining;                /* refused: reading to its end */
+    size_t seen;                 /* bytes peeked at, or drained */
+    struct timespec until;       /* closed then, unanswered */
+    struct sockaddr_storage addr;
+    socklen_t addrlen;
+} pending_conn;
+
+typedef struct acceptor {
+    int lfd;
+    struct MHD_Daemon *d[SERVE_THREADS];
+    atomic_int open[SERVE_THREADS]; /* each daemon's connections */
+    size_t nready;                  /* pending ready ones */
+    int log;
+    size_t n;
+    pending_conn c[SERVE_MAX_CONNECTIONS];
+    char buf[BIKE_SERVE_HEAD_MAX];
+} acceptor;
+
+static struct timespec after_ms(long ms)
+{
+    struct timespec t;
+
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    t.tv_sec += ms / 1000;
+    t.tv_nsec += (ms % 1000) * 1000000L;
+    if (t.tv_nsec >= 1000000000L) {
+        t.tv_sec++;
+        t.tv_nsec -= 1000000000L;
+    }
+    return t;
+}
+
+/* Milliseconds from now until t (0 when past). */
+static long ms_until(const struct timespec *t)
+{
+    struct timespec now;
+    long ms;
+
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    ms = (long)(t->tv_sec - now.tv_sec) * 1000L +
+         (t->tv_nsec - now.tv_nsec) / 1000000L;
+    return (ms > 0) ? ms : 0;
+}
+
+/* Removes the i-th connection (closing its socket when close_it). */
+static void pending_drop(acceptor *a, size_t i, int close_it)
+{
+    if (close_it) {
+        close(a->c[i].fd);
+        a->nready -= (size_t)a->c[i].ready;
+    }
+    a->c[i] = a->c[--a->n];
+}
+
+static void set_lowat(int fd, size_t n)
+{
+    int v = (int)n;
+
+    (void)setsockopt(fd, SOL_SOCKET, SO_RCVLOWAT, &v, sizeof(v));
+}
+
+/* The server's JSON error for a refused head (bike_report_api_error), with
+ * the headers of every answer, one header block and Connection: close,
+ * written on the non-blocking socket (the few hundred bytes fit in its
+ * empty send buffer).  The Date in RFC 9110's IMF-fixdate, its names
+ * spelled out (no locale). */
+static void write_refusal(int fd, const bike_serve_head *v)
+{
+    static const char *const DAY[] = {"Sun", "Mon", "Tue", "Wed",
+                                      "Thu", "Fri", "Sat"};
+    static const char *const MON[] = {"Jan", "Feb", "Mar", "Apr",
+                                      "May", "Jun", "Jul", "Aug",
+                                      "Sep", "Oct", "Nov", "Dec"};
+    bike_json *e = bike_report_api_error(v->status, v->msg);
+    char *body = bike_json_line(e);
+    char head[2048];
+    time_t now = time(NULL);
+    struct tm tm;
+    size_t i, len;
+
+    bike_json_free(e);
+    if (body == NULL) {
+        return;
+    }
+    (void)gmtime_r(&now, &tm);
+    len = (size_t)snprintf(
+        head, sizeof(head),
+        "HTTP/1.1 %d %s\r\nConnection: close\r\nContent-Length: %zu\r\n"
+        "Date: %s, %02d %s %04d %02d:%02d:%02d GMT\r\n"
+        "Content-Type: application/json\r\nCache-Control: no-store\r\n",
+        v->status, MHD_get_reason_phrase_for((unsigned)v->status),
+        strlen(body), DAY[tm.tm_wday], tm.tm_mday, MON[tm.tm_mon],
+        tm.tm_year + 1900, tm.tm_hour, tm.tm_min, tm.tm_sec);
+    for (i = 0; (i < NHEADERS) && (len < sizeof(head)); i++) {
+        len += (size_t)snprintf(head + len, sizeof(head) - len,
+                                "%s: %s\r\n", HEADERS[i][0], HEADERS[i][1]);
+    }
+    if (len + 2 < sizeof(head)) {
+        memcpy(head + len, "\r\n", 2);
+        (void)send(fd, head, len + 2, MSG_NOSIGNAL);
+        (void)send(fd, body, strlen(body), MSG_NOSIGNAL);
+    }
+    free(body);
+}
+
+/* A refused head: the answer, then drained until the client closes. */
+static void pending_refuse(acceptor *a, pending_conn *c,
+                           const bike_serve_head *v)
+{
+    if (a->log) {
+        fprintf(stderr, "(head) %d %s\n", v->status, v->msg);
+    }
+    write_refusal(c->fd, v);
+    (void)shutdown(c->fd, SHUT_WR);
+    set_lowat(c->fd, 1);
+    c->draining = 1;
+    c->seen = 0;
+    c->until = after_ms(SERVE_LINGER_MS);
+}
+
+/* To the daemon with the fewest connections, which owns (and on failure
+ * closes) the socket from then on: 1, or 0 when each daemon has its
+ * share of SERVE_MAX_CONNECTIONS (the connection waits, as it waited in
+ * the listening socket's queue before; the daemons' own limit, 4 times
+ * that, is never reached: libmicrohttpd 0.9.75 leaves a lock held when it
+ * refuses a connection added over its limit, and the daemon's thread
+ * waits on it for ever). */
+static int hand_over(acceptor *a, pending_conn *c)
+{
+    size_t k, best = 0;
+
+    for (k = 1; k < SERVE_THREADS; k++) {
+        if (atomic_load(&a->open[k]) < atomic_load(&a->open[best])) {
+            best = k;
+        }
+    }
+    if (atomic_load(&a->open[best]) >= SERVE_MAX_CONNECTIONS / SERVE_THREADS) {
+        return 0;
+    }
+    (void)atomic_fetch_add(&a->open[best], 1);
+    if (MHD_add_connection(a->d[best], c->fd, (struct sockaddr *)&c->addr,
+                           c->addrlen) != MHD_YES) {
+        (void)atomic_fetch_sub(&a->open[best], 1);
+    }
+    return 1;
+}
+
+/* Hands over the connections whose head passed, while there is room. */
+static void hand_over_ready(acceptor *a)
+{
+    size_t i;
+
+    for (i = a->n; (a->nready > 0) && (i-- > 0);) {
+        if (a->c[i].ready && hand_over(a, &a->c[i])) {
+            a->nready--;
+            pending_drop(a, i, 0);
+        }
+    }
+}
+
+/* The i-th connection can be read: its head peeked at again (or, drained,
+ * read and dropped); handed over, refused or kept waiting. */
+static void pending_step(acceptor *a, size_t i)
+{
+    pending_conn *c = &a->c[i];
+    bike_serve_head v;
+    ssize_t n;
+
+    n = recv(c->fd, a->buf, sizeof(a->buf), c->draining ? 0 : MSG_PEEK);
+    if ((n < 0) && ((errno == EAGAIN) || (errno == EINTR))) {
+        return;
+    }
+    if (c->draining) {
+        c->seen += (n > 0) ? (size_t)n : 0;
+        if ((n <= 0) || (c->seen > SERVE_DRAIN_MAX)) {
+            pending_drop(a, i, 1);
+        }
+        return;
+    }
+    if ((n <= 0) || ((size_t)n == c->seen)) {
+        pending_drop(a, i, 1); /* closed before its head ended */
+        return;
+    }
+    c->seen = (size_t)n;
+    switch (bike_serve_head_check(a->buf, c->seen, BIKE_API_MAX_BODY, &v)) {
+    case BIKE_SERVE_HEAD_MORE:
+        set_lowat(c->fd, c->seen + 1);
+        break;
+    case BIKE_SERVE_HEAD_OK:
+        set_lowat(c->fd, 1);
+        c->ready = 1;
+        a->nready++;
+        hand_over_ready(a);
+        break;
+    case BIKE_SERVE_HEAD_REFUSE:
+        pending_refuse(a, c, &v);
+        break;
+    }
+}
+
+/* Accepts what the listening socket holds, while there is room. */
+static void accept_new(acceptor *a)
+{
+    while (a->n < SERVE_MAX_CONNECTIONS) {
+        pending_conn *c = &a->c[a->n];
+        c->addrlen = sizeof(c->addr);
+        c->fd = accept4(a->lfd, (struct sockaddr *)&c->addr, &c->addrlen,
+                        SOCK_NONBLOCK | SOCK_CLOEXEC);
+        if (c->fd < 0) {
+            return; /* EAGAIN: none left (or a client gone already) */
+        }
+        c->ready = 0;
+        c->draining = 0;
+        c->seen = 0;
+        c->until = after_ms(1000L * SERVE_TIMEOUT);
+        a->n++;
+    }
+}
+
+/* Until SIGINT or SIGTERM (the handler writes to stop_pipe): accepts,
+ * reads first heads and hands connections over.  Returns the signal's
+ * number. */
+static int accept_loop(acceptor *a)
+{
+    struct pollfd p[2 + SERVE_MAX_CONNECTIONS];
+    unsigned char sigbyte = 0;
+
+    while (1) {
+        size_t i;
+        long wait = -1;
+        p[0].fd = stop_pipe[0];
+        p[1].fd = (a->n < SERVE_MAX_CONNECTIONS) ? a->lfd : -1;
+        for (i = 0; i < a->n; i++) {
+            long ms = a->c[i].ready ? SERVE_RETRY_MS
+                                    : ms_until(&a->c[i].until);
+            p[2 + i].fd = a->c[i].ready ? -1 : a->c[i].fd;
+            wait = ((wait < 0) || (ms < wait)) ? ms : wait;
+        }
+        for (i = 0; i < 2 + a->n; i++) {
+            p[i].events = POLLIN;
+            p[i].revents = 0;
+        }
+        if ((poll(p, 2 + a->n, (int)wait) < 0) && (errno != EINTR)) {
+            return 0;
+        }
+        if ((p[0].revents != 0) && (read(stop_pipe[0], &sigbyte, 1) == 1)) {
+            return sigbyte;
+        }
+        for (i = a->n; i-- > 0;) {
+            if (p[2 + i].revents != 0) {
+                pending_step(a, i);
+            }
+        }
+        hand_over_ready(a);
+        for (i = a->n; i-- > 0;) {
+            if (ms_until(&a->c[i].until) == 0) {
+                pending_drop(a, i, 1);
+            }
+        }
+        if ((p[1].revents & POLLIN) != 0) {
+            accept_new(a);
+        }
+    }
+}
+
+/* Counts a daemon's connections down as they close (cls: its counter in
+ * the acceptor, counted up by hand_over). */
+static void on_connection(void *cls, struct MHD_Connection *c,
+                          void **socket_context,
+                          enum MHD_ConnectionNotificationCode toe)
+{
+    (void)c;
+    (void)socket_context;
+    if (toe == MHD_CONNECTION_NOTIFY_CLOSED) {
+        (void)atomic_fetch_sub((atomic_int *)cls, 1);
+    }
+}
+
+/* One of the SERVE_THREADS daemons, each with one thread and no
+ * listening socket of its own: the server accepts the connections and
+ * hands them over (accept_loop).  Daemons, not one daemon's thread pool:
+ * libmicrohttpd 0.9.75's pool deadlocks under MHD_add_connection (its
+ * four workers waiting on a lock after 100 uploads closed at once, seen
+ * on the first try; SERVE_THREADS daemons of one thread each served
+ * 3,000 of them).  poll(), not the epoll libmicrohttpd picks by itself on
+ * Linux: its epoll is edge-triggered, and libmicrohttpd 0.9.75 does not
+ * read a socket again after a short read, so a client that sends headers
+ * and part of a body and closes in one go leaves its end of file unseen
+ * (the connection in CLOSE-WAIT until the idle timeout, 64 of them filled
+ * the connection limit); poll() reports it. */
+static struct MHD_Daemon *start_daemon(serve_ctx *ctx, atomic_int *open)
 {
     return MHD_start_daemon(
         MHD_USE_POLL_INTERNAL_THREAD | MHD_USE_ERROR_LOG |
-            MHD_ALLOW_SUSPEND_RESUME | (v6 ? MHD_USE_IPv6 : 0),
-        0, NULL, NULL, on_request, ctx, MHD_OPTION_LISTEN_SOCKET, fd,
-        MHD_OPTION_THREAD_POOL_SIZE, (unsigned int)SERVE_THREADS,
-        MHD_OPTION_CONNECTION_LIMIT, (unsigned int)SERVE_MAX_CONNECTIONS,
+            MHD_ALLOW_SUSPEND_RESUME | MHD_USE_NO_LISTEN_SOCKET,
+        0, NULL, NULL, on_request, ctx, MHD_OPTION_CONNECTION_LIMIT,
+        (unsigned int)SERVE_MAX_CONNECTIONS,
         MHD_OPTION_CONNECTION_TIMEOUT, (unsigned int)SERVE_TIMEOUT,
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)SERVE_CONN_MEMORY,
         MHD_OPTION_NOTIFY_COMPLETED, on_completed, NULL,
+        MHD_OPTION_NOTIFY_CONNECTION, on_connection, open,
         MHD_OPTION_UNESCAPE_CALLBACK, unescape, NULL, MHD_OPTION_END);
 }
 
@@ -873,20 +1197,6 @@ static int print_address(const serve_args *a, const char *url,
     }
     fflush(stdout);
     return 0;
-}
-
-/* Until SIGINT or SIGTERM (the handler writes to stop_pipe): its
- * number. */
-static int wait_for_signal(void)
-{
-    unsigned char sigbyte = 0;
-
-    while (read(stop_pipe[0], &sigbyte, 1) != 1) {
-        if (errno != EINTR) {
-            break;
-        }
-    }
-    return sigbyte;
 }
 
 /* The designs folder: one named on the command line that is not there is
@@ -937,10 +1247,51 @@ static int start_listening(const serve_args *a, bike_serve_opts *so,
     return fd;
 }
 
+/* Serves until a signal: accepts on fd (taken over) and hands the
+ * connections to the daemon; then stops the queue (its jobs resume their
+ * connections, which the daemon must still hold; a request queued
+ * meanwhile is 503) and the daemon.  Returns the exit code. */
+static int run(int fd, const serve_args *a, const char *url,
+               const bike_serve_opts *so, serve_ctx *ctx)
+{
+    acceptor *acc = calloc(1, sizeof(*acc));
+    int code = BIKE_EXIT_OK, started = (acc != NULL);
+    size_t i;
+
+    for (i = 0; started && (i < SERVE_THREADS); i++) {
+        atomic_init(&acc->open[i], 0);
+        acc->d[i] = start_daemon(ctx, &acc->open[i]);
+        started = (acc->d[i] != NULL);
+    }
+    if (!started) {
+        bike_cli_error("serve", "libmicrohttpd could not start on %s", url);
+        code = BIKE_EXIT_FAIL;
+    } else if (print_address(a, url, so) != 0) {
+        bike_cli_error("serve", "out of memory");
+        code = BIKE_EXIT_FAIL;
+    } else {
+        acc->lfd = fd;
+        acc->log = a->log;
+        fprintf(stderr, "bikedesign: serve: stopping (signal %d)\n",
+                accept_loop(acc));
+        for (i = 0; i < acc->n; i++) {
+            close(acc->c[i].fd);
+        }
+    }
+    close(fd);
+    bike_serve_queue_stop(ctx->heavy);
+    for (i = 0; (acc != NULL) && (i < SERVE_THREADS); i++) {
+        if (acc->d[i] != NULL) {
+            MHD_stop_daemon(acc->d[i]);
+        }
+    }
+    free(acc);
+    return code;
+}
+
 int bike_cmd_serve(int argc, char **argv)
 {
     serve_args a;
-    struct MHD_Daemon *d = NULL;
     bike_folder *folder = NULL;
     bike_serve_opts so;
     host_list hosts;
@@ -948,7 +1299,7 @@ int bike_cmd_serve(int argc, char **argv)
     struct sigaction sa;
     bike_err err;
     char url[128];
-    int fd, v6, code = BIKE_EXIT_OK;
+    int fd, code = BIKE_EXIT_OK;
 
     memset(&a, 0, sizeof(a));
     memset(&ctx, 0, sizeof(ctx));
@@ -965,7 +1316,6 @@ int bike_cmd_serve(int argc, char **argv)
         bike_folder_close(folder);
         return code;
     }
-    v6 = (strchr(url, '[') != NULL);
     if (bike_serve_new(folder, &so, &ctx.srv, &err) != BIKE_OK) {
         bike_cli_fail("serve", NULL, &err);
         close(fd);
@@ -991,26 +1341,7 @@ int bike_cmd_serve(int argc, char **argv)
     (void)sigaction(SIGINT, &sa, NULL);
     (void)sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
-    d = start_daemon(fd, v6, &ctx);
-    if (d == NULL) {
-        bike_cli_error("serve", "libmicrohttpd could not start on %s", url);
-        close(fd);
-        code = BIKE_EXIT_FAIL;
-        goto done;
-    }
-    if (print_address(&a, url, &so) != 0) {
-        bike_cli_error("serve", "out of memory");
-        bike_serve_queue_stop(ctx.heavy);
-        MHD_stop_daemon(d);
-        code = BIKE_EXIT_FAIL;
-        goto done;
-    }
-    fprintf(stderr, "bikedesign: serve: stopping (signal %d)\n",
-            wait_for_signal());
-    /* The queue first: its jobs resume their connections, which the
-     * daemon must still hold; a request queued meanwhile is 503. */
-    bike_serve_queue_stop(ctx.heavy);
-    MHD_stop_daemon(d);
+    code = run(fd, &a, url, &so, &ctx);
 done:
     bike_serve_queue_free(ctx.heavy);
     bike_serve_free(ctx.srv);

@@ -359,22 +359,30 @@ printf 'POST /api/eig HTTP/1.1\r\nHost: %s\r\nContent-Type: application/json\r\n
 python3 "$root/tests/serve/raw_http.py" send 127.0.0.1 "${HOSTPORT##*:}" "$TMP/x.http" > "$TMP/x.out"
 if head -n 1 "$TMP/x.out" | grep -q '^HTTP/1.1 400' && [ "$(grep -c '^HTTP/1.1' "$TMP/x.out")" -eq 1 ]; then
     ok "two Content-Length headers: 400"; else not_ok "two Content-Length headers" "$(head -c 300 "$TMP/x.out")"; fi
-# Where the body ends (RFC 9112, 6): a Content-Length that is not a
-# decimal number below 2^64 is answered by libmicrohttpd before the server
-# sees the request (400, 413 past 2^64 - 1, its own HTML page; 0.9.75
-# sends its header twice, a bug of that version: docs/page.md), and so
-# are request lines and headers it cannot read (414, 431, 505, 400);
-# Transfer-Encoding with Content-Length, twice, or other than chunked
-# (which libmicrohttpd waited on until the idle timeout) is the server's
-# JSON.  Every answer is one, and the connection closes after it.
+# Where the body ends (RFC 9112, 6): the server reads a connection's
+# first head before libmicrohttpd does (serve_head.c), so a Content-Length
+# that is not decimal digits (libmicrohttpd answered it with its HTML
+# page, its header block twice: 0.9.75's bug, docs/page.md) is the
+# server's JSON 400, one over 256 kB its 413, and so are request lines and
+# headers libmicrohttpd cannot read (414, 431, 505, 400) and 7000 cookies
+# (431, also sent twice by libmicrohttpd); Transfer-Encoding with
+# Content-Length, twice, or other than chunked (which libmicrohttpd waited
+# on until the idle timeout) is the server's JSON too.  Every answer is
+# one, with one header block, and the connection closes after it.  Left to
+# libmicrohttpd: a bad chunk size (in the body), and a bad Content-Length
+# in a later request of a kept-alive connection (cl_second).
 H=$TMP/h
 mkdir -p "$H"
 post="POST /api/eig HTTP/1.1\r\nHost: $HOSTPORT\r\nContent-Type: application/json\r\n"
 get="GET /api/params HTTP/1.1\r\nHost: $HOSTPORT\r\n"
-for v in -1:-1 abc:abc 1e9:1e9 0x10:0x10 empty: comma:'5, 5' plus:+5 huge:99999999999999999999; do
+for v in -1:-1 abc:abc 1e9:1e9 0x10:0x10 empty: comma:'5, 5' plus:+5 space:'2 ' huge:99999999999999999999; do
     printf "${post}Content-Length: %s\r\n\r\n{}" "${v#*:}" > "$H/cl_${v%%:*}.http"
 done
 printf "${get}Content-Length: abc\r\n\r\n${get}\r\n" > "$H/cl_pipelined.http"
+printf "${get}\r\n${get}Content-Length: abc\r\n\r\n" > "$H/cl_second.http"
+printf "${post}Content-Length: 2\r\nContent-Length: abc\r\n\r\n{}" > "$H/cl_twice_bad.http"
+printf "${post}Content-Length : 2\r\n\r\n{}" > "$H/cl_name_space.http"
+printf "${post}Content-Length: 2\r\n 3\r\n\r\n{}" > "$H/cl_folded.http"
 printf "${post}Transfer-Encoding: gzip\r\n\r\n{}" > "$H/te_gzip.http"
 printf "${post}Transfer-Encoding: gzip, chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n" > "$H/te_list.http"
 printf "${get}Transfer-Encoding: chunked\r\nContent-Length: 7\r\n\r\n2\r\n{}\r\n0\r\n\r\n" > "$H/te_cl.http"
@@ -399,30 +407,55 @@ shape() {
     done
     not_ok "$what" "answer '$got', want one of: $*"
 }
-# libmicrohttpd's page, its header twice (0.9.75's bug) or once (a
-# version without it).
-for v in -1 abc 1e9 0x10 empty comma plus; do
-    shape "cl_$v" "Content-Length '$(sed -n 's/^Content-Length: \(.*\)\r$/\1/p' "$H/cl_$v.http")' (libmicrohttpd)" "400 html twice" "400 html"
+# The server's JSON, one header block (libmicrohttpd's page, its header
+# twice, before).
+for v in -1 abc 1e9 0x10 empty comma plus space; do
+    shape "cl_$v" "Content-Length '$(sed -n 's/^Content-Length: \(.*\)\r$/\1/p' "$H/cl_$v.http")': JSON, once" "400 json"
 done
-shape cl_huge "Content-Length 99999999999999999999 (libmicrohttpd)" "413 html twice" "413 html"
-shape cl_pipelined "a request after a bad Content-Length is not answered" "400 html twice" "400 html"
+shape cl_huge "Content-Length 99999999999999999999: JSON 413" "413 json"
+shape cl_pipelined "a request after a bad Content-Length is not answered" "400 json"
+shape cl_twice_bad "Content-Length 2, then abc: 400" "400 json"
+shape cl_name_space "a space before the colon (RFC 9112, 5.1): 400" "400 json"
+shape cl_folded "a folded Content-Length (RFC 9112, 5.2): 400" "400 json"
+# Left to libmicrohttpd: the second request of a connection (its head is
+# not read first); the first is answered (keep-alive), then libmicrohttpd's
+# page, its header twice, closes the connection.
+if grep -qE '^cl_second\.http: 200 other then [0-9]+ more bytes$' "$TMP/shapes"; then
+    ok "a bad Content-Length in a connection's second request: libmicrohttpd's (documented)"; else
+    not_ok "cl_second" "$(grep cl_second "$TMP/shapes")"; fi
 shape te_gzip "Transfer-Encoding gzip: 501 at once (was no answer until the idle timeout)" "501 json"
 shape te_list "Transfer-Encoding 'gzip, chunked': 501" "501 json"
 shape te_cl "Transfer-Encoding and Content-Length: 400" "400 json"
 shape te_twice "Transfer-Encoding twice: 400" "400 json"
 shape chunk_bad "a bad chunk size (libmicrohttpd)" "400 html"
-shape uri_long "a 70 kB URI (libmicrohttpd)" "414 html"
-shape header_long "a 70 kB header (libmicrohttpd)" "431 html"
-shape cookies "7000 cookies (libmicrohttpd)" "431 html twice" "431 html"
-shape http2 "HTTP/2.0 (libmicrohttpd)" "505 html"
-shape http99 "HTTP/9.9 (libmicrohttpd)" "505 html"
-shape no_colon "a header line without a colon (libmicrohttpd)" "400 html"
-shape version_bad "a version FOO/1.1 (libmicrohttpd)" "400 html"
-shape garbage "a request line without a space: closed, no answer (libmicrohttpd)" "no answer"
+shape uri_long "a 70 kB URI: 414" "414 json"
+shape header_long "a 70 kB header: 431" "431 json"
+shape cookies "7000 cookies: 431, JSON, once" "431 json"
+shape http2 "HTTP/2.0: 505" "505 json"
+shape http99 "HTTP/9.9: 505" "505 json"
+shape no_colon "a header line without a colon: 400" "400 json"
+shape version_bad "a version FOO/1.1: 400" "400 json"
+shape garbage "a request line without a space: 400" "400 json"
 if grep -qF 'te_cl.http: 400 json | request: both Transfer-Encoding and Content-Length are given' "$TMP/shapes" &&
-    grep -qF "te_gzip.http: 501 json | request: Transfer-Encoding 'gzip' is not supported (chunked is)" "$TMP/shapes"; then
-    ok "... they say why"; else not_ok "Transfer-Encoding messages" "$(grep te_ "$TMP/shapes")"; fi
-alive "after the requests libmicrohttpd answers"
+    grep -qF "te_gzip.http: 501 json | request: Transfer-Encoding 'gzip' is not supported (chunked is)" "$TMP/shapes" &&
+    grep -qF "cl_abc.http: 400 json | request: Content-Length 'abc' is not a number of bytes (decimal digits)" "$TMP/shapes" &&
+    grep -qF "cookies.http: 431 json | request: more than 200 cookies" "$TMP/shapes"; then
+    ok "... they say why"; else not_ok "messages" "$(grep -e te_ -e cl_abc -e cookies "$TMP/shapes")"; fi
+# A connection the server answers itself keeps the page's headers.
+python3 "$root/tests/serve/raw_http.py" send 127.0.0.1 "${HOSTPORT##*:}" "$H/cl_abc.http" > "$TMP/x.out"
+if grep -q '^Content-Type: application/json' "$TMP/x.out" && grep -q '^Content-Security-Policy: default-src' "$TMP/x.out" &&
+    grep -q '^Connection: close' "$TMP/x.out"; then ok "... with the server's headers and Connection: close"; else
+    not_ok "refusal headers" "$(head -c 600 "$TMP/x.out")"; fi
+alive "after the requests libmicrohttpd would answer"
+# The server reads first heads without waiting on any one client: 40
+# clients sending theirs in parts, and another answered meanwhile; 200
+# requests in one write on one connection (keep-alive) all answered.
+python3 "$root/tests/serve/raw_http.py" slow 127.0.0.1 "${HOSTPORT##*:}" 40 > "$TMP/slow.out"
+if grep -qx 'fast: 200' "$TMP/slow.out" && grep -qx 'slow: 40 of 40 answered 200' "$TMP/slow.out"; then
+    ok "40 slow clients: all answered, and another at once meanwhile"; else not_ok "slow clients" "$(cat "$TMP/slow.out")"; fi
+python3 "$root/tests/serve/raw_http.py" pipeline 127.0.0.1 "${HOSTPORT##*:}" 200 > "$TMP/pipe.out"
+if grep -qx '200 of 200 answered 200' "$TMP/pipe.out"; then ok "200 pipelined requests answered"; else
+    not_ok "pipelined" "$(cat "$TMP/pipe.out")"; fi
 
 # ---- sim and gains --------------------------------------------------------
 wrap "$D/benchmark.json" '{"speed": 2, "control": "roll-rate", "gain": -25}' > "$TMP/sim.json"

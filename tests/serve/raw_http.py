@@ -17,12 +17,22 @@ library only).
                                         socket after 0, 10 or 1000 of
                                         them; mixed: JSON or not, a
                                         foreign Origin or none
+    raw_http.py slow HOST PORT N        N clients send the head of a GET
+                                        in three parts 0.3 s apart (one
+                                        a byte at a time), and while they
+                                        are at it another asks at once;
+                                        prints "fast: STATUS" and "slow:
+                                        K of N answered 200"
+    raw_http.py pipeline HOST PORT N    N GET requests in one write on
+                                        one connection; prints "K of N
+                                        answered 200"
 """
 
 import json
 import re
 import socket
 import sys
+import time
 
 
 def send(host, port, data, timeout=10.0):
@@ -106,6 +116,70 @@ def abort(host, port, n, mixed):
         s.close()
 
 
+def get_head(host, port):
+    return ("GET /api/params HTTP/1.1\r\nHost: %s:%d\r\n"
+            "Connection: close\r\n\r\n" % (host, port)).encode()
+
+
+def status_of(out):
+    m = re.match(rb"HTTP/1.1 ([0-9]+) ", out)
+    return m.group(1).decode() if m else "none"
+
+
+def slow(host, port, n):
+    head = get_head(host, port)
+    cut = (len(head) // 3, 2 * len(head) // 3)
+    socks = [socket.create_connection((host, port), timeout=10.0)
+             for _ in range(n)]
+    for s in socks:
+        s.sendall(head[:cut[0]])
+    time.sleep(0.3)
+    print("fast: %s" % status_of(send(host, port, head, 5.0)[0]))
+    for i, s in enumerate(socks):
+        if i == 0:
+            for b in head[cut[0]:cut[1]]:
+                s.sendall(bytes([b]))
+                time.sleep(0.002)
+        else:
+            s.sendall(head[cut[0]:cut[1]])
+    time.sleep(0.3)
+    good = 0
+    for s in socks:
+        s.sendall(head[cut[1]:])
+    for s in socks:
+        out = b""
+        try:
+            while True:
+                d = s.recv(65536)
+                if not d:
+                    break
+                out += d
+        except OSError:
+            pass
+        s.close()
+        good += status_of(out) == "200"
+    print("slow: %d of %d answered 200" % (good, n))
+
+
+def pipeline(host, port, n):
+    one = ("GET /api/params HTTP/1.1\r\nHost: %s:%d\r\n\r\n"
+           % (host, port)).encode()
+    s = socket.create_connection((host, port), timeout=10.0)
+    s.sendall(one * n)
+    out = b""
+    want = b"HTTP/1.1 200 OK\r\n"
+    try:
+        while out.count(want) < n:
+            d = s.recv(1 << 20)
+            if not d:
+                break
+            out += d
+    except OSError:
+        pass
+    s.close()
+    print("%d of %d answered 200" % (out.count(want), n))
+
+
 def main():
     cmd, host, port = sys.argv[1], sys.argv[2], int(sys.argv[3])
     if cmd == "send":
@@ -118,6 +192,10 @@ def main():
     elif cmd == "abort":
         abort(host, port, int(sys.argv[4]),
               int(len(sys.argv) > 5 and sys.argv[5] == "mixed"))
+    elif cmd == "slow":
+        slow(host, port, int(sys.argv[4]))
+    elif cmd == "pipeline":
+        pipeline(host, port, int(sys.argv[4]))
     else:
         sys.exit("raw_http.py: unknown command " + cmd)
 
