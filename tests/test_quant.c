@@ -240,7 +240,7 @@ static size_t jac_check(const bike_params *b, const bike_quant_map *m,
     for (j = 0; j < m->n; j++) {
         if (m->rider.has && ((m->v[j].quant == BIKE_QUANT_RIDER_MASS) ||
                              (m->v[j].quant == BIKE_QUANT_RIDER_HEIGHT))) {
-            ra = 10.0 * (b->mB + m->rider.m);
+            ra = 10.0 * (b->mB + m->rider.b.m);
         }
     }
     bike_quant_apply(b, m, x, &p);
@@ -298,13 +298,13 @@ static void test_jacobian(void **state)
              * centre (the rider variables read it). */
             double f = rng_unif(&seed, 0.3, 0.9);
             m.rider.has = 1;
-            m.rider.m = f * b.mB;
-            m.rider.x = b.xB + rng_unif(&seed, -0.05, 0.05);
-            m.rider.z = b.zB + rng_unif(&seed, -0.05, 0.05);
-            m.rider.Ixx = f * b.IBxx;
-            m.rider.Iyy = f * b.IByy;
-            m.rider.Izz = f * b.IBzz;
-            m.rider.Ixz = f * b.IBxz;
+            m.rider.b.m = f * b.mB;
+            m.rider.b.x = b.xB + rng_unif(&seed, -0.05, 0.05);
+            m.rider.b.z = b.zB + rng_unif(&seed, -0.05, 0.05);
+            m.rider.b.Ixx = f * b.IBxx;
+            m.rider.b.Iyy = f * b.IByy;
+            m.rider.b.Izz = f * b.IBzz;
+            m.rider.b.Ixz = f * b.IBxz;
             m.rider.has_height = (trial % 3 == 0);
             m.rider.height = rng_unif(&seed, 1.0, 1.9);
             m.rider.ox = 0.4 * b.w;
@@ -824,13 +824,7 @@ static void jason_rider(double rR, bike_quant_rider *r)
 
     memset(r, 0, sizeof(*r));
     r->has = 1;
-    r->m = JASON.m;
-    r->x = JASON.x;
-    r->z = JASON.z;
-    r->Ixx = JASON.Ixx;
-    r->Iyy = JASON.Iyy;
-    r->Izz = JASON.Izz;
-    r->Ixz = JASON.Ixz;
+    r->b = JASON;
     r->has_height = 1;
     r->height = JASON_HEIGHT;
     r->ox = sqrt(lcs * lcs - (rR - hbb) * (rR - hbb));
@@ -924,11 +918,11 @@ static void test_rider(void **state)
     }
     bike_quant_rider_at(&m, x, &rr, &sm, &sh);
     assert_true(sm == fm && sh == fh);
-    assert_close(rr.m, sr.m, 1e-15, 0.0);
-    assert_close(rr.x, sr.x, 1e-15, 0.0);
-    assert_close(rr.z, sr.z, 1e-15, 0.0);
-    assert_close(rr.Ixx, sr.Ixx, 1e-15, 0.0);
-    assert_close(rr.Ixz, sr.Ixz, 1e-15, 0.0);
+    assert_close(rr.b.m, sr.m, 1e-15, 0.0);
+    assert_close(rr.b.x, sr.x, 1e-15, 0.0);
+    assert_close(rr.b.z, sr.z, 1e-15, 0.0);
+    assert_close(rr.b.Ixx, sr.Ixx, 1e-15, 0.0);
+    assert_close(rr.b.Ixz, sr.Ixz, 1e-15, 0.0);
     assert_close(rr.height, 1.85, 1e-15, 0.0);
     (void)jac_check(&b, &m, x);
     /* The mass alone: the centre stays, B = frame + rider of 95 kg. */

@@ -20,6 +20,7 @@
 #include <stddef.h>
 
 #include "bike_err.h"
+#include "bike_measure.h"
 #include "bike_params.h"
 
 /* The load of load_mass, load_x and load_z (and of front_load_*): a
@@ -129,9 +130,8 @@ const char *bike_quant_var_unit(const bike_quant_var *v);
 typedef struct bike_quant_rider {
     int has;        /* 1: B holds this rider; 0: none described (the
                        rider variables then change nothing) */
-    double m;       /* mass [kg] */
-    double x, z;    /* mass centre [m] */
-    double Ixx, Iyy, Izz, Ixz; /* inertia about it [kg m^2] */
+    bike_body b;    /* its mass [kg], mass centre [m] and inertia about it
+                       [kg m^2] */
     int has_height; /* 1: height and the origin are known */
     double height;  /* ankle to crown [m] (bike_rider_height) */
     double ox, oz;  /* the point the rider grows about: the bottom

@@ -326,7 +326,7 @@ void bike_quant_read(const bike_params *p, const bike_quant_map *m,
         const bike_quant_var *v = &m->v[j];
         const bike_quant_rider *r = &m->rider;
         if (v->quant == BIKE_QUANT_RIDER_MASS) {
-            x[j] = r->has ? r->m : (double)NAN;
+            x[j] = r->has ? r->b.m : (double)NAN;
         } else if (v->quant == BIKE_QUANT_RIDER_HEIGHT) {
             x[j] = (r->has && r->has_height) ? r->height : (double)NAN;
         } else {
@@ -345,7 +345,7 @@ void bike_quant_rider_at(const bike_quant_map *m, const double x[],
     *out = m->rider;
     for (j = 0; m->rider.has && (j < m->n); j++) {
         if (m->v[j].quant == BIKE_QUANT_RIDER_MASS) {
-            fm = x[j] / m->rider.m;
+            fm = x[j] / m->rider.b.m;
         } else if ((m->v[j].quant == BIKE_QUANT_RIDER_HEIGHT) &&
                    m->rider.has_height) {
             fh = x[j] / m->rider.height;
@@ -353,15 +353,15 @@ void bike_quant_rider_at(const bike_quant_map *m, const double x[],
     }
     if (m->rider.has) {
         double fi = fm * (fh * fh);
-        out->m = fm * m->rider.m;
+        out->b.m = fm * m->rider.b.m;
         if (fh != 1.0) {
-            out->x = m->rider.ox + fh * (m->rider.x - m->rider.ox);
-            out->z = m->rider.oz + fh * (m->rider.z - m->rider.oz);
+            out->b.x = m->rider.ox + fh * (m->rider.b.x - m->rider.ox);
+            out->b.z = m->rider.oz + fh * (m->rider.b.z - m->rider.oz);
         }
-        out->Ixx = fi * m->rider.Ixx;
-        out->Iyy = fi * m->rider.Iyy;
-        out->Izz = fi * m->rider.Izz;
-        out->Ixz = fi * m->rider.Ixz;
+        out->b.Ixx = fi * m->rider.b.Ixx;
+        out->b.Iyy = fi * m->rider.b.Iyy;
+        out->b.Izz = fi * m->rider.b.Izz;
+        out->b.Ixz = fi * m->rider.b.Ixz;
         out->height = fh * m->rider.height;
     }
     *sm = fm;

@@ -221,25 +221,25 @@ static void TFN(swap_rider)(TP *p, const bike_quant_map *m, const TS x[])
     }
     for (i = 0; i < m->n; i++) {
         if (m->v[i].quant == BIKE_QUANT_RIDER_MASS) {
-            fm = T_DIV(x[i], T_K(r->m));
+            fm = T_DIV(x[i], T_K(r->b.m));
         } else if ((m->v[i].quant == BIKE_QUANT_RIDER_HEIGHT) &&
                    r->has_height) {
             fh = T_DIV(x[i], T_K(r->height));
         }
     }
-    J[0] = T_K(-r->Ixx);
-    J[1] = T_K(-r->Iyy);
-    J[2] = T_K(-r->Izz);
-    J[3] = T_K(-r->Ixz);
-    TFN(join)(body, T_K(-r->m), T_K(r->x), T_K(r->z), J);
+    J[0] = T_K(-r->b.Ixx);
+    J[1] = T_K(-r->b.Iyy);
+    J[2] = T_K(-r->b.Izz);
+    J[3] = T_K(-r->b.Ixz);
+    TFN(join)(body, T_K(-r->b.m), T_K(r->b.x), T_K(r->b.z), J);
     fi = T_MUL(fm, T_MUL(fh, fh));
-    J[0] = T_MUL(fi, T_K(r->Ixx));
-    J[1] = T_MUL(fi, T_K(r->Iyy));
-    J[2] = T_MUL(fi, T_K(r->Izz));
-    J[3] = T_MUL(fi, T_K(r->Ixz));
-    xr = T_ADD(T_K(r->ox), T_MUL(fh, T_K(r->x - r->ox)));
-    zr = T_ADD(T_K(r->oz), T_MUL(fh, T_K(r->z - r->oz)));
-    TFN(join)(body, T_MUL(fm, T_K(r->m)), xr, zr, J);
+    J[0] = T_MUL(fi, T_K(r->b.Ixx));
+    J[1] = T_MUL(fi, T_K(r->b.Iyy));
+    J[2] = T_MUL(fi, T_K(r->b.Izz));
+    J[3] = T_MUL(fi, T_K(r->b.Ixz));
+    xr = T_ADD(T_K(r->ox), T_MUL(fh, T_K(r->b.x - r->ox)));
+    zr = T_ADD(T_K(r->oz), T_MUL(fh, T_K(r->b.z - r->oz)));
+    TFN(join)(body, T_MUL(fm, T_K(r->b.m)), xr, zr, J);
 }
 
 /* The loads of m at x added to B (load_mass, load_x, load_z) and to H

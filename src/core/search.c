@@ -484,12 +484,12 @@ static int check_rider_vars(const bike_search_config *cfg, bike_err *err)
                 "needs the rider's \"height\" and the bicycle's \"fit\" "
                 "(its bottom bracket) in the base design");
         }
-        if (!(cfg->base.mB > cfg->rider.m)) {
+        if (!(cfg->base.mB > cfg->rider.b.m)) {
             return bike_err_key_in(
                 err, BIKE_EINVAL, "variables", v->name,
                 "the base's rear frame (mB = %.6g kg) is not heavier than "
                 "the rider it holds (%.6g kg)",
-                cfg->base.mB, cfg->rider.m);
+                cfg->base.mB, cfg->rider.b.m);
         }
         for (k = 0; k < cfg->nvars; k++) {
             size_t r;

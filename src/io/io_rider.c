@@ -445,13 +445,7 @@ void bike_io_design_quant_rider(const bike_design *d, bike_quant_rider *q)
     }
     bike_io_design_rider_body(d, &b);
     q->has = 1;
-    q->m = b.m;
-    q->x = b.x;
-    q->z = b.z;
-    q->Ixx = b.Ixx;
-    q->Iyy = b.Iyy;
-    q->Izz = b.Izz;
-    q->Ixz = b.Ixz;
+    q->b = b;
     if (d->rider.has_height && d->has_fit &&
         (bike_rider_bottom_bracket(&d->fit, d->p.rR, bb) == BIKE_OK)) {
         q->has_height = 1;

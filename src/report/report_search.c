@@ -471,7 +471,7 @@ static void held_bodies(bike_doc *d, const bike_winner *w)
         return;
     }
     bike_search_rider_at(c, w->r->top[0].x, &q, &sm, &sh);
-    if ((sm != 1.0) || (sh != 1.0) || (q.m != c->rider.m)) {
+    if ((sm != 1.0) || (sh != 1.0) || (q.b.m != c->rider.b.m)) {
         bike_doc_inline *p = bike_doc_para(d);
         bike_doc_printf(p,
                         "The rider the rear frame holds (%s, %.4g kg) is "
@@ -480,7 +480,7 @@ static void held_bodies(bike_doc *d, const bike_winner *w)
                         (w->sf->base.rider.name[0] != '\0')
                             ? w->sf->base.rider.name
                             : "unnamed",
-                        c->rider.m, q.m);
+                        c->rider.b.m, q.b.m);
         if (c->rider.has_height) {
             bike_doc_printf(p, " and is %.4g m from the ankles to the top "
                                "of the head (the base's %.4g m; every "
