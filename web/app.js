@@ -60,7 +60,10 @@
   const isAngle = (name) => name === 'lambda';
   const toShown = (name, v) => (isAngle(name) ? v / DEG : v);
   const fromShown = (name, v) => (isAngle(name) ? v * DEG : v);
-  const shownUnit = (name, unit) => (isAngle(name) ? 'deg' : unit === '1' ? '\u2013' : unit.replace('^2', '\u00b2'));
+  /* A quantity without a unit ("1" in the server's tables) shows none: an
+   * empty cell, nothing after a number (withUnit), no brackets. */
+  const shownUnit = (name, unit) => (isAngle(name) ? 'deg' : unit === '1' ? '' : unit.replace('^2', '\u00b2'));
+  const withUnit = (text, name, unit) => { const u = shownUnit(name, unit); return u ? text + ' ' + u : text; };
 
   function fmt(v, digits) {
     if (v === null || v === undefined || !isFinite(v)) { return '\u2013'; }
@@ -138,7 +141,7 @@
         inp.id = 'p-' + p.name;
         inp.spellcheck = false;
         inp.dataset.param = p.name;
-        inp.title = p.description + ' [' + shownUnit(p.name, p.unit) + ']';
+        inp.title = shownUnit(p.name, p.unit) ? p.description + ' [' + shownUnit(p.name, p.unit) + ']' : p.description;
         inp.addEventListener('input', onParamInput);
         cin.appendChild(inp);
         r.insertCell().textContent = shownUnit(p.name, p.unit);
@@ -229,7 +232,7 @@
       num.classList.toggle('outside', out);
       num.title = out ? 'outside the range ' + fmt(lo, 4) + ' to ' + fmt(hi, 4) : '';
       if (out) {
-        outside.push(name + ' ' + fmt(x, 4) + ' ' + shownUnit(name, S.quantUnits[name] || '') + ' (' + fmt(lo, 4) + ' to ' + fmt(hi, 4) + ')');
+        outside.push(name + ' ' + withUnit(fmt(x, 4), name, S.quantUnits[name] || '') + ' (' + fmt(lo, 4) + ' to ' + fmt(hi, 4) + ')');
       }
     }
     const el = $('#slider-outside');
@@ -1036,8 +1039,8 @@
       if (!QUANT[v.name] || x === null || x === undefined || !isFinite(x)) { continue; }
       set[v.name] = Math.min(Math.max(x, v.lower), v.upper);
       if (outsideRange(x, v.lower, v.upper)) {
-        words.push(v.name + ' ' + fmt(toShown(v.name, x), 4) + ' \u2192 ' + fmt(toShown(v.name, set[v.name]), 4) + ' ' +
-          shownUnit(v.name, S.quantUnits[v.name] || ''));
+        words.push(v.name + ' ' + fmt(toShown(v.name, x), 4) + ' \u2192 ' +
+          withUnit(fmt(toShown(v.name, set[v.name]), 4), v.name, S.quantUnits[v.name] || ''));
       }
     }
     if (useBase) {
@@ -1215,7 +1218,7 @@
       add(p.name, toShown(p.name, A[p.name]), toShown(p.name, B[p.name]), shownUnit(p.name, p.unit));
     }
     for (const q of ['kF', 'kR', 'xB_frac', 'uH', 'hH']) {
-      add(q, ea.quantities[q], eb.quantities[q], S.quantUnits[q] || '');
+      add(q, ea.quantities[q], eb.quantities[q], shownUnit(q, S.quantUnits[q] || ''));
     }
   }
 

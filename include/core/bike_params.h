@@ -76,6 +76,11 @@ const bike_param_info *bike_params_table(void);
 /* Index of the parameter called name, or -1. */
 int bike_params_find(const char *name);
 
+/* A unit as words write it: "" for a quantity without one (NULL, "" or
+ * "1", the tables' unit of a ratio or a probability), else unit (reports
+ * then write nothing after the number, an empty unit cell). */
+const char *bike_params_unit_text(const char *unit);
+
 /* Pointer to parameter i (0 <= i < BIKE_NPARAMS) of p. */
 double *bike_params_at(bike_params *p, size_t i);
 double bike_params_get(const bike_params *p, size_t i);

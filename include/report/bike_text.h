@@ -99,6 +99,16 @@ void bike_text_wrap(bike_text *b, const char *text, size_t indent,
  * a local stage, "NLopt LOCAL" without a global one). */
 void bike_text_optimizer(bike_text *b, const bike_search_config *c);
 
+/* A quantity's unit as the reports write it: nothing ("") for a quantity
+ * without one (NULL, "", the core tables' "1"), else the unit; a table's
+ * unit cell is then empty, a number in prose has nothing after it. */
+const char *bike_text_unit(const char *unit);
+/* The unit after a number, " m/s", into buf (cap bytes): "" without one. */
+const char *bike_text_unit_after(char *buf, size_t cap, const char *unit);
+/* The unit of a heading, an axis or a label, " [m/s]", into buf: ""
+ * without one. */
+const char *bike_text_unit_bracket(char *buf, size_t cap, const char *unit);
+
 /* A stable speed set: "[lo, hi]" or "[lo, inf)" with prec decimals,
  * unit (e.g. " m/s", or NULL) after each interval, joined by sep; "none"
  * when empty. */

@@ -158,9 +158,10 @@ void bike_study_front_design(const bike_study_file *sf, const char *cfg_path,
                              bike_design *d)
 {
     const bike_study_front *f = &sf->front[i];
-    const char *unit = (f->kind == BIKE_GOAL_VARIABLE)
-                           ? bike_search_var_unit(&f->search.cfg.var[f->var])
-                           : f->param->unit;
+    const char *unit = bike_params_unit_text(
+        (f->kind == BIKE_GOAL_VARIABLE)
+            ? bike_search_var_unit(&f->search.cfg.var[f->var])
+            : f->param->unit);
 
     memset(d, 0, sizeof(*d));
     d->p = pt->p;
@@ -168,13 +169,14 @@ void bike_study_front_design(const bike_study_file *sf, const char *cfg_path,
                    f->name, digits(f->points - 1), k);
     (void)snprintf(d->description, sizeof(d->description),
                    "Study %.60s, front %.48s, point %zu of %zu: the lowest "
-                   "self-stable speed with %s %s %.6g %s (search %.200s)",
+                   "self-stable speed with %s %s %.6g%s%s (search %.200s)",
                    sf->name, f->name, k + 1, f->points, f->goal,
                    (f->kind == BIKE_GOAL_PARAM &&
                     f->param->kind == BIKE_SPARAM_NUMBER)
                        ? "="
                        : ((f->bound == 0) ? ">=" : "<="),
-                   pt->level, unit, f->search.name);
+                   pt->level, (unit[0] != '\0') ? " " : "", unit,
+                   f->search.name);
     (void)snprintf(d->source, sizeof(d->source),
                    "bikedesign study %.300s, seed %lu", cfg_path,
                    f->search.cfg.seed);

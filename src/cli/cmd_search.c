@@ -215,6 +215,15 @@ static int write_all(bike_out *out, const bike_winner *w, bike_err *err)
 }
 
 /* One reason of the verdict on stderr. */
+/* What a price is per: the variable's unit, "unit" for a variable without
+ * one (bike_text_unit). */
+static const char *per_unit(const char *unit)
+{
+    const char *u = bike_text_unit(unit);
+
+    return (u[0] != '\0') ? u : "unit";
+}
+
 static void print_reason(void *ctx, const bike_check *c)
 {
     (void)ctx;
@@ -273,7 +282,7 @@ static int print_human(FILE *h, const search_args *a, const bike_winner *w)
                 if (w->prices.p[k].var == n) {
                     fprintf(h, " (price %.4g m/s per %s)",
                             w->prices.p[k].price,
-                            bike_search_var_unit(&c->var[n]));
+                            per_unit(bike_search_var_unit(&c->var[n])));
                 }
             }
             fprintf(h, "\n");

@@ -63,6 +63,11 @@ const bike_param_info *bike_params_table(void)
     return TABLE;
 }
 
+const char *bike_params_unit_text(const char *unit)
+{
+    return ((unit == NULL) || (strcmp(unit, "1") == 0)) ? "" : unit;
+}
+
 int bike_params_find(const char *name)
 {
     size_t i;

@@ -194,18 +194,22 @@ static void wrap(bike_text *b, const char *text, size_t indent, size_t at)
 /* "  key [unit]: meaning (e.g. VALUE)" of each parameter. */
 static void help_params(bike_text *b, size_t n, const bike_search_param *p)
 {
-    char line[512];
+    char line[512], ub[32];
     size_t k;
 
     for (k = 0; k < n; k++) {
         if (p[k].kind == BIKE_SPARAM_RANGE) {
             (void)snprintf(line, sizeof(line),
-                           "\"%s\": [lower, upper] [%s]: %s (e.g. [%g, %g])",
-                           p[k].key, p[k].unit, p[k].meaning,
+                           "\"%s\": [lower, upper]%s: %s (e.g. [%g, %g])",
+                           p[k].key, bike_text_unit_bracket(ub, sizeof(ub),
+                                                            p[k].unit),
+                           p[k].meaning,
                            p[k].example[0], p[k].example[1]);
         } else {
-            (void)snprintf(line, sizeof(line), "\"%s\" [%s]: %s (e.g. %g)",
-                           p[k].key, p[k].unit, p[k].meaning,
+            (void)snprintf(line, sizeof(line), "\"%s\"%s: %s (e.g. %g)",
+                           p[k].key,
+                           bike_text_unit_bracket(ub, sizeof(ub), p[k].unit),
+                           p[k].meaning,
                            p[k].example[0]);
         }
         bike_text_add(b, "      ");
@@ -414,9 +418,10 @@ static void result(bike_doc *d, const bike_winner *w)
     if (differs(be->value, be->lowest) || differs(c->ev.value, c->ev.lowest)) {
         /* an objective whose value is not the lowest speed itself */
         const bike_search_objective_def *o = objective(w);
+        char ub[32];
         bike_doc_row(t);
-        bike_doc_cellf(t, "the objective's value, %s [%s]", o->value_text,
-                       o->unit);
+        bike_doc_cellf(t, "the objective's value, %s%s", o->value_text,
+                       bike_text_unit_bracket(ub, sizeof(ub), o->unit));
         num_cell(t, "%.6f", be->value, "no stable interval that meets it");
         num_cell(t, "%.6f", c->ev.value, "no stable interval that meets it");
     }
@@ -510,7 +515,7 @@ static void variables(bike_doc *d, const bike_winner *w)
         const char *unit = bike_search_var_unit(&c->var[i]);
         bike_doc_row(t);
         bike_doc_cellf(t, "%s", c->var[i].name);
-        bike_doc_cellf(t, "%s", (unit[0] != '\0') ? unit : "1");
+        bike_doc_cellf(t, "%s", bike_text_unit(unit));
         var_cell(t, unit, c->var[i].lo);
         var_cell(t, unit, c->var[i].hi);
         var_cell(t, unit, w->base_x[i]);
@@ -646,12 +651,13 @@ static void prices(bike_doc *d, const bike_winner *w)
     const bike_search_config *c = &w->sf->cfg;
     const bike_search_objective_def *o = objective(w);
     const bike_search_prices *pr = &w->prices;
-    char head[2][64];
+    char head[2][64], ou[32], ub[32];
     bike_doc_inline *p;
     bike_doc_table *t;
     size_t i, a;
 
     bike_doc_heading(d, 3, "Price of each binding bound");
+    (void)bike_text_unit_after(ou, sizeof(ou), o->unit);
     p = bike_doc_para(d);
     if (pr->status != BIKE_SEARCH_GRAD_OK) {
         bike_doc_printf(p, "No prices: the objective has no gradient at the "
@@ -674,18 +680,19 @@ static void prices(bike_doc *d, const bike_winner *w)
         bike_doc_printf(p, "%s", (a == 0) ? " (" : "; ");
         slack_words(p, c, pr->active_row[a], pr->active_k[a],
                     pr->active_objective[a]);
-        bike_doc_printf(p, ": %.4g %s per unit relaxed", pr->multiplier[a],
-                        o->unit);
+        bike_doc_printf(p, ": %.4g%s per unit relaxed", pr->multiplier[a],
+                        ou);
     }
     bike_doc_printf(p, "%s held.  A negative price would mean that the "
                        "bound does not bind after all.  Largest KKT "
-                       "residual on the free variables: %.2g %s per range "
+                       "residual on the free variables: %.2g%s per range "
                        "(the gradient's scale %.3g).",
-                    (pr->nactive > 0) ? ")" : "", pr->residual, o->unit,
+                    (pr->nactive > 0) ? ")" : "", pr->residual, ou,
                     pr->gscale);
-    (void)snprintf(head[0], sizeof(head[0]), "price [%s per unit]", o->unit);
-    (void)snprintf(head[1], sizeof(head[1]), "per 1 %% of the range [%s]",
-                   o->unit);
+    (void)snprintf(head[0], sizeof(head[0]), "price [%s%sper unit]",
+                   bike_text_unit(o->unit), ou[0] != '\0' ? " " : "");
+    (void)snprintf(head[1], sizeof(head[1]), "per 1 %% of the range%s",
+                   bike_text_unit_bracket(ub, sizeof(ub), o->unit));
     t = bike_doc_table_head(d, "--r-rr", "variable", "bound", "value", "unit",
                             head[0], head[1], (const char *)NULL);
     for (i = 0; i < pr->n; i++) {
@@ -695,7 +702,7 @@ static void prices(bike_doc *d, const bike_winner *w)
         bike_doc_cellf(t, "%s", v->name);
         bike_doc_cellf(t, "%s", q->upper ? "upper" : "lower");
         var_cell(t, bike_search_var_unit(v), q->bound);
-        bike_doc_cellf(t, "%s", bike_search_var_unit(v));
+        bike_doc_cellf(t, "%s", bike_text_unit(bike_search_var_unit(v)));
         bike_doc_cellf(t, "%.4g", q->price);
         bike_doc_cellf(t, "%.4g", q->per_percent);
     }
@@ -955,6 +962,8 @@ static void discussion(bike_doc *d, const bike_winner *w)
                     c->nvars);
     if ((pr->status == BIKE_SEARCH_GRAD_OK) && (pr->n > 0)) {
         double sum = 0.0;
+        char ou[32];
+        (void)bike_text_unit_after(ou, sizeof(ou), o->unit);
         price_order(pr, order);
         for (i = 0; i < pr->n; i++) {
             sum += pr->p[i].per_percent;
@@ -963,21 +972,21 @@ static void discussion(bike_doc *d, const bike_winner *w)
         for (i = 0; (i < pr->n) && (i < 3); i++) {
             const bike_search_price *q = &pr->p[order[i]];
             const bike_search_var *v = &c->var[q->var];
-            const char *u = bike_search_var_unit(v);
-            bike_doc_printf(p, "%s%s at its %s bound %.4g%s%s (%.3g %s per "
+            char vu[32];
+            bike_doc_printf(p, "%s%s at its %s bound %.4g%s (%.3g%s per "
                                "1 %% of its range)",
                             (i == 0) ? "" : ((i + 1 == pr->n) || (i == 2))
                                                 ? " and "
                                                 : ", ",
                             v->name, q->upper ? "upper" : "lower", q->bound,
-                            (strcmp(u, "1") != 0) ? " " : "",
-                            (strcmp(u, "1") != 0) ? u : "", q->per_percent,
-                            o->unit);
+                            bike_text_unit_after(vu, sizeof(vu),
+                                                 bike_search_var_unit(v)),
+                            q->per_percent, ou);
         }
         bike_doc_printf(p, "; moving every binding bound out by 1 %% of its "
-                           "range would %s by about %.3g %s more (first "
+                           "range would %s by about %.3g%s more (first "
                            "order).",
-                        o->lower_text, sum, o->unit);
+                        o->lower_text, sum, ou);
     } else {
         bike_doc_printf(p, ".");
     }

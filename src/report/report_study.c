@@ -40,10 +40,24 @@ const char *bike_report_study_status(int status)
 /* How a variable is shown: angles in degrees, everything else in SI. */
 typedef struct shown {
     double scale;      /* shown = scale * SI */
-    char unit[16];
+    char unit[16];     /* "" for a quantity without a unit */
+    char after[24];    /* after a number in prose: " deg", "" */
+    char bracket[24];  /* in a heading: " [deg]", "" */
     char label[160];   /* for a PLplot axis ("#gl" for lambda) */
     char text[160];    /* for documents */
 } shown;
+
+/* s's unit, after and bracket from unit (bike_text_unit: nothing for a
+ * quantity without one). */
+static void shown_units(shown *s, const char *unit)
+{
+    char u[sizeof(s->unit)];
+
+    (void)snprintf(u, sizeof(u), "%s", bike_text_unit(unit));
+    (void)snprintf(s->unit, sizeof(s->unit), "%s", u);
+    (void)bike_text_unit_after(s->after, sizeof(s->after), u);
+    (void)bike_text_unit_bracket(s->bracket, sizeof(s->bracket), u);
+}
 
 static void var_shown(const bike_search_var *v, shown *s)
 {
@@ -65,12 +79,10 @@ static void var_shown(const bike_search_var *v, shown *s)
             (void)snprintf(s->unit, sizeof(s->unit), "deg");
         }
     }
-    if (strcmp(s->unit, "1") == 0) {
-        (void)snprintf(s->unit, sizeof(s->unit), "-");
-    }
-    (void)snprintf(s->label, sizeof(s->label), "%s: %s [%s]",
+    shown_units(s, s->unit);
+    (void)snprintf(s->label, sizeof(s->label), "%s: %s%s",
                    (strcmp(v->name, "lambda") == 0) ? "#gl" : v->name,
-                   meaning, s->unit);
+                   meaning, s->bracket);
     (void)snprintf(s->text, sizeof(s->text), "%s (%s)", v->name, meaning);
 }
 
@@ -82,9 +94,8 @@ static void goal_shown(const bike_study_front *f, shown *s)
         return;
     }
     s->scale = 1.0;
-    (void)snprintf(s->unit, sizeof(s->unit), "%s", f->param->unit);
-    (void)snprintf(s->label, sizeof(s->label), "%s [%s]", f->goal,
-                   f->param->unit);
+    shown_units(s, f->param->unit);
+    (void)snprintf(s->label, sizeof(s->label), "%s%s", f->goal, s->bracket);
     (void)snprintf(s->text, sizeof(s->text), "%s", f->goal);
 }
 
@@ -1124,9 +1135,9 @@ static void doc_sweep(bike_doc *d, const bike_study_file *sf, size_t k,
     shown sh;
 
     var_shown(&w->x.var, &sh);
-    bike_doc_heading(d, 3, "Sweep %s: %s from %.4g to %.4g %s", w->name,
+    bike_doc_heading(d, 3, "Sweep %s: %s from %.4g to %.4g%s", w->name,
                      w->x.var.name, sh.scale * w->x.var.lo,
-                     sh.scale * w->x.var.hi, sh.unit);
+                     sh.scale * w->x.var.hi, sh.after);
     for (i = 0; i < w->x.points; i++) {
         bike_study_set_full(&s[i], &full);
         if (s[i].status == BIKE_STUDY_STABLE) {
@@ -1146,28 +1157,28 @@ static void doc_sweep(bike_doc *d, const bike_study_file *sf, size_t k,
         qv.quant = w->x.var.quant;
         follows = bike_quant_var_follows(&qv);
         bike_doc_printf(p, "%zu designs: the base design with %s from "
-                           "%.4g to %.4g %s%s%s%s, everything else kept.  ",
+                           "%.4g to %.4g%s%s%s%s, everything else kept.  ",
                         w->x.points, sh.text, sh.scale * w->x.var.lo,
-                        sh.scale * w->x.var.hi, sh.unit,
+                        sh.scale * w->x.var.hi, sh.after,
                         (follows[0] != '\0') ? " (" : "", follows,
                         (follows[0] != '\0') ? ")" : "");
     }
     bike_study_set_full(&r->base_set, &full);
     bike_text_speed_set(&b, &full, 3, " ", NULL);
-    bike_doc_printf(p, "At the base value (%s = %.4g %s) the design is "
+    bike_doc_printf(p, "At the base value (%s = %.4g%s) the design is "
                        "self-stable at %s m/s.  ",
-                    w->x.var.name, sh.scale * r->sweep_base[k], sh.unit,
+                    w->x.var.name, sh.scale * r->sweep_base[k], sh.after,
                     bike_text_str(&b));
     bike_text_free(&b);
     stable_runs(&b, w, s, &sh);
     bike_doc_printf(p, "Some speed is self-stable at %zu of them, for %s "
-                       "in %s %s",
-                    nst, w->x.var.name, bike_text_str(&b), sh.unit);
+                       "in %s%s",
+                    nst, w->x.var.name, bike_text_str(&b), sh.after);
     bike_text_free(&b);
     if (isfinite(best)) {
         bike_doc_printf(p, "; the lowest self-stable speed is %.3f m/s, at "
-                           "%s = %.4g %s.",
-                        best, w->x.var.name, sh.scale * at, sh.unit);
+                           "%s = %.4g%s.",
+                        best, w->x.var.name, sh.scale * at, sh.after);
     } else {
         bike_doc_printf(p, ".");
     }
@@ -1212,10 +1223,10 @@ static void doc_map(bike_doc *d, const bike_study_file *sf, size_t k,
     }
     p = bike_doc_para(d);
     bike_doc_printf(p, "%zu x %zu designs: the base design with %s from "
-                       "%.4g to %.4g %s and %s from %.4g to %.4g %s.  ",
+                       "%.4g to %.4g%s and %s from %.4g to %.4g%s.  ",
                     nx, ny, sx.text, sx.scale * m->x.var.lo,
-                    sx.scale * m->x.var.hi, sx.unit, sy.text,
-                    sy.scale * m->y.var.lo, sy.scale * m->y.var.hi, sy.unit);
+                    sx.scale * m->x.var.hi, sx.after, sy.text,
+                    sy.scale * m->y.var.lo, sy.scale * m->y.var.hi, sy.after);
     bike_doc_printf(p, "%.1f %% of them are self-stable from some speed up "
                        "to %g m/s, %.1f %% are not (hatched)",
                     100.0 * (double)cnt[BIKE_STUDY_STABLE] / (double)n,
@@ -1228,18 +1239,18 @@ static void doc_map(bike_doc *d, const bike_study_file *sf, size_t k,
     bike_doc_printf(p, ".  ");
     if (isfinite(best)) {
         bike_doc_printf(p, "The lowest self-stable speed on the map is "
-                           "%.3f m/s, at %s = %.4g %s and %s = %.4g %s.  ",
+                           "%.3f m/s, at %s = %.4g%s and %s = %.4g%s.  ",
                         best, m->x.var.name,
                         sx.scale * bike_io_study_grid_value(&m->x, bi),
-                        sx.unit, m->y.var.name,
+                        sx.after, m->y.var.name,
                         sy.scale * bike_io_study_grid_value(&m->y, bj),
-                        sy.unit);
+                        sy.after);
     }
     bike_study_set_full(&r->base_set, &full);
-    bike_doc_printf(p, "The base design (%s = %.4g %s, %s = %.4g %s, the "
+    bike_doc_printf(p, "The base design (%s = %.4g%s, %s = %.4g%s, the "
                        "cross) is ",
-                    m->x.var.name, sx.scale * bx, sx.unit, m->y.var.name,
-                    sy.scale * by, sy.unit);
+                    m->x.var.name, sx.scale * bx, sx.after, m->y.var.name,
+                    sy.scale * by, sy.after);
     if (isfinite(bike_eig_lowest_stable(&full))) {
         bike_doc_printf(p, "self-stable from %.3f m/s.",
                         bike_eig_lowest_stable(&full));
@@ -1276,8 +1287,8 @@ static void front_vars_table(bike_doc *d, const bike_study_front *f,
     for (j = 0; j < c->nvars; j++) {
         align[j + 1] = 'r';
         var_shown(&c->var[j], &sh[j]);
-        (void)snprintf(head[j], sizeof(head[j]), "%s [%s]", c->var[j].name,
-                       sh[j].unit);
+        (void)snprintf(head[j], sizeof(head[j]), "%s%s", c->var[j].name,
+                       sh[j].bracket);
     }
     align[c->nvars + 1] = '\0';
     t = bike_doc_table_new(d, c->nvars + 1, align);
@@ -1331,13 +1342,13 @@ static void doc_front(bike_doc *d, const bike_study_file *sf, size_t k,
     bike_doc_code(p, "%s", f->search_path);
     bike_text_optimizer(&opt, c);
     bike_doc_printf(p, " (%s) for each of %zu levels of %s from %.4g to "
-                       "%.4g %s, %s held %s the level (a constraint of the "
+                       "%.4g%s, %s held %s the level (a constraint of the "
                        "search: the epsilon-constraint method); a %s "
                        "level is harder.  Each search: %s, %zu "
                        "starts x %zu evaluations, seed %lu; %zu evaluations "
                        "in all.  ",
                     f->search.name, f->points, f->goal, sg.scale * f->lo,
-                    sg.scale * f->hi, sg.unit, f->goal, held,
+                    sg.scale * f->hi, sg.after, f->goal, held,
                     (f->better > 0) ? "higher" : "lower",
                     bike_text_str(&opt),
                     c->starts, c->max_evals, c->seed, evals);
@@ -1375,8 +1386,8 @@ static void doc_front(bike_doc *d, const bike_study_file *sf, size_t k,
         bike_text_free(&b);
         bike_doc_figure(d, fig, fig, cap);
     }
-    (void)snprintf(head, sizeof(head), "level of %s [%s]", f->goal,
-                   sg.unit);
+    (void)snprintf(head, sizeof(head), "level of %s%s", f->goal,
+                   sg.bracket);
     t = bike_doc_table_head(d, "rrrrlccl", "point", head, "achieved",
                             margin ? "lowest speed with the margin [m/s]"
                                    : "lowest stable speed [m/s]",
@@ -1403,8 +1414,13 @@ static void doc_front(bike_doc *d, const bike_study_file *sf, size_t k,
         }
     }
     p = bike_doc_para(d);
-    bike_doc_printf(p, "Achieved: the goal's value at the winner, in %s.  ",
-                    sg.unit);
+    if (sg.unit[0] != '\0') {
+        bike_doc_printf(p, "Achieved: the goal's value at the winner, in "
+                           "%s.  ",
+                        sg.unit);
+    } else {
+        bike_doc_printf(p, "Achieved: the goal's value at the winner.  ");
+    }
     if (margin) {
         if (strcmp(f->goal, "sigma") == 0) {
             bike_doc_printf(p, "Lowest speed with the margin: the lowest "
@@ -2156,8 +2172,8 @@ static void doc_atlas(bike_doc *d, const bike_study_file *sf, size_t k,
         var_shown(var, &sh);
         bike_doc_row(t);
         bike_doc_cellf(t, "%s", var->name);
-        bike_doc_cellf(t, "%.4g to %.4g %s", sh.scale * var->lo,
-                       sh.scale * var->hi, sh.unit);
+        bike_doc_cellf(t, "%.4g to %.4g%s", sh.scale * var->lo,
+                       sh.scale * var->hi, sh.after);
         bike_doc_cellf(t, "%.3f", ratio(w0[BIKE_ATLAS_VB_STABLE],
                                         w0[BIKE_ATLAS_VB_REAL]));
         bike_doc_cellf(t, "%.3f", ratio(w1[BIKE_ATLAS_VB_STABLE],

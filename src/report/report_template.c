@@ -140,13 +140,10 @@ static const key_words STUDY_KEYS[] = {
 static void entry(bike_text *b, const char *key, const char *unit,
                   const char *meaning)
 {
-    char head[160];
+    char head[160], ub[32];
 
-    if ((unit != NULL) && (unit[0] != '\0')) {
-        (void)snprintf(head, sizeof(head), "  \"%s\" [%s]:", key, unit);
-    } else {
-        (void)snprintf(head, sizeof(head), "  \"%s\":", key);
-    }
+    (void)snprintf(head, sizeof(head), "  \"%s\"%s:", key,
+                   bike_text_unit_bracket(ub, sizeof(ub), unit));
     bike_text_add(b, "%s", head);
     bike_text_wrap(b, meaning, 6, strlen(head), WIDTH);
 }

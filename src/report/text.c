@@ -154,6 +154,28 @@ void bike_text_cell_speed(bike_doc_table *t, double v)
     bike_doc_cellf(t, "%s", bike_text_num(b, sizeof(b), "%.3f", v, "none"));
 }
 
+const char *bike_text_unit(const char *unit)
+{
+    return bike_params_unit_text(unit);
+}
+
+const char *bike_text_unit_after(char *buf, size_t cap, const char *unit)
+{
+    const char *u = bike_text_unit(unit);
+
+    (void)snprintf(buf, cap, "%s%s", (u[0] != '\0') ? " " : "", u);
+    return buf;
+}
+
+const char *bike_text_unit_bracket(char *buf, size_t cap, const char *unit)
+{
+    const char *u = bike_text_unit(unit);
+
+    (void)snprintf(buf, cap, "%s%s%s", (u[0] != '\0') ? " [" : "", u,
+                   (u[0] != '\0') ? "]" : "");
+    return buf;
+}
+
 void bike_text_speed_set(bike_text *b, const bike_stable_set *s, int prec,
                          const char *sep, const char *unit)
 {

@@ -84,7 +84,8 @@ priced = [b["variable"] for b in s["prices"]["bounds"]]
 assert bound and sorted(bound) == sorted(priced), (bound, priced)
 for b in s["prices"]["bounds"]:
     assert b["price"] > 0, b
-    assert re.search(r"\| %s \| %s \| [^|]+ \| [^|]+ \| [0-9.e-]+ \|"
+    # (the unit cell empty for a variable without a unit, kF's)
+    assert re.search(r"\| %s \| %s \| [^|]+ \| [^|]* \| [0-9.e-]+ \|"
                      % (b["variable"], b["bound"]), rep), b
 assert "## Discussion: what the design gains and what it costs" in rep
 print("lowest %.9f, margin %s, plain %s" % (lo, m["intervals"], plain))

@@ -232,6 +232,13 @@ def scenario(b, srv, bike, designs, shots):
     check("the parameter table shows lambda in degrees (18)",
           b.eval("document.querySelector('#p-lambda').value") == "18",
           b.eval("document.querySelector('#p-lambda').value"))
+    # A quantity without a unit shows none (its unit cell empty, no dash);
+    # the wheelbase's slider says m.
+    units = b.eval("['kF', 'xB_frac', 'w'].map((q) => document"
+                   ".querySelector('#qn-' + q).nextElementSibling"
+                   ".textContent).join('|')")
+    check("the sliders of kF and xB_frac show no unit, w's shows m",
+          units == "||m", units)
     b.screenshot(os.path.join(shots, "01_benchmark.png"))
     h_eig0, h_geo0 = canvas_hash(b, "eig-plot"), canvas_hash(b, "geom-plot")
 
