@@ -82,20 +82,21 @@ int bike_report_sim_csv(bike_out *out, const char *name,
 
 /* Panels top to bottom: name and symbol (right of the panel, in the
  * curve's colour, as its legend), axis unit, colour; the last one only
- * with a forward speed output. */
-enum { NPANEL = 6, P_TORQUE = 4, P_SPEED = 5 };
+ * with a forward speed output (the nonlinear model) or, in its place
+ * (P_LEAN), the rider's lean (the leaning-rider model). */
+enum { NPANEL = 6, P_TORQUE = 4, P_SPEED = 5, P_LEAN = 6 };
 
-static const char *const PANEL_NAME[NPANEL] = {
+static const char *const PANEL_NAME[NPANEL + 1] = {
     "roll angle", "steer angle", "roll rate", "steer rate", "steer torque",
-    "forward speed"};
-static const char *const PANEL_SYM[NPANEL] = {
-    "#gf", "#gd", "d#gf/dt", "d#gd/dt", "T#d#gd#u", "v"};
-static const char *const PANEL_UNIT[NPANEL] = {
-    "[deg]", "[deg]", "[deg/s]", "[deg/s]", "[N m]", "[m/s]"};
-static const int PANEL_COL[NPANEL] = {BIKE_COL_BLUE, BIKE_COL_VERMILLION,
-                                      BIKE_COL_BLUE, BIKE_COL_VERMILLION,
-                                      BIKE_COL_GREEN, BIKE_COL_PURPLE};
-/* The figure is this much taller with the speed panel. */
+    "forward speed", "rider lean"};
+static const char *const PANEL_SYM[NPANEL + 1] = {
+    "#gf", "#gd", "d#gf/dt", "d#gd/dt", "T#d#gd#u", "v", "q#d9#u"};
+static const char *const PANEL_UNIT[NPANEL + 1] = {
+    "[deg]", "[deg]", "[deg/s]", "[deg/s]", "[N m]", "[m/s]", "[deg]"};
+static const int PANEL_COL[NPANEL + 1] = {
+    BIKE_COL_BLUE,  BIKE_COL_VERMILLION, BIKE_COL_BLUE,  BIKE_COL_VERMILLION,
+    BIKE_COL_GREEN, BIKE_COL_PURPLE,     BIKE_COL_PURPLE};
+/* The figure is this much taller with the sixth panel. */
 static const double SPEED_HEIGHT = 1.2;
 
 /* Layout of the page (normalized subpage coordinates) and text sizes. */
@@ -108,8 +109,9 @@ typedef struct sim_ctx {
     const bike_sim_plot_info *info;
     const bike_sim_result *r;
     double *y[NPANEL]; /* panel values in plot units [r->n] */
-    int npanel;        /* 5, or 6 with the forward speed */
+    int npanel;        /* 5, or 6 with the forward speed or the lean */
     long speed_col;    /* output column of the forward speed, -1 none */
+    long lean_col;     /* output column of the rider's lean, -1 none */
     double *tt;        /* time [r->n] */
     size_t nview;      /* rows before the angles pass the clip (all if none) */
     int clipped;       /* some angle passes the clip */
@@ -124,9 +126,17 @@ static double value(const sim_ctx *c, size_t i, int p)
         return r->x[4 * i + (size_t)p] * RAD2DEG;
     }
     if (p == P_SPEED) {
-        return r->y[r->nout * i + (size_t)c->speed_col];
+        return (c->speed_col >= 0)
+                   ? r->y[r->nout * i + (size_t)c->speed_col]
+                   : r->y[r->nout * i + (size_t)c->lean_col] * RAD2DEG;
     }
     return r->u[2 * i + 1];
+}
+
+/* What panel p shows: P_LEAN for the sixth panel of a leaning rider. */
+static int kind(const sim_ctx *c, int p)
+{
+    return ((p == P_SPEED) && (c->speed_col < 0)) ? P_LEAN : p;
 }
 
 /* The output column named name, or -1. */
@@ -239,7 +249,7 @@ static void panel_note(const sim_ctx *c, int p, char *note, size_t cap,
     int has_lim = (p == P_TORQUE) && (lim > 0.0) && isfinite(lim);
 
     note[0] = '\0';
-    if (p == P_SPEED) {
+    if (kind(c, p) == P_SPEED) {
         /* The speed's own range (it changes little), not from 0. */
         range_z(c->y[p], r->n, 0, &lo, &hi);
         if (hi - lo < 0.02 * fmax(1.0, fabs(hi))) {
@@ -321,7 +331,7 @@ static void panel(const sim_ctx *c, int p)
     if (isfinite(t_end) && (t_end < tmax)) {
         vline(t_end, lo, hi, BIKE_COL_VERMILLION, 2);
     }
-    plcol0(PANEL_COL[p]);
+    plcol0(PANEL_COL[kind(c, p)]);
     plwidth(2.0);
     if (r->n >= 2) {
         (void)bike_plot_line(c->tt, c->y[p], r->n);
@@ -333,12 +343,13 @@ static void panel(const sim_ctx *c, int p)
     plschr(0.0, CHR_TICK);
     plsyax(4, 0); /* wider numbers get a common exponent */
     plbox((p == np - 1) ? "bcnst" : "bcst", 0.0, 0, "bcnstv", ytick, 0);
-    plmtex("l", unit_offset(lo, hi, ytick), 0.5, 0.5, PANEL_UNIT[p]);
+    plmtex("l", unit_offset(lo, hi, ytick), 0.5, 0.5,
+           PANEL_UNIT[kind(c, p)]);
     /* The panel's name and symbol right of it, in the curve's colour. */
     plschr(0.0, CHR_NAME);
-    plcol0(PANEL_COL[p]);
-    plmtex("rv", 1.0, 0.70, 0.0, PANEL_NAME[p]);
-    plmtex("rv", 1.0, 0.38, 0.0, PANEL_SYM[p]);
+    plcol0(PANEL_COL[kind(c, p)]);
+    plmtex("rv", 1.0, 0.70, 0.0, PANEL_NAME[kind(c, p)]);
+    plmtex("rv", 1.0, 0.38, 0.0, PANEL_SYM[kind(c, p)]);
     plschr(0.0, CHR_NOTE);
     plcol0(BIKE_COL_GREY);
     if (note[0] != '\0') {
@@ -363,8 +374,8 @@ static int draw_sim(void *ctx)
         char note[128];
         for (p = 0; p < c->npanel; p++) {
             plschr(0.0, CHR_NAME);
-            need = fmax(need, bike_plot_text_width(PANEL_NAME[p]));
-            need = fmax(need, bike_plot_text_width(PANEL_SYM[p]));
+            need = fmax(need, bike_plot_text_width(PANEL_NAME[kind(c, p)]));
+            need = fmax(need, bike_plot_text_width(PANEL_SYM[kind(c, p)]));
             panel_note(c, p, note, sizeof(note), &lo, &hi);
             plschr(0.0, CHR_NOTE);
             need = fmax(need, 1.2 * bike_plot_text_width("M") +
@@ -377,8 +388,9 @@ static int draw_sim(void *ctx)
     for (p = 0; p < c->npanel; p++) {
         panel(c, p);
     }
-    if (snprintf(title, sizeof(title), "Time response: %s, v = %.4g m/s",
-                 info->design, info->speed) >= (int)sizeof(title)) {
+    if (snprintf(title, sizeof(title), "Time response: %s%s, v = %.4g m/s",
+                 info->design, (c->lean_col >= 0) ? " (leaning rider)" : "",
+                 info->speed) >= (int)sizeof(title)) {
         title[sizeof(title) - 1] = '\0';
     }
     plvpor(VP_LEFT, c->right, VP_BOTTOM, VP_TOP);
@@ -429,7 +441,9 @@ int bike_report_sim_plot(bike_out *out, const char *name,
     c.info = info;
     c.r = r;
     c.speed_col = out_column(r, "forward_speed");
-    c.npanel = (c.speed_col >= 0) ? NPANEL : NPANEL - 1;
+    c.lean_col = (c.speed_col >= 0) ? -1 : out_column(r, "lean");
+    c.npanel = ((c.speed_col >= 0) || (c.lean_col >= 0)) ? NPANEL
+                                                         : NPANEL - 1;
     c.tt = malloc(r->n * sizeof(double));
     st = (c.tt == NULL) ? BIKE_ENOMEM : BIKE_OK;
     for (p = 0; p < c.npanel; p++) {

@@ -7,7 +7,8 @@
 # kinds, by the writer that draws them: eig's figure over a grid (and
 # with --ylim, --combined), at speeds asked for, with the uncertainty and for a closed loop
 # (report_eig.c), the overlay of several designs (report_overlay.c), the
-# side view (report_geom.c), the time response (report_sim.c), the root
+# side view (report_geom.c), the time response (report_sim.c; linear,
+# nonlinear and with a leaning rider), the root
 # locus and the closed loop against gain (report_rlocus.c), the nonlinear
 # runs and their paths (report_nonlinear.c), the ranked ranges
 # (report_ranges.c), the elasticities (report_sens.c), the HQM figures
@@ -42,6 +43,8 @@ run "eig of a closed loop" eig "$D/measured/balanceassistv1.json" \
 run "sim, linear" sim "$D/benchmark.json" --speed 3 --out "$TMP/sim"
 run "sim, nonlinear" sim "$D/benchmark.json" --speed 4.6 \
     --model nonlinear --x0 0,0,28,0 --duration 2 --out "$TMP/sim_nl"
+run "sim, leaning rider" sim "$D/measured/browser.json" --speed 5 \
+    --model rider-lean --out "$TMP/sim_lean"
 run "gains" gains "$D/benchmark.json" --speed 2 --feedback roll-rate \
     --out "$TMP/gains"
 run "handling" handling "$D/benchmark.json" --speed 3,6 --out "$TMP/hqm"

@@ -55,6 +55,16 @@ for i, v in enumerate(e["speeds"]):
         assert abs(rate - maxre) < 0.05 * abs(maxre), (rate, maxre)
 END
 
+# The time response's figure draws the rider's lean as a sixth panel (the
+# figure 1.2 times taller, as the nonlinear model's with its speed; it
+# was the bicycle's five alone).
+python3 - "$TMP/s4.5/simulation.png" "$TMP/s3/simulation.png" <<'END' && ok lean_figure_panel || not_ok lean_figure_panel "see above"
+import struct, sys
+for f in sys.argv[1:]:
+    w, h = struct.unpack(">II", open(f, "rb").read(24)[16:24])
+    assert (w, h) == (1200, 960), (f, w, h)
+END
+
 # A very stiff joint: the rigid rider.  Gyro imported with Child ridden
 # (the rider in its 26 parameters), simulated by the benchmark model,
 # against the leaning rider of the design with the rider apart.
