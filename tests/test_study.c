@@ -297,7 +297,8 @@ static void test_front(void **state)
  * dominates (5, 3.5) and (5, 3.6); (4, 3.0) has the lowest speed of the
  * feasible points; the infeasible (7, 3.0) is never on the front and
  * dominates nothing; two equal points do not dominate each other.  With
- * a lower goal better, (4, 3.0) dominates every other. */
+ * a lower goal better, (4, 3.0) dominates every other.  Values within a
+ * tie (BIKE_STUDY_GOAL_TIE_RTOL, BIKE_STUDY_TIE_RTOL) are equal. */
 static void test_pareto(void **state)
 {
     static const struct {
@@ -325,6 +326,21 @@ static void test_pareto(void **state)
     for (i = 0; i < n; i++) {
         assert_int_equal(pt[i].pareto, c[i].lower);
     }
+    /* Ties: two searches that end on one design (results/handling_front:
+     * lowest speeds 3.4703164 and 3.4703149 m/s, peak HQM 3.44657 and
+     * 3.44656) dominate neither way; better by more than a tie does. */
+    memset(pt, 0, 3 * sizeof(pt[0]));
+    pt[0].achieved = 3.44657;
+    pt[0].ev.lowest = 3.4703164;
+    pt[1].achieved = 3.44656;
+    pt[1].ev.lowest = 3.4703149;
+    pt[2].achieved = 3.44657;
+    pt[2].ev.lowest = 3.4703164 + 1e-3;
+    for (i = 0; i < 3; i++) {
+        pt[i].feasible = 1;
+    }
+    bike_study_pareto(pt, 3, -1);
+    assert_true(pt[0].pareto && pt[1].pareto && !pt[2].pareto);
 }
 
 /* Names of the front files, and the processes without MPI. */

@@ -67,8 +67,8 @@ typedef struct bike_study_cell {
 typedef struct bike_study_fpoint {
     double level;        /* the goal held at this level */
     double achieved;     /* the goal's value at the winner (a variable,
-                            the total mass, the fork offset; else the
-                            level) */
+                            the total mass, the fork offset, the peak
+                            HQM; else the level) */
     int status;          /* BIKE_OK, or the search's error status */
     int feasible;        /* the winner meets objective and constraints */
     int pareto;          /* feasible and dominated by no other point */
@@ -224,9 +224,17 @@ double bike_study_achieved(const bike_study_front *f, const double x[],
                            const bike_params *p, const bike_search_eval *ev,
                            double level);
 
+/* Two values of a front closer than this, relative, are a tie: searches
+ * that end on one design differ by ~1e-6 in its lowest speed (flat at
+ * the optimum) and by ~1e-5 in a goal that is not optimized (their
+ * variables agree to ~1e-5). */
+#define BIKE_STUDY_TIE_RTOL 1e-6
+#define BIKE_STUDY_GOAL_TIE_RTOL 1e-4
+
 /* Marks pt[i].pareto: feasible, and no feasible pt[j] at least as good in
  * both the goal (achieved, in the direction better: +1 higher, -1 lower)
- * and the lowest stable speed (lower), and better in one. */
+ * and the lowest stable speed (lower), and better in one by more than a
+ * tie (BIKE_STUDY_GOAL_TIE_RTOL, BIKE_STUDY_TIE_RTOL). */
 void bike_study_pareto(bike_study_fpoint *pt, size_t n, int better);
 
 /* The winner of point k of front i as a design file: name STUDY_FRONT_NN,

@@ -12,6 +12,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "bike_study.h"
 
+#include "bike_handling.h"
 #include "bike_model.h"
 #include "bike_numeric.h"
 #include "bike_quant.h"
@@ -93,6 +94,31 @@ void bike_study_cell_of(const bike_study_set *s, double vmax,
 
 /* ---- fronts ------------------------------------------------------------- */
 
+/* The peak HQM of p at the config's handling speed (the max_hqm row's
+ * handling_at: the same rider model and grid as the search's row); NAN
+ * where the rider model has no gains or its loop is unstable (the row's
+ * score is then a penalty, not an HQM). */
+static double peak_hqm(const bike_search_config *cfg, const bike_params *p)
+{
+    bike_handling_plant pl;
+    bike_handling_opts o;
+    bike_handling_point pt;
+    bike_model m;
+    double score;
+
+    if (bike_model_from_params(p, &m, NULL) != BIKE_OK) {
+        return nan("");
+    }
+    bike_handling_plant_of(&m, p, &pl);
+    bike_handling_defaults(&o);
+    if ((bike_handling_score_at(&pl, &o, cfg->handling_at, &pt, &score,
+                                NULL) != BIKE_OK) ||
+        !pt.g.found || !pt.stable) {
+        return nan("");
+    }
+    return pt.peak;
+}
+
 double bike_study_achieved(const bike_study_front *f, const double x[],
                            const bike_params *p, const bike_search_eval *ev,
                            double level)
@@ -107,16 +133,31 @@ double bike_study_achieved(const bike_study_front *f, const double x[],
     if (strcmp(f->param->key, "fork_offset") == 0) {
         return ev->fork_offset;
     }
+    if (strcmp(f->param->key, "max_hqm") == 0) {
+        return peak_hqm(&f->search.cfg, p);
+    }
     return level;
 }
 
-/* j at least as good as i in both, better in one. */
+/* j at least as good as i in both, better in one: better by more than
+ * what the searches resolve (the tie tolerances of the values: two
+ * searches that end on one design differ there, and neither is better). */
 static int dominates(const bike_study_fpoint *j, const bike_study_fpoint *i,
                      int better)
 {
     double dg = (double)better * (j->achieved - i->achieved);
     double dv = i->ev.lowest - j->ev.lowest;
+    double tg = BIKE_STUDY_GOAL_TIE_RTOL * fmax(fabs(i->achieved),
+                                                fabs(j->achieved));
+    double tv = BIKE_STUDY_TIE_RTOL * fmax(fabs(i->ev.lowest),
+                                           fabs(j->ev.lowest));
 
+    if (fabs(dg) <= tg) {
+        dg = 0.0;
+    }
+    if (fabs(dv) <= tv) {
+        dv = 0.0;
+    }
     return (dg >= 0.0) && (dv >= 0.0) && ((dg > 0.0) || (dv > 0.0));
 }
 

@@ -1306,6 +1306,52 @@ static void front_vars_table(bike_doc *d, const bike_study_front *f,
     }
 }
 
+/* The feasible winners whose goal is better than their level by more than
+ * a tie (the held constraint slack): said when there are any, and that
+ * the front then trades nothing where all are. */
+static void front_slack(bike_doc_inline *p, const bike_study_front *f,
+                        const bike_study_fpoint *pt, const shown *sg)
+{
+    size_t i, nf = 0, ns = 0;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+
+    for (i = 0; i < f->points; i++) {
+        double a = pt[i].achieved, l = pt[i].level;
+        if (!pt[i].feasible) {
+            continue;
+        }
+        nf++;
+        if (isfinite(a) && ((double)f->better * (a - l) >
+                            BIKE_STUDY_GOAL_TIE_RTOL * fmax(fabs(l), 1.0))) {
+            ns++;
+            lo = fmin(lo, a);
+            hi = fmax(hi, a);
+        }
+    }
+    if (ns == 0) {
+        return;
+    }
+    if (ns == nf) {
+        bike_doc_printf(p,
+                        "  At every level the held constraint is slack: "
+                        "each winner's %s (%.4g to %.4g%s) is better than "
+                        "its level, so in this range the lowest speed "
+                        "trades nothing against %s (values within a "
+                        "tie, %g of %s and %g of the speed, relative, "
+                        "dominate nothing).",
+                        f->goal, sg->scale * lo, sg->scale * hi, sg->after,
+                        f->goal, BIKE_STUDY_GOAL_TIE_RTOL, f->goal,
+                        BIKE_STUDY_TIE_RTOL);
+    } else {
+        bike_doc_printf(p,
+                        "  At %zu of the %zu feasible levels the held "
+                        "constraint is slack (the winner's %s, %.4g to "
+                        "%.4g%s, better than the level).",
+                        ns, nf, f->goal, sg->scale * lo, sg->scale * hi,
+                        sg->after);
+    }
+}
+
 static void doc_front(bike_doc *d, const bike_study_file *sf, size_t k,
                       const bike_study_result *r)
 {
@@ -1358,6 +1404,7 @@ static void doc_front(bike_doc *d, const bike_study_file *sf, size_t k,
                        "winner is as good in both the goal and the lowest "
                        "speed and better in one).",
                     nf, f->points, np);
+    front_slack(p, f, pt, &sg);
     (void)snprintf(fig, sizeof(fig), "front_%s", f->name);
     (void)snprintf(cap, sizeof(cap),
                    "The lowest %s speed of each search's winner against %s "

@@ -77,6 +77,26 @@ if grep -qF '"description": "Study f, front h, point 1 of 2: the lowest self-sta
     ok "front: the design's description, max_hqm = 4 without a unit"; else
     not_ok "front: the design's description" "$(grep description "$TMP/fr/fronts/h_00.json")"; fi
 
+# Its "achieved" is the winner's own peak HQM at 5 m/s (what `handling
+# --speed 5` gives for the point's design file), not the level held (the
+# report printed the level, 4 and 4.5, for a winner of 3.45), and a
+# constraint that does not bind says so.
+sed 's/"max_evals": 10/"max_evals": 600/' "$TMP/front.json" > "$TMP/front2.json"
+"$BIKE" study "$TMP/front2.json" --out "$TMP/fr2" --quiet > "$TMP/out" 2> "$TMP/err"
+R=$TMP/fr2/report.md
+"$BIKE" handling "$TMP/fr2/fronts/h_00.json" --speed 5 --json > "$TMP/h00.json" 2> /dev/null
+python3 - "$TMP/fr2/front_h.csv" "$TMP/h00.json" << 'END' && ok "front: achieved is the winner's peak HQM" || not_ok "front: achieved is the winner's peak HQM" "see above"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+peak = json.load(open(sys.argv[2]))["hqm_peak"]
+a = float(rows[0]["achieved"])
+assert rows[0]["feasible"] == "1", rows[0]
+assert abs(a - peak) <= 1e-12 * peak, (a, peak)
+assert a < float(rows[0]["level"]) - 1e-3, (a, rows[0]["level"])
+END
+if grep -qF "the held constraint is slack" "$R"; then ok "front: the slack constraint said"; else
+    not_ok "front: the slack constraint said" "$(grep -n 'feasible design' "$R" | head -c 600)"; fi
+
 # The templates and --help: "kF": meaning, no [1].
 expect_exit template 0 "$BIKE" new search --explain -o "$TMP/n.json"
 if grep -qF '"kF": front wheel spin-inertia ratio' "$TMP/out" "$TMP/err"; then
