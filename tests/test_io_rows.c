@@ -111,6 +111,43 @@ static bike_out *open_out(char *parent, char *dir, size_t cap)
 
 /* 0, 1, 255, 256, 257 and 10,000 rows (the blocks hold 256) on 1, 2, 3
  * and 8 threads and the default: every file equals the hand-made table. */
+/* bike_out_line_nums: the numbers' bike_io_dtoa text, a comma between
+ * them and before the first when lead, appended after what the line holds
+ * and NUL-terminated; n = 0 appends nothing.  Long enough (300 numbers of
+ * up to 24 characters) to grow the line past its first 4096 bytes. */
+static void test_line_nums(void **state)
+{
+    double x[300];
+    char want[300 * (BIKE_IO_DTOA_MAX + 1) + 16], num[BIKE_IO_DTOA_MAX];
+    bike_out_line l = {NULL, 0, 0, 0};
+    size_t k, w;
+    int lead;
+
+    (void)state;
+    for (k = 0; k < 300; k++) {
+        x[k] = (k % 5 == 0) ? -(double)k : sin(0.37 * (double)k) * 1e-300;
+    }
+    x[1] = -0.0; /* printed as it is: the caller drops the sign */
+    x[2] = 5e-324;
+    for (lead = 0; lead < 2; lead++) {
+        l.len = 0;
+        bike_out_line_str(&l, "t");
+        bike_out_line_nums(&l, x, 0, lead);
+        bike_out_line_nums(&l, x, 300, lead);
+        w = (size_t)snprintf(want, sizeof(want), "t");
+        for (k = 0; k < 300; k++) {
+            (void)bike_io_dtoa(x[k], num);
+            w += (size_t)snprintf(want + w, sizeof(want) - w, "%s%s",
+                                  ((k > 0) || lead) ? "," : "", num);
+        }
+        assert_int_equal(l.failed, 0);
+        assert_int_equal(l.len, w);
+        assert_int_equal(l.p[l.len], '\0');
+        assert_string_equal(l.p, want);
+    }
+    free(l.p);
+}
+
 static void test_same_bytes(void **state)
 {
     static const size_t N[] = {0, 1, 255, 256, 257, 10000};
@@ -220,6 +257,7 @@ static void test_failures(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_line_nums),
         cmocka_unit_test(test_same_bytes),
         cmocka_unit_test(test_background),
         cmocka_unit_test(test_failures),

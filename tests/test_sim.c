@@ -11,8 +11,12 @@
  */
 #include "bike_test.h"
 
+#include <pthread.h>
+#include <sched.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "bike_eig.h"
 #include "bike_model.h"
@@ -985,6 +989,98 @@ static void test_outputs_beside(void **state)
     }
 }
 
+/* The oscillator whose outputs record which thread computed them: the
+ * worker's wait until the thread that called bike_sim_integrate has
+ * computed a row (10 s at most, once), so the rows left when the
+ * integration ends must be shared for the run to go on. */
+typedef struct osc_shared {
+    osc o; /* first: the oscillator's functions take the pointer */
+    pthread_t caller;
+    atomic_long caller_rows, worker_rows;
+    atomic_int gave_up; /* the wait passed 10 s: no more waits */
+} osc_shared;
+
+static int osc_energy_shared(double t, const double *x, const double u[2],
+                             double *y, void *params)
+{
+    osc_shared *p = params;
+
+    if (pthread_equal(pthread_self(), p->caller)) {
+        atomic_fetch_add(&p->caller_rows, 1);
+    } else {
+        time_t t0 = time(NULL);
+        while ((atomic_load(&p->caller_rows) < 2) &&
+               !atomic_load(&p->gave_up)) {
+            if (difftime(time(NULL), t0) > 10.0) {
+                atomic_store(&p->gave_up, 1);
+            }
+            (void)sched_yield();
+        }
+        atomic_fetch_add(&p->worker_rows, 1);
+    }
+    return osc_energy(t, x, u, y, &p->o);
+}
+
+/* When the integration ends, the integrating thread computes the rows
+ * the worker has not taken beside it (row 0 is its own in any case):
+ * every row's outputs, the same numbers; a row failing late ends the run
+ * there as in line, whichever thread met it. */
+static void test_outputs_shared(void **state)
+{
+    osc_shared p;
+    bike_sim_system sys;
+    bike_sim_opts o;
+    bike_sim_result r;
+    bike_err err;
+    size_t i;
+    int k;
+
+    (void)state;
+    for (k = 0; k < 2; k++) {
+        memset(&p, 0, sizeof(p));
+        p.o.w = 2.3;
+        p.o.zeta = 0.15;
+        p.o.q_stop = -10.0;
+        p.o.fail_after = -1;
+        p.o.out_fail_at = (k == 0) ? 0.0 : 4.9 - 1e-9;
+        p.caller = pthread_self();
+        atomic_init(&p.caller_rows, 0);
+        atomic_init(&p.worker_rows, 0);
+        atomic_init(&p.gave_up, 0);
+        osc_system(&p.o, &sys, 0);
+        sys.outputs = osc_energy_shared;
+        sys.params = &p;
+        bike_sim_defaults(&o);
+        o.step = 1e-4;
+        o.x0[0] = 0.3;
+        o.x0[2] = -0.7;
+        assert_int_equal(bike_sim_integrate(&sys, &o, &r, &err),
+                         (k == 0) ? BIKE_OK : BIKE_EFAIL);
+        /* The row 0 and at least one block after the integration. */
+        assert_true(atomic_load(&p.caller_rows) > 1);
+        if (k == 0) {
+            assert_int_equal(r.n, 50001);
+            assert_int_equal(atomic_load(&p.caller_rows) +
+                                 atomic_load(&p.worker_rows),
+                             50001);
+        } else {
+            assert_int_equal(r.n, 49001);
+            assert_int_equal(r.failed, 1);
+            assert_string_equal(r.fail_msg,
+                                "the outputs failed at t = 4.9 s");
+        }
+        for (i = 0; i + (size_t)k < r.n; i++) { /* before the failed */
+            const double *x = &r.state[2 * i];
+            double e = 0.5 * x[1] * x[1] + 0.5 * 2.3 * 2.3 * x[0] * x[0];
+            if (r.y[i] != e) {
+                fail_msg("row %zu of %zu: energy %.17g, its state's %.17g",
+                         i, r.n, r.y[i], e);
+            }
+        }
+        bike_sim_result_free(&r);
+    }
+}
+
 static void osc_refusal(char *msg, size_t cap, void *params)
 {
     (void)params;
@@ -1346,6 +1442,7 @@ int main(void)
         cmocka_unit_test(test_system_events_and_errors),
         cmocka_unit_test(test_interpolated_rows),
         cmocka_unit_test(test_outputs_beside),
+        cmocka_unit_test(test_outputs_shared),
         cmocka_unit_test(test_system_refusal),
         cmocka_unit_test(test_switching_events),
         cmocka_unit_test(test_event_at_start),

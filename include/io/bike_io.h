@@ -273,7 +273,7 @@ int bike_out_file_status(bike_out *out, const char *name, bike_err *err);
 
 /* The text of rows being formatted (bike_out_rows): appended to with
  * bike_out_line_num (the shortest text that reads back to the double,
- * bike_io_dtoa.h) and bike_out_line_str;
+ * bike_io_dtoa.h), bike_out_line_nums and bike_out_line_str;
  * failed is set when the memory ran out. */
 typedef struct bike_out_line {
     char *p;
@@ -283,6 +283,12 @@ typedef struct bike_out_line {
 
 void bike_out_line_num(bike_out_line *l, double x);
 void bike_out_line_str(bike_out_line *l, const char *s);
+
+/* x[0 .. n-1] as bike_out_line_num's text, separated by commas, with a
+ * comma before the first too when lead: one room check for them all (a
+ * row of 20 numbers and their commas a call, instead of 40). */
+void bike_out_line_nums(bike_out_line *l, const double *x, size_t n,
+                        int lead);
 
 /* One row of a table for bike_out_rows: row i appended to l (its text
  * and its newline); 0, or nonzero to fail the table.  Called from worker

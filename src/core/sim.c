@@ -365,8 +365,14 @@ static int check_opts(const bike_sim_opts *o, size_t *rows, bike_err *err)
  * integration goes on: a row's outputs depend on its stored time, state
  * and inputs only, so they are the same numbers as computed in line
  * (tests/test_sim.c, test_outputs_beside).  The integrator hands rows over
- * OUT_BLOCK at a time.  The first row whose outputs fail ends the run
- * there, as in line (outputs_finish). */
+ * OUT_BLOCK at a time.  The outputs can cost more than the integration
+ * (the nonlinear bicycle's: a solve of its dynamics and normal forces a
+ * row, four times the integration at a step of 1e-4 s), so when the
+ * integration ends the integrating thread computes the rows left beside
+ * the worker: each takes the next OUT_BLOCK rows not yet taken
+ * (outputs_take).  The first row whose outputs fail ends the run there,
+ * as in line (outputs_finish): a block is taken only while no row has
+ * failed, so every row before the first failure has its outputs. */
 enum { OUT_THREAD_ROWS = 4096, OUT_BLOCK = 256 };
 
 typedef struct out_worker {
@@ -375,40 +381,63 @@ typedef struct out_worker {
     pthread_mutex_t mu;
     pthread_cond_t cv;
     size_t ready;      /* rows stored and handed over (mu) */
+    size_t next;       /* the first row no thread has taken (mu) */
     int last;          /* no more rows will come (mu) */
     size_t failed_row; /* the first row whose outputs failed, else
-                          SIZE_MAX (the worker's until the join) */
+                          SIZE_MAX (mu) */
     pthread_t tid;
     int on;            /* the thread runs */
 } out_worker;
 
-static void *outputs_work(void *arg)
+/* Takes the next rows [*i, *end) under w->mu, waiting for them when wait
+ * (the worker) while more may come; 0 when none are left to take. */
+static int outputs_take(out_worker *w, int wait, size_t *i, size_t *end)
 {
-    out_worker *w = arg;
+    int got = 0;
+
+    pthread_mutex_lock(&w->mu);
+    while (wait && (w->ready == w->next) && !w->last &&
+           (w->failed_row == SIZE_MAX)) {
+        pthread_cond_wait(&w->cv, &w->mu);
+    }
+    if ((w->next < w->ready) && (w->failed_row == SIZE_MAX)) {
+        *i = w->next;
+        *end = (w->ready - w->next > OUT_BLOCK) ? w->next + OUT_BLOCK
+                                                : w->ready;
+        w->next = *end;
+        got = 1;
+    }
+    pthread_mutex_unlock(&w->mu);
+    return got;
+}
+
+/* The outputs of the rows taken until none are left. */
+static void outputs_rows(out_worker *w, int wait)
+{
     const bike_sim_system *sys = w->sys;
     bike_sim_result *res = w->res;
-    size_t i = 1, end; /* row 0 is done in line */
-    int last;
+    size_t i, end;
 
-    for (;;) {
-        pthread_mutex_lock(&w->mu);
-        while ((w->ready == i) && !w->last) {
-            pthread_cond_wait(&w->cv, &w->mu);
-        }
-        end = w->ready;
-        last = w->last;
-        pthread_mutex_unlock(&w->mu);
-        for (; (i < end) && (w->failed_row == SIZE_MAX); i++) {
+    while (outputs_take(w, wait, &i, &end)) {
+        for (; i < end; i++) {
             if (sys->outputs(res->t[i], &res->state[sys->n * i],
                              &res->u[2 * i], &res->y[sys->nout * i],
                              sys->params) != BIKE_OK) {
-                w->failed_row = i;
+                pthread_mutex_lock(&w->mu);
+                if (i < w->failed_row) {
+                    w->failed_row = i;
+                }
+                pthread_mutex_unlock(&w->mu);
+                break;
             }
         }
-        if ((w->failed_row != SIZE_MAX) || (last && (i == end))) {
-            return NULL;
-        }
     }
+}
+
+static void *outputs_work(void *arg)
+{
+    outputs_rows(arg, 1);
+    return NULL;
 }
 
 /* Starts the thread when the run is worth it; w->on says whether it did
@@ -425,6 +454,7 @@ static void outputs_start(out_worker *w, const bike_sim_system *sys,
     w->sys = sys;
     w->res = res;
     w->ready = res->n;
+    w->next = res->n; /* row 0 is done in line */
     if (pthread_mutex_init(&w->mu, NULL) != 0) {
         return;
     }
@@ -497,6 +527,7 @@ static void outputs_finish(out_worker *w, bike_sim_result *res)
         return;
     }
     outputs_hand(w, res->n, 1);
+    outputs_rows(w, 0); /* beside the worker, the rows it has not taken */
     pthread_join(w->tid, NULL);
     pthread_cond_destroy(&w->cv);
     pthread_mutex_destroy(&w->mu);
@@ -757,6 +788,31 @@ static int dense_taylor(void *mem, sim_ctx *c)
     return ARK_SUCCESS;
 }
 
+/* The step's interpolant at tn + s into c->row by Horner's rule: row =
+ * dky[5], then row = dky[k] + s / (k + 1) row for k = 4 .. 0.  In plain
+ * loops over the vectors' data: N_VScale and N_VLinearSum through the
+ * vector's operations cost 440 instructions a call for 13 numbers, 2,300
+ * a row, as much as the rest of the integration at a step of 1e-4 s.
+ * Each element is N_VLinearSum_Serial's for a = 1 (its VLin1, Vaxpy or
+ * VDiff, whichever b it meets: the same one addition of dky[k] and the
+ * product b row), so the rows are the same bits. */
+static void dense_row(sim_ctx *c, double s)
+{
+    double *row = N_VGetArrayPointer(c->row);
+    sunindextype n = N_VGetLength(c->row), i;
+    int k;
+
+    memcpy(row, N_VGetArrayPointer(c->dky[DENSE_DEGREE]),
+           (size_t)n * sizeof(double));
+    for (k = DENSE_DEGREE - 1; k >= 0; k--) {
+        const double *d = N_VGetArrayPointer(c->dky[k]);
+        double b = s / (double)(k + 1);
+        for (i = 0; i < n; i++) {
+            row[i] = d[i] + b * row[i];
+        }
+    }
+}
+
 /* A dense row at tout (below BIKE_SIM_DENSE_STEP): one integrator step at
  * a time (ARKODE's one-step mode, the duration its stop time) until a step
  * ends at or after tout, then the step's interpolant at tout into c->row,
@@ -769,7 +825,7 @@ static int dense_evolve(void *mem, sim_ctx *c, N_Vector y, double tout,
                         realtype *tret, int *refused)
 {
     double s;
-    int flag, k;
+    int flag;
 
     *refused = 0;
     for (;;) {
@@ -810,10 +866,7 @@ static int dense_evolve(void *mem, sim_ctx *c, N_Vector y, double tout,
         c->root = nan("");
     }
     s = tout - c->tn;
-    N_VScale(1.0, c->dky[DENSE_DEGREE], c->row);
-    for (k = DENSE_DEGREE - 1; k >= 0; k--) {
-        N_VLinearSum(1.0, c->dky[k], s / (double)(k + 1), c->row, c->row);
-    }
+    dense_row(c, s);
     *tret = tout;
     return ARK_SUCCESS;
 }

@@ -18,6 +18,7 @@
 #include "bike_io_dtoa.h"
 
 #include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,6 +75,32 @@ void bike_out_line_num(bike_out_line *l, double x)
     if (line_room(l, BIKE_IO_DTOA_MAX) == 0) {
         l->len += bike_io_dtoa(x, l->p + l->len);
     }
+}
+
+void bike_out_line_nums(bike_out_line *l, const double *x, size_t n,
+                        int lead)
+{
+    size_t k;
+    char *p;
+
+    if (n == 0) {
+        return;
+    }
+    if (n > SIZE_MAX / (BIKE_IO_DTOA_MAX + 1)) {
+        l->failed = 1;
+        return;
+    }
+    if (line_room(l, n * (BIKE_IO_DTOA_MAX + 1)) != 0) {
+        return;
+    }
+    p = l->p + l->len;
+    for (k = 0; k < n; k++) {
+        if ((k > 0) || lead) {
+            *p++ = ',';
+        }
+        p += bike_io_dtoa(x[k], p);
+    }
+    l->len = (size_t)(p - l->p);
 }
 
 void bike_out_line_str(bike_out_line *l, const char *s)

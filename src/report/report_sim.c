@@ -23,18 +23,21 @@ static int sim_row(bike_out_line *l, size_t i, void *ctx)
 {
     const bike_sim_result *r = ctx;
     const double *x = &r->x[4 * i], *u = &r->u[2 * i];
-    const double v[7] = {r->t[i], x[0], x[1], x[2], x[3], u[1], u[0]};
-    size_t k;
+    const double *y = &r->y[r->nout * i];
+    double v[32] = {r->t[i], x[0], x[1], x[2], x[3], u[1], u[0]};
+    size_t k, j, m;
 
     for (k = 0; k < 7; k++) {
-        if (k > 0) {
-            bike_out_line_str(l, ",");
-        }
-        bike_out_line_num(l, bike_text_nz(v[k]));
+        v[k] = bike_text_nz(v[k]);
     }
-    for (k = 0; k < r->nout; k++) {
-        bike_out_line_str(l, ",");
-        bike_out_line_num(l, bike_text_nz(r->y[r->nout * i + k]));
+    bike_out_line_nums(l, v, 7, 0);
+    /* The outputs 32 at a time through v. */
+    for (k = 0; k < r->nout; k += m) {
+        m = (r->nout - k < 32) ? r->nout - k : 32;
+        for (j = 0; j < m; j++) {
+            v[j] = bike_text_nz(y[k + j]);
+        }
+        bike_out_line_nums(l, v, m, 1);
     }
     bike_out_line_str(l, "\n");
     return 0;
@@ -116,6 +119,9 @@ typedef struct sim_ctx {
     size_t nview;      /* rows before the angles pass the clip (all if none) */
     int clipped;       /* some angle passes the clip */
     double right;      /* right edge of the panels, from the names' width */
+    double lo[NPANEL], hi[NPANEL]; /* each panel's axis range and note, */
+    char note[NPANEL][128];        /* panel_note's, found once for both
+                                      formats (a pass over the rows) */
 } sim_ctx;
 
 static double value(const sim_ctx *c, size_t i, int p)
@@ -315,10 +321,12 @@ static void panel(const sim_ctx *c, int p)
     int has_lim = (p == P_TORQUE) && (lim > 0.0) && isfinite(lim);
     double t_end = r->failed ? r->fail_time
                              : (r->ended ? r->end_time : nan(""));
-    char note[128];
+    const char *note;
 
     plvpor(VP_LEFT, c->right, top - h, top);
-    panel_note(c, p, note, sizeof(note), &lo, &hi);
+    lo = c->lo[p];
+    hi = c->hi[p];
+    note = c->note[p];
     ytick = bike_plot_tick_step_in(lo, hi);
     plwind(0.0, tmax, lo, hi);
     plcol0(BIKE_COL_LIGHTGREY);
@@ -370,16 +378,14 @@ static int draw_sim(void *ctx)
     plvpor(0.0, 1.0, 0.0, 1.0);
     {
         /* The names and notes right of the panels set their width. */
-        double need = 0.0, lo, hi;
-        char note[128];
+        double need = 0.0;
         for (p = 0; p < c->npanel; p++) {
             plschr(0.0, CHR_NAME);
             need = fmax(need, bike_plot_text_width(PANEL_NAME[kind(c, p)]));
             need = fmax(need, bike_plot_text_width(PANEL_SYM[kind(c, p)]));
-            panel_note(c, p, note, sizeof(note), &lo, &hi);
             plschr(0.0, CHR_NOTE);
             need = fmax(need, 1.2 * bike_plot_text_width("M") +
-                                  bike_plot_text_width(note));
+                                  bike_plot_text_width(c->note[p]));
         }
 
         plschr(0.0, BIKE_PLOT_CHR);
@@ -471,6 +477,9 @@ int bike_report_sim_plot(bike_out *out, const char *name,
             c.clipped = 1;
             c.nview = i + 1;
         }
+    }
+    for (p = 0; p < c.npanel; p++) {
+        panel_note(&c, p, c.note[p], sizeof(c.note[p]), &c.lo[p], &c.hi[p]);
     }
     st = bike_plot_save(out, name, BIKE_PLOT_WIDTH,
                         (c.npanel == NPANEL)
