@@ -5,10 +5,12 @@
  * "../searches/lowspeed.json" are the repository's files. */
 #include "bike_test.h"
 
+#include "bike_io_search.h"
 #include "bike_io_study.h"
 #include "bike_params.h"
 
 #include <float.h>
+#include <glob.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -342,6 +344,54 @@ static void test_memory(void **state)
     free(f);
 }
 
+/* Every study and search config the project ships loads (a config of
+ * designs/ that its own reader refuses breaks make run: the handling
+ * front's description once grew past 511 bytes).  The list is the
+ * folders' (glob), so a new config is checked without naming it here. */
+static void test_shipped_configs(void **state)
+{
+    static const char *const PATTERN[] = {
+        "designs/studies/*.json", "designs/studies/*/*.json",
+        "designs/searches/*.json"};
+    size_t k, i, n = 0;
+
+    (void)state;
+    for (k = 0; k < sizeof(PATTERN) / sizeof(PATTERN[0]); k++) {
+        glob_t g;
+        if (glob(PATTERN[k], 0, NULL, &g) != 0) {
+            continue;
+        }
+        for (i = 0; i < g.gl_pathc; i++) {
+            const char *path = g.gl_pathv[i];
+            bike_err err;
+            int st;
+            /* A study config or a search config: either reader. */
+            bike_err err2;
+            bike_study_file *f = malloc(sizeof(*f));
+            bike_search_file *sf = malloc(sizeof(*sf));
+            assert_non_null(f);
+            assert_non_null(sf);
+            st = bike_io_load_study(path, f, &err);
+            if (st != BIKE_OK) {
+                st = bike_io_load_search(path, sf, &err2);
+                if (st != BIKE_OK) {
+                    print_error("as a search config: %s\n", err2.msg);
+                }
+            }
+            free(f);
+            free(sf);
+            if (st != BIKE_OK) {
+                print_error("as a study config: %s\n", err.msg);
+                fail();
+            }
+            n++;
+        }
+        globfree(&g);
+    }
+    print_message("%zu shipped configs load\n", n);
+    assert_true(n >= 10);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -351,6 +401,7 @@ int main(void)
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_error_fields),
         cmocka_unit_test(test_memory),
+        cmocka_unit_test(test_shipped_configs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
