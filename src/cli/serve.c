@@ -854,6 +854,13 @@ static int parse(int argc, char **argv, serve_args *a)
  * and the client could lose the answer). */
 #define SERVE_LINGER_MS 2000
 #define SERVE_RETRY_MS 10 /* a ready connection's next try for a daemon */
+/* Out of descriptors (accept4: EMFILE, ENFILE; ENOBUFS, ENOMEM): the
+ * connection stays in the listening socket's queue, which stays readable,
+ * so the listening socket is left out of poll() for this long [ms], or
+ * until the server closes a connection, and accept4 is tried again
+ * (what a program holding many connections, or a low ulimit -n, would
+ * otherwise turn into a loop at full speed). */
+#define SERVE_FD_BACKOFF_MS 100
 #define SERVE_DRAIN_MAX (1024u * 1024u) /* bytes read and dropped */
 
 typedef struct pending_conn {
@@ -872,6 +879,8 @@ typedef struct acceptor {
     atomic_int open[SERVE_THREADS]; /* each daemon's connections */
     size_t nready;                  /* pending ready ones */
     int log;
+    int starved;                    /* accept4 out of descriptors */
+    struct timespec resume;         /* then, accept4 is tried again */
     size_t n;
     pending_conn c[SERVE_MAX_CONNECTIONS];
     char buf[BIKE_SERVE_HEAD_MAX];
@@ -909,6 +918,8 @@ static void pending_drop(acceptor *a, size_t i, int close_it)
     if (close_it) {
         close(a->c[i].fd);
         a->nready -= (size_t)a->c[i].ready;
+        a->resume.tv_sec = 0; /* a descriptor is free: accept again */
+        a->resume.tv_nsec = 0;
     }
     a->c[i] = a->c[--a->n];
 }
@@ -1059,6 +1070,37 @@ static void pending_step(acceptor *a, size_t i)
     }
 }
 
+/* accept4 failed (errno): 1 to try again at once, 0 to stop for now (none
+ * left; or out of descriptors, the listening socket then left alone for
+ * SERVE_FD_BACKOFF_MS, said once under --log until the queue has been
+ * emptied again).  A client gone before its turn (ECONNABORTED), a
+ * signal, or an error of the network the connection came over (accept(2),
+ * Linux: "treat them like EAGAIN by retrying") is tried again. */
+static int accept_failed(acceptor *a)
+{
+    int e = errno;
+
+    if ((e == EAGAIN) || (e == EWOULDBLOCK)) {
+        a->starved = 0; /* the queue is empty: caught up */
+        return 0;
+    }
+    if ((e == EINTR) || (e == ECONNABORTED) || (e == EPROTO) ||
+        (e == ENETDOWN) || (e == ENOPROTOOPT) || (e == EHOSTDOWN) ||
+        (e == ENONET) || (e == EHOSTUNREACH) || (e == EOPNOTSUPP) ||
+        (e == ENETUNREACH) || (e == ETIMEDOUT)) {
+        return 1;
+    }
+    if (a->log && !a->starved) {
+        fprintf(stderr,
+                "(accept) %s: no new connection for %d ms at a time, until "
+                "one closes\n",
+                strerror(e), SERVE_FD_BACKOFF_MS);
+    }
+    a->starved = 1;
+    a->resume = after_ms(SERVE_FD_BACKOFF_MS);
+    return 0;
+}
+
 /* Accepts what the listening socket holds, while there is room. */
 static void accept_new(acceptor *a)
 {
@@ -1068,7 +1110,10 @@ static void accept_new(acceptor *a)
         c->fd = accept4(a->lfd, (struct sockaddr *)&c->addr, &c->addrlen,
                         SOCK_NONBLOCK | SOCK_CLOEXEC);
         if (c->fd < 0) {
-            return; /* EAGAIN: none left (or a client gone already) */
+            if (accept_failed(a)) {
+                continue;
+            }
+            return;
         }
         c->ready = 0;
         c->draining = 0;
@@ -1088,9 +1133,11 @@ static int accept_loop(acceptor *a)
 
     while (1) {
         size_t i;
-        long wait = -1;
+        long wait = -1, backoff = ms_until(&a->resume);
         p[0].fd = stop_pipe[0];
-        p[1].fd = (a->n < SERVE_MAX_CONNECTIONS) ? a->lfd : -1;
+        p[1].fd = ((a->n < SERVE_MAX_CONNECTIONS) && (backoff == 0)) ? a->lfd
+                                                                   : -1;
+        wait = (backoff > 0) ? backoff : wait;
         for (i = 0; i < a->n; i++) {
             long ms = a->c[i].ready ? SERVE_RETRY_MS
                                     : ms_until(&a->c[i].until);

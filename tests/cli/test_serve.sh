@@ -865,6 +865,55 @@ req "a moved folder: GET /api/config" 200 GET "/api/config?file=searches/m.json"
 py "... its base design from the same folder (w 1.02, not the new folder's 1.5)" "b['base_design']['w'] == 1.02"
 stop_server
 
+# Stopping an idle server is prompt: SIGTERM to its exit (status 0, as
+# --help says) within 0.5 s.  A bound on latency, not a benchmark: the
+# stop waits on nothing when no request is in flight (measured 3 to 16 ms,
+# under strace too); 0.5 s leaves a loaded machine a wide margin, and a
+# wait of the order of a poll timeout, a join or a sleep (1 s) exceeds it.
+serve_on idle
+req "an idle server: answers" 200 GET /api/params
+sleep 0.3
+t0=$(date +%s%N)
+kill "$PID"
+wait "$PID"; rc=$?
+ms=$((($(date +%s%N) - t0) / 1000000))
+if [ "$rc" -eq 0 ] && [ "$ms" -lt 500 ]; then ok "... stops on SIGTERM within 0.5 s (exit 0)"; else
+    not_ok "idle stop" "exit $rc after $ms ms"; fi
+
+# Out of descriptors (ulimit -n 32, 50 connections held open, sending
+# nothing): accept4 fails with EMFILE while the listening socket stays
+# readable, and the server leaves it alone for 100 ms at a time instead of
+# calling accept4 at full speed (it took 1.5 s of CPU in 2 s before; the
+# bound of 0.5 s is a property, not a timing: a back-off costs a few ms),
+# says so once under --log, answers again once they close, and stops
+# cleanly.
+rm -f "$TMP/on_fd.json"
+(ulimit -n 32 && exec "$BIKE" serve --port 0 --designs "$D" --json --log > "$TMP/on_fd.json" 2> "$TMP/on_fd.err") &
+PID=$!
+i=0
+while [ $i -lt 1200 ] && ! grep -q '"url"' "$TMP/on_fd.json" 2> /dev/null; do
+    kill -0 "$PID" 2> /dev/null || break
+    sleep 0.05; i=$((i + 1))
+done
+PORT=$(sed -n 's/.*"port":\([0-9]*\).*/\1/p' "$TMP/on_fd.json")
+if [ -n "$PORT" ]; then
+    python3 "$root/tests/serve/raw_http.py" flood 127.0.0.1 "$PORT" "$PID" 50 > "$TMP/flood.out" 2>&1
+    if python3 -c 'import re, sys; m = re.search(r"^cpu: ([0-9.]+) s", open(sys.argv[1]).read(), re.M); sys.exit(not (m and float(m.group(1)) < 0.5))' "$TMP/flood.out"; then
+        ok "ulimit -n 32, 50 connections held: no busy loop (< 0.5 s of CPU in 2 s)"; else not_ok "EMFILE busy loop" "$(cat "$TMP/flood.out")"; fi
+    if grep -qx 'after: 200' "$TMP/flood.out"; then ok "... answers once they close"; else
+        not_ok "EMFILE after" "$(cat "$TMP/flood.out")"; fi
+    n=$(grep -c '^(accept) Too many open files: no new connection for 100 ms at a time' "$TMP/on_fd.err")
+    if [ "$n" -eq 1 ]; then ok "... says so once under --log"; else
+        not_ok "EMFILE log" "$n lines: $(head -c 400 "$TMP/on_fd.err")"; fi
+    kill "$PID"
+    wait "$PID"; rc=$?
+    if [ "$rc" -eq 0 ] && grep -q 'stopping (signal 15)' "$TMP/on_fd.err"; then ok "... and stops cleanly on SIGTERM (exit 0)"; else
+        not_ok "EMFILE stop" "exit $rc: $(tail -c 300 "$TMP/on_fd.err")"; fi
+else
+    not_ok "EMFILE" "no server under ulimit -n 32: $(cat "$TMP/on_fd.err")"
+    kill "$PID" 2> /dev/null; wait "$PID" 2> /dev/null
+fi
+
 # Bad usage: exit 2 with the error object naming the option.
 "$BIKE" serve --host 256.1.1.1 --json > "$TMP/body" 2> /dev/null; rc=$?
 py "--host 256.1.1.1: bad usage (exit 2), the option named" "b['option'] == '--host' and b['exit_code'] == 2 and $rc == 2"

@@ -26,9 +26,18 @@ library only).
     raw_http.py pipeline HOST PORT N    N GET requests in one write on
                                         one connection; prints "K of N
                                         answered 200"
+    raw_http.py flood HOST PORT PID N   N connections held open, sending
+                                        nothing, for 2 s (more than a
+                                        server under a low ulimit -n has
+                                        descriptors for); prints "cpu: S
+                                        s in 2 s" (the server's, PID,
+                                        from /proc/PID/stat: user and
+                                        system), closes them, then one
+                                        GET: "after: STATUS"
 """
 
 import json
+import os
 import re
 import socket
 import sys
@@ -180,6 +189,28 @@ def pipeline(host, port, n):
     print("%d of %d answered 200" % (out.count(want), n))
 
 
+def cpu_seconds(pid):
+    """The user and system CPU time of process pid [s] (proc(5): fields
+    14 and 15 of /proc/PID/stat, after the command's parentheses)."""
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def flood(host, port, pid, n):
+    socks = [socket.create_connection((host, port), timeout=10.0)
+             for _ in range(n)]
+    time.sleep(0.2)  # the server has taken what it can
+    c0 = cpu_seconds(pid)
+    time.sleep(2.0)
+    print("cpu: %.2f s in 2 s" % (cpu_seconds(pid) - c0))
+    for s in socks:
+        s.close()
+    time.sleep(0.3)
+    print("after: %s" % status_of(send(host, port, get_head(host, port),
+                                       5.0)[0]))
+
+
 def main():
     cmd, host, port = sys.argv[1], sys.argv[2], int(sys.argv[3])
     if cmd == "send":
@@ -196,6 +227,8 @@ def main():
         slow(host, port, int(sys.argv[4]))
     elif cmd == "pipeline":
         pipeline(host, port, int(sys.argv[4]))
+    elif cmd == "flood":
+        flood(host, port, int(sys.argv[4]), int(sys.argv[5]))
     else:
         sys.exit("raw_http.py: unknown command " + cmd)
 
