@@ -136,6 +136,13 @@ bike_rider_status bike_io_rider_status(const bike_design *d);
 /* The rider of d (kind IN or APART) as a body of the benchmark's plane. */
 void bike_io_design_rider_body(const bike_design *d, bike_body *b);
 
+/* Whether d's rider and its 26 parameters make a pair (the loader's
+ * rule): for "included": true the bicycle with the rider taken out of B,
+ * for false the bicycle with it put in, is a bicycle (d's measured rule
+ * when it is measured) whose model builds.  BIKE_OK also without a
+ * described rider; else the rule's error in err. */
+int bike_io_design_rider_pair(const bike_design *d, bike_err *err);
+
 /* The rider d's rear frame holds, for the variables rider_mass and
  * rider_height (bike_quant.h): has 1 for kind IN, has_height 1 when the
  * rider has its "height" and d its "fit" (the bottom bracket the rider

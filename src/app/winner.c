@@ -112,17 +112,40 @@ static void best_rider(const bike_search_file *sf,
         best->measured = sf->base.measured;
         best->allow_unphysical = sf->base.allow_unphysical;
     }
-    if (!cfg->rider.has) {
-        return;
+    if (cfg->rider.has) {
+        bike_search_rider_at(cfg, r->top[0].x, &q, &sm, &sh);
+        if ((sm != 1.0) || (sh != 1.0)) {
+            bike_io_rider_scale(&best->rider, sm, sh, cfg->rider.ox,
+                                cfg->rider.oz);
+            (void)snprintf(best->rider.source, sizeof(best->rider.source),
+                           "%.380s; scaled by the search to %.4g kg (x "
+                           "%.6g) and lengths x %.6g about the bottom "
+                           "bracket",
+                           sf->base.rider.source, best->rider.mass, sm, sh);
+        }
     }
-    bike_search_rider_at(cfg, r->top[0].x, &q, &sm, &sh);
-    if ((sm != 1.0) || (sh != 1.0)) {
-        bike_io_rider_scale(&best->rider, sm, sh, cfg->rider.ox,
-                            cfg->rider.oz);
-        (void)snprintf(best->rider.source, sizeof(best->rider.source),
-                       "%.380s; scaled by the search to %.4g kg (x %.6g) "
-                       "and lengths x %.6g about the bottom bracket",
-                       sf->base.rider.source, best->rider.mass, sm, sh);
+    /* Variables of the rear frame (mB, xB, ..., with a ridden base) move
+     * B as a whole: where the rider can no longer be taken out of it as a
+     * bicycle, the winner's B holds a rider lumped in, said with the
+     * base's name for it; a rider apart that no longer makes a bicycle
+     * with it is dropped. */
+    if ((best->rider.kind == BIKE_DESIGN_RIDER_APART) &&
+        (bike_io_design_rider_pair(best, NULL) != BIKE_OK)) {
+        memset(&best->rider, 0, sizeof(best->rider)); /* no pair left */
+    }
+    if ((best->rider.kind == BIKE_DESIGN_RIDER_IN) &&
+        (bike_io_design_rider_pair(best, NULL) != BIKE_OK)) {
+        bike_design_rider lumped;
+        memset(&lumped, 0, sizeof(lumped));
+        lumped.kind = BIKE_DESIGN_RIDER_LUMPED;
+        (void)snprintf(lumped.name, sizeof(lumped.name), "%s",
+                       best->rider.name);
+        (void)snprintf(lumped.source, sizeof(lumped.source),
+                       "%.300s; lumped by the search: the winner's rear "
+                       "frame parameters no longer come apart into the "
+                       "bicycle and this rider",
+                       best->rider.source);
+        best->rider = lumped;
     }
 }
 

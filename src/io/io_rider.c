@@ -504,12 +504,10 @@ void bike_io_design_rider_body(const bike_design *d, bike_body *b)
     b->Ixz = r->inertia[2];
 }
 
-int bike_io_rider_check(const bike_io_strict *s, const cJSON *obj,
-                        const bike_design *d)
+int bike_io_design_rider_pair(const bike_design *d, bike_err *err)
 {
     bike_params other;
     bike_body b;
-    bike_err e2;
     int st;
 
     if ((d->rider.kind != BIKE_DESIGN_RIDER_IN) &&
@@ -519,20 +517,28 @@ int bike_io_rider_check(const bike_io_strict *s, const cJSON *obj,
     bike_io_design_rider_body(d, &b);
     st = bike_rider_shift(&d->p, &b,
                           (d->rider.kind == BIKE_DESIGN_RIDER_IN) ? -1 : 1,
-                          NULL, &other, NULL, &e2);
+                          NULL, &other, NULL, err);
     if ((st == BIKE_OK) && (d->measured || d->allow_unphysical)) {
         bike_params_violation viol[BIKE_PARAMS_NBODIES];
         size_t nviol = 0;
         st = bike_params_check_measured(&other, NULL, d->allow_unphysical,
-                                        viol, &nviol, &e2);
+                                        viol, &nviol, err);
     } else if (st == BIKE_OK) {
-        st = bike_params_check(&other, &e2);
+        st = bike_params_check(&other, err);
     }
     if (st == BIKE_OK) {
         bike_model m;
-        st = bike_model_from_params(&other, &m, &e2);
+        st = bike_model_from_params(&other, &m, err);
     }
-    if (st != BIKE_OK) {
+    return st;
+}
+
+int bike_io_rider_check(const bike_io_strict *s, const cJSON *obj,
+                        const bike_design *d)
+{
+    bike_err e2;
+
+    if (bike_io_design_rider_pair(d, &e2) != BIKE_OK) {
         return bike_io_strict_fail_in(
             s, obj, "mass",
             (d->rider.kind == BIKE_DESIGN_RIDER_IN)

@@ -185,6 +185,16 @@ sed 's/"rider_height": \[1.55, 1.9\]/"mB": [90, 95]/' "$TMP/riders.json" > "$TMP
 expect_exit rider_var_mB 2 "$BIKE" search "$TMP/riders_mB.json" --out "$TMP/riders_mB"
 expect_err rider_var_mB_msg 'and "mB" both move the rear frame'
 [ ! -e "$TMP/lumped" ] && [ ! -e "$TMP/riders_mB" ] && ok rider_var_nothing_written || not_ok rider_var_nothing_written "written"
+# The rear frame varied on the ridden base (mB in [85, 90] with Jason's
+# 83.5 kg in it): B no longer comes apart into the bicycle and the rider
+# (the frame's mass centre would be 2.3 m below the ground), so the
+# winner's rider is lumped, and best.json loads in every command (with the
+# rider described it was refused: "the bicycle without this rider ... is
+# not a bicycle").
+sed 's/"rider_mass": \[60, 100\], "rider_height": \[1.55, 1.9\]/"mB": [85, 90], "c": [0.03, 0.1]/' "$TMP/riders.json" > "$TMP/frame.json"
+expect_exit frame_search 0 "$BIKE" search "$TMP/frame.json" --out "$TMP/frame" --quiet
+expect_exit frame_winner_loads 0 "$BIKE" eig "$TMP/frame/best.json"
+grep -qF "rider lumped into B" "$TMP/out" && ok frame_winner_lumped || not_ok frame_winner_lumped "$(head -3 "$TMP/out")"
 
 # Option rules (exit 2, nothing written).
 expect_exit no_config 2 "$BIKE" import "$BP/Browser/RawData/BrowserMeasured.txt" \
