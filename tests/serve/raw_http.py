@@ -44,28 +44,33 @@ import sys
 import time
 
 
+def drain(s, done=None):
+    """What s receives until the server closes it (or resets it, or done
+    says the bytes so far are enough), and whether it closed: False when
+    the socket's timeout ran out first."""
+    out = b""
+    while done is None or not done(out):
+        try:
+            d = s.recv(65536)
+        except socket.timeout:
+            return out, False
+        except OSError:  # reset by the server
+            break
+        if not d:
+            break
+        out += d
+    return out, True
+
+
 def send(host, port, data, timeout=10.0):
     """The answer, and whether the server closed the connection after it
     (within timeout seconds)."""
     s = socket.create_connection((host, port), timeout=timeout)
-    closed = True
     try:
         s.sendall(data)
-        out = b""
-        while True:
-            try:
-                d = s.recv(65536)
-            except socket.timeout:
-                closed = False
-                break
-            except ConnectionResetError:
-                break
-            if not d:
-                break
-            out += d
+        return drain(s)
     finally:
         s.close()
-    return out, closed
 
 
 def shape(out, closed):
@@ -156,15 +161,7 @@ def slow(host, port, n):
     for s in socks:
         s.sendall(head[cut[1]:])
     for s in socks:
-        out = b""
-        try:
-            while True:
-                d = s.recv(65536)
-                if not d:
-                    break
-                out += d
-        except OSError:
-            pass
+        out = drain(s)[0]
         s.close()
         good += status_of(out) == "200"
     print("slow: %d of %d answered 200" % (good, n))
@@ -175,16 +172,8 @@ def pipeline(host, port, n):
            % (host, port)).encode()
     s = socket.create_connection((host, port), timeout=10.0)
     s.sendall(one * n)
-    out = b""
     want = b"HTTP/1.1 200 OK\r\n"
-    try:
-        while out.count(want) < n:
-            d = s.recv(1 << 20)
-            if not d:
-                break
-            out += d
-    except OSError:
-        pass
+    out = drain(s, lambda got: got.count(want) >= n)[0]
     s.close()
     print("%d of %d answered 200" % (out.count(want), n))
 
