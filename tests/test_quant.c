@@ -653,6 +653,24 @@ static bike_body body_B(const bike_params *p)
     return r;
 }
 
+/* p is b but for the parameters of one body, 'B' (mB, xB, zB and the
+ * IB* inertias) or 'H': those bit for bit. */
+static void only_body_changed(const bike_params *p, const bike_params *b,
+                              char body)
+{
+    const char m[3] = {'m', body, '\0'}, x[3] = {'x', body, '\0'},
+               z[3] = {'z', body, '\0'};
+    size_t i;
+
+    for (i = 0; i < BIKE_NPARAMS; i++) {
+        const char *n = bike_params_table()[i].name;
+        if ((n[0] != 'I' || n[1] != body) && strcmp(n, m) && strcmp(n, x) &&
+            strcmp(n, z)) {
+            assert_true(bike_params_get(p, i) == bike_params_get(b, i));
+        }
+    }
+}
+
 /* The box load of bike_quant.h: mass m centred at (x, z). */
 static bike_body box_load(double m, double x, double z)
 {
@@ -711,13 +729,7 @@ static void test_load(void **state)
     assert_true(p.IBxz == ab.Ixz);
     assert_close(p.mB, 92.5, 1e-15, 0.0);
     /* Only B changes. */
-    for (i = 0; i < BIKE_NPARAMS; i++) {
-        const char *n = bike_params_table()[i].name;
-        if ((n[0] != 'I' || n[1] != 'B') && strcmp(n, "mB") &&
-            strcmp(n, "xB") && strcmp(n, "zB")) {
-            assert_true(bike_params_get(&p, i) == bike_params_get(&b, i));
-        }
-    }
+    only_body_changed(&p, &b, 'B');
     bike_params_total_com(&b, &xT0, &zT0);
     bike_params_total_com(&p, &xT, &zT);
     assert_close(xT, (94.0 * xT0 + 7.5 * 0.1) / 101.5, 1e-15, 0.0);
@@ -909,13 +921,7 @@ static void test_rider(void **state)
     assert_close(p.IBxz, eb.Ixz, 1e-12, 0.0);
     /* The rider grew: B's centre rose (z more negative). */
     assert_true(p.zB < b.zB);
-    for (i = 0; i < BIKE_NPARAMS; i++) {
-        const char *n = bike_params_table()[i].name;
-        if ((n[0] != 'I' || n[1] != 'B') && strcmp(n, "mB") &&
-            strcmp(n, "xB") && strcmp(n, "zB")) {
-            assert_true(bike_params_get(&p, i) == bike_params_get(&b, i));
-        }
-    }
+    only_body_changed(&p, &b, 'B');
     bike_quant_rider_at(&m, x, &rr, &sm, &sh);
     assert_true(sm == fm && sh == fh);
     assert_close(rr.b.m, sr.m, 1e-15, 0.0);
@@ -983,13 +989,7 @@ static void test_front_load(void **state)
     assert_true(p.IHzz == ab.Izz);
     assert_true(p.IHxz == ab.Ixz);
     assert_close(p.mH, 9.0, 1e-15, 0.0);
-    for (i = 0; i < BIKE_NPARAMS; i++) {
-        const char *n = bike_params_table()[i].name;
-        if ((n[0] != 'I' || n[1] != 'H') && strcmp(n, "mH") &&
-            strcmp(n, "xH") && strcmp(n, "zH")) {
-            assert_true(bike_params_get(&p, i) == bike_params_get(&b, i));
-        }
-    }
+    only_body_changed(&p, &b, 'H');
     checked += jac_check(&b, &m, x);
     x[0] = 0.0;
     checked += jac_check(&b, &m, x);
