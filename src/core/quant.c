@@ -339,33 +339,17 @@ void bike_quant_read(const bike_params *p, const bike_quant_map *m,
 void bike_quant_rider_at(const bike_quant_map *m, const double x[],
                          bike_quant_rider *out, double *sm, double *sh)
 {
-    double fm = 1.0, fh = 1.0;
-    size_t j;
+    double f[2] = {1.0, 1.0}, sb[7];
 
     *out = m->rider;
-    for (j = 0; m->rider.has && (j < m->n); j++) {
-        if (m->v[j].quant == BIKE_QUANT_RIDER_MASS) {
-            fm = x[j] / m->rider.b.m;
-        } else if ((m->v[j].quant == BIKE_QUANT_RIDER_HEIGHT) &&
-                   m->rider.has_height) {
-            fh = x[j] / m->rider.height;
-        }
-    }
     if (m->rider.has) {
-        double fi = fm * (fh * fh);
-        out->b.m = fm * m->rider.b.m;
-        if (fh != 1.0) {
-            out->b.x = m->rider.ox + fh * (m->rider.b.x - m->rider.ox);
-            out->b.z = m->rider.oz + fh * (m->rider.b.z - m->rider.oz);
-        }
-        out->b.Ixx = fi * m->rider.b.Ixx;
-        out->b.Iyy = fi * m->rider.b.Iyy;
-        out->b.Izz = fi * m->rider.b.Izz;
-        out->b.Ixz = fi * m->rider.b.Ixz;
-        out->height = fh * m->rider.height;
+        /* The rider bike_quant_apply joins to B (quant_tmpl.h). */
+        quant_scaled_rider_d(m, x, f, sb);
+        bike_body_set(&out->b, sb);
+        out->height = f[1] * m->rider.height;
     }
-    *sm = fm;
-    *sh = fh;
+    *sm = f[0];
+    *sh = f[1];
 }
 
 void bike_quant_apply(const bike_params *base, const bike_quant_map *m,

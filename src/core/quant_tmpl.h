@@ -200,15 +200,45 @@ static void TFN(add_load)(TS *const f[7], TS m, TS x, TS z,
     TFN(join)(f, m, x, z, J);
 }
 
+/* The rider of m scaled by rider_mass and rider_height of x: f[0] its
+ * mass factor, f[1] its length factor (1 for a variable not in m), and
+ * its body sb (mass, mass centre x, z about the bottom bracket, inertias
+ * xx, yy, zz, xz by f[0] f[1]^2).  m->rider.has must be set. */
+static void TFN(scaled_rider)(const bike_quant_map *m, const TS x[],
+                              TS f[2], TS sb[7])
+{
+    const bike_quant_rider *r = &m->rider;
+    TS fi;
+    size_t i;
+
+    f[0] = T_K(1.0);
+    f[1] = T_K(1.0);
+    for (i = 0; i < m->n; i++) {
+        if (m->v[i].quant == BIKE_QUANT_RIDER_MASS) {
+            f[0] = T_DIV(x[i], T_K(r->b.m));
+        } else if ((m->v[i].quant == BIKE_QUANT_RIDER_HEIGHT) &&
+                   r->has_height) {
+            f[1] = T_DIV(x[i], T_K(r->height));
+        }
+    }
+    fi = T_MUL(f[0], T_MUL(f[1], f[1]));
+    sb[0] = T_MUL(f[0], T_K(r->b.m));
+    sb[1] = T_ADD(T_K(r->ox), T_MUL(f[1], T_K(r->b.x - r->ox)));
+    sb[2] = T_ADD(T_K(r->oz), T_MUL(f[1], T_K(r->b.z - r->oz)));
+    sb[3] = T_MUL(fi, T_K(r->b.Ixx));
+    sb[4] = T_MUL(fi, T_K(r->b.Iyy));
+    sb[5] = T_MUL(fi, T_K(r->b.Izz));
+    sb[6] = T_MUL(fi, T_K(r->b.Ixz));
+}
+
 /* rider_mass and rider_height of m at x: the map's rider taken out of
- * B and the rider scaled (mass by fm, lengths by fh about the bottom
- * bracket, inertia by fm fh^2) put in. */
+ * B and the rider scaled (scaled_rider) put in. */
 static void TFN(swap_rider)(TP *p, const bike_quant_map *m, const TS x[])
 {
     const bike_quant_rider *r = &m->rider;
     TS *const body[7] = {&p->mB,   &p->xB,   &p->zB,  &p->IBxx,
                          &p->IByy, &p->IBzz, &p->IBxz};
-    TS fm = T_K(1.0), fh = T_K(1.0), fi, J[4], xr, zr;
+    TS f[2], sb[7], J[4];
     int any = 0;
     size_t i;
 
@@ -219,27 +249,13 @@ static void TFN(swap_rider)(TP *p, const bike_quant_map *m, const TS x[])
     if (!any || !r->has) {
         return; /* (the rider is read only for a rider variable) */
     }
-    for (i = 0; i < m->n; i++) {
-        if (m->v[i].quant == BIKE_QUANT_RIDER_MASS) {
-            fm = T_DIV(x[i], T_K(r->b.m));
-        } else if ((m->v[i].quant == BIKE_QUANT_RIDER_HEIGHT) &&
-                   r->has_height) {
-            fh = T_DIV(x[i], T_K(r->height));
-        }
-    }
     J[0] = T_K(-r->b.Ixx);
     J[1] = T_K(-r->b.Iyy);
     J[2] = T_K(-r->b.Izz);
     J[3] = T_K(-r->b.Ixz);
     TFN(join)(body, T_K(-r->b.m), T_K(r->b.x), T_K(r->b.z), J);
-    fi = T_MUL(fm, T_MUL(fh, fh));
-    J[0] = T_MUL(fi, T_K(r->b.Ixx));
-    J[1] = T_MUL(fi, T_K(r->b.Iyy));
-    J[2] = T_MUL(fi, T_K(r->b.Izz));
-    J[3] = T_MUL(fi, T_K(r->b.Ixz));
-    xr = T_ADD(T_K(r->ox), T_MUL(fh, T_K(r->b.x - r->ox)));
-    zr = T_ADD(T_K(r->oz), T_MUL(fh, T_K(r->b.z - r->oz)));
-    TFN(join)(body, T_MUL(fm, T_K(r->b.m)), xr, zr, J);
+    TFN(scaled_rider)(m, x, f, sb);
+    TFN(join)(body, sb[0], sb[1], sb[2], &sb[3]);
 }
 
 /* The loads of m at x added to B (load_mass, load_x, load_z) and to H

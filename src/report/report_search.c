@@ -476,7 +476,7 @@ static void held_bodies(bike_doc *d, const bike_winner *w)
         return;
     }
     bike_search_rider_at(c, w->r->top[0].x, &q, &sm, &sh);
-    if ((sm != 1.0) || (sh != 1.0) || (q.b.m != c->rider.b.m)) {
+    if ((sm != 1.0) || (sh != 1.0)) {
         bike_doc_inline *p = bike_doc_para(d);
         bike_doc_printf(p,
                         "The rider the rear frame holds (%s, %.4g kg) is "
